@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.16...3.25)
+
+project(osgShaderFX
+    VERSION 0.1.0
+    DESCRIPTION "OpenSceneGraph NodeKit: anisotropic lighting, GPU morphing and wind-swept grass"
+    LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(osgShaderFXOpenSceneGraph)
+include(osgShaderFXEmbedShaders)
+
+
+# Everything lands in a few folders of the build tree, so osgviewer finds the
+# plugin with OSG_LIBRARY_PATH=<build>/lib and tools run without installing.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(OSGSHADERFX_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/${OSGSHADERFX_OSG_PLUGIN_DIR_NAME}")
+
+add_subdirectory(src/osgShaderFX)
+add_subdirectory(src/osgPlugins/serializers)
+
+include(cmake/osgShaderFXPackage.cmake)

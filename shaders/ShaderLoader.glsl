@@ -1,0 +1,25 @@
+// osgShaderFX prelude, every stage: written in by osgShaderFX::composeShaderSource()
+// after the #version line and before the shader body.
+// Inputs: none. Uniforms: none. Outputs: the sfx_ helper functions below.
+
+// Normalize that never divides by zero: a zero vector stays (almost) zero.
+vec3 sfx_safeNormalize(vec3 v)
+{
+    return v * inversesqrt(max(dot(v, v), 1e-12));
+}
+
+// Dot product of two unit vectors, clamped to the range rounding can leave.
+float sfx_clampedDot(vec3 a, vec3 b)
+{
+    return clamp(dot(a, b), -1.0, 1.0);
+}
+
+float sfx_safeSqrt(float x)
+{
+    return sqrt(max(x, 0.0));
+}
+
+float sfx_safePow(float x, float e)
+{
+    return pow(max(x, 0.0), e);
+}

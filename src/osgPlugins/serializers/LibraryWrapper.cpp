@@ -1,0 +1,32 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * osgdb_serializers_osgshaderfx: the .osgt/.osgb wrappers of the NodeKit's
+ * classes, one file per class (AnisotropicEffect.cpp, MorphGeometry.cpp,
+ * GrassField.cpp beside this one). OSG loads this module by name the first
+ * time it meets a class `osgShaderFX::X` in a file.
+ *
+ * Each wrapper is registered with
+ *
+ *     REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_X, new osgShaderFX::X,
+ *                                    osgShaderFX::X, "osg::Object osg::Node ... osgShaderFX::X")
+ *
+ * so its properties are versioned in the `osgShaderFX` custom domain
+ * (OSGSHADERFX_SERIALIZER_VERSION in osgShaderFX/Version.h), not by OSG's SO
+ * version. Properties of the first release are unscoped; each later addition
+ * goes under UPDATE_TO_VERSION_SCOPED(n).
+ *
+ * The wrappers call the classes' public setters only; a finished-read step of
+ * each class validates the values read and rebuilds its internal state.
+ */
+#include <osgShaderFX/Version.h>
+
+#include <osgDB/Registry>
+
+// For static builds, each wrapper is pulled in here with
+// USE_SERIALIZER_WRAPPER(osgShaderFX_X) as the effects are added.
+
+// Lets a test or tool confirm which build of the plugin OSG loaded.
+extern "C" OSGSHADERFX_EXPORT const char* osgdb_serializers_osgshaderfx_version()
+{
+    return OSGSHADERFX_VERSION_STRING;
+}

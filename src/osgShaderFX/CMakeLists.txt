@@ -1,0 +1,47 @@
+# libosgShaderFX: the NodeKit itself. Depends on OpenSceneGraph only.
+set(OSGSHADERFX_PUBLIC_HEADERS
+    "${PROJECT_SOURCE_DIR}/include/osgShaderFX/Export.h"
+    "${PROJECT_SOURCE_DIR}/include/osgShaderFX/ShaderLoader.h"
+    "${PROJECT_BINARY_DIR}/include/osgShaderFX/Version.h")
+
+set(OSGSHADERFX_SHADERS
+    "${PROJECT_SOURCE_DIR}/shaders/ShaderLoader.glsl"
+    "${PROJECT_SOURCE_DIR}/shaders/ShaderLoader.vert")
+
+configure_file("${PROJECT_SOURCE_DIR}/include/osgShaderFX/Version.h.in"
+               "${PROJECT_BINARY_DIR}/include/osgShaderFX/Version.h" @ONLY)
+
+add_library(osgShaderFX SHARED
+    ShaderLoader.cpp
+    Version.cpp
+    ${OSGSHADERFX_PUBLIC_HEADERS})
+add_library(osgShaderFX::osgShaderFX ALIAS osgShaderFX)
+osgshaderfx_embed_shaders(osgShaderFX
+    FUNCTION osgShaderFX::detail::findLibraryShader
+    FILES ${OSGSHADERFX_SHADERS})
+
+target_include_directories(osgShaderFX PUBLIC
+    "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+    "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>"
+    "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_link_libraries(osgShaderFX PUBLIC osgShaderFX::OpenSceneGraph)
+target_compile_definitions(osgShaderFX PRIVATE OSGSHADERFX_LIBRARY)
+target_compile_features(osgShaderFX PUBLIC cxx_std_17)
+target_compile_options(osgShaderFX PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+set_target_properties(osgShaderFX PROPERTIES
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON
+    EXPORT_NAME osgShaderFX
+    PUBLIC_HEADER "${OSGSHADERFX_PUBLIC_HEADERS}")
+# The library must never pull in OSMesa (or libGL beyond what OSG links):
+# --as-needed keeps unused libraries out of its DT_NEEDED list.
+target_link_options(osgShaderFX PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wl,--as-needed>)
+
+install(TARGETS osgShaderFX
+    EXPORT osgShaderFXTargets
+    LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    PUBLIC_HEADER DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/osgShaderFX")
