@@ -17,6 +17,7 @@ include(GNUInstallDirs)
 include(osgShaderFXOpenSceneGraph)
 include(osgShaderFXEmbedShaders)
 
+option(OSGSHADERFX_BUILD_OFFSCREEN "Build the OSMesa offscreen renderer and the render tool" ON)
 
 # Everything lands in a few folders of the build tree, so osgviewer finds the
 # plugin with OSG_LIBRARY_PATH=<build>/lib and tools run without installing.
@@ -27,5 +28,10 @@ set(OSGSHADERFX_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/${OSGSHADERFX_OSG_PL
 
 add_subdirectory(src/osgShaderFX)
 add_subdirectory(src/osgPlugins/serializers)
+if(OSGSHADERFX_BUILD_OFFSCREEN)
+    find_package(OSMesa REQUIRED)
+    add_subdirectory(src/offscreen)
+    add_subdirectory(src/tools/osgshaderfx_render)
+endif()
 
 include(cmake/osgShaderFXPackage.cmake)

@@ -1,0 +1,216 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
+#include "OffscreenRenderer.h"
+
+#include <GL/osmesa.h>
+
+#include <osg/GLExtensions>
+#include <osg/GraphicsContext>
+#include <osg/Notify>
+#include <osgDB/WriteFile>
+#include <osgViewer/Viewer>
+
+#include <malloc.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+namespace osgShaderFX {
+namespace offscreen {
+
+namespace {
+
+// One OSMesa context with its own colour buffer; current while it lives.
+class MesaContext
+{
+public:
+    MesaContext(unsigned int width, unsigned int height) : _buffer(static_cast<std::size_t>(width) * height * 4u)
+    {
+        // Compatibility profile, 3.x: llvmpipe then gives GL 4.5 compat,
+        // where both the gl_ built-ins and OSG's aliased attributes work.
+        const int attributes[] = {OSMESA_FORMAT,
+                                  OSMESA_RGBA,
+                                  OSMESA_DEPTH_BITS,
+                                  24,
+                                  OSMESA_STENCIL_BITS,
+                                  8,
+                                  OSMESA_PROFILE,
+                                  OSMESA_COMPAT_PROFILE,
+                                  OSMESA_CONTEXT_MAJOR_VERSION,
+                                  3,
+                                  OSMESA_CONTEXT_MINOR_VERSION,
+                                  0,
+                                  0};
+        _context = OSMesaCreateContextAttribs(attributes, nullptr);
+        if (_context && !OSMesaMakeCurrent(_context, _buffer.data(), GL_UNSIGNED_BYTE, static_cast<GLsizei>(width),
+                                           static_cast<GLsizei>(height)))
+        {
+            OSMesaDestroyContext(_context);
+            _context = nullptr;
+        }
+    }
+    ~MesaContext()
+    {
+        if (_context) OSMesaDestroyContext(_context);
+    }
+    MesaContext(const MesaContext&) = delete;
+    MesaContext& operator=(const MesaContext&) = delete;
+
+    bool valid() const { return _context != nullptr; }
+    const unsigned char* pixels() const { return _buffer.data(); }
+
+private:
+    OSMesaContext _context = nullptr;
+    std::vector<unsigned char> _buffer;
+};
+
+std::string glString(GLenum name)
+{
+    const GLubyte* s = glGetString(name);
+    return s ? reinterpret_cast<const char*>(s) : "?";
+}
+
+} // namespace
+
+CameraView frameBound(const osg::BoundingSphere& bound, double fovyDegrees, double aspect)
+{
+    const osg::Vec3d center = bound.valid() ? osg::Vec3d(bound.center()) : osg::Vec3d();
+    const double radius = bound.valid() && bound.radius() > 0.0 ? bound.radius() : 1.0;
+    const double halfFovy = osg::DegreesToRadians(fovyDegrees) * 0.5;
+    const double halfFovx = std::atan(std::tan(halfFovy) * aspect);
+    const double distance = radius / std::sin(std::min(halfFovy, halfFovx));
+    return CameraView{center + osg::Vec3d(0.0, -distance, 0.0), center, osg::Vec3d(0.0, 0.0, 1.0)};
+}
+
+osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const RenderSettings& settings)
+{
+    _error.clear();
+    if (!scene)
+    {
+        _error = "no scene to render";
+        return nullptr;
+    }
+    const unsigned int maxSize = 8192;
+    if (settings.width == 0 || settings.height == 0 || settings.width > maxSize || settings.height > maxSize)
+    {
+        _error = "image size " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
+                 " is outside 1.." + std::to_string(maxSize);
+        return nullptr;
+    }
+    const int width = static_cast<int>(settings.width);
+    const int height = static_cast<int>(settings.height);
+
+    MesaContext context(settings.width, settings.height);
+    if (!context.valid())
+    {
+        _error = "could not create an OSMesa compatibility-profile context";
+        return nullptr;
+    }
+    _glDescription = glString(GL_RENDERER) + ", " + glString(GL_VERSION);
+
+    const bool floatTarget = settings.pixelFormat == PixelFormat::RGBA32F;
+    osg::ref_ptr<osg::Image> image = new osg::Image;
+    image->allocateImage(width, height, 1, GL_RGBA, floatTarget ? GL_FLOAT : GL_UNSIGNED_BYTE);
+
+    {
+        osgViewer::Viewer viewer;
+        viewer.setThreadingModel(osgViewer::ViewerBase::SingleThreaded);
+        viewer.setUpViewerAsEmbeddedInWindow(0, 0, width, height);
+        viewer.setLightingMode(settings.headlight ? osg::View::HEADLIGHT : osg::View::NO_LIGHT);
+        viewer.setSceneData(scene);
+        // The tool renders what it is given; osgviewer's optimizer would change the scene.
+        viewer.setReleaseContextAtEndOfFrameHint(false);
+
+        osg::Camera* camera = viewer.getCamera();
+        osg::GraphicsContext* gc = camera->getGraphicsContext();
+        osg::State* state = gc->getState();
+        const bool aliasing = settings.glMode == GLMode::Aliasing;
+        state->setUseVertexAttributeAliasing(aliasing);
+        state->setUseModelViewAndProjectionUniforms(aliasing);
+
+        const double aspect = static_cast<double>(width) / height;
+        const CameraView view =
+            settings.frameFromBound ? frameBound(scene->getBound(), settings.fovy, aspect) : settings.view;
+        const osg::BoundingSphere bound = scene->getBound();
+        const double distance = (view.eye - osg::Vec3d(bound.center())).length();
+        const double radius = bound.valid() ? bound.radius() : 1.0;
+        // Near/far are only the starting point: OSG narrows them to the scene's bounds each cull.
+        const double zNear = std::max(1e-3 * (distance + radius), distance - radius);
+        const double zFar = std::max(2.0 * zNear, distance + radius);
+        camera->setClearColor(settings.clearColor);
+        camera->setViewport(0, 0, width, height);
+        camera->setProjectionMatrixAsPerspective(settings.fovy, aspect, zNear, zFar);
+        camera->setViewMatrixAsLookAt(view.eye, view.center, view.up);
+        if (floatTarget)
+        {
+            camera->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
+            image->setInternalTextureFormat(GL_RGBA32F_ARB);
+            camera->attach(osg::Camera::COLOR_BUFFER, image.get());
+            camera->attach(osg::Camera::PACKED_DEPTH_STENCIL_BUFFER, GL_DEPTH24_STENCIL8_EXT);
+        }
+
+        viewer.realize();
+        if (!viewer.isRealized())
+        {
+            _error = "osgViewer could not realize the embedded window";
+            return nullptr;
+        }
+        for (unsigned int frame = 0; frame <= settings.warmupFrames; ++frame)
+        {
+            const double lag = (settings.warmupFrames - frame) * settings.frameInterval;
+            viewer.frame(std::max(0.0, settings.time - lag));
+        }
+        glFinish();
+
+        _viewMatrix = camera->getViewMatrix();
+        _projectionMatrix = camera->getProjectionMatrix();
+        if (!floatTarget)
+        {
+            // OSMesa keeps rows bottom-up (OSMESA_Y_UP defaults to true), as osg::Image does.
+            std::memcpy(image->data(), context.pixels(), image->getTotalSizeInBytes());
+        }
+
+        // Leave no GL object of this context behind in the scene: the next
+        // render gets a new context that may reuse this context ID.
+        scene->releaseGLObjects(state);
+        osg::flushAllDeletedGLObjects(state->getContextID());
+        viewer.setSceneData(nullptr);
+    }
+    return image;
+}
+
+osg::ref_ptr<osg::Image> toOpaqueRGB(const osg::Image& rgba8)
+{
+    osg::ref_ptr<osg::Image> rgb = new osg::Image;
+    if (rgba8.getPixelFormat() != GL_RGBA || rgba8.getDataType() != GL_UNSIGNED_BYTE) return nullptr;
+    rgb->allocateImage(rgba8.s(), rgba8.t(), 1, GL_RGB, GL_UNSIGNED_BYTE);
+    for (int y = 0; y < rgba8.t(); ++y)
+        for (int x = 0; x < rgba8.s(); ++x) std::memcpy(rgb->data(x, y), rgba8.data(x, y), 3);
+    return rgb;
+}
+
+bool writeOpaqueImage(const osg::Image& rgba8, const std::string& fileName)
+{
+    osg::ref_ptr<osg::Image> rgb = toOpaqueRGB(rgba8);
+    return rgb && osgDB::writeImageFile(*rgb, fileName);
+}
+
+bool keepMesaBuffersInHeap()
+{
+    // The largest mmap threshold glibc accepts on 64-bit is 32 MiB; trimming
+    // only above 1 GiB keeps freed draw buffers for the next frame.
+    const bool mmapSet = mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024) == 1;
+    const bool trimSet = mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024) == 1;
+    return mmapSet && trimSet;
+}
+
+bool restoreDefaultMallocThresholds()
+{
+    const bool mmapSet = mallopt(M_MMAP_THRESHOLD, 128 * 1024) == 1;
+    const bool trimSet = mallopt(M_TRIM_THRESHOLD, 128 * 1024) == 1;
+    return mmapSet && trimSet;
+}
+
+} // namespace offscreen
+} // namespace osgShaderFX

@@ -1,0 +1,124 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * Internal: renders any osg::Node to an osg::Image in an OSMesa context, with
+ * no display. Used by the render tool, the examples' --offscreen mode and the
+ * render tests; never by libosgShaderFX, which must not link OSMesa.
+ */
+#ifndef OSGSHADERFX_OFFSCREEN_OFFSCREENRENDERER_H
+#define OSGSHADERFX_OFFSCREEN_OFFSCREENRENDERER_H 1
+
+#include <osg/BoundingSphere>
+#include <osg/Image>
+#include <osg/Matrixd>
+#include <osg/Node>
+#include <osg/Vec3d>
+#include <osg/Vec4>
+#include <osg/ref_ptr>
+
+#include <string>
+
+namespace osgShaderFX {
+namespace offscreen {
+
+/// How osg::State feeds shaders. Compatibility: the gl_ built-ins, as stock
+/// osgviewer does. Aliasing: vertex attribute aliasing and the
+/// osg_ModelViewProjectionMatrix & co. uniforms on (what a GL3-core build does).
+enum class GLMode
+{
+    Compatibility,
+    Aliasing
+};
+
+/// RGBA8 reads the window's 8-bit colour buffer; RGBA32F renders into a float
+/// framebuffer object, unclamped, for scanning shader output for NaN and Inf.
+enum class PixelFormat
+{
+    RGBA8,
+    RGBA32F
+};
+
+struct CameraView
+{
+    osg::Vec3d eye;
+    osg::Vec3d center;
+    osg::Vec3d up;
+};
+
+struct RenderSettings
+{
+    unsigned int width = 256;
+    unsigned int height = 256;
+    GLMode glMode = GLMode::Compatibility;
+    PixelFormat pixelFormat = PixelFormat::RGBA8;
+
+    /// When true the camera frames the scene's bound (see frameBound());
+    /// otherwise `view` is used as given.
+    bool frameFromBound = true;
+    CameraView view;
+    /// Vertical field of view, degrees.
+    double fovy = 30.0;
+
+    /// Simulation time of the frame that is read back, seconds.
+    double time = 0.0;
+    /// Frames rendered before the one read back (programs compile, callbacks
+    /// settle); frame k of them runs at time - (warmupFrames - k) * frameInterval,
+    /// never below zero.
+    unsigned int warmupFrames = 1;
+    double frameInterval = 1.0 / 60.0;
+
+    osg::Vec4 clearColor = osg::Vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    /// osgViewer's headlight (light 0 at the eye), as osgviewer has it.
+    bool headlight = true;
+};
+
+/// The camera osgviewer's home position would take, fitted to a field of
+/// view: looking along +y at the bound's centre, z up, far enough that the
+/// whole sphere is inside the vertical and horizontal field of view.
+CameraView frameBound(const osg::BoundingSphere& bound, double fovyDegrees, double aspect);
+
+/// Owns nothing between renders: each render() creates its OSMesa context and
+/// viewer and releases the scene's GL objects for that context afterwards, so
+/// renders are independent of each other and of the GL mode used before.
+class OffscreenRenderer
+{
+public:
+    /// Renders `scene`; returns an image with its origin at the bottom left
+    /// (OpenGL's convention: pixel (x, y) counts y upwards), GL_RGBA with
+    /// GL_UNSIGNED_BYTE or GL_FLOAT, or null with error() set.
+    osg::ref_ptr<osg::Image> render(osg::Node* scene, const RenderSettings& settings);
+
+    const std::string& error() const { return _error; }
+    /// GL_RENDERER and GL_VERSION of the last context ("llvmpipe (...), 4.5 (Compatibility Profile) Mesa 22.3.6").
+    const std::string& glDescription() const { return _glDescription; }
+    /// View and projection matrices of the last frame rendered (OSG's row-vector convention).
+    const osg::Matrixd& viewMatrix() const { return _viewMatrix; }
+    const osg::Matrixd& projectionMatrix() const { return _projectionMatrix; }
+
+private:
+    std::string _error;
+    std::string _glDescription;
+    osg::Matrixd _viewMatrix;
+    osg::Matrixd _projectionMatrix;
+};
+
+/// The RGB of an 8-bit RGBA render, alpha dropped, so a PNG shows what the
+/// window showed whatever alpha the shaders wrote.
+osg::ref_ptr<osg::Image> toOpaqueRGB(const osg::Image& rgba8);
+
+/// Writes toOpaqueRGB(image) through osgDB (the format follows the extension).
+bool writeOpaqueImage(const osg::Image& rgba8, const std::string& fileName);
+
+/// Raises glibc's malloc trim and mmap thresholds so that Mesa's per-draw
+/// buffers stay in the heap instead of being returned to the kernel and
+/// faulted in again every frame (see tests/benchmarks). Call once at start-up
+/// of a tool that renders; returns false where the C library refuses.
+bool keepMesaBuffersInHeap();
+
+/// Undoes keepMesaBuffersInHeap(): glibc's initial thresholds (128 KiB), for
+/// the benchmark's side-by-side comparison.
+bool restoreDefaultMallocThresholds();
+
+} // namespace offscreen
+} // namespace osgShaderFX
+
+#endif
