@@ -18,6 +18,7 @@ include(osgShaderFXOpenSceneGraph)
 include(osgShaderFXEmbedShaders)
 
 option(OSGSHADERFX_BUILD_OFFSCREEN "Build the OSMesa offscreen renderer and the render tool" ON)
+option(OSGSHADERFX_BUILD_EXAMPLES "Build the examples" ON)
 
 # Everything lands in a few folders of the build tree, so osgviewer finds the
 # plugin with OSG_LIBRARY_PATH=<build>/lib and tools run without installing.
@@ -32,6 +33,9 @@ if(OSGSHADERFX_BUILD_OFFSCREEN)
     find_package(OSMesa REQUIRED)
     add_subdirectory(src/offscreen)
     add_subdirectory(src/tools/osgshaderfx_render)
+endif()
+if(OSGSHADERFX_BUILD_EXAMPLES)
+    add_subdirectory(examples)
 endif()
 
 include(cmake/osgShaderFXPackage.cmake)

@@ -1,0 +1,39 @@
+# Example scenes (shared with the render tests, which probe and golden-test
+# exactly what the examples show) and the example programs.
+add_library(osgShaderFXExamples STATIC
+    common/DiffuseSphere.cpp
+    common/DiffuseSphere.h
+    common/ExampleMain.cpp
+    common/ExampleMain.h)
+osgshaderfx_embed_shaders(osgShaderFXExamples
+    FUNCTION osgShaderFX::examples::findExampleShader
+    FILES
+        "${PROJECT_SOURCE_DIR}/shaders/examples/DiffuseSphere.vert"
+        "${PROJECT_SOURCE_DIR}/shaders/examples/DiffuseSphere.frag")
+target_include_directories(osgShaderFXExamples PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common")
+target_link_libraries(osgShaderFXExamples PUBLIC osgShaderFXOffscreen osgShaderFX::osgShaderFX)
+target_compile_options(osgShaderFXExamples PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+
+function(osgshaderfx_add_example name)
+    add_executable(${name} ${name}/main.cpp)
+    target_link_libraries(${name} PRIVATE osgShaderFXExamples)
+    target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+    set_property(GLOBAL APPEND PROPERTY OSGSHADERFX_EXAMPLES ${name})
+endfunction()
+
+osgshaderfx_add_example(osgshaderfx_sphere)
+
+# The main job: every example rendered offscreen to <build>/renders/<name>.png.
+set(OSGSHADERFX_RENDER_DIR "${PROJECT_BINARY_DIR}/renders")
+get_property(examples GLOBAL PROPERTY OSGSHADERFX_EXAMPLES)
+set(renderCommands)
+foreach(example IN LISTS examples)
+    string(REPLACE "osgshaderfx_" "" short "${example}")
+    list(APPEND renderCommands COMMAND $<TARGET_FILE:${example}> --offscreen "${OSGSHADERFX_RENDER_DIR}/${short}.png")
+endforeach()
+add_custom_target(render-examples
+    COMMAND "${CMAKE_COMMAND}" -E make_directory "${OSGSHADERFX_RENDER_DIR}"
+    ${renderCommands}
+    COMMAND "${CMAKE_COMMAND}" -E echo "Renders are in ${OSGSHADERFX_RENDER_DIR}"
+    DEPENDS ${examples}
+    VERBATIM)
