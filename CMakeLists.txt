@@ -19,6 +19,7 @@ include(osgShaderFXEmbedShaders)
 
 option(OSGSHADERFX_BUILD_OFFSCREEN "Build the OSMesa offscreen renderer and the render tool" ON)
 option(OSGSHADERFX_BUILD_EXAMPLES "Build the examples" ON)
+option(OSGSHADERFX_BUILD_TESTS "Build the tests" ON)
 
 # Everything lands in a few folders of the build tree, so osgviewer finds the
 # plugin with OSG_LIBRARY_PATH=<build>/lib and tools run without installing.
@@ -36,6 +37,13 @@ if(OSGSHADERFX_BUILD_OFFSCREEN)
 endif()
 if(OSGSHADERFX_BUILD_EXAMPLES)
     add_subdirectory(examples)
+endif()
+if(OSGSHADERFX_BUILD_TESTS)
+    if(NOT OSGSHADERFX_BUILD_OFFSCREEN OR NOT OSGSHADERFX_BUILD_EXAMPLES)
+        message(FATAL_ERROR "OSGSHADERFX_BUILD_TESTS needs OSGSHADERFX_BUILD_OFFSCREEN and OSGSHADERFX_BUILD_EXAMPLES")
+    endif()
+    enable_testing()
+    add_subdirectory(tests)
 endif()
 
 include(cmake/osgShaderFXPackage.cmake)

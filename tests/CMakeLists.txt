@@ -1,0 +1,61 @@
+# Unit tests (label `unit`, no GL context) and render tests (label `render`,
+# OSMesa), both Catch2 v2, plus the install-and-consume package test.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+set(OSGSHADERFX_TEST_OUTPUT_DIR "${PROJECT_BINARY_DIR}/tests/output")
+
+add_library(osgShaderFXTestSupport STATIC
+    support/ImageCompare.cpp
+    support/ImageCompare.h
+    support/TestMain.cpp
+    support/TestShaders.cpp
+    support/TestShaders.h)
+osgshaderfx_embed_shaders(osgShaderFXTestSupport
+    FUNCTION osgShaderFX::test::findTestShader
+    FILES
+        "${PROJECT_SOURCE_DIR}/shaders/tests/Passthrough.vert"
+        "${PROJECT_SOURCE_DIR}/shaders/tests/NonFinite.frag"
+        "${PROJECT_SOURCE_DIR}/shaders/tests/SimulationTime.frag")
+target_include_directories(osgShaderFXTestSupport PUBLIC support)
+target_link_libraries(osgShaderFXTestSupport PUBLIC Catch2::Catch2 osgShaderFX::osgShaderFX osgShaderFX::OpenSceneGraph)
+target_compile_definitions(osgShaderFXTestSupport PUBLIC
+    OSGSHADERFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    OSGSHADERFX_TEST_OUTPUT_DIR="${OSGSHADERFX_TEST_OUTPUT_DIR}")
+target_compile_options(osgShaderFXTestSupport PUBLIC $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+
+# Environment of every test: the plugin is found in the build tree as the
+# README says, no shader override leaks in, and goldens are only rewritten
+# when the developer asks.
+set(OSGSHADERFX_TEST_ENVIRONMENT
+    "OSG_LIBRARY_PATH=${PROJECT_BINARY_DIR}/lib"
+    "OSG_FILE_PATH="
+    "OSG_NOTIFY_LEVEL=WARN")
+
+add_executable(osgShaderFXUnitTests
+    unit/ImageCompareTest.cpp
+    unit/SerializerPluginTest.cpp
+    unit/ShaderLoaderTest.cpp
+    unit/VersionTest.cpp)
+target_link_libraries(osgShaderFXUnitTests PRIVATE osgShaderFXTestSupport)
+target_compile_definitions(osgShaderFXUnitTests PRIVATE OSGSHADERFX_TEST_PROJECT_VERSION="${PROJECT_VERSION}")
+add_dependencies(osgShaderFXUnitTests osgdb_serializers_osgshaderfx)
+catch_discover_tests(osgShaderFXUnitTests
+    TEST_PREFIX "unit/"
+    PROPERTIES LABELS unit ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
+
+add_executable(osgShaderFXRenderTests
+    render/DiffuseSphereRenderTest.cpp
+    render/OffscreenRendererTest.cpp
+    render/RenderToolTest.cpp)
+# osgShaderFXExamples brings the offscreen library, with OSMesa first on the link line.
+target_link_libraries(osgShaderFXRenderTests PRIVATE osgShaderFXExamples osgShaderFXTestSupport)
+target_compile_definitions(osgShaderFXRenderTests PRIVATE
+    OSGSHADERFX_RENDER_TOOL="$<TARGET_FILE:osgshaderfx_render>")
+add_dependencies(osgShaderFXRenderTests osgshaderfx_render)
+catch_discover_tests(osgShaderFXRenderTests
+    TEST_PREFIX "render/"
+    PROPERTIES LABELS render ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
+
+add_subdirectory(package)
+add_subdirectory(benchmarks)

@@ -1,0 +1,112 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
+#include "DiffuseSphere.h"
+#include "ImageCompare.h"
+#include "TestShaders.h"
+
+#include <offscreen/OffscreenRenderer.h>
+
+#include <catch2/catch.hpp>
+
+#include <osg/Geode>
+
+#include <cmath>
+
+using namespace osgShaderFX;
+using offscreen::GLMode;
+
+namespace {
+
+osg::ref_ptr<osg::Image> renderOrFail(osg::Node* scene, const offscreen::RenderSettings& settings)
+{
+    offscreen::OffscreenRenderer renderer;
+    osg::ref_ptr<osg::Image> image = renderer.render(scene, settings);
+    INFO(renderer.error());
+    REQUIRE(image.valid());
+    return image;
+}
+
+offscreen::RenderSettings small()
+{
+    offscreen::RenderSettings settings;
+    settings.width = 96;
+    settings.height = 64;
+    return settings;
+}
+
+} // namespace
+
+TEST_CASE("renders are independent of each other and of the mode used before", "[render][OffscreenRenderer]")
+{
+    osg::ref_ptr<osg::Node> scene = examples::createDiffuseSphere();
+    offscreen::RenderSettings compat = small(), aliasing = small();
+    aliasing.glMode = GLMode::Aliasing;
+
+    osg::ref_ptr<osg::Image> first = renderOrFail(scene.get(), compat);
+    osg::ref_ptr<osg::Image> between = renderOrFail(scene.get(), aliasing);
+    osg::ref_ptr<osg::Image> again = renderOrFail(scene.get(), compat);
+    REQUIRE(first->s() == 96);
+    REQUIRE(first->t() == 64);
+    test::Tolerance none;
+    none.maxDelta = 0.0;
+    none.meanDelta = 0.0;
+    none.maxFractionOver = 0.0;
+    CHECK(test::compareImages(*again, *first, none).passed);
+    CHECK(test::compareImages(*between, *first, test::Tolerance()).passed);
+}
+
+TEST_CASE("each frame's simulation time reaches the shaders", "[render][OffscreenRenderer]")
+{
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(examples::createSphereGeometry(osg::Vec3(), 1.0f, 32, 16).get());
+    geode->getOrCreateStateSet()->setAttributeAndModes(
+        test::createTestProgram("Passthrough.vert", "SimulationTime.frag").get());
+
+    offscreen::RenderSettings settings = small();
+    settings.glMode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    settings.time = 3.25;
+    settings.warmupFrames = 3;
+    osg::ref_ptr<osg::Image> image = renderOrFail(geode.get(), settings);
+    // The frame read back is the last one, at t = 3.25: (fract(3.25), fract(0.325)).
+    const test::Probe centre = test::probe(*image, 48, 32, osg::Vec4(0.25f, 0.325f, 0.0f, 1.0f));
+    INFO(centre.summary());
+    CHECK(centre.passed);
+}
+
+TEST_CASE("default framing fits the scene's bound in the field of view", "[render][OffscreenRenderer]")
+{
+    osg::ref_ptr<osg::Node> scene = examples::createDiffuseSphere();
+    offscreen::RenderSettings settings;
+    settings.width = settings.height = 200;
+    osg::ref_ptr<osg::Image> image = renderOrFail(scene.get(), settings);
+
+    // Closed form: the camera stands R / sin(fovy/2) from the bound's centre
+    // (R: the bound's radius); the unit sphere's silhouette then has an
+    // angular radius asin(1/d) and spans tan(asin(1/d)) / tan(fovy/2) of half the image.
+    const double halfFovy = osg::DegreesToRadians(settings.fovy) / 2.0;
+    const double d = scene->getBound().radius() / std::sin(halfFovy);
+    const double expectedRadiusPx = 100.0 * std::tan(std::asin(1.0 / d)) / std::tan(halfFovy);
+
+    int covered = 0;
+    for (int x = 0; x < 200; ++x)
+    {
+        const osg::Vec4 c = test::pixelAt(*image, x, 100);
+        if (c.r() + c.g() + c.b() > 3.0f / 255.0f) ++covered;
+    }
+    INFO("covered " << covered << " pixels of the middle row, expected " << 2.0 * expectedRadiusPx);
+    CHECK(std::fabs(covered - 2.0 * expectedRadiusPx) <= 2.0);
+}
+
+TEST_CASE("bad render requests give an error, not an image", "[render][OffscreenRenderer]")
+{
+    offscreen::OffscreenRenderer renderer;
+    offscreen::RenderSettings settings = small();
+    CHECK_FALSE(renderer.render(nullptr, settings).valid());
+    CHECK(renderer.error() == "no scene to render");
+
+    settings.width = 0;
+    CHECK_FALSE(renderer.render(examples::createDiffuseSphere().get(), settings).valid());
+    CHECK(renderer.error().find("image size 0x64") != std::string::npos);
+
+    settings.width = 100000;
+    CHECK_FALSE(renderer.render(examples::createDiffuseSphere().get(), settings).valid());
+}

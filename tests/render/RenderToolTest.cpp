@@ -1,0 +1,126 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ * osgshaderfx_render run as a user runs it, on a scene OSG itself wrote. */
+#include "ImageCompare.h"
+
+#include <catch2/catch.hpp>
+
+#include <osg/Geode>
+#include <osg/Material>
+#include <osg/ShapeDrawable>
+#include <osgDB/FileUtils>
+#include <osgDB/ReadFile>
+#include <osgDB/WriteFile>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+using namespace osgShaderFX;
+
+namespace {
+
+struct ToolRun
+{
+    int exitCode = -1;
+    std::string stderrText;
+};
+
+ToolRun runTool(const std::string& arguments)
+{
+    const std::string folder = test::outputFolder("RenderTool");
+    osgDB::makeDirectory(folder);
+    const std::string errFile = folder + "/stderr.txt";
+    const std::string command =
+        std::string("'") + OSGSHADERFX_RENDER_TOOL + "' " + arguments + " >/dev/null 2>'" + errFile + "'";
+    const int status = std::system(command.c_str());
+    ToolRun run;
+    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(errFile);
+    std::stringstream text;
+    text << in.rdbuf();
+    run.stderrText = text.str();
+    return run;
+}
+
+int lineCount(const std::string& text)
+{
+    int lines = 0;
+    for (char c : text) lines += c == '\n';
+    return lines;
+}
+
+} // namespace
+
+TEST_CASE("osgshaderfx_render renders a scene it has never seen to a PNG", "[render][tool]")
+{
+    // A red box under OSG's fixed-function lighting, written by osgDB: no osgShaderFX inside.
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(new osg::ShapeDrawable(new osg::Box(osg::Vec3(), 1.0f)));
+    osg::ref_ptr<osg::Material> material = new osg::Material;
+    material->setDiffuse(osg::Material::FRONT_AND_BACK, osg::Vec4(0.9f, 0.1f, 0.1f, 1.0f));
+    material->setAmbient(osg::Material::FRONT_AND_BACK, osg::Vec4(0.2f, 0.0f, 0.0f, 1.0f));
+    geode->getOrCreateStateSet()->setAttributeAndModes(material.get());
+
+    const std::string folder = test::outputFolder("RenderTool");
+    osgDB::makeDirectory(folder);
+    const std::string scene = folder + "/box.osgt", png = folder + "/box.png";
+    REQUIRE(osgDB::writeNodeFile(*geode, scene));
+    std::remove(png.c_str());
+
+    const ToolRun run = runTool("'" + scene + "' -o '" + png + "' --size 80x60 --frames 2");
+    INFO(run.stderrText);
+    REQUIRE(run.exitCode == 0);
+    osg::ref_ptr<osg::Image> image = osgDB::readRefImageFile(png);
+    REQUIRE(image.valid());
+    CHECK(image->s() == 80);
+    CHECK(image->t() == 60);
+    const osg::Vec4 centre = test::pixelAt(*image, 40, 30);
+    INFO("centre " << centre.r() << " " << centre.g() << " " << centre.b());
+    CHECK(centre.r() > 0.3f); // the lit face of the red box
+    CHECK(centre.g() < 0.15f);
+    CHECK(test::probe(*image, 0, 0, osg::Vec4(0, 0, 0, 1), 0.0).passed); // background
+}
+
+TEST_CASE("osgshaderfx_render fails with one line and no PNG on bad input", "[render][tool]")
+{
+    const std::string folder = test::outputFolder("RenderTool");
+    osgDB::makeDirectory(folder);
+    const std::string png = folder + "/never.png";
+    const std::string garbage = folder + "/garbage.osgt";
+    {
+        std::ofstream out(garbage);
+        out << "#Ascii Scene\n#Version 161\n#Generator nobody\nthis is not a scene {\n";
+    }
+
+    struct Case
+    {
+        const char* name;
+        std::string arguments;
+        int exitCode;
+        const char* message;
+    };
+    const Case cases[] = {
+        {"missing file", "'" + folder + "/missing.osgt' -o '" + png + "'", 1, "no such file"},
+        {"unreadable file", "'" + garbage + "' -o '" + png + "'", 1, "could not read a scene"},
+        {"unknown option", "scene.osgt -o '" + png + "' --shiny", 2, "unknown option --shiny"},
+        {"malformed size", "scene.osgt -o '" + png + "' --size 12by5", 2, "--size expects WxH"},
+        {"malformed vector", "scene.osgt -o '" + png + "' --eye 1,2 --center 0,0,0 --up 0,0,1", 2,
+         "--eye expects x,y,z"},
+        {"eye without centre", "scene.osgt -o '" + png + "' --eye 1,2,3", 2, "go together"},
+        {"NaN time", "scene.osgt -o '" + png + "' --time nan", 2, "finite number"},
+        {"no output", "scene.osgt", 2, "no output given"},
+    };
+    for (const Case& c : cases)
+    {
+        std::remove(png.c_str());
+        const ToolRun run = runTool(c.arguments);
+        INFO(c.name << ": exit " << run.exitCode << ", stderr: " << run.stderrText);
+        CHECK(run.exitCode == c.exitCode);
+        CHECK(run.stderrText.find(c.message) != std::string::npos);
+        CHECK(run.stderrText.rfind("osgshaderfx_render: ", 0) == 0);
+        CHECK(lineCount(run.stderrText) == 1);
+        CHECK_FALSE(osgDB::fileExists(png));
+    }
+}
