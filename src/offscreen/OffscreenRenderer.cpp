@@ -6,6 +6,7 @@
 #include <osg/GLExtensions>
 #include <osg/GraphicsContext>
 #include <osg/Notify>
+#include <osg/Timer>
 #include <osgDB/WriteFile>
 #include <osgViewer/Viewer>
 
@@ -156,12 +157,15 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const Rende
             _error = "osgViewer could not realize the embedded window";
             return nullptr;
         }
+        _frameSeconds.clear();
         for (unsigned int frame = 0; frame <= settings.warmupFrames; ++frame)
         {
             const double lag = (settings.warmupFrames - frame) * settings.frameInterval;
+            const osg::Timer_t start = osg::Timer::instance()->tick();
             viewer.frame(std::max(0.0, settings.time - lag));
+            glFinish();
+            _frameSeconds.push_back(osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()));
         }
-        glFinish();
 
         _viewMatrix = camera->getViewMatrix();
         _projectionMatrix = camera->getProjectionMatrix();

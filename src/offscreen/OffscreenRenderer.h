@@ -16,6 +16,7 @@
 #include <osg/ref_ptr>
 
 #include <string>
+#include <vector>
 
 namespace osgShaderFX {
 namespace offscreen {
@@ -93,12 +94,16 @@ public:
     /// View and projection matrices of the last frame rendered (OSG's row-vector convention).
     const osg::Matrixd& viewMatrix() const { return _viewMatrix; }
     const osg::Matrixd& projectionMatrix() const { return _projectionMatrix; }
+    /// Wall time of each frame of the last render, seconds, up to a glFinish()
+    /// after the frame (the first frames include program compilation).
+    const std::vector<double>& frameSeconds() const { return _frameSeconds; }
 
 private:
     std::string _error;
     std::string _glDescription;
     osg::Matrixd _viewMatrix;
     osg::Matrixd _projectionMatrix;
+    std::vector<double> _frameSeconds;
 };
 
 /// The RGB of an 8-bit RGBA render, alpha dropped, so a PNG shows what the

@@ -4,8 +4,8 @@
  * large draw (by default a 526k-vertex, 1M-triangle sphere at 512x512) under
  * llvmpipe with glibc's malloc thresholds as a process starts, fixed at
  * glibc's initial 128 KiB, and raised; the three alternate in one run so all
- * see the same machine load. Frame time is the slope between renders
- * of few and many frames, so context creation and shader compilation cancel.
+ * see the same machine load. Each figure is the median of 20 frames, each
+ * timed up to a glFinish().
  *
  *   osgshaderfx_benchmark_offscreen [segments] [rounds]
  */
@@ -27,33 +27,28 @@ using namespace osgShaderFX;
 
 namespace {
 
-double secondsFor(osg::Node* scene, unsigned int frames)
-{
-    offscreen::RenderSettings settings;
-    settings.width = settings.height = 512;
-    settings.warmupFrames = frames - 1;
-    offscreen::OffscreenRenderer renderer;
-    const osg::Timer_t start = osg::Timer::instance()->tick();
-    if (!renderer.render(scene, settings))
-    {
-        std::fprintf(stderr, "render failed: %s\n", renderer.error().c_str());
-        std::exit(1);
-    }
-    return osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick());
-}
-
-double msPerFrame(osg::Node* scene)
-{
-    const unsigned int few = 2, many = 20;
-    const double a = secondsFor(scene, few), b = secondsFor(scene, many);
-    return (b - a) / (many - few) * 1000.0;
-}
-
 double median(std::vector<double> v)
 {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
 }
+
+// Median frame time of 20 frames after 4 that compile programs and fill caches.
+double msPerFrame(osg::Node* scene)
+{
+    offscreen::RenderSettings settings;
+    settings.width = settings.height = 512;
+    settings.warmupFrames = 23;
+    offscreen::OffscreenRenderer renderer;
+    if (!renderer.render(scene, settings))
+    {
+        std::fprintf(stderr, "render failed: %s\n", renderer.error().c_str());
+        std::exit(1);
+    }
+    const std::vector<double>& frames = renderer.frameSeconds();
+    return median(std::vector<double>(frames.begin() + 4, frames.end())) * 1000.0;
+}
+
 
 enum class Mode
 {
@@ -99,6 +94,7 @@ double measureInChild(osg::Node* scene, Mode mode)
 int main(int argc, char** argv)
 {
     const unsigned int segments = argc > 1 ? static_cast<unsigned int>(std::max(3, std::atoi(argv[1]))) : 1024;
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
     const int rounds = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
     examples::DiffuseSphereParameters parameters;
     parameters.segments = segments;
