@@ -1,6 +1,8 @@
 # Example scenes (shared with the render tests, which probe and golden-test
 # exactly what the examples show) and the example programs.
 add_library(osgShaderFXExamples STATIC
+    common/AnisotropicScene.cpp
+    common/AnisotropicScene.h
     common/DiffuseSphere.cpp
     common/DiffuseSphere.h
     common/ExampleMain.cpp
@@ -21,6 +23,7 @@ function(osgshaderfx_add_example name)
     set_property(GLOBAL APPEND PROPERTY OSGSHADERFX_EXAMPLES ${name})
 endfunction()
 
+osgshaderfx_add_example(osgshaderfx_aniso)
 osgshaderfx_add_example(osgshaderfx_sphere)
 
 # The main job: every example rendered offscreen to <build>/renders/<name>.png.

@@ -19,7 +19,9 @@ float sfx_safeSqrt(float x)
     return sqrt(max(x, 0.0));
 }
 
+// x^e for x >= 0 (negative x counts as 0) and e >= 0, never NaN: 0^0 is 1,
+// as std::pow has it, where GLSL's pow(0, 0) is undefined.
 float sfx_safePow(float x, float e)
 {
-    return pow(max(x, 0.0), e);
+    return exp2(e * log2(max(x, 1e-37)));
 }

@@ -8,6 +8,7 @@
 #include <osg/ref_ptr>
 
 #include <string>
+#include <vector>
 
 namespace osgShaderFX {
 
@@ -51,6 +52,12 @@ OSGSHADERFX_EXPORT std::string composeShaderSource(osg::Shader::Type type, const
 /// a file nor an embedded source exists.
 OSGSHADERFX_EXPORT osg::ref_ptr<osg::Shader> loadShader(osg::Shader::Type type, const std::string& fileName,
                                                         const char* embeddedSource = nullptr);
+
+/// Like loadShader(), for a shader made of several files of the library
+/// (shared declarations first, then the stage's own), each overridable on
+/// OSG_FILE_PATH; file i starts at `#line 1 i`. Named "a.glsl+b.frag".
+OSGSHADERFX_EXPORT osg::ref_ptr<osg::Shader> loadShaderFiles(osg::Shader::Type type,
+                                                             const std::vector<std::string>& fileNames);
 
 } // namespace osgShaderFX
 

@@ -1,10 +1,14 @@
 # libosgShaderFX: the NodeKit itself. Depends on OpenSceneGraph only.
 set(OSGSHADERFX_PUBLIC_HEADERS
+    "${PROJECT_SOURCE_DIR}/include/osgShaderFX/AnisotropicEffect.h"
     "${PROJECT_SOURCE_DIR}/include/osgShaderFX/Export.h"
     "${PROJECT_SOURCE_DIR}/include/osgShaderFX/ShaderLoader.h"
     "${PROJECT_BINARY_DIR}/include/osgShaderFX/Version.h")
 
 set(OSGSHADERFX_SHADERS
+    "${PROJECT_SOURCE_DIR}/shaders/AnisotropicEffect.glsl"
+    "${PROJECT_SOURCE_DIR}/shaders/AnisotropicEffect.vert"
+    "${PROJECT_SOURCE_DIR}/shaders/AnisotropicEffect.frag"
     "${PROJECT_SOURCE_DIR}/shaders/ShaderLoader.glsl"
     "${PROJECT_SOURCE_DIR}/shaders/ShaderLoader.vert")
 
@@ -12,6 +16,7 @@ configure_file("${PROJECT_SOURCE_DIR}/include/osgShaderFX/Version.h.in"
                "${PROJECT_BINARY_DIR}/include/osgShaderFX/Version.h" @ONLY)
 
 add_library(osgShaderFX SHARED
+    AnisotropicEffect.cpp
     ShaderLoader.cpp
     Version.cpp
     ${OSGSHADERFX_PUBLIC_HEADERS})

@@ -52,33 +52,54 @@ std::string composeShaderSource(osg::Shader::Type type, const std::string& body)
     return source;
 }
 
-osg::ref_ptr<osg::Shader> loadShader(osg::Shader::Type type, const std::string& fileName, const char* embeddedSource)
-{
-    const char* fallback = embeddedSource ? embeddedSource : findEmbeddedShader(fileName);
-    const std::string path = getShaderOverrideFolder() + fileName;
+namespace {
 
-    osg::ref_ptr<osg::Shader> shader;
-    if (fallback)
-    {
-        shader = osgDB::readRefShaderFileWithFallback(type, path, fallback);
-    }
-    else
-    {
-        shader = osgDB::readRefShaderFile(type, path);
-    }
+// The body of one shader file: the override on OSG_FILE_PATH, else `fallback`.
+bool loadBody(osg::Shader::Type type, const std::string& fileName, const char* fallback, std::string& body)
+{
+    const std::string path = getShaderOverrideFolder() + fileName;
+    osg::ref_ptr<osg::Shader> shader =
+        fallback ? osgDB::readRefShaderFileWithFallback(type, path, fallback) : osgDB::readRefShaderFile(type, path);
     if (!shader || shader->getShaderSource().empty())
     {
         OSG_WARN << "osgShaderFX: shader '" << fileName << "' is neither embedded nor found as " << path
                  << " on OSG_FILE_PATH" << std::endl;
-        return nullptr;
+        return false;
     }
     if (!fallback || shader->getShaderSource() != fallback)
     {
         OSG_NOTICE << "osgShaderFX: using " << path << " from OSG_FILE_PATH instead of the embedded copy" << std::endl;
     }
+    body = shader->getShaderSource();
+    return true;
+}
 
+} // namespace
+
+osg::ref_ptr<osg::Shader> loadShader(osg::Shader::Type type, const std::string& fileName, const char* embeddedSource)
+{
+    std::string body;
+    if (!loadBody(type, fileName, embeddedSource ? embeddedSource : findEmbeddedShader(fileName), body)) return nullptr;
+    osg::ref_ptr<osg::Shader> shader = new osg::Shader(type, composeShaderSource(type, body));
     shader->setName(fileName);
-    shader->setShaderSource(composeShaderSource(type, shader->getShaderSource()));
+    return shader;
+}
+
+osg::ref_ptr<osg::Shader> loadShaderFiles(osg::Shader::Type type, const std::vector<std::string>& fileNames)
+{
+    std::string body, name;
+    for (std::size_t i = 0; i < fileNames.size(); ++i)
+    {
+        std::string part;
+        if (!loadBody(type, fileNames[i], findEmbeddedShader(fileNames[i]), part)) return nullptr;
+        // Source-string number i: compiler messages say which file a line is in.
+        if (i > 0) body += "\n#line 1 " + std::to_string(i) + "\n";
+        body += part;
+        name += (i > 0 ? "+" : "") + fileNames[i];
+    }
+    if (fileNames.empty()) return nullptr;
+    osg::ref_ptr<osg::Shader> shader = new osg::Shader(type, composeShaderSource(type, body));
+    shader->setName(name);
     return shader;
 }
 

@@ -1,0 +1,240 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
+#ifndef OSGSHADERFX_ANISOTROPICEFFECT_H
+#define OSGSHADERFX_ANISOTROPICEFFECT_H 1
+
+#include <osgShaderFX/Export.h>
+
+#include <osg/Group>
+#include <osg/Image>
+#include <osg/Light>
+#include <osg/Program>
+#include <osg/Texture2D>
+#include <osg/Uniform>
+#include <osg/Vec3>
+#include <osg/Vec4>
+
+#include <OpenThreads/Mutex>
+
+#include <vector>
+
+namespace osgShaderFX {
+
+/** Draws its children with strand-based anisotropic lighting (Banks;
+ * Heidrich & Seidel): brushed metal, satin, hair, Christmas-tree ornaments.
+ * From the strand tangent T, the light L and the view V:
+ *
+ *     L.N' = sqrt(1 - (L.T)^2)
+ *     V.R' = sqrt(1 - (L.T)^2) sqrt(1 - (V.T)^2) - (L.T)(V.T)
+ *     I    = ambient + sum over lights ( diffuse Id L.N' + specular Is max(V.R', 0)^exponent )
+ *
+ * evaluated per fragment exactly (ANALYTIC, the default), per fragment from a
+ * 2D table indexed by L.T and V.T or by their angles (LOOKUP_TEXTURE), or per
+ * vertex from a Blinn-Phong table indexed by L.N and N.H (PER_VERTEX).
+ *
+ * How it differs from osgFX::AnisotropicLighting: that effect indexes its
+ * table by N.H and N.L on the surface *normal* (no strand tangent at all),
+ * writes only texcoord.xy from an ARB vertex program (under Mesa the lookup
+ * then reads one texel: a flat dark grey), samples with GL_CLAMP, takes over
+ * texture unit 0 and follows only the first graphics context. This effect
+ * lights along a real tangent (a vertex attribute, generated from texture
+ * coordinates, a tangent map or a procedural direction), keeps the children's
+ * textures (its own use configurable units, 4..7 by default), reads every
+ * light OSG applies or the lights it is given, works with attribute aliasing,
+ * and keeps nothing view-dependent in shared state, so any number of views and
+ * contexts see it correctly.
+ *
+ * Every optional feature is a shader define (SFX_ANISO_*), so a program
+ * holds only what its scene uses. A static effect installs no per-frame
+ * callback; only lights given for aliasing mode are mirrored each frame.
+ */
+class OSGSHADERFX_EXPORT AnisotropicEffect : public osg::Group
+{
+public:
+    enum Evaluation
+    {
+        ANALYTIC = 0,       ///< the formula per fragment (reference, default)
+        LOOKUP_TEXTURE = 1, ///< per fragment: L and V in tangent space, one table fetch per light
+        PER_VERTEX = 2      ///< per vertex: L.N and N.H to a Blinn-Phong table, one fetch per light
+    };
+
+    /// How the LOOKUP_TEXTURE table is addressed.
+    enum TableIndexing
+    {
+        DOT_PRODUCT = 0, ///< u = (L.T + 1) / 2, v = (V.T + 1) / 2 (the thesis)
+        ANGLE = 1        ///< u = acos(L.T) / pi, v = acos(V.T) / pi: error spread evenly (default)
+    };
+
+    enum TableFilter
+    {
+        LINEAR = 0, ///< bilinear (default)
+        NEAREST = 1
+    };
+
+    /// Where the strand tangent comes from.
+    enum TangentSource
+    {
+        AUTOMATIC = 0,         ///< ATTRIBUTE when the geometry has one, else generated from texcoords, else PROCEDURAL
+        TANGENT_ATTRIBUTE = 1, ///< vertex attribute getTangentAttributeIndex() (xyz, object space)
+        TANGENT_MAP = 2,       ///< getTangentMap(): RGB = (xyz + 1) / 2, object space, at texture coordinate 0
+        PROCEDURAL = 3         ///< tangents circling getProceduralAxis() through getProceduralCenter()
+    };
+
+    AnisotropicEffect();
+    AnisotropicEffect(const AnisotropicEffect& copy, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
+    META_Node(osgShaderFX, AnisotropicEffect);
+
+    /// Evaluation mode; default ANALYTIC.
+    void setEvaluation(Evaluation evaluation);
+    Evaluation getEvaluation() const { return _evaluation; }
+
+    /// Addressing of the LOOKUP_TEXTURE table; default ANGLE. PER_VERTEX tables are always dot-product indexed.
+    void setTableIndexing(TableIndexing indexing);
+    TableIndexing getTableIndexing() const { return _tableIndexing; }
+
+    /// Texels per side of the generated table, 1..4096; default 256.
+    void setTableResolution(int resolution);
+    int getTableResolution() const { return _tableResolution; }
+
+    /// Filtering of the table; default LINEAR.
+    void setTableFilter(TableFilter filter);
+    TableFilter getTableFilter() const { return _tableFilter; }
+
+    /// A user table replacing the generated one (osgFX compatibility): RGB
+    /// diffuse term, A specular term, addressed as getTableIndexing() says
+    /// (PER_VERTEX: u = L.N, v = N.H). Null (default) generates the table.
+    void setLookupImage(osg::Image* image);
+    osg::Image* getLookupImage() const { return _lookupImage.get(); }
+
+    /// Tangent source; default AUTOMATIC.
+    void setTangentSource(TangentSource source);
+    TangentSource getTangentSource() const { return _tangentSource; }
+
+    /// Generic vertex attribute holding tangents; default 6 (free in both OSG modes).
+    void setTangentAttributeIndex(int index);
+    int getTangentAttributeIndex() const { return _tangentAttributeIndex; }
+
+    /// The tangent map for TANGENT_MAP.
+    void setTangentMap(osg::Image* image);
+    osg::Image* getTangentMap() const { return _tangentMap.get(); }
+
+    /// Axis and point of PROCEDURAL tangents, object space; default +z through the origin.
+    void setProceduralAxis(const osg::Vec3& axis);
+    const osg::Vec3& getProceduralAxis() const { return _proceduralAxis; }
+    void setProceduralCenter(const osg::Vec3& center);
+    const osg::Vec3& getProceduralCenter() const { return _proceduralCenter; }
+
+    /// k_a I_a, added once; default (0.05, 0.05, 0.05, 1).
+    void setAmbientColor(const osg::Vec4& color);
+    const osg::Vec4& getAmbientColor() const { return _ambientColor; }
+    /// k_d; default (0.55, 0.1, 0.1, 1).
+    void setDiffuseColor(const osg::Vec4& color);
+    const osg::Vec4& getDiffuseColor() const { return _diffuseColor; }
+    /// k_s; default (0.9, 0.85, 0.8, 1).
+    void setSpecularColor(const osg::Vec4& color);
+    const osg::Vec4& getSpecularColor() const { return _specularColor; }
+    /// Specular exponent n, 0..10000; default 32.
+    void setExponent(float exponent);
+    float getExponent() const { return _exponent; }
+
+    /// Optional texture multiplying the diffuse colour (texture coordinate 0); default none.
+    void setDiffuseMap(osg::Image* image);
+    osg::Image* getDiffuseMap() const { return _diffuseMap.get(); }
+    /// Optional specular map: its alpha (the thesis's layout) multiplies the specular colour; default none.
+    void setSpecularMap(osg::Image* image);
+    osg::Image* getSpecularMap() const { return _specularMap.get(); }
+
+    /// First of the four texture units the effect uses (table, diffuse map,
+    /// specular map, tangent map, in that order); default 4, so children keep 0..3.
+    void setFirstTextureUnit(int unit);
+    int getFirstTextureUnit() const { return _firstTextureUnit; }
+
+    /// The lights summed, 1..8. In compatibility mode the effect reads
+    /// gl_LightSource[n] for each light's number n: whatever OSG applied as
+    /// light n (osgviewer's headlight is light 0). In aliasing mode, where
+    /// there is no gl_LightSource, it reads these lights' diffuse, specular
+    /// and position through its own uniforms, refreshed each frame (positions
+    /// are world space, or eye space when `eyeSpace`). With none given the
+    /// effect uses light 0 with osgViewer's headlight values.
+    void addLight(osg::Light* light, bool eyeSpace = false);
+    void removeLights();
+    unsigned int getNumLights() const { return static_cast<unsigned int>(_lights.size()); }
+    osg::Light* getLight(unsigned int i) const { return i < _lights.size() ? _lights[i].light.get() : nullptr; }
+    bool isLightInEyeSpace(unsigned int i) const { return i < _lights.size() && _lights[i].eyeSpace; }
+
+    /// Finds the tangents of every child geometry again (called on addChild;
+    /// call it after changing a child's arrays). Returns the geometries seen.
+    unsigned int prepareTangents();
+
+    /// The table the effect samples (generated or the user's), built lazily.
+    osg::Image* getTable();
+
+    /// Generates a table: RGB = L.N' (diffuse term), A = max(V.R', 0)^n for
+    /// LOOKUP_TEXTURE, or RGB = max(L.N, 0), A = max(N.H, 0)^n for PER_VERTEX,
+    /// sampled at texel centres; GL_RGBA/GL_FLOAT.
+    static osg::ref_ptr<osg::Image> createTable(Evaluation evaluation, TableIndexing indexing, int resolution,
+                                                float exponent);
+
+    /// The strand model itself (what ANALYTIC evaluates), for unit vectors' dot products.
+    static void strandTerms(double lt, double vt, double& diffuse, double& specularBase);
+
+    // osg::Node
+    void traverse(osg::NodeVisitor& nv) override;
+    bool addChild(osg::Node* child) override;
+    bool insertChild(unsigned int index, osg::Node* child) override;
+    bool replaceChild(osg::Node* origChild, osg::Node* newChild) override;
+    bool setChild(unsigned int i, osg::Node* node) override;
+    void resizeGLObjectBuffers(unsigned int maxSize) override;
+    void releaseGLObjects(osg::State* state = nullptr) const override;
+
+protected:
+    ~AnisotropicEffect() override;
+
+    struct LightEntry
+    {
+        osg::ref_ptr<osg::Light> light;
+        bool eyeSpace = false;
+    };
+
+    void dirtyProgram() { _programDirty = true; }
+    void dirtyTable() { _tableDirty = true; }
+    void rebuild();
+    void rebuildTable();
+    void updateLightUniforms();
+    void prepareTangentsOf(osg::Node* node);
+
+    Evaluation _evaluation;
+    TableIndexing _tableIndexing;
+    int _tableResolution;
+    TableFilter _tableFilter;
+    osg::ref_ptr<osg::Image> _lookupImage;
+    TangentSource _tangentSource;
+    int _tangentAttributeIndex;
+    osg::ref_ptr<osg::Image> _tangentMap;
+    osg::Vec3 _proceduralAxis;
+    osg::Vec3 _proceduralCenter;
+    osg::Vec4 _ambientColor;
+    osg::Vec4 _diffuseColor;
+    osg::Vec4 _specularColor;
+    float _exponent;
+    osg::ref_ptr<osg::Image> _diffuseMap;
+    osg::ref_ptr<osg::Image> _specularMap;
+    int _firstTextureUnit;
+    std::vector<LightEntry> _lights;
+
+    // Derived state, rebuilt from the above; never serialized.
+    OpenThreads::Mutex _rebuildMutex;
+    bool _programDirty = true;
+    bool _tableDirty = true;
+    bool _tangentsFound = false;                ///< some child geometry had or got a tangent attribute
+    osg::ref_ptr<osg::StateSet> _compatState;   ///< pushed in cull for contexts without aliasing
+    osg::ref_ptr<osg::StateSet> _aliasingState; ///< pushed in cull for contexts with aliasing
+    osg::ref_ptr<osg::Program> _program;
+    osg::ref_ptr<osg::Image> _generatedTable;
+    osg::ref_ptr<osg::Texture2D> _tableTexture;
+    osg::ref_ptr<osg::Uniform> _lightPosition, _lightDiffuse, _lightSpecular;
+    osg::ref_ptr<osg::NodeCallback> _lightCallback;
+};
+
+} // namespace osgShaderFX
+
+#endif

@@ -1,0 +1,55 @@
+// osgShaderFX::AnisotropicEffect, shared by both stages (prepended to .vert and .frag).
+// Defines (set by the effect): SFX_ALIASING, SFX_ANISO_LOOKUP, SFX_ANISO_PER_VERTEX (else analytic),
+// SFX_ANISO_ANGLE, SFX_ANISO_TANGENT_MAP, SFX_ANISO_TANGENT_PROCEDURAL (else the attribute with a
+// procedural fallback), SFX_ANISO_DIFFUSE_MAP, SFX_ANISO_SPECULAR_MAP, SFX_ANISO_LIGHT_COUNT (1..8).
+// Uniforms: the lights (gl_LightSource by number, or the effect's own in aliasing mode).
+#pragma import_defines(SFX_ALIASING, SFX_ANISO_LOOKUP, SFX_ANISO_PER_VERTEX, SFX_ANISO_ANGLE, SFX_ANISO_TANGENT_MAP, SFX_ANISO_TANGENT_PROCEDURAL, SFX_ANISO_DIFFUSE_MAP, SFX_ANISO_SPECULAR_MAP, SFX_ANISO_LIGHT_COUNT)
+
+#ifndef SFX_ANISO_LIGHT_COUNT
+#define SFX_ANISO_LIGHT_COUNT 1
+#endif
+
+#ifdef SFX_ALIASING
+uniform mat4 osg_ViewMatrix;
+uniform vec4 sfx_lightPosition[SFX_ANISO_LIGHT_COUNT]; // w = 0: direction towards the light
+uniform vec4 sfx_lightDiffuse[SFX_ANISO_LIGHT_COUNT];
+uniform vec4 sfx_lightSpecular[SFX_ANISO_LIGHT_COUNT];
+uniform float sfx_lightEyeSpace[SFX_ANISO_LIGHT_COUNT]; // 1: position given in eye space
+#else
+uniform int sfx_lightNumber[SFX_ANISO_LIGHT_COUNT];
+#endif
+
+// Eye-space position (w = 0: direction) and colours of light i.
+vec4 sfx_anisoLightPosition(int i)
+{
+#ifdef SFX_ALIASING
+    return sfx_lightEyeSpace[i] > 0.5 ? sfx_lightPosition[i] : osg_ViewMatrix * sfx_lightPosition[i];
+#else
+    return gl_LightSource[sfx_lightNumber[i]].position;
+#endif
+}
+
+vec3 sfx_anisoLightDiffuse(int i)
+{
+#ifdef SFX_ALIASING
+    return sfx_lightDiffuse[i].rgb;
+#else
+    return gl_LightSource[sfx_lightNumber[i]].diffuse.rgb;
+#endif
+}
+
+vec3 sfx_anisoLightSpecular(int i)
+{
+#ifdef SFX_ALIASING
+    return sfx_lightSpecular[i].rgb;
+#else
+    return gl_LightSource[sfx_lightNumber[i]].specular.rgb;
+#endif
+}
+
+// Unit vector from the surface point towards light i.
+vec3 sfx_anisoLightVector(int i, vec3 eyePosition)
+{
+    vec4 p = sfx_anisoLightPosition(i);
+    return sfx_safeNormalize(p.w == 0.0 ? p.xyz : p.xyz / p.w - eyePosition);
+}
