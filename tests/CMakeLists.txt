@@ -8,6 +8,8 @@ set(OSGSHADERFX_TEST_OUTPUT_DIR "${PROJECT_BINARY_DIR}/tests/output")
 add_library(osgShaderFXTestSupport STATIC
     support/ImageCompare.cpp
     support/ImageCompare.h
+    support/NotifyCapture.cpp
+    support/NotifyCapture.h
     support/TestMain.cpp
     support/TestShaders.cpp
     support/TestShaders.h)
@@ -33,6 +35,7 @@ set(OSGSHADERFX_TEST_ENVIRONMENT
     "OSG_NOTIFY_LEVEL=WARN")
 
 add_executable(osgShaderFXUnitTests
+    unit/AnisotropicEffectTest.cpp
     unit/ImageCompareTest.cpp
     unit/SerializerPluginTest.cpp
     unit/ShaderLoaderTest.cpp

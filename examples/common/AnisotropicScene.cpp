@@ -1,10 +1,9 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
 #include "AnisotropicScene.h"
 
-#include "DiffuseSphere.h"
-
 #include <osg/Geode>
 #include <osg/MatrixTransform>
+#include <osg/ShapeDrawable>
 
 namespace osgShaderFX {
 namespace examples {
@@ -14,8 +13,12 @@ osg::ref_ptr<AnisotropicEffect> createOrnament(AnisotropicEffect::Evaluation eva
 {
     osg::ref_ptr<AnisotropicEffect> effect = new AnisotropicEffect;
     effect->setEvaluation(evaluation);
+    // A ShapeDrawable: its .osgt form is the shape alone, and its texture
+    // coordinates give the effect tangents along the parallels at load.
+    osg::ref_ptr<osg::TessellationHints> hints = new osg::TessellationHints;
+    hints->setDetailRatio(segments / 20.0f);
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-    geode->addDrawable(createSphereGeometry(osg::Vec3(), radius, segments, segments / 2).get());
+    geode->addDrawable(new osg::ShapeDrawable(new osg::Sphere(osg::Vec3(), radius), hints.get()));
     effect->addChild(geode.get());
     return effect;
 }

@@ -15,8 +15,9 @@
 namespace osgShaderFX {
 namespace examples {
 
-/// One ornament: a textured UV sphere (tangents generated from its texture
-/// coordinates, so the strands run along the parallels) under an effect.
+/// One ornament: an osg::ShapeDrawable sphere (tangents generated from its
+/// texture coordinates, so the strands run along the parallels) under an
+/// effect; `segments` sets the tessellation (about that many around).
 osg::ref_ptr<AnisotropicEffect> createOrnament(AnisotropicEffect::Evaluation evaluation, float radius = 1.0f,
                                                unsigned int segments = 96);
 

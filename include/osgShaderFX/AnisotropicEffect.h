@@ -165,8 +165,14 @@ public:
     /// call it after changing a child's arrays). Returns the geometries seen.
     unsigned int prepareTangents();
 
-    /// The table the effect samples (generated or the user's), built lazily.
+    /// The table the effect samples (generated or the user's), built lazily;
+    /// null in ANALYTIC mode.
     osg::Image* getTable();
+
+    /// The StateSet the effect pushes for its children (program, uniforms,
+    /// textures, SFX_ANISO_* defines), rebuilt first if a setter changed
+    /// something. For inspection: changes to it are lost at the next rebuild.
+    const osg::StateSet* getEffectStateSet();
 
     /// Generates a table: RGB = L.N' (diffuse term), A = max(V.R', 0)^n for
     /// LOOKUP_TEXTURE, or RGB = max(L.N, 0), A = max(N.H, 0)^n for PER_VERTEX,
@@ -232,7 +238,6 @@ protected:
     osg::ref_ptr<osg::Image> _generatedTable;
     osg::ref_ptr<osg::Texture2D> _tableTexture;
     osg::ref_ptr<osg::Uniform> _lightPosition, _lightDiffuse, _lightSpecular;
-    osg::ref_ptr<osg::NodeCallback> _lightCallback;
 };
 
 } // namespace osgShaderFX

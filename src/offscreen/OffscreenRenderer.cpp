@@ -101,8 +101,16 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const Rende
     }
     const int width = static_cast<int>(settings.width);
     const int height = static_cast<int>(settings.height);
+    const bool floatTarget = settings.pixelFormat == PixelFormat::RGBA32F;
+    const int views = 1 + static_cast<int>(settings.extraViews.size());
+    if (views > 1 && (floatTarget || settings.width * views > maxSize))
+    {
+        _error = "extra views need RGBA8 and a total width of at most " + std::to_string(maxSize);
+        return nullptr;
+    }
+    const int totalWidth = width * views;
 
-    MesaContext context(settings.width, settings.height);
+    MesaContext context(static_cast<unsigned int>(totalWidth), settings.height);
     if (!context.valid())
     {
         _error = "could not create an OSMesa compatibility-profile context";
@@ -110,14 +118,13 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const Rende
     }
     _glDescription = glString(GL_RENDERER) + ", " + glString(GL_VERSION);
 
-    const bool floatTarget = settings.pixelFormat == PixelFormat::RGBA32F;
     osg::ref_ptr<osg::Image> image = new osg::Image;
-    image->allocateImage(width, height, 1, GL_RGBA, floatTarget ? GL_FLOAT : GL_UNSIGNED_BYTE);
+    image->allocateImage(totalWidth, height, 1, GL_RGBA, floatTarget ? GL_FLOAT : GL_UNSIGNED_BYTE);
 
     {
         osgViewer::Viewer viewer;
         viewer.setThreadingModel(osgViewer::ViewerBase::SingleThreaded);
-        viewer.setUpViewerAsEmbeddedInWindow(0, 0, width, height);
+        viewer.setUpViewerAsEmbeddedInWindow(0, 0, totalWidth, height);
         viewer.setLightingMode(settings.headlight ? osg::View::HEADLIGHT : osg::View::NO_LIGHT);
         viewer.setSceneData(scene);
         // The tool renders what it is given; osgviewer's optimizer would change the scene.
@@ -143,6 +150,19 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const Rende
         camera->setViewport(0, 0, width, height);
         camera->setProjectionMatrixAsPerspective(settings.fovy, aspect, zNear, zFar);
         camera->setViewMatrixAsLookAt(view.eye, view.center, view.up);
+        for (int v = 1; v < views; ++v)
+        {
+            // ABSOLUTE_RF: the slave keeps its own view and projection.
+            const CameraView& extra = settings.extraViews[v - 1];
+            osg::ref_ptr<osg::Camera> slave = new osg::Camera;
+            slave->setGraphicsContext(gc);
+            slave->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
+            slave->setViewport(v * width, 0, width, height);
+            slave->setClearColor(settings.clearColor);
+            slave->setProjectionMatrixAsPerspective(settings.fovy, aspect, zNear, zFar);
+            slave->setViewMatrixAsLookAt(extra.eye, extra.center, extra.up);
+            viewer.addSlave(slave.get(), true);
+        }
         if (floatTarget)
         {
             camera->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);

@@ -67,6 +67,12 @@ struct RenderSettings
     unsigned int warmupFrames = 1;
     double frameInterval = 1.0 / 60.0;
 
+    /// More views of the same scene in the same frame and context, each drawn
+    /// by a slave camera in its own width x height viewport to the right of
+    /// the main one (RGBA8 only): the image is width * (1 + extraViews.size())
+    /// wide. For checking that nothing view-dependent is shared between views.
+    std::vector<CameraView> extraViews;
+
     osg::Vec4 clearColor = osg::Vec4(0.0f, 0.0f, 0.0f, 1.0f);
     /// osgViewer's headlight (light 0 at the eye), as osgviewer has it.
     bool headlight = true;

@@ -414,6 +414,13 @@ osg::Image* AnisotropicEffect::getTable()
     return _lookupImage.valid() ? _lookupImage.get() : _generatedTable.get();
 }
 
+const osg::StateSet* AnisotropicEffect::getEffectStateSet()
+{
+    OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
+    if (_programDirty || _tableDirty || !_compatState) rebuild();
+    return _compatState.get();
+}
+
 void AnisotropicEffect::rebuildTable()
 {
     _tableDirty = false;

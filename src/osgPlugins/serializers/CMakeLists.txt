@@ -1,7 +1,9 @@
 # osgdb_serializers_osgshaderfx: OSG finds the wrappers of class osgShaderFX::X
 # under exactly this name in <libdir>/osgPlugins-<OSG version>/.
 add_library(osgdb_serializers_osgshaderfx MODULE
-    LibraryWrapper.cpp)
+    AnisotropicEffect.cpp
+    LibraryWrapper.cpp
+    StrictValues.h)
 target_link_libraries(osgdb_serializers_osgshaderfx PRIVATE osgShaderFX::osgShaderFX)
 target_compile_options(osgdb_serializers_osgshaderfx PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 set_target_properties(osgdb_serializers_osgshaderfx PROPERTIES

@@ -20,10 +20,11 @@
  */
 #include <osgShaderFX/Version.h>
 
+#include <osgDB/ObjectWrapper>
 #include <osgDB/Registry>
 
-// For static builds, each wrapper is pulled in here with
-// USE_SERIALIZER_WRAPPER(osgShaderFX_X) as the effects are added.
+// For static builds: pull every wrapper in.
+USE_SERIALIZER_WRAPPER(osgShaderFX_AnisotropicEffect)
 
 // Lets a test or tool confirm which build of the plugin OSG loaded.
 extern "C" OSGSHADERFX_EXPORT const char* osgdb_serializers_osgshaderfx_version()

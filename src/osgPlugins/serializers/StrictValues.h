@@ -1,0 +1,145 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * Reading property values without OSG's silent defaults. OSG's own value
+ * serializers read "Exponent abc" as 0 and an unknown enum name as 0 without
+ * a word; these read the token themselves, and on a bad one warn with the
+ * class and property name and leave the constructor's value in place.
+ */
+#ifndef OSGSHADERFX_SERIALIZERS_STRICTVALUES_H
+#define OSGSHADERFX_SERIALIZERS_STRICTVALUES_H 1
+
+#include <osg/Notify>
+#include <osg/Vec3f>
+#include <osg/Vec4f>
+#include <osgDB/InputStream>
+#include <osgDB/OutputStream>
+
+#include <cerrno>
+#include <cstdlib>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace osgShaderFX {
+namespace serializers {
+
+inline void warnBadValue(const char* owner, const char* property, const std::string& token, const std::string& kept)
+{
+    OSG_WARN << "osgShaderFX::" << owner << ": property " << property << ": '" << token << "' is not a valid value; "
+             << kept << std::endl;
+}
+
+/// One number: binary as OSG writes it, ASCII as a token parsed completely.
+/// Returns false (value untouched) when the ASCII token is not a number.
+inline bool readNumber(osgDB::InputStream& is, double& value, bool integer, std::string& token)
+{
+    if (is.isBinary())
+    {
+        if (integer)
+        {
+            int i = 0;
+            is >> i;
+            value = i;
+        }
+        else
+        {
+            float f = 0.0f;
+            is >> f;
+            value = f;
+        }
+        return true;
+    }
+    is >> token;
+    const char* begin = token.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double parsed = integer ? double(std::strtol(begin, &end, 10)) : std::strtod(begin, &end);
+    if (token.empty() || end != begin + token.size() || errno == ERANGE) return false;
+    value = parsed;
+    return true;
+}
+
+inline void writeNumber(osgDB::OutputStream& os, double value, bool integer)
+{
+    if (integer)
+        os << static_cast<int>(value);
+    else
+        os << static_cast<float>(value);
+}
+
+/// Reads N floats; all or nothing.
+template <int N> bool readFloats(osgDB::InputStream& is, float* out, const char* owner, const char* property)
+{
+    float values[N];
+    bool ok = true;
+    std::string bad;
+    for (int i = 0; i < N; ++i)
+    {
+        double v = 0.0;
+        std::string token;
+        if (!readNumber(is, v, false, token))
+        {
+            ok = false;
+            bad = token;
+        }
+        values[i] = static_cast<float>(v);
+    }
+    if (!ok)
+    {
+        warnBadValue(owner, property, bad, "keeping the default");
+        return false;
+    }
+    for (int i = 0; i < N; ++i) out[i] = values[i];
+    return true;
+}
+
+/// An enum by name (ASCII) or number (binary); names[i].second is the value.
+template <class E>
+bool readEnum(osgDB::InputStream& is, E& value, const std::vector<std::pair<const char*, E>>& names, const char* owner,
+              const char* property)
+{
+    if (is.isBinary())
+    {
+        int i = 0;
+        is >> i;
+        for (const auto& n : names)
+            if (int(n.second) == i)
+            {
+                value = n.second;
+                return true;
+            }
+        warnBadValue(owner, property, std::to_string(i), "keeping the default");
+        return false;
+    }
+    std::string token;
+    is >> token;
+    for (const auto& n : names)
+        if (token == n.first)
+        {
+            value = n.second;
+            return true;
+        }
+    warnBadValue(owner, property, token, "keeping the default");
+    return false;
+}
+
+template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::vector<std::pair<const char*, E>>& names)
+{
+    if (os.isBinary())
+    {
+        os << int(value);
+        return;
+    }
+    for (const auto& n : names)
+        if (n.second == value)
+        {
+            os << std::string(n.first);
+            return;
+        }
+    os << std::string(names.front().first);
+}
+
+} // namespace serializers
+} // namespace osgShaderFX
+
+#endif
