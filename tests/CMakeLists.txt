@@ -48,13 +48,17 @@ catch_discover_tests(osgShaderFXUnitTests
     PROPERTIES LABELS unit ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
 
 add_executable(osgShaderFXRenderTests
+    render/AnisotropicEffectRenderTest.cpp
     render/DiffuseSphereRenderTest.cpp
     render/OffscreenRendererTest.cpp
     render/RenderToolTest.cpp)
 # osgShaderFXExamples brings the offscreen library, with OSMesa first on the link line.
 target_link_libraries(osgShaderFXRenderTests PRIVATE osgShaderFXExamples osgShaderFXTestSupport)
 target_compile_definitions(osgShaderFXRenderTests PRIVATE
-    OSGSHADERFX_RENDER_TOOL="$<TARGET_FILE:osgshaderfx_render>")
+    OSGSHADERFX_RENDER_TOOL="$<TARGET_FILE:osgshaderfx_render>"
+    OSGSHADERFX_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")
+# The render tests load .osgt files through osgDB, which needs the plugin.
+add_dependencies(osgShaderFXRenderTests osgdb_serializers_osgshaderfx)
 add_dependencies(osgShaderFXRenderTests osgshaderfx_render)
 catch_discover_tests(osgShaderFXRenderTests
     TEST_PREFIX "render/"

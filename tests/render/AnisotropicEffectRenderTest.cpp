@@ -1,0 +1,466 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * AnisotropicEffect under OSMesa, probed against a double-precision CPU
+ * evaluation of the strand model with GLM (rays through pixel centres hit the
+ * analytic sphere; tangents circle the z axis in closed form), in every
+ * evaluation mode and both GL modes; stability on extreme inputs in RGBA32F.
+ */
+#include "AnisotropicScene.h"
+#include "DiffuseSphere.h"
+#include "ImageCompare.h"
+
+#include <offscreen/OffscreenRenderer.h>
+#include <osgShaderFX/AnisotropicEffect.h>
+
+#include <catch2/catch.hpp>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <osg/Geode>
+#include <osg/LightSource>
+#include <osg/MatrixTransform>
+#include <osgDB/ReadFile>
+
+#include <algorithm>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+#include <vector>
+
+using namespace osgShaderFX;
+using offscreen::GLMode;
+using offscreen::PixelFormat;
+using Effect = AnisotropicEffect;
+
+namespace {
+
+const int kSize = 160;
+const double kFovy = 30.0;
+const glm::dvec3 kEye(3.2, -4.4, 1.8);
+const glm::dvec3 kLightDirection = glm::normalize(glm::dvec3(-0.5, -0.7, 0.5)); // towards the light
+const osg::Vec4 kLightDiffuse(0.9f, 0.85f, 0.8f, 1.0f);
+const osg::Vec4 kLightSpecular(1.0f, 1.0f, 1.0f, 1.0f);
+
+glm::dvec3 rgb(const osg::Vec4& c)
+{
+    return glm::dvec3(c.r(), c.g(), c.b());
+}
+
+struct TestScene
+{
+    osg::ref_ptr<osg::Group> root;
+    osg::ref_ptr<Effect> effect;
+};
+
+// A unit sphere with procedural tangents around z, lit by light 0 from
+// kLightDirection: in compatibility mode through the LightSource, in
+// aliasing mode through the same osg::Light given to the effect.
+TestScene makeScene(Effect::Evaluation evaluation, osg::Geometry* geometry = nullptr,
+                    const glm::dvec3& lightDirection = kLightDirection)
+{
+    TestScene s;
+    s.root = new osg::Group;
+    osg::ref_ptr<osg::LightSource> source = new osg::LightSource;
+    osg::Light* light = source->getLight();
+    light->setLightNum(0);
+    light->setPosition(osg::Vec4(lightDirection.x, lightDirection.y, lightDirection.z, 0.0f));
+    light->setDiffuse(kLightDiffuse);
+    light->setSpecular(kLightSpecular);
+    light->setAmbient(osg::Vec4(0, 0, 0, 1));
+    s.root->addChild(source.get());
+
+    s.effect = new Effect;
+    s.effect->setEvaluation(evaluation);
+    s.effect->setTangentSource(Effect::PROCEDURAL);
+    s.effect->addLight(light);
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(geometry ? geometry : examples::createSphereGeometry(osg::Vec3(), 1.0f, 128, 64).get());
+    s.effect->addChild(geode.get());
+    s.root->addChild(s.effect.get());
+    return s;
+}
+
+offscreen::RenderSettings probeSettings(GLMode mode, PixelFormat format = PixelFormat::RGBA8)
+{
+    offscreen::RenderSettings settings;
+    settings.width = settings.height = kSize;
+    settings.glMode = mode;
+    settings.pixelFormat = format;
+    settings.headlight = false;
+    settings.frameFromBound = false;
+    settings.view = {osg::Vec3d(kEye.x, kEye.y, kEye.z), osg::Vec3d(0, 0, 0), osg::Vec3d(0, 0, 1)};
+    settings.fovy = kFovy;
+    return settings;
+}
+
+osg::ref_ptr<osg::Image> renderOrFail(osg::Node* scene, const offscreen::RenderSettings& settings)
+{
+    offscreen::OffscreenRenderer renderer;
+    osg::ref_ptr<osg::Image> image = renderer.render(scene, settings);
+    INFO(renderer.error());
+    REQUIRE(image.valid());
+    return image;
+}
+
+struct Hit
+{
+    bool hit = false;
+    glm::dvec3 p, n, t, v;
+};
+
+Hit castPixel(int x, int y)
+{
+    const glm::dmat4 inverse = glm::inverse(glm::perspective(glm::radians(kFovy), 1.0, 0.1, 100.0) *
+                                            glm::lookAt(kEye, glm::dvec3(0.0), glm::dvec3(0, 0, 1)));
+    const glm::dvec4 far = inverse * glm::dvec4((x + 0.5) / kSize * 2 - 1, (y + 0.5) / kSize * 2 - 1, 1, 1);
+    const glm::dvec3 d = glm::normalize(glm::dvec3(far) / far.w - kEye);
+    const double b = glm::dot(kEye, d), disc = b * b - (glm::dot(kEye, kEye) - 1.0);
+    Hit h;
+    if (disc <= 0) return h;
+    h.p = kEye + (-b - std::sqrt(disc)) * d;
+    h.n = glm::normalize(h.p);
+    const glm::dvec3 around = glm::cross(glm::dvec3(0, 0, 1), h.p);
+    if (glm::length(around) < 0.2) return h; // near the poles the tangent turns fast
+    h.t = glm::normalize(around);
+    h.v = -d;
+    h.hit = glm::dot(h.n, h.v) > 0.35;
+    return h;
+}
+
+// Bilinear interpolation of f sampled at n x n grid points over [0,1]^2 (texel centres).
+double bilinear(const std::function<double(double, double)>& f, int n, double x, double y)
+{
+    const double gx = std::clamp(x, 0.0, 1.0) * (n - 1), gy = std::clamp(y, 0.0, 1.0) * (n - 1);
+    const int i = std::min(int(gx), n - 2), j = std::min(int(gy), n - 2);
+    const double fx = gx - i, fy = gy - j;
+    auto at = [&](int a, int b) { return f(double(a) / (n - 1), double(b) / (n - 1)); };
+    return (1 - fx) * (1 - fy) * at(i, j) + fx * (1 - fy) * at(i + 1, j) + (1 - fx) * fy * at(i, j + 1) +
+           fx * fy * at(i + 1, j + 1);
+}
+
+// The CPU reference of what pixel (x, y) shows, in double precision.
+glm::dvec3 reference(Effect::Evaluation evaluation, const Effect& e, const Hit& h)
+{
+    const glm::dvec3 l = kLightDirection;
+    const double n = e.getExponent();
+    double diffuse = 0.0, specular = 0.0;
+    if (evaluation == Effect::PER_VERTEX)
+    {
+        // Blinn-Phong on the normal, through the (L.N, N.H) table.
+        const glm::dvec3 hv = glm::normalize(l + h.v);
+        const double ln = glm::dot(l, h.n), nh = glm::dot(h.n, hv);
+        const int size = e.getTableResolution();
+        diffuse = bilinear([](double u, double) { return std::max(2 * u - 1, 0.0); }, size, (ln + 1) / 2, 0.5);
+        specular =
+            bilinear([n](double, double v) { return std::pow(std::max(2 * v - 1, 0.0), n); }, size, 0.5, (nh + 1) / 2);
+    }
+    else
+    {
+        const double lt = glm::dot(l, h.t), vt = glm::dot(h.v, h.t);
+        diffuse = std::sqrt(std::max(1 - lt * lt, 0.0));
+        specular = std::pow(std::max(diffuse * std::sqrt(std::max(1 - vt * vt, 0.0)) - lt * vt, 0.0), n);
+    }
+    return rgb(e.getAmbientColor()) + rgb(e.getDiffuseColor()) * rgb(kLightDiffuse) * diffuse +
+           rgb(e.getSpecularColor()) * rgb(kLightSpecular) * specular;
+}
+
+struct ModeCase
+{
+    Effect::Evaluation evaluation;
+    const char* name;
+    double tolerance; // in 8-bit steps
+    const char* why;
+};
+
+// The tolerances, and what they are made of (n = 32, 128x64 sphere, 256^2 tables):
+const ModeCase kModes[] = {
+    {Effect::ANALYTIC, "ANALYTIC", 3.0, "the formula itself: rounding only"},
+    // Angle table, bilinear: |error| <= h^2 n / 4 with h = pi/255, i.e. 1.2e-3,
+    // times k_s I_s = 0.9: 0.3/255 on top of the probe rule.
+    {Effect::LOOKUP_TEXTURE, "LOOKUP_TEXTURE", 3.3, "3/255 plus the angle table's 0.3/255 bound"},
+    // Per vertex: L.N and N.H are interpolated across facets of 2.8 degrees
+    // (error <= (pi/64)^2 / 8 = 3e-4 in N.H, times d(N.H^32) <= 32: 0.01, 2.5/255),
+    // and the dot-product table adds h^2/8 n(n-1) = 7.6e-3 (1.9/255); the
+    // reference includes the table, so 3 + 2.5 = 5.5/255 is the bound.
+    {Effect::PER_VERTEX, "PER_VERTEX", 5.5, "3/255 plus 2.5/255 from interpolating N.H per vertex"},
+};
+
+} // namespace
+
+TEST_CASE("AnisotropicEffect matches the CPU strand reference in every mode and both GL modes",
+          "[render][AnisotropicEffect]")
+{
+    const ModeCase mode = GENERATE(kModes[0], kModes[1], kModes[2]);
+    const GLMode glMode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    INFO(mode.name << " in " << (glMode == GLMode::Compatibility ? "compatibility" : "aliasing") << " mode; tolerance "
+                   << mode.tolerance << "/255: " << mode.why);
+    TestScene scene = makeScene(mode.evaluation);
+    osg::ref_ptr<osg::Image> image = renderOrFail(scene.root.get(), probeSettings(glMode));
+
+    int probes = 0, highlights = 0;
+    double worst = 0.0;
+    for (int y = 4; y < kSize; y += 8)
+        for (int x = 4; x < kSize; x += 8)
+        {
+            const Hit h = castPixel(x, y);
+            if (!h.hit) continue;
+            const glm::dvec3 e = glm::clamp(reference(mode.evaluation, *scene.effect, h), 0.0, 1.0);
+            const test::Probe p = test::probe(*image, x, y, osg::Vec4(e.r, e.g, e.b, 1.0f), mode.tolerance / 255.0);
+            worst = std::max(worst, p.maxDelta);
+            INFO("pixel (" << x << ", " << y << ") expected (" << e.r << ", " << e.g << ", " << e.b
+                           << "): " << p.summary());
+            CHECK(p.passed);
+            ++probes;
+            if (e.g > 0.4) ++highlights;
+        }
+    INFO("worst probe off by " << worst * 255.0 << "/255");
+    if (std::getenv("OSGSHADERFX_REPORT"))
+        WARN(mode.name << ": " << probes << " probes, worst " << worst * 255.0 << "/255");
+    CHECK(probes >= 40);
+    CHECK(highlights >= 3); // some probes sit in the highlight, where errors are largest
+}
+
+TEST_CASE("the ornaments render the same in compatibility and aliasing modes", "[render][AnisotropicEffect]")
+{
+    osg::ref_ptr<osg::Group> scene = examples::createAnisotropicScene();
+    offscreen::RenderSettings settings;
+    settings.width = 240;
+    settings.height = 96;
+    osg::ref_ptr<osg::Image> compat = renderOrFail(scene.get(), settings);
+    settings.glMode = GLMode::Aliasing;
+    osg::ref_ptr<osg::Image> aliasing = renderOrFail(scene.get(), settings);
+    test::Tolerance tight;
+    tight.maxDelta = 2.0; // gl_LightSource vs the effect's own uniforms: float rounding only
+    tight.meanDelta = 0.05;
+    const test::Comparison c = test::compareImages(*aliasing, *compat, tight);
+    INFO(c.summary());
+    CHECK(c.passed);
+}
+
+TEST_CASE("the ornament scene and its .osgt match the reviewed golden", "[render][AnisotropicEffect][golden]")
+{
+    offscreen::RenderSettings settings;
+    settings.width = 300;
+    settings.height = 120;
+    std::string report;
+    osg::ref_ptr<osg::Image> built = renderOrFail(examples::createAnisotropicScene().get(), settings);
+    CHECK(test::matchesGolden(*built, "AnisotropicEffect/ornaments", test::Tolerance(), report));
+    INFO(report);
+
+    // The artist's file: loaded through osgDB and the plugin like osgviewer does.
+    osg::ref_ptr<osg::Node> loaded =
+        osgDB::readRefNodeFile(std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/anisotropic.osgt");
+    REQUIRE(loaded.valid());
+    osg::ref_ptr<osg::Image> fromFile = renderOrFail(loaded.get(), settings);
+    test::Tolerance none;
+    none.maxDelta = 0.0;
+    none.meanDelta = 0.0;
+    none.maxFractionOver = 0.0;
+    const test::Comparison c = test::compareImages(*fromFile, *built, none);
+    INFO(c.summary());
+    CHECK(c.passed);
+}
+
+TEST_CASE("two views of one effect in one frame are each correct", "[render][AnisotropicEffect]")
+{
+    TestScene scene = makeScene(Effect::ANALYTIC);
+    offscreen::RenderSettings one = probeSettings(GLMode::Compatibility);
+    offscreen::RenderSettings other = one;
+    other.view.eye = osg::Vec3d(-4.0, -2.0, -3.0);
+    offscreen::RenderSettings both = one;
+    both.extraViews = {other.view};
+
+    osg::ref_ptr<osg::Image> left = renderOrFail(scene.root.get(), one);
+    osg::ref_ptr<osg::Image> right = renderOrFail(scene.root.get(), other);
+    osg::ref_ptr<osg::Image> together = renderOrFail(scene.root.get(), both);
+    REQUIRE(together->s() == 2 * kSize);
+
+    osg::ref_ptr<osg::Image> halves[2];
+    for (int half = 0; half < 2; ++half)
+    {
+        halves[half] = new osg::Image;
+        halves[half]->allocateImage(kSize, kSize, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+        for (int y = 0; y < kSize; ++y)
+            std::copy(together->data(half * kSize, y), together->data(half * kSize, y) + 4 * kSize,
+                      halves[half]->data(0, y));
+    }
+    test::Tolerance exact;
+    exact.maxDelta = 1.0;
+    exact.meanDelta = 0.02;
+    exact.maxFractionOver = 0.0;
+    CHECK(test::compareImages(*halves[0], *left, exact).passed);
+    CHECK(test::compareImages(*halves[1], *right, exact).passed);
+    CHECK_FALSE(test::compareImages(*halves[0], *halves[1], test::Tolerance()).passed); // the views differ
+}
+
+namespace {
+
+// A sphere geometry whose tangent attribute (slot 6) is given per vertex.
+osg::ref_ptr<osg::Geometry> sphereWithTangents(const std::function<osg::Vec3(const osg::Vec3& normal)>& tangent)
+{
+    osg::ref_ptr<osg::Geometry> g = examples::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24);
+    const osg::Vec3Array* normals = static_cast<const osg::Vec3Array*>(g->getNormalArray());
+    osg::ref_ptr<osg::Vec3Array> tangents = new osg::Vec3Array;
+    for (const osg::Vec3& n : *normals) tangents->push_back(tangent(n));
+    g->setVertexAttribArray(6, tangents.get(), osg::Array::BIND_PER_VERTEX);
+    g->setTexCoordArray(0, nullptr); // nothing to generate from: the given tangents are used as they are
+    return g;
+}
+
+osg::ref_ptr<osg::Image> flatImage(unsigned char r, unsigned char g, unsigned char b, unsigned char a)
+{
+    osg::ref_ptr<osg::Image> image = new osg::Image;
+    image->allocateImage(4, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+    for (unsigned int i = 0; i < 16; ++i)
+    {
+        unsigned char* p = image->data() + 4 * i;
+        p[0] = r, p[1] = g, p[2] = b, p[3] = a;
+    }
+    return image;
+}
+
+struct StabilityCase
+{
+    const char* name;
+    glm::dvec3 light = kLightDirection;
+    std::function<void(Effect&)> setup = [](Effect&) {};
+    std::function<osg::ref_ptr<osg::Geometry>()> geometry = [] { return osg::ref_ptr<osg::Geometry>(); };
+    double scale = 1.0;
+    osg::Vec3d eye = osg::Vec3d(0.0, -5.0, 0.0);
+};
+
+std::vector<StabilityCase> stabilityCases()
+{
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<StabilityCase> cases;
+    auto add = [&](StabilityCase c) { cases.push_back(c); };
+    add({"L parallel and antiparallel to T (light along x)", glm::dvec3(1, 0, 0)});
+    add({"L perpendicular to every T (light along z)", glm::dvec3(0, 0, 1)});
+    add({"V parallel to T at the silhouette", kLightDirection});
+    add({"L = -V (light from behind the object)", glm::dvec3(0, 1, 0)});
+    add({"L = V (light at the eye)", glm::dvec3(0, -1, 0)});
+    add({"light behind the surface", glm::dvec3(0.2, 1, 0.3)});
+    add({"grazing light", glm::dvec3(1, 0, 1e-4)});
+    {
+        StabilityCase c{"grazing view from far away"};
+        c.eye = osg::Vec3d(0.0, -1e4, 0.0);
+        add(c);
+    }
+    add({"exponent 0", kLightDirection, [](Effect& e) { e.setExponent(0.0f); }});
+    add({"exponent 1", kLightDirection, [](Effect& e) { e.setExponent(1.0f); }});
+    add({"exponent 10000", kLightDirection, [](Effect& e) { e.setExponent(10000.0f); }});
+    add({"table of 1 texel", kLightDirection, [](Effect& e) { e.setTableResolution(1); }});
+    add({"table of 4096 texels", kLightDirection, [](Effect& e) { e.setTableResolution(4096); }});
+    add({"dot-product table, nearest", kLightDirection, [](Effect& e) {
+             e.setTableIndexing(Effect::DOT_PRODUCT);
+             e.setTableFilter(Effect::NEAREST);
+         }});
+    {
+        StabilityCase c{"geometry scaled by 1e-4"};
+        c.scale = 1e-4;
+        add(c);
+        c.name = "geometry scaled by 1e4";
+        c.scale = 1e4;
+        add(c);
+    }
+    auto attribute = [](Effect& e) { e.setTangentSource(Effect::TANGENT_ATTRIBUTE); };
+    add({"tangent zero", kLightDirection, attribute,
+         [] { return sphereWithTangents([](const osg::Vec3&) { return osg::Vec3(); }); }});
+    add({"tangent NaN in the array", kLightDirection, attribute, [nan] {
+             return sphereWithTangents(
+                 [nan](const osg::Vec3& n) { return n.z() > 0.3f ? osg::Vec3(nan, 0, 0) : osg::Vec3(1, 0, 0); });
+         }});
+    add({"tangent parallel to N", kLightDirection, attribute,
+         [] { return sphereWithTangents([](const osg::Vec3& n) { return n; }); }});
+    add({"tangent huge", kLightDirection, attribute,
+         [] { return sphereWithTangents([](const osg::Vec3&) { return osg::Vec3(1e30f, 1e30f, 0); }); }});
+    add({"procedural axis through the visible surface", kLightDirection,
+         [](Effect& e) { e.setProceduralAxis(osg::Vec3(0, 1, 0)); }});
+    add({"tangent map of zero vectors", kLightDirection, [](Effect& e) {
+             e.setTangentSource(Effect::TANGENT_MAP);
+             e.setTangentMap(flatImage(128, 128, 128, 255).get());
+         }});
+    add({"black and white maps", kLightDirection, [](Effect& e) {
+             e.setDiffuseMap(flatImage(255, 0, 255, 255).get());
+             e.setSpecularMap(flatImage(0, 0, 0, 255).get());
+         }});
+    add({"eight lights", kLightDirection, [](Effect& e) {
+             for (int i = 1; i < 8; ++i)
+             {
+                 osg::ref_ptr<osg::Light> l = new osg::Light(0); // compatibility mode reads light 0 eight times
+                 l->setPosition(osg::Vec4(float(i % 2), -1.0f, float(i % 3) - 1.0f, 0.0f));
+                 l->setDiffuse(kLightDiffuse);
+                 l->setSpecular(kLightSpecular);
+                 e.addLight(l.get());
+             }
+         }});
+    return cases;
+}
+
+} // namespace
+
+TEST_CASE("AnisotropicEffect stays finite and in range on stiff and extreme inputs",
+          "[render][AnisotropicEffect][RGBA32F]")
+{
+    const std::vector<StabilityCase> cases = stabilityCases();
+    REQUIRE(cases.size() >= 20);
+    const Effect::Evaluation evaluation = GENERATE(Effect::ANALYTIC, Effect::LOOKUP_TEXTURE, Effect::PER_VERTEX);
+    for (const StabilityCase& c : cases)
+    {
+        INFO(c.name << ", evaluation " << int(evaluation));
+        osg::ref_ptr<osg::Geometry> geometry = c.geometry();
+        TestScene scene = makeScene(evaluation, geometry.get(), c.light);
+        c.setup(*scene.effect);
+        osg::ref_ptr<osg::Node> root = scene.root;
+        if (c.scale != 1.0)
+        {
+            // Scale the sphere, and the light's place with it, by a transform above both.
+            osg::ref_ptr<osg::MatrixTransform> t =
+                new osg::MatrixTransform(osg::Matrix::scale(c.scale, c.scale, c.scale));
+            t->addChild(scene.root.get());
+            root = t;
+        }
+        offscreen::RenderSettings settings;
+        settings.width = settings.height = 48;
+        settings.pixelFormat = PixelFormat::RGBA32F;
+        settings.headlight = false;
+        settings.glMode = c.scale == 1.0 ? GLMode::Compatibility : GLMode::Aliasing;
+        if (c.scale == 1.0 && c.eye != osg::Vec3d(0, -5, 0))
+        {
+            settings.frameFromBound = false;
+            settings.view = {c.eye, osg::Vec3d(), osg::Vec3d(0, 0, 1)};
+            settings.fovy = 0.02; // the sphere still fills the view from 1e4 away
+        }
+        osg::ref_ptr<osg::Image> image = renderOrFail(root.get(), settings);
+
+        const test::NonFiniteScan scan = test::scanNonFinite(*image);
+        INFO("first non-finite texel at (" << scan.firstX << ", " << scan.firstY << ")");
+        CHECK(scan.clean());
+
+        // Upper bound: ambient + every light's full diffuse and specular.
+        const Effect& e = *scene.effect;
+        const double lights = std::max(1u, e.getNumLights());
+        glm::dvec3 top = rgb(e.getAmbientColor()) +
+                         lights * (rgb(e.getDiffuseColor()) * rgb(kLightDiffuse) + rgb(e.getSpecularColor()));
+        double low = 0.0, high = 0.0;
+        int covered = 0;
+        bool inRange = true;
+        for (int y = 0; y < image->t(); ++y)
+            for (int x = 0; x < image->s(); ++x)
+            {
+                const osg::Vec4 p = test::pixelAt(*image, x, y);
+                for (int i = 0; i < 3; ++i)
+                {
+                    low = std::min(low, double(p[i]));
+                    high = std::max(high, double(p[i]));
+                    inRange = inRange && p[i] >= -1e-5f && p[i] <= top[i] + 1e-4;
+                }
+                covered += p.r() + p.g() + p.b() > 0.0f;
+            }
+        INFO("channel range [" << low << ", " << high << "], top (" << top.r << ", " << top.g << ", " << top.b
+                               << "), covered " << covered);
+        CHECK(inRange);
+        CHECK(covered > 48 * 48 / 10); // the object was drawn
+    }
+}
