@@ -18,14 +18,15 @@ uniform sampler2D sfx_diffuseMap;
 uniform sampler2D sfx_specularMap;
 #endif
 
+#ifdef SFX_ANISO_TEXCOORD
 in vec2 sfx_texCoord;
+#endif
 #ifdef SFX_ANISO_PER_VERTEX
 in vec2 sfx_lookup[SFX_ANISO_LIGHT_COUNT];
 #else
 in vec3 sfx_eyePosition;
 in vec3 sfx_eyeNormal;
 in vec3 sfx_eyeTangent;
-in vec3 sfx_eyeProceduralTangent;
 #ifdef SFX_ANISO_TANGENT_MAP
 uniform sampler2D sfx_tangentMap;
 in vec3 sfx_objectToEye0;
@@ -53,19 +54,18 @@ vec3 sfx_anisoAcross(vec3 t, vec3 n)
     return len2 > 1e-10 * max(dot(t, t), 1e-30) && len2 > 1e-30 ? across * inversesqrt(len2) : vec3(0.0);
 }
 
-// The strand tangent: the chosen source re-orthogonalised against N, then the procedural
-// direction, then a stable basis vector perpendicular to N.
+// The strand tangent: the chosen source (the vertex stage already fell back from an
+// unusable attribute to the procedural direction) re-orthogonalised against N, then the
+// procedural direction for an unusable tangent map texel, then a stable basis vector.
 vec3 sfx_anisoTangent(vec3 n)
 {
-#if defined(SFX_ANISO_TANGENT_MAP)
+#ifdef SFX_ANISO_TANGENT_MAP
     vec3 objectTangent = texture(sfx_tangentMap, sfx_texCoord).rgb * 2.0 - 1.0;
     vec3 t = sfx_anisoAcross(mat3(sfx_objectToEye0, sfx_objectToEye1, sfx_objectToEye2) * objectTangent, n);
-#elif defined(SFX_ANISO_TANGENT_PROCEDURAL)
-    vec3 t = vec3(0.0);
+    if (dot(t, t) < 0.5) t = sfx_anisoAcross(sfx_eyeTangent, n);
 #else
     vec3 t = sfx_anisoAcross(sfx_eyeTangent, n);
 #endif
-    if (dot(t, t) < 0.5) t = sfx_anisoAcross(sfx_eyeProceduralTangent, n);
     if (dot(t, t) < 0.5)
     {
         vec3 axis = abs(n.x) < 0.57735 ? vec3(1.0, 0.0, 0.0) : (abs(n.y) < 0.57735 ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0));

@@ -1,12 +1,19 @@
 // osgShaderFX::AnisotropicEffect, shared by both stages (prepended to .vert and .frag).
 // Defines (set by the effect): SFX_ALIASING, SFX_ANISO_LOOKUP, SFX_ANISO_PER_VERTEX (else analytic),
 // SFX_ANISO_ANGLE, SFX_ANISO_TANGENT_MAP, SFX_ANISO_TANGENT_PROCEDURAL (else the attribute with a
-// procedural fallback), SFX_ANISO_DIFFUSE_MAP, SFX_ANISO_SPECULAR_MAP, SFX_ANISO_LIGHT_COUNT (1..8).
+// procedural fallback), SFX_ANISO_DIFFUSE_MAP, SFX_ANISO_SPECULAR_MAP, SFX_ANISO_LIGHT_COUNT (1..8),
+// SFX_ANISO_LIGHT_NUMBERS (the OSG light numbers, "0" or "0, 3": constant indices into gl_LightSource).
 // Uniforms: the lights (gl_LightSource by number, or the effect's own in aliasing mode).
-#pragma import_defines(SFX_ALIASING, SFX_ANISO_LOOKUP, SFX_ANISO_PER_VERTEX, SFX_ANISO_ANGLE, SFX_ANISO_TANGENT_MAP, SFX_ANISO_TANGENT_PROCEDURAL, SFX_ANISO_DIFFUSE_MAP, SFX_ANISO_SPECULAR_MAP, SFX_ANISO_LIGHT_COUNT)
+#pragma import_defines(SFX_ALIASING, SFX_ANISO_LOOKUP, SFX_ANISO_PER_VERTEX, SFX_ANISO_ANGLE, SFX_ANISO_TANGENT_MAP, SFX_ANISO_TANGENT_PROCEDURAL, SFX_ANISO_DIFFUSE_MAP, SFX_ANISO_SPECULAR_MAP, SFX_ANISO_LIGHT_COUNT, SFX_ANISO_LIGHT_NUMBERS)
 
 #ifndef SFX_ANISO_LIGHT_COUNT
 #define SFX_ANISO_LIGHT_COUNT 1
+#endif
+#ifndef SFX_ANISO_LIGHT_NUMBERS
+#define SFX_ANISO_LIGHT_NUMBERS 0
+#endif
+#if defined(SFX_ANISO_DIFFUSE_MAP) || defined(SFX_ANISO_SPECULAR_MAP) || defined(SFX_ANISO_TANGENT_MAP)
+#define SFX_ANISO_TEXCOORD
 #endif
 
 #ifdef SFX_ALIASING
@@ -16,7 +23,8 @@ uniform vec4 sfx_lightDiffuse[SFX_ANISO_LIGHT_COUNT];
 uniform vec4 sfx_lightSpecular[SFX_ANISO_LIGHT_COUNT];
 uniform float sfx_lightEyeSpace[SFX_ANISO_LIGHT_COUNT]; // 1: position given in eye space
 #else
-uniform int sfx_lightNumber[SFX_ANISO_LIGHT_COUNT];
+// Constant, so the unrolled light loop reads gl_LightSource at fixed indices.
+const int sfx_lightNumber[SFX_ANISO_LIGHT_COUNT] = int[SFX_ANISO_LIGHT_COUNT](SFX_ANISO_LIGHT_NUMBERS);
 #endif
 
 // Eye-space position (w = 0: direction) and colours of light i.

@@ -6,14 +6,15 @@ in vec3 sfx_Tangent;
 uniform vec3 sfx_proceduralAxis;
 uniform vec3 sfx_proceduralCenter;
 
+#ifdef SFX_ANISO_TEXCOORD
 out vec2 sfx_texCoord;
+#endif
 #ifdef SFX_ANISO_PER_VERTEX
 out vec2 sfx_lookup[SFX_ANISO_LIGHT_COUNT]; // (L.N, N.H) per light
 #else
 out vec3 sfx_eyePosition;
 out vec3 sfx_eyeNormal;
-out vec3 sfx_eyeTangent;           // from the attribute (zero when absent)
-out vec3 sfx_eyeProceduralTangent; // around the axis (fallback, or the source)
+out vec3 sfx_eyeTangent; // the attribute's, or the procedural one where it is zero or NaN
 #ifdef SFX_ANISO_TANGENT_MAP
 out vec3 sfx_objectToEye0;
 out vec3 sfx_objectToEye1;
@@ -26,7 +27,9 @@ void main()
     vec4 eye = sfx_ModelViewMatrix * sfx_Vertex;
     vec3 eyePosition = eye.xyz / eye.w;
     vec3 eyeNormal = sfx_NormalMatrix * sfx_Normal;
+#ifdef SFX_ANISO_TEXCOORD
     sfx_texCoord = sfx_MultiTexCoord0.xy;
+#endif
 
 #ifdef SFX_ANISO_PER_VERTEX
     vec3 n = sfx_safeNormalize(eyeNormal);
@@ -41,12 +44,15 @@ void main()
     mat3 objectToEye = mat3(sfx_ModelViewMatrix);
     sfx_eyePosition = eyePosition;
     sfx_eyeNormal = eyeNormal;
-    vec3 tangent = sfx_Tangent;
-    // A NaN tangent fails every comparison: treat it as absent.
-    if (!(dot(tangent, tangent) < 1e30)) tangent = vec3(0.0);
-    sfx_eyeTangent = objectToEye * tangent;
     vec3 radial = sfx_Vertex.xyz / sfx_Vertex.w - sfx_proceduralCenter;
-    sfx_eyeProceduralTangent = objectToEye * cross(sfx_proceduralAxis, radial);
+    vec3 tangent = cross(sfx_proceduralAxis, radial);
+#if !defined(SFX_ANISO_TANGENT_PROCEDURAL) && !defined(SFX_ANISO_TANGENT_MAP)
+    // The attribute where it is usable; a NaN fails every comparison. Zero
+    // (no attribute bound) or NaN falls back to the procedural direction.
+    float length2 = dot(sfx_Tangent, sfx_Tangent);
+    if (length2 > 1e-20 && length2 < 1e30) tangent = sfx_Tangent;
+#endif
+    sfx_eyeTangent = objectToEye * tangent;
 #ifdef SFX_ANISO_TANGENT_MAP
     sfx_objectToEye0 = objectToEye[0];
     sfx_objectToEye1 = objectToEye[1];

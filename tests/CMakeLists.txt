@@ -6,6 +6,8 @@ include(Catch)
 set(OSGSHADERFX_TEST_OUTPUT_DIR "${PROJECT_BINARY_DIR}/tests/output")
 
 add_library(osgShaderFXTestSupport STATIC
+    support/AnisotropicReference.cpp
+    support/AnisotropicReference.h
     support/ImageCompare.cpp
     support/ImageCompare.h
     support/NotifyCapture.cpp
@@ -17,6 +19,7 @@ osgshaderfx_embed_shaders(osgShaderFXTestSupport
     FUNCTION osgShaderFX::test::findTestShader
     FILES
         "${PROJECT_SOURCE_DIR}/shaders/tests/Passthrough.vert"
+        "${PROJECT_SOURCE_DIR}/shaders/tests/Constant.frag"
         "${PROJECT_SOURCE_DIR}/shaders/tests/NonFinite.frag"
         "${PROJECT_SOURCE_DIR}/shaders/tests/SimulationTime.frag")
 target_include_directories(osgShaderFXTestSupport PUBLIC support)
@@ -33,6 +36,12 @@ set(OSGSHADERFX_TEST_ENVIRONMENT
     "OSG_LIBRARY_PATH=${PROJECT_BINARY_DIR}/lib"
     "OSG_FILE_PATH="
     "OSG_NOTIFY_LEVEL=WARN")
+
+# Scenes shared by the render tests and the benchmarks (they need the examples' geometry).
+add_library(osgShaderFXRenderSupport STATIC
+    support/AnisotropicTestScene.cpp
+    support/AnisotropicTestScene.h)
+target_link_libraries(osgShaderFXRenderSupport PUBLIC osgShaderFXExamples osgShaderFXTestSupport)
 
 add_executable(osgShaderFXUnitTests
     unit/AnisotropicEffectTest.cpp
@@ -53,7 +62,7 @@ add_executable(osgShaderFXRenderTests
     render/OffscreenRendererTest.cpp
     render/RenderToolTest.cpp)
 # osgShaderFXExamples brings the offscreen library, with OSMesa first on the link line.
-target_link_libraries(osgShaderFXRenderTests PRIVATE osgShaderFXExamples osgShaderFXTestSupport)
+target_link_libraries(osgShaderFXRenderTests PRIVATE osgShaderFXRenderSupport)
 target_compile_definitions(osgShaderFXRenderTests PRIVATE
     OSGSHADERFX_RENDER_TOOL="$<TARGET_FILE:osgshaderfx_render>"
     OSGSHADERFX_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data")

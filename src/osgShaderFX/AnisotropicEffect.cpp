@@ -563,7 +563,7 @@ void AnisotropicEffect::rebuild()
 
     const int lightCount = std::max(1, static_cast<int>(_lights.size()));
     ss->setDefine("SFX_ANISO_LIGHT_COUNT", std::to_string(lightCount));
-    osg::ref_ptr<osg::Uniform> numbers = new osg::Uniform(osg::Uniform::INT, "sfx_lightNumber", lightCount);
+    std::string numbers;
     _lightPosition = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_lightPosition", lightCount);
     _lightDiffuse = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_lightDiffuse", lightCount);
     _lightSpecular = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_lightSpecular", lightCount);
@@ -571,10 +571,10 @@ void AnisotropicEffect::rebuild()
     for (int i = 0; i < lightCount; ++i)
     {
         const bool given = i < static_cast<int>(_lights.size());
-        numbers->setElement(i, given ? _lights[i].light->getLightNum() : 0);
+        numbers += (i ? ", " : "") + std::to_string(given ? _lights[i].light->getLightNum() : 0);
         eyeSpace->setElement(i, given && !_lights[i].eyeSpace ? 0.0f : 1.0f);
     }
-    ss->addUniform(numbers.get());
+    ss->setDefine("SFX_ANISO_LIGHT_NUMBERS", numbers);
     ss->addUniform(eyeSpace.get());
     ss->addUniform(_lightPosition.get());
     ss->addUniform(_lightDiffuse.get());

@@ -1,3 +1,8 @@
 # Benchmarks print figures; they are not tests (not registered with CTest).
 add_executable(osgshaderfx_benchmark_offscreen OffscreenRendererBenchmark.cpp)
 target_link_libraries(osgshaderfx_benchmark_offscreen PRIVATE osgShaderFXExamples)
+
+# Compared with OSG's own effect, so this one also links osgFX.
+find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgFX)
+add_executable(osgshaderfx_benchmark_aniso AnisotropicEffectBenchmark.cpp)
+target_link_libraries(osgshaderfx_benchmark_aniso PRIVATE osgShaderFXRenderSupport "${OSGFX_LIBRARY}")

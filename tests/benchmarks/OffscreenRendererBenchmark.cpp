@@ -49,7 +49,6 @@ double msPerFrame(osg::Node* scene)
     return median(std::vector<double>(frames.begin() + 4, frames.end())) * 1000.0;
 }
 
-
 enum class Mode
 {
     Untouched, ///< glibc as a process starts: dynamic mmap threshold

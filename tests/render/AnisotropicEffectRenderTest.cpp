@@ -5,7 +5,9 @@
  * analytic sphere; tangents circle the z axis in closed form), in every
  * evaluation mode and both GL modes; stability on extreme inputs in RGBA32F.
  */
+#include "AnisotropicReference.h"
 #include "AnisotropicScene.h"
+#include "AnisotropicTestScene.h"
 #include "DiffuseSphere.h"
 #include "ImageCompare.h"
 
@@ -39,46 +41,21 @@ const int kSize = 160;
 const double kFovy = 30.0;
 const glm::dvec3 kEye(3.2, -4.4, 1.8);
 const glm::dvec3 kLightDirection = glm::normalize(glm::dvec3(-0.5, -0.7, 0.5)); // towards the light
-const osg::Vec4 kLightDiffuse(0.9f, 0.85f, 0.8f, 1.0f);
-const osg::Vec4 kLightSpecular(1.0f, 1.0f, 1.0f, 1.0f);
+const test::DirectionalLight kLight = test::referenceLight(kLightDirection);
+const osg::Vec4 kLightDiffuse(kLight.diffuse.r, kLight.diffuse.g, kLight.diffuse.b, 1.0f);
+const osg::Vec4 kLightSpecular(kLight.specular.r, kLight.specular.g, kLight.specular.b, 1.0f);
 
 glm::dvec3 rgb(const osg::Vec4& c)
 {
     return glm::dvec3(c.r(), c.g(), c.b());
 }
 
-struct TestScene
-{
-    osg::ref_ptr<osg::Group> root;
-    osg::ref_ptr<Effect> effect;
-};
+using TestScene = test::ReferenceScene;
 
-// A unit sphere with procedural tangents around z, lit by light 0 from
-// kLightDirection: in compatibility mode through the LightSource, in
-// aliasing mode through the same osg::Light given to the effect.
 TestScene makeScene(Effect::Evaluation evaluation, osg::Geometry* geometry = nullptr,
                     const glm::dvec3& lightDirection = kLightDirection)
 {
-    TestScene s;
-    s.root = new osg::Group;
-    osg::ref_ptr<osg::LightSource> source = new osg::LightSource;
-    osg::Light* light = source->getLight();
-    light->setLightNum(0);
-    light->setPosition(osg::Vec4(lightDirection.x, lightDirection.y, lightDirection.z, 0.0f));
-    light->setDiffuse(kLightDiffuse);
-    light->setSpecular(kLightSpecular);
-    light->setAmbient(osg::Vec4(0, 0, 0, 1));
-    s.root->addChild(source.get());
-
-    s.effect = new Effect;
-    s.effect->setEvaluation(evaluation);
-    s.effect->setTangentSource(Effect::PROCEDURAL);
-    s.effect->addLight(light);
-    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-    geode->addDrawable(geometry ? geometry : examples::createSphereGeometry(osg::Vec3(), 1.0f, 128, 64).get());
-    s.effect->addChild(geode.get());
-    s.root->addChild(s.effect.get());
-    return s;
+    return test::createReferenceScene(evaluation, geometry, test::referenceLight(lightDirection));
 }
 
 offscreen::RenderSettings probeSettings(GLMode mode, PixelFormat format = PixelFormat::RGBA8)
@@ -103,87 +80,28 @@ osg::ref_ptr<osg::Image> renderOrFail(osg::Node* scene, const offscreen::RenderS
     return image;
 }
 
-struct Hit
-{
-    bool hit = false;
-    glm::dvec3 p, n, t, v;
-};
-
-Hit castPixel(int x, int y)
-{
-    const glm::dmat4 inverse = glm::inverse(glm::perspective(glm::radians(kFovy), 1.0, 0.1, 100.0) *
-                                            glm::lookAt(kEye, glm::dvec3(0.0), glm::dvec3(0, 0, 1)));
-    const glm::dvec4 far = inverse * glm::dvec4((x + 0.5) / kSize * 2 - 1, (y + 0.5) / kSize * 2 - 1, 1, 1);
-    const glm::dvec3 d = glm::normalize(glm::dvec3(far) / far.w - kEye);
-    const double b = glm::dot(kEye, d), disc = b * b - (glm::dot(kEye, kEye) - 1.0);
-    Hit h;
-    if (disc <= 0) return h;
-    h.p = kEye + (-b - std::sqrt(disc)) * d;
-    h.n = glm::normalize(h.p);
-    const glm::dvec3 around = glm::cross(glm::dvec3(0, 0, 1), h.p);
-    if (glm::length(around) < 0.2) return h; // near the poles the tangent turns fast
-    h.t = glm::normalize(around);
-    h.v = -d;
-    h.hit = glm::dot(h.n, h.v) > 0.35;
-    return h;
-}
-
-// Bilinear interpolation of f sampled at n x n grid points over [0,1]^2 (texel centres).
-double bilinear(const std::function<double(double, double)>& f, int n, double x, double y)
-{
-    const double gx = std::clamp(x, 0.0, 1.0) * (n - 1), gy = std::clamp(y, 0.0, 1.0) * (n - 1);
-    const int i = std::min(int(gx), n - 2), j = std::min(int(gy), n - 2);
-    const double fx = gx - i, fy = gy - j;
-    auto at = [&](int a, int b) { return f(double(a) / (n - 1), double(b) / (n - 1)); };
-    return (1 - fx) * (1 - fy) * at(i, j) + fx * (1 - fy) * at(i + 1, j) + (1 - fx) * fy * at(i, j + 1) +
-           fx * fy * at(i + 1, j + 1);
-}
-
-// The CPU reference of what pixel (x, y) shows, in double precision.
-glm::dvec3 reference(Effect::Evaluation evaluation, const Effect& e, const Hit& h)
-{
-    const glm::dvec3 l = kLightDirection;
-    const double n = e.getExponent();
-    double diffuse = 0.0, specular = 0.0;
-    if (evaluation == Effect::PER_VERTEX)
-    {
-        // Blinn-Phong on the normal, through the (L.N, N.H) table.
-        const glm::dvec3 hv = glm::normalize(l + h.v);
-        const double ln = glm::dot(l, h.n), nh = glm::dot(h.n, hv);
-        const int size = e.getTableResolution();
-        diffuse = bilinear([](double u, double) { return std::max(2 * u - 1, 0.0); }, size, (ln + 1) / 2, 0.5);
-        specular =
-            bilinear([n](double, double v) { return std::pow(std::max(2 * v - 1, 0.0), n); }, size, 0.5, (nh + 1) / 2);
-    }
-    else
-    {
-        const double lt = glm::dot(l, h.t), vt = glm::dot(h.v, h.t);
-        diffuse = std::sqrt(std::max(1 - lt * lt, 0.0));
-        specular = std::pow(std::max(diffuse * std::sqrt(std::max(1 - vt * vt, 0.0)) - lt * vt, 0.0), n);
-    }
-    return rgb(e.getAmbientColor()) + rgb(e.getDiffuseColor()) * rgb(kLightDiffuse) * diffuse +
-           rgb(e.getSpecularColor()) * rgb(kLightSpecular) * specular;
-}
+const test::PinholeView kView{kEye, glm::dvec3(0.0), glm::dvec3(0, 0, 1), kFovy, kSize, kSize};
 
 struct ModeCase
 {
     Effect::Evaluation evaluation;
     const char* name;
-    double tolerance; // in 8-bit steps
+    double tolerance;  // in 8-bit steps
+    bool throughTable; // the reference includes the table's sampling
     const char* why;
 };
 
 // The tolerances, and what they are made of (n = 32, 128x64 sphere, 256^2 tables):
 const ModeCase kModes[] = {
-    {Effect::ANALYTIC, "ANALYTIC", 3.0, "the formula itself: rounding only"},
+    {Effect::ANALYTIC, "ANALYTIC", 3.0, false, "the formula itself: rounding only"},
     // Angle table, bilinear: |error| <= h^2 n / 4 with h = pi/255, i.e. 1.2e-3,
     // times k_s I_s = 0.9: 0.3/255 on top of the probe rule.
-    {Effect::LOOKUP_TEXTURE, "LOOKUP_TEXTURE", 3.3, "3/255 plus the angle table's 0.3/255 bound"},
+    {Effect::LOOKUP_TEXTURE, "LOOKUP_TEXTURE", 3.3, false, "3/255 plus the angle table's 0.3/255 bound"},
     // Per vertex: L.N and N.H are interpolated across facets of 2.8 degrees
     // (error <= (pi/64)^2 / 8 = 3e-4 in N.H, times d(N.H^32) <= 32: 0.01, 2.5/255),
     // and the dot-product table adds h^2/8 n(n-1) = 7.6e-3 (1.9/255); the
     // reference includes the table, so 3 + 2.5 = 5.5/255 is the bound.
-    {Effect::PER_VERTEX, "PER_VERTEX", 5.5, "3/255 plus 2.5/255 from interpolating N.H per vertex"},
+    {Effect::PER_VERTEX, "PER_VERTEX", 5.5, true, "3/255 plus 2.5/255 from interpolating N.H per vertex"},
 };
 
 } // namespace
@@ -203,9 +121,11 @@ TEST_CASE("AnisotropicEffect matches the CPU strand reference in every mode and 
     for (int y = 4; y < kSize; y += 8)
         for (int x = 4; x < kSize; x += 8)
         {
-            const Hit h = castPixel(x, y);
-            if (!h.hit) continue;
-            const glm::dvec3 e = glm::clamp(reference(mode.evaluation, *scene.effect, h), 0.0, 1.0);
+            const test::SphereHit h = test::castToUnitSphere(kView, x, y);
+            // Well inside the silhouette, away from the poles where the tangent turns fast.
+            if (!h.hit || h.facing <= 0.35 || h.aroundAxis < 0.2) continue;
+            const glm::dvec3 e =
+                glm::clamp(test::anisotropicReference(*scene.effect, h, kLight, mode.throughTable), 0.0, 1.0);
             const test::Probe p = test::probe(*image, x, y, osg::Vec4(e.r, e.g, e.b, 1.0f), mode.tolerance / 255.0);
             worst = std::max(worst, p.maxDelta);
             INFO("pixel (" << x << ", " << y << ") expected (" << e.r << ", " << e.g << ", " << e.b

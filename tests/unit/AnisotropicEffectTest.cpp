@@ -346,6 +346,10 @@ TEST_CASE("each feature is a define, and only what the scene uses", "[Anisotropi
         REQUIRE(ss != nullptr);
         for (const std::string& d : c.defined) CHECK(ss->getDefinePair(d) != nullptr);
         for (const std::string& d : c.absent) CHECK(ss->getDefinePair(d) == nullptr);
+        // The children's texture units stay theirs: nothing below FirstTextureUnit.
+        const osg::StateSet::TextureAttributeList& units = ss->getTextureAttributeList();
+        for (unsigned int u = 0; u < units.size() && u < unsigned(e->getFirstTextureUnit()); ++u)
+            CHECK(units[u].empty());
         const bool table = e->getEvaluation() != AnisotropicEffect::ANALYTIC;
         CHECK((ss->getTextureAttribute(e->getFirstTextureUnit(), osg::StateAttribute::TEXTURE) != nullptr) == table);
         CHECK((e->getTable() != nullptr) == table);

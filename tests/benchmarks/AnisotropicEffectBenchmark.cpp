@@ -1,0 +1,269 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * AnisotropicEffect: approximation error against run time, in one run.
+ *
+ * Part 1: for each evaluation (analytic; tables of 16..512 texels, dot-product
+ * and angle indexed, nearest and linear; per vertex), the max and RMS error
+ * of a 512x512 RGBA32F render against the double-precision reference of the
+ * strand model (per vertex: against its own Blinn-Phong model), with the
+ * median frame time of the same scene.
+ * Part 2: frame time at 512x512 on spheres of about 100k and 1M triangles,
+ * as ratios to the same geometry drawn by a pass-through shader (the floor),
+ * with osgFX::AnisotropicLighting beside them.
+ *
+ *   osgshaderfx_benchmark_aniso [--quick]
+ */
+#include "AnisotropicReference.h"
+#include "AnisotropicTestScene.h"
+#include "DiffuseSphere.h"
+#include "ImageCompare.h"
+#include "TestShaders.h"
+
+#include <offscreen/OffscreenRenderer.h>
+
+#include <osg/Geode>
+#include <osgFX/AnisotropicLighting>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <vector>
+
+using namespace osgShaderFX;
+using Effect = AnisotropicEffect;
+
+namespace {
+
+int kSize = 512; // --size N changes it (fragment cost against vertex cost)
+const glm::dvec3 kEye(3.2, -4.4, 1.8);
+
+offscreen::RenderSettings settingsFor(offscreen::PixelFormat format, unsigned int frames)
+{
+    offscreen::RenderSettings s;
+    s.width = s.height = kSize;
+    s.pixelFormat = format;
+    s.headlight = false;
+    s.frameFromBound = false;
+    s.view = {osg::Vec3d(kEye.x, kEye.y, kEye.z), osg::Vec3d(), osg::Vec3d(0, 0, 1)};
+    s.fovy = 30.0;
+    s.warmupFrames = frames - 1;
+    return s;
+}
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// Median ms per frame after three frames that compile and warm up.
+double msPerFrame(osg::Node* scene, unsigned int frames)
+{
+    offscreen::OffscreenRenderer renderer;
+    if (!renderer.render(scene, settingsFor(offscreen::PixelFormat::RGBA8, frames + 3)))
+    {
+        std::fprintf(stderr, "render failed: %s\n", renderer.error().c_str());
+        std::exit(1);
+    }
+    const std::vector<double>& t = renderer.frameSeconds();
+    return median(std::vector<double>(t.begin() + 3, t.end())) * 1000.0;
+}
+
+struct Error
+{
+    double max = 0.0, rms = 0.0;
+};
+
+Error measureError(const test::ReferenceScene& scene)
+{
+    offscreen::OffscreenRenderer renderer;
+    osg::ref_ptr<osg::Image> image = renderer.render(scene.root.get(), settingsFor(offscreen::PixelFormat::RGBA32F, 2));
+    if (!image) std::exit(1);
+    const test::PinholeView view{kEye, glm::dvec3(0.0), glm::dvec3(0, 0, 1), 30.0, kSize, kSize};
+    const test::DirectionalLight light = test::referenceLight();
+    Error e;
+    double sum = 0.0;
+    long count = 0;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x)
+        {
+            const test::SphereHit h = test::castToUnitSphere(view, x, y);
+            // Off the silhouette's last pixels and the poles, where pixel footprint and tangent turn fast.
+            if (!h.hit || h.facing < 0.1 || h.aroundAxis < 0.05) continue;
+            const glm::dvec3 expected = test::anisotropicReference(*scene.effect, h, light, false);
+            const osg::Vec4 got = test::pixelAt(*image, x, y);
+            for (int c = 0; c < 3; ++c)
+            {
+                const double d = std::fabs(double(got[c]) - expected[c]);
+                e.max = std::max(e.max, d);
+                sum += d * d;
+                ++count;
+            }
+        }
+    e.rms = count ? std::sqrt(sum / count) : 0.0;
+    return e;
+}
+
+// The table alone: its specular term sampled as the GPU samples it (texel
+// centres, nearest or bilinear) against the exact term, over a dense grid of
+// directions uniform in (thetaL, thetaV). Independent of any render.
+Error tableError(const Effect& e)
+{
+    osg::ref_ptr<osg::Image> table =
+        Effect::createTable(e.getEvaluation(), e.getTableIndexing(), e.getTableResolution(), e.getExponent());
+    const int n = table->s();
+    const bool angle = e.getTableIndexing() == Effect::ANGLE, linear = e.getTableFilter() == Effect::LINEAR;
+    auto texel = [&](int i, int j) { return double(reinterpret_cast<const float*>(table->data(i, j))[3]); };
+    auto sample = [&](double x, double y) {
+        if (n < 2) return texel(0, 0);
+        const double gx = x * (n - 1), gy = y * (n - 1);
+        if (!linear) return texel(int(std::lround(gx)), int(std::lround(gy)));
+        const int i = std::min(int(gx), n - 2), j = std::min(int(gy), n - 2);
+        const double fx = gx - i, fy = gy - j;
+        return (1 - fx) * (1 - fy) * texel(i, j) + fx * (1 - fy) * texel(i + 1, j) + (1 - fx) * fy * texel(i, j + 1) +
+               fx * fy * texel(i + 1, j + 1);
+    };
+    const double pi = 3.14159265358979323846;
+    Error err;
+    double sum = 0.0;
+    const int steps = 701;
+    for (int a = 0; a < steps; ++a)
+        for (int b = 0; b < steps; ++b)
+        {
+            const double thetaL = pi * a / (steps - 1), thetaV = pi * b / (steps - 1);
+            const double lt = std::cos(thetaL), vt = std::cos(thetaV);
+            const double exact = std::pow(std::max(-std::cos(thetaL + thetaV), 0.0), double(e.getExponent()));
+            const double x = angle ? thetaL / pi : (lt + 1) / 2, y = angle ? thetaV / pi : (vt + 1) / 2;
+            const double d = std::fabs(sample(x, y) - exact);
+            err.max = std::max(err.max, d);
+            sum += d * d;
+        }
+    err.rms = std::sqrt(sum / (double(steps) * steps));
+    return err;
+}
+
+osg::ref_ptr<osg::Geode> sphere(unsigned int segments)
+{
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(examples::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2).get());
+    return geode;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
+    bool quick = false, timesOnly = false;
+    for (int i = 1; i < argc; ++i)
+    {
+        if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+        if (std::strcmp(argv[i], "--times") == 0) timesOnly = true;
+        if (std::strcmp(argv[i], "--size") == 0 && i + 1 < argc) kSize = std::max(16, std::atoi(argv[++i]));
+    }
+    offscreen::keepMesaBuffersInHeap();
+    const unsigned int frames = quick ? 5 : 15;
+
+    // Part 1 on a ~100k-triangle sphere (316 x 158 quads, 99856 triangles).
+    const unsigned int segments = 316;
+    if (!timesOnly)
+        std::printf("Part 1: error against the double reference, %dx%d, sphere of %u triangles, exponent 32\n", kSize,
+                    kSize, segments * (segments / 2) * 2);
+    if (!timesOnly)
+        std::printf("%-34s %10s %10s %10s %12s %12s\n", "evaluation", "max err", "RMS err", "ms/frame", "table max",
+                    "table RMS");
+    auto row = [&](const char* name, Effect::Evaluation evaluation, const std::function<void(Effect&)>& setup) {
+        if (timesOnly) return;
+        osg::ref_ptr<osg::Geometry> geometry =
+            examples::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2);
+        test::ReferenceScene scene = test::createReferenceScene(evaluation, geometry.get());
+        setup(*scene.effect);
+        const Error e = measureError(scene);
+        const double ms = msPerFrame(scene.root.get(), frames);
+        if (evaluation == Effect::LOOKUP_TEXTURE)
+        {
+            const Error t = tableError(*scene.effect);
+            std::printf("%-34s %10.5f %10.5f %10.2f %12.5f %12.5f\n", name, e.max, e.rms, ms, t.max, t.rms);
+        }
+        else
+            std::printf("%-34s %10.5f %10.5f %10.2f\n", name, e.max, e.rms, ms);
+    };
+    row("analytic", Effect::ANALYTIC, [](Effect&) {});
+    const int sizes[] = {16, 32, 64, 128, 256, 512};
+    for (Effect::TableIndexing indexing : {Effect::DOT_PRODUCT, Effect::ANGLE})
+        for (Effect::TableFilter filter : {Effect::NEAREST, Effect::LINEAR})
+            for (int size : sizes)
+            {
+                if (quick && size != 16 && size != 256) continue;
+                char name[64];
+                std::snprintf(name, sizeof(name), "table %4d %-5s %-7s", size,
+                              indexing == Effect::ANGLE ? "angle" : "dot",
+                              filter == Effect::LINEAR ? "linear" : "nearest");
+                row(name, Effect::LOOKUP_TEXTURE, [=](Effect& e) {
+                    e.setTableResolution(size);
+                    e.setTableIndexing(indexing);
+                    e.setTableFilter(filter);
+                });
+            }
+    row("per vertex, table 256 (Blinn-Phong)", Effect::PER_VERTEX, [](Effect&) {});
+
+    // Part 2: frame time ratios to the pass-through floor.
+    std::printf("\nPart 2: ms per frame at %dx%d (median of %u frames, median of %d rounds), ratio to the "
+                "pass-through floor\n",
+                kSize, kSize, frames, quick ? 1 : 3);
+    std::printf("%-34s %14s %8s %14s %8s\n", "", "~100k tris", "ratio", "~1M tris", "ratio");
+    struct Variant
+    {
+        const char* name;
+        std::function<osg::ref_ptr<osg::Node>(unsigned int segments)> build;
+    };
+    const std::vector<Variant> variants = {
+        {"pass-through (floor)",
+         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
+             osg::ref_ptr<osg::Geode> g = sphere(s);
+             g->getOrCreateStateSet()->setAttributeAndModes(
+                 test::createTestProgram("Passthrough.vert", "Constant.frag").get());
+             return g;
+         }},
+        {"AnisotropicEffect analytic",
+         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
+             return test::createReferenceScene(Effect::ANALYTIC, sphere(s)->getDrawable(0)->asGeometry()).root;
+         }},
+        {"AnisotropicEffect table 256 angle",
+         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
+             return test::createReferenceScene(Effect::LOOKUP_TEXTURE, sphere(s)->getDrawable(0)->asGeometry()).root;
+         }},
+        {"AnisotropicEffect per vertex",
+         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
+             return test::createReferenceScene(Effect::PER_VERTEX, sphere(s)->getDrawable(0)->asGeometry()).root;
+         }},
+        {"osgFX::AnisotropicLighting",
+         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
+             osg::ref_ptr<osgFX::AnisotropicLighting> fx = new osgFX::AnisotropicLighting;
+             fx->addChild(sphere(s).get());
+             return fx;
+         }},
+    };
+    const unsigned int sphereSegments[2] = {316, 1000}; // 99856 and 1000000 triangles
+    // Rounds interleave the variants so that all see the same machine load;
+    // each figure is the median over rounds of per-render medians.
+    const int rounds = quick ? 1 : 3;
+    std::vector<std::vector<double>> ms(variants.size() * 2);
+    for (int round = 0; round < rounds; ++round)
+        for (int i = 0; i < 2; ++i)
+            for (std::size_t v = 0; v < variants.size(); ++v)
+            {
+                osg::ref_ptr<osg::Node> scene = variants[v].build(sphereSegments[i]);
+                ms[2 * v + i].push_back(msPerFrame(scene.get(), frames));
+            }
+    const double floor100k = median(ms[0]), floor1M = median(ms[1]);
+    for (std::size_t v = 0; v < variants.size(); ++v)
+    {
+        const double a = median(ms[2 * v]), b = median(ms[2 * v + 1]);
+        std::printf("%-34s %11.2f ms %7.2fx %11.2f ms %7.2fx\n", variants[v].name, a, a / floor100k, b, b / floor1M);
+    }
+    return 0;
+}
