@@ -141,6 +141,42 @@ TEST_CASE("AnisotropicEffect matches the CPU strand reference in every mode and 
     CHECK(highlights >= 3); // some probes sit in the highlight, where errors are largest
 }
 
+TEST_CASE("several lights sum as in the formula in both GL modes", "[render][AnisotropicEffect]")
+{
+    const GLMode glMode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    TestScene scene = makeScene(Effect::ANALYTIC);
+    // A second light, number 3, from the other side, dimmer.
+    const test::DirectionalLight second{glm::normalize(glm::dvec3(0.8, -0.3, -0.4)), glm::dvec3(0.3, 0.4, 0.6),
+                                        glm::dvec3(0.5, 0.5, 0.5)};
+    osg::ref_ptr<osg::LightSource> source = new osg::LightSource;
+    osg::Light* light = source->getLight();
+    light->setLightNum(3);
+    light->setPosition(osg::Vec4(second.direction.x, second.direction.y, second.direction.z, 0.0f));
+    light->setDiffuse(osg::Vec4(second.diffuse.r, second.diffuse.g, second.diffuse.b, 1.0f));
+    light->setSpecular(osg::Vec4(second.specular.r, second.specular.g, second.specular.b, 1.0f));
+    scene.root->insertChild(0, source.get());
+    scene.effect->addLight(light);
+    osg::ref_ptr<osg::Image> image = renderOrFail(scene.root.get(), probeSettings(glMode));
+
+    int probes = 0;
+    for (int y = 4; y < kSize; y += 8)
+        for (int x = 4; x < kSize; x += 8)
+        {
+            const test::SphereHit h = test::castToUnitSphere(kView, x, y);
+            if (!h.hit || h.facing <= 0.35 || h.aroundAxis < 0.2) continue;
+            // Each light's contribution is the one-light colour less the ambient term.
+            const glm::dvec3 ambient = rgb(scene.effect->getAmbientColor());
+            const glm::dvec3 e = glm::clamp(test::anisotropicReference(*scene.effect, h, kLight, false) +
+                                                test::anisotropicReference(*scene.effect, h, second, false) - ambient,
+                                            0.0, 1.0);
+            const test::Probe p = test::probe(*image, x, y, osg::Vec4(e.r, e.g, e.b, 1.0f));
+            INFO("pixel (" << x << ", " << y << "): " << p.summary());
+            CHECK(p.passed);
+            ++probes;
+        }
+    CHECK(probes >= 40);
+}
+
 TEST_CASE("the ornaments render the same in compatibility and aliasing modes", "[render][AnisotropicEffect]")
 {
     osg::ref_ptr<osg::Group> scene = examples::createAnisotropicScene();
