@@ -6,7 +6,9 @@ add_library(osgShaderFXExamples STATIC
     common/DiffuseSphere.cpp
     common/DiffuseSphere.h
     common/ExampleMain.cpp
-    common/ExampleMain.h)
+    common/ExampleMain.h
+    common/MorphScene.cpp
+    common/MorphScene.h)
 osgshaderfx_embed_shaders(osgShaderFXExamples
     FUNCTION osgShaderFX::examples::findExampleShader
     FILES
@@ -16,14 +18,19 @@ target_include_directories(osgShaderFXExamples PUBLIC "${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(osgShaderFXExamples PUBLIC osgShaderFXOffscreen osgShaderFX::osgShaderFX)
 target_compile_options(osgShaderFXExamples PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
+# osgshaderfx_add_example(name [RENDER_ARGS args...]): RENDER_ARGS are passed
+# when render-examples renders it offscreen.
 function(osgshaderfx_add_example name)
+    cmake_parse_arguments(ARG "" "" "RENDER_ARGS" ${ARGN})
     add_executable(${name} ${name}/main.cpp)
+    set_property(GLOBAL PROPERTY OSGSHADERFX_RENDER_ARGS_${name} ${ARG_RENDER_ARGS})
     target_link_libraries(${name} PRIVATE osgShaderFXExamples)
     target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
     set_property(GLOBAL APPEND PROPERTY OSGSHADERFX_EXAMPLES ${name})
 endfunction()
 
 osgshaderfx_add_example(osgshaderfx_aniso)
+osgshaderfx_add_example(osgshaderfx_morph RENDER_ARGS --time 1)
 osgshaderfx_add_example(osgshaderfx_sphere)
 
 # The main job: every example rendered offscreen to <build>/renders/<name>.png.
@@ -32,7 +39,9 @@ get_property(examples GLOBAL PROPERTY OSGSHADERFX_EXAMPLES)
 set(renderCommands)
 foreach(example IN LISTS examples)
     string(REPLACE "osgshaderfx_" "" short "${example}")
-    list(APPEND renderCommands COMMAND $<TARGET_FILE:${example}> --offscreen "${OSGSHADERFX_RENDER_DIR}/${short}.png")
+    get_property(extra GLOBAL PROPERTY OSGSHADERFX_RENDER_ARGS_${example})
+    list(APPEND renderCommands
+        COMMAND $<TARGET_FILE:${example}> --offscreen "${OSGSHADERFX_RENDER_DIR}/${short}.png" ${extra})
 endforeach()
 add_custom_target(render-examples
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${OSGSHADERFX_RENDER_DIR}"

@@ -1,0 +1,194 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
+#ifndef OSGSHADERFX_MORPHGEOMETRY_H
+#define OSGSHADERFX_MORPHGEOMETRY_H 1
+
+#include <osgShaderFX/Export.h>
+
+#include <osg/Geometry>
+#include <osg/TextureBuffer>
+#include <osg/Uniform>
+
+#include <OpenThreads/Mutex>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace osgShaderFX {
+
+/** An osg::Geometry whose vertices move on the GPU from their own positions
+ * towards up to 32 target shapes: p = p0 + sum_i w_i d_i, normals likewise
+ * (renormalised). Targets are stored as displacements d_i (absolute targets
+ * are converted on the way in), in texture buffers read by gl_VertexID, so
+ * every primitive type, indexed or not, morphs as it is: 12 bytes per vertex
+ * per target for positions, 12 more with normals.
+ *
+ * Weights are set (then the effect does no per-frame work at all) or driven
+ * by the simulation time: t = fract(time / period), computed in double on the
+ * CPU, through a curve (the thesis's smoothstep there and back by default);
+ * in SEQUENCE mode the curve walks through the targets in order.
+ *
+ * How it differs from osgAnimation::MorphGeometry: that class's hardware path
+ * loads a morphing.vert nobody ships, substitutes only the first
+ * MAX_MORPHWEIGHT, crashes in init() unless sources are set, refuses meshes
+ * without normals and never updates the bounding box; its software path
+ * rewrites every vertex on the CPU each frame. Here nothing is rewritten per
+ * frame (one weight uniform array changes), meshes without normals just skip
+ * normal morphing, and the bounding box covers every shape the weights can
+ * reach, so culling never pops and near/far never clips.
+ */
+class OSGSHADERFX_EXPORT MorphGeometry : public osg::Geometry
+{
+public:
+    enum TargetType
+    {
+        RELATIVE = 0, ///< the arrays are displacements from the base (precise at large offsets)
+        ABSOLUTE = 1  ///< the arrays are positions (normals) of the target shape
+    };
+
+    enum WeightMode
+    {
+        STATIC = 0,      ///< the weights as set (default): no per-frame work
+        TIME_DRIVEN = 1, ///< every weight times curve(t)
+        SEQUENCE = 2     ///< curve(t) walks base -> target 0 -> target 1 -> ... in order
+    };
+
+    enum Curve
+    {
+        SMOOTH_THERE_AND_BACK = 0, ///< smoothstep(0, .5, t) - smoothstep(.5, 1, t) (the thesis)
+        LINEAR_THERE_AND_BACK = 1, ///< 1 - |2t - 1|
+        SMOOTH_ONE_WAY = 2,        ///< smoothstep(0, 1, t), then back to the start
+        LINEAR_ONE_WAY = 3         ///< t
+    };
+
+    MorphGeometry();
+    /// A morph of a copy of `geometry`'s arrays and primitive sets.
+    explicit MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
+    MorphGeometry(const MorphGeometry& copy, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
+
+    // META_Node without accept(), which this class provides itself.
+    osg::Object* cloneType() const override { return new MorphGeometry(); }
+    osg::Object* clone(const osg::CopyOp& copyop) const override { return new MorphGeometry(*this, copyop); }
+    bool isSameKindAs(const osg::Object* obj) const override { return dynamic_cast<const MorphGeometry*>(obj) != 0; }
+    const char* libraryName() const override { return "osgShaderFX"; }
+    const char* className() const override { return "MorphGeometry"; }
+    void accept(osg::NodeVisitor& nv) override;
+
+    /// The most targets at once.
+    static unsigned int getMaxNumTargets() { return 32; }
+
+    /// Adds a target; returns its index, or -1 (with a message naming it) when
+    /// it is rejected: wrong vertex count, non-finite values, no base vertices,
+    /// too many targets. `normals` may be null; weight starts at `weight`.
+    int addTarget(const osg::Vec3Array* positions, const osg::Vec3Array* normals = nullptr,
+                  TargetType type = ABSOLUTE, float weight = 0.0f, const std::string& name = std::string());
+    void removeTargets();
+    unsigned int getNumTargets() const { return static_cast<unsigned int>(_targets.size()); }
+    const std::string& getTargetName(unsigned int i) const { return _targets.at(i).name; }
+    /// Displacements d_i (and normal displacements, or null) as stored.
+    const osg::Vec3Array* getTargetDisplacements(unsigned int i) const { return _targets.at(i).displacements.get(); }
+    const osg::Vec3Array* getTargetNormalDisplacements(unsigned int i) const
+    {
+        return _targets.at(i).normalDisplacements.get();
+    }
+
+    /// Weight of target i; NaN is rejected with a message, values outside
+    /// [0,1] are clamped unless setAllowWeightsOutsideUnitRange(true).
+    void setWeight(unsigned int i, float weight);
+    float getWeight(unsigned int i) const { return i < _targets.size() ? _targets[i].weight : 0.0f; }
+
+    /// Let weights leave [0,1] (extrapolation); default false.
+    void setAllowWeightsOutsideUnitRange(bool allow);
+    bool getAllowWeightsOutsideUnitRange() const { return _allowOutside; }
+
+    /// Default STATIC.
+    void setWeightMode(WeightMode mode);
+    WeightMode getWeightMode() const { return _weightMode; }
+    /// Default SMOOTH_THERE_AND_BACK.
+    void setCurve(Curve curve);
+    Curve getCurve() const { return _curve; }
+    /// Seconds of one cycle of the curve, > 0; default 4.
+    void setPeriod(double seconds);
+    double getPeriod() const { return _period; }
+
+    /// Blend normals too when targets have them; default true.
+    void setMorphNormals(bool morph);
+    bool getMorphNormals() const { return _morphNormals; }
+
+    /// curve(fract(time / period)) in double, wrapped before anything is
+    /// rounded to float: the same at t = 1e7 s as at t = 1 s.
+    double curveValue(double simulationTime) const;
+    /// The weights the GPU uses at `simulationTime` (what the mode and curve give).
+    std::vector<float> effectiveWeights(double simulationTime) const;
+
+    /// CPU blend of vertex `v` at the given weights (the reference of what the shader does).
+    osg::Vec3 blendedPosition(unsigned int v, const std::vector<float>& weights) const;
+
+    /// The box every reachable shape stays inside (see the class doc).
+    osg::BoundingBox computeBoundingBox() const override;
+
+    void resizeGLObjectBuffers(unsigned int maxSize) override;
+    void releaseGLObjects(osg::State* state = nullptr) const override;
+
+    /// Sets the MorphGeometry program, uniforms and defines; rebuilt from the
+    /// properties first if they changed. For inspection.
+    const osg::StateSet* getMorphStateSet();
+
+protected:
+    ~MorphGeometry() override;
+
+    struct Target
+    {
+        std::string name;
+        osg::ref_ptr<osg::Vec3Array> displacements;
+        osg::ref_ptr<osg::Vec3Array> normalDisplacements;
+        float weight = 0.0f;
+    };
+
+    float acceptWeight(unsigned int i, float weight) const;
+    void rebuild();
+    void updateWeightUniform(const std::vector<float>& weights);
+    void updateTraversalNeed();
+
+    std::vector<Target> _targets;
+    bool _allowOutside = false;
+    WeightMode _weightMode = STATIC;
+    Curve _curve = SMOOTH_THERE_AND_BACK;
+    double _period = 4.0;
+    bool _morphNormals = true;
+
+    // Derived, rebuilt from the above; never serialized.
+    OpenThreads::Mutex _mutex;
+    bool _dirty = true;
+    bool _needsUpdate = false;
+    osg::ref_ptr<osg::StateSet> _state;
+    osg::ref_ptr<osg::Uniform> _weights;
+    osg::ref_ptr<osg::TextureBuffer> _positionBuffer, _normalBuffer;
+};
+
+/// What MorphGeometry's target builder did.
+struct MorphTargetReport
+{
+    unsigned int vertices = 0;
+    unsigned int misses = 0;       ///< rays that hit nothing: the closest surface point was taken
+    unsigned int multipleHits = 0; ///< rays that crossed the surface more than once: the nearest was taken
+    double seconds = 0.0;
+};
+
+/// The thesis's target builder: from `center`, casts a ray through every
+/// vertex of `source` and takes the nearest hit on `target`'s surface
+/// (osgUtil::IntersectionVisitor, KdTrees built as needed); a ray that misses
+/// takes the closest point of the surface instead. Writes the target's
+/// positions and its interpolated normals at those points (in source
+/// coordinates: `target` is taken as is, without the source's transforms).
+/// `progress(done, total)` is called now and then; returning false stops the
+/// build (the result is then empty). Returns false, with a message, when the
+/// target has no triangles or the source no vertices.
+OSGSHADERFX_EXPORT bool projectOntoTarget(const osg::Geometry& source, osg::Node& target, const osg::Vec3& center,
+                                          osg::Vec3Array& positions, osg::Vec3Array& normals,
+                                          MorphTargetReport* report = nullptr,
+                                          const std::function<bool(unsigned int, unsigned int)>& progress = nullptr);
+
+} // namespace osgShaderFX
+
+#endif
