@@ -45,11 +45,13 @@ target_link_libraries(osgShaderFXRenderSupport PUBLIC osgShaderFXExamples osgSha
 
 add_executable(osgShaderFXUnitTests
     unit/AnisotropicEffectTest.cpp
+    unit/MorphGeometryTest.cpp
     unit/ImageCompareTest.cpp
     unit/SerializerPluginTest.cpp
     unit/ShaderLoaderTest.cpp
     unit/VersionTest.cpp)
-target_link_libraries(osgShaderFXUnitTests PRIVATE osgShaderFXTestSupport)
+# The example scenes give the unit tests their meshes (no GL context is made).
+target_link_libraries(osgShaderFXUnitTests PRIVATE osgShaderFXExamples osgShaderFXTestSupport)
 target_compile_definitions(osgShaderFXUnitTests PRIVATE OSGSHADERFX_TEST_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(osgShaderFXUnitTests osgdb_serializers_osgshaderfx)
 catch_discover_tests(osgShaderFXUnitTests

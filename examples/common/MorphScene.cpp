@@ -58,7 +58,7 @@ osg::ref_ptr<MorphGeometry> createProjectedMorph(const osg::Geometry& source, os
 
 osg::ref_ptr<osg::Node> createMorphScene()
 {
-    osg::ref_ptr<osg::Geometry> sphere = createSphereGeometry(osg::Vec3(), 1.0f, 64, 32);
+    osg::ref_ptr<osg::Geometry> sphere = createSphereGeometry(osg::Vec3(), 1.0f, 48, 24);
     sphere->setName("sphere-to-box");
     osg::ref_ptr<osg::Geode> box = new osg::Geode;
     box->addDrawable(createBoxGeometry(1.0f).get());

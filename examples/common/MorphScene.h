@@ -21,7 +21,7 @@ osg::ref_ptr<osg::Geometry> createBoxGeometry(float halfSize);
 /// time-driven there and back over `period` seconds.
 osg::ref_ptr<MorphGeometry> createProjectedMorph(const osg::Geometry& source, osg::Node& target, double period = 4.0);
 
-/// The example: a unit sphere (64 x 32) morphing into a box of side 2 and back, every 4 s.
+/// The example: a unit sphere (48 x 24) morphing into a box of side 2 and back, every 4 s.
 osg::ref_ptr<osg::Node> createMorphScene();
 
 } // namespace examples

@@ -80,8 +80,8 @@ public:
     /// Adds a target; returns its index, or -1 (with a message naming it) when
     /// it is rejected: wrong vertex count, non-finite values, no base vertices,
     /// too many targets. `normals` may be null; weight starts at `weight`.
-    int addTarget(const osg::Vec3Array* positions, const osg::Vec3Array* normals = nullptr,
-                  TargetType type = ABSOLUTE, float weight = 0.0f, const std::string& name = std::string());
+    int addTarget(const osg::Vec3Array* positions, const osg::Vec3Array* normals = nullptr, TargetType type = ABSOLUTE,
+                  float weight = 0.0f, const std::string& name = std::string());
     void removeTargets();
     unsigned int getNumTargets() const { return static_cast<unsigned int>(_targets.size()); }
     const std::string& getTargetName(unsigned int i) const { return _targets.at(i).name; }

@@ -93,7 +93,8 @@ int MorphGeometry::addTarget(const osg::Vec3Array* positions, const osg::Vec3Arr
     const bool perVertexNormals = baseNormals && baseNormals->size() == base->size();
     if (normals && !perVertexNormals)
     {
-        OSG_NOTICE << what << ": the geometry has no per-vertex normals; the target's normals are not used" << std::endl;
+        OSG_NOTICE << what << ": the geometry has no per-vertex normals; the target's normals are not used"
+                   << std::endl;
         normals = nullptr;
     }
     if (normals && normals->size() != base->size())
@@ -205,8 +206,8 @@ void MorphGeometry::setPeriod(double seconds)
 {
     if (!std::isfinite(seconds) || seconds <= 0.0)
     {
-        OSG_WARN << "osgShaderFX::MorphGeometry: Period " << seconds << " must be a positive number of seconds; keeping "
-                 << _period << std::endl;
+        OSG_WARN << "osgShaderFX::MorphGeometry: Period " << seconds
+                 << " must be a positive number of seconds; keeping " << _period << std::endl;
         return;
     }
     _period = seconds;
@@ -225,11 +226,15 @@ double MorphGeometry::curveValue(double simulationTime) const
     const double t = cycles - std::floor(cycles);
     switch (_curve)
     {
-    case LINEAR_THERE_AND_BACK: return 1.0 - std::fabs(2.0 * t - 1.0);
-    case SMOOTH_ONE_WAY: return smoothstep(0.0, 1.0, t);
-    case LINEAR_ONE_WAY: return t;
+    case LINEAR_THERE_AND_BACK:
+        return 1.0 - std::fabs(2.0 * t - 1.0);
+    case SMOOTH_ONE_WAY:
+        return smoothstep(0.0, 1.0, t);
+    case LINEAR_ONE_WAY:
+        return t;
     case SMOOTH_THERE_AND_BACK:
-    default: return smoothstep(0.0, 0.5, t) - smoothstep(0.5, 1.0, t);
+    default:
+        return smoothstep(0.0, 0.5, t) - smoothstep(0.5, 1.0, t);
     }
 }
 

@@ -89,9 +89,10 @@ osg::Vec3 hitNormal(const osgUtil::LineSegmentIntersector::Intersection& hit)
 {
     osg::Vec3 n = hit.getWorldIntersectNormal();
     const osg::Geometry* geometry = hit.drawable.valid() ? hit.drawable->asGeometry() : nullptr;
-    const osg::Vec3Array* normals = geometry ? dynamic_cast<const osg::Vec3Array*>(geometry->getNormalArray()) : nullptr;
-    if (normals && normals->getBinding() == osg::Array::BIND_PER_VERTEX && hit.indexList.size() == hit.ratioList.size() &&
-        !hit.indexList.empty())
+    const osg::Vec3Array* normals =
+        geometry ? dynamic_cast<const osg::Vec3Array*>(geometry->getNormalArray()) : nullptr;
+    if (normals && normals->getBinding() == osg::Array::BIND_PER_VERTEX &&
+        hit.indexList.size() == hit.ratioList.size() && !hit.indexList.empty())
     {
         osg::Vec3 local;
         for (std::size_t k = 0; k < hit.indexList.size(); ++k)

@@ -3,6 +3,7 @@
 add_library(osgdb_serializers_osgshaderfx MODULE
     AnisotropicEffect.cpp
     LibraryWrapper.cpp
+    MorphGeometry.cpp
     StrictValues.h)
 target_link_libraries(osgdb_serializers_osgshaderfx PRIVATE osgShaderFX::osgShaderFX)
 target_compile_options(osgdb_serializers_osgshaderfx PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

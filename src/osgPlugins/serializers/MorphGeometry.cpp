@@ -1,0 +1,173 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * .osgt/.osgb wrapper of osgShaderFX::MorphGeometry: the osg::Geometry's own
+ * arrays and primitive sets (base class), then the options and the targets
+ * as stored displacements, built once (by projectOntoTarget() or by hand)
+ * and never rebuilt at load. Targets are re-added through addTarget(), which
+ * drops one whose size or values are wrong with a message naming it.
+ */
+#include "StrictValues.h"
+
+#include <osgShaderFX/MorphGeometry.h>
+
+#include <osgDB/InputStream>
+#include <osgDB/ObjectWrapper>
+#include <osgDB/OutputStream>
+
+namespace {
+
+using Morph = osgShaderFX::MorphGeometry;
+using namespace osgShaderFX::serializers;
+
+const char* const kOwner = "MorphGeometry";
+
+osg::ref_ptr<Morph> defaults()
+{
+    return new Morph;
+}
+
+const std::vector<std::pair<const char*, Morph::WeightMode>> kModes = {
+    {"STATIC", Morph::STATIC}, {"TIME_DRIVEN", Morph::TIME_DRIVEN}, {"SEQUENCE", Morph::SEQUENCE}};
+const std::vector<std::pair<const char*, Morph::Curve>> kCurves = {
+    {"SMOOTH_THERE_AND_BACK", Morph::SMOOTH_THERE_AND_BACK},
+    {"LINEAR_THERE_AND_BACK", Morph::LINEAR_THERE_AND_BACK},
+    {"SMOOTH_ONE_WAY", Morph::SMOOTH_ONE_WAY},
+    {"LINEAR_ONE_WAY", Morph::LINEAR_ONE_WAY}};
+const std::vector<std::pair<const char*, bool>> kBools = {{"FALSE", false}, {"TRUE", true}};
+
+#define SFX_MORPH_ENUM(PROP, NAMES)                                                                                    \
+    bool check##PROP(const Morph& m)                                                                                   \
+    {                                                                                                                  \
+        return m.get##PROP() != defaults()->get##PROP();                                                               \
+    }                                                                                                                  \
+    bool read##PROP(osgDB::InputStream& is, Morph& m)                                                                  \
+    {                                                                                                                  \
+        auto value = m.get##PROP();                                                                                    \
+        if (readEnum(is, value, NAMES, kOwner, #PROP)) m.set##PROP(value);                                             \
+        return true;                                                                                                   \
+    }                                                                                                                  \
+    bool write##PROP(osgDB::OutputStream& os, const Morph& m)                                                          \
+    {                                                                                                                  \
+        writeEnum(os, m.get##PROP(), NAMES);                                                                           \
+        os << std::endl;                                                                                               \
+        return true;                                                                                                   \
+    }
+
+SFX_MORPH_ENUM(AllowWeightsOutsideUnitRange, kBools)
+SFX_MORPH_ENUM(WeightMode, kModes)
+SFX_MORPH_ENUM(Curve, kCurves)
+SFX_MORPH_ENUM(MorphNormals, kBools)
+
+bool checkPeriod(const Morph& m)
+{
+    return m.getPeriod() != defaults()->getPeriod();
+}
+
+bool readPeriod(osgDB::InputStream& is, Morph& m)
+{
+    double value = 0.0;
+    std::string token;
+    if (is.isBinary())
+        is >> value;
+    else if (!readNumber(is, value, false, token))
+    {
+        warnBadValue(kOwner, "Period", token, "keeping the default");
+        return true;
+    }
+    m.setPeriod(value);
+    return true;
+}
+
+bool writePeriod(osgDB::OutputStream& os, const Morph& m)
+{
+    os << m.getPeriod() << std::endl;
+    return true;
+}
+
+// Targets N { Target { Name "..." Weight w Displacements <array> Normals TRUE <array> | FALSE } ... }
+const unsigned int kMaxTargetsInFile = 1024;
+
+bool checkTargets(const Morph& m)
+{
+    return m.getNumTargets() > 0;
+}
+
+bool readTargets(osgDB::InputStream& is, Morph& m)
+{
+    unsigned int count = 0;
+    is >> count >> is.BEGIN_BRACKET;
+    if (count > kMaxTargetsInFile)
+    {
+        OSG_WARN << "osgShaderFX::" << kOwner << ": property Targets: " << count << " targets is absurd (at most "
+                 << Morph::getMaxNumTargets() << " are used); skipping them" << std::endl;
+        is.advanceToCurrentEndBracket();
+        return true;
+    }
+    m.removeTargets();
+    for (unsigned int i = 0; i < count; ++i)
+    {
+        std::string name;
+        float weight = 0.0f;
+        bool hasNormals = false;
+        is >> is.PROPERTY("Target") >> is.BEGIN_BRACKET;
+        is >> is.PROPERTY("Name");
+        is.readWrappedString(name);
+        is >> is.PROPERTY("Weight") >> weight;
+        is >> is.PROPERTY("Displacements");
+        osg::ref_ptr<osg::Array> displacements, normals;
+        is >> displacements;
+        is >> is.PROPERTY("Normals") >> hasNormals;
+        if (hasNormals) is >> normals;
+        is >> is.END_BRACKET;
+        const osg::Vec3Array* d = dynamic_cast<const osg::Vec3Array*>(displacements.get());
+        if (!d)
+        {
+            OSG_WARN << "osgShaderFX::" << kOwner << ": property Targets: target " << i << " '" << name
+                     << "' has no Vec3Array of displacements; dropped" << std::endl;
+            continue;
+        }
+        m.addTarget(d, dynamic_cast<const osg::Vec3Array*>(normals.get()), Morph::RELATIVE, weight, name);
+    }
+    is >> is.END_BRACKET;
+    return true;
+}
+
+bool writeTargets(osgDB::OutputStream& os, const Morph& m)
+{
+    os << m.getNumTargets() << os.BEGIN_BRACKET << std::endl;
+    for (unsigned int i = 0; i < m.getNumTargets(); ++i)
+    {
+        os << os.PROPERTY("Target") << os.BEGIN_BRACKET << std::endl;
+        os << os.PROPERTY("Name");
+        os.writeWrappedString(m.getTargetName(i));
+        os << std::endl;
+        os << os.PROPERTY("Weight") << m.getWeight(i) << std::endl;
+        os << os.PROPERTY("Displacements");
+        os << static_cast<const osg::Array*>(m.getTargetDisplacements(i));
+        const osg::Vec3Array* normals = m.getTargetNormalDisplacements(i);
+        os << os.PROPERTY("Normals") << (normals != nullptr);
+        if (normals)
+            os << static_cast<const osg::Array*>(normals);
+        else
+            os << std::endl;
+        os << os.END_BRACKET << std::endl;
+    }
+    os << os.END_BRACKET << std::endl;
+    return true;
+}
+
+} // namespace
+
+REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_MorphGeometry, new osgShaderFX::MorphGeometry,
+                               osgShaderFX::MorphGeometry,
+                               "osg::Object osg::Node osg::Drawable osg::Geometry osgShaderFX::MorphGeometry")
+{
+    // Version 0 of the osgShaderFX domain. The weight range comes before the
+    // targets, whose weights it clamps.
+    ADD_USER_SERIALIZER(AllowWeightsOutsideUnitRange);
+    ADD_USER_SERIALIZER(WeightMode);
+    ADD_USER_SERIALIZER(Curve);
+    ADD_USER_SERIALIZER(Period);
+    ADD_USER_SERIALIZER(MorphNormals);
+    ADD_USER_SERIALIZER(Targets);
+}

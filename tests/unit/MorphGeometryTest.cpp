@@ -1,0 +1,410 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
+#include "DiffuseSphere.h"
+#include "MorphScene.h"
+#include "NotifyCapture.h"
+
+#include <osgShaderFX/MorphGeometry.h>
+
+#include <catch2/catch.hpp>
+
+#include <osg/Geode>
+#include <osg/MatrixTransform>
+#include <osgDB/Registry>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+using osgShaderFX::MorphGeometry;
+using osgShaderFX::MorphTargetReport;
+using osgShaderFX::test::NotifyCapture;
+
+namespace {
+
+osg::ref_ptr<osg::Vec3Array> scaled(const osg::Vec3Array& a, float s, const osg::Vec3& offset = osg::Vec3())
+{
+    osg::ref_ptr<osg::Vec3Array> out = new osg::Vec3Array;
+    for (const osg::Vec3& v : a) out->push_back(v * s + offset);
+    return out;
+}
+
+osg::ref_ptr<MorphGeometry> sphereMorph(unsigned int segments = 16)
+{
+    return new MorphGeometry(*osgShaderFX::examples::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2),
+                             osg::CopyOp::DEEP_COPY_ARRAYS);
+}
+
+const osg::Vec3Array& vertices(const osg::Geometry& g)
+{
+    return *static_cast<const osg::Vec3Array*>(g.getVertexArray());
+}
+
+double smoothstep(double e0, double e1, double x)
+{
+    const double t = std::min(std::max((x - e0) / (e1 - e0), 0.0), 1.0);
+    return t * t * (3 - 2 * t);
+}
+
+std::string write(const osg::Node& node, const std::string& fileType)
+{
+    osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
+    std::stringstream out;
+    osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
+    options->setPluginStringData("fileType", fileType);
+    REQUIRE(rw->writeNode(node, out, options.get()).success());
+    return out.str();
+}
+
+osg::ref_ptr<osg::Node> read(const std::string& data, const std::string& fileType)
+{
+    osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
+    std::stringstream in(data);
+    osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
+    options->setPluginStringData("fileType", fileType);
+    return rw->readNode(in, options.get()).getNode();
+}
+
+} // namespace
+
+TEST_CASE("absolute targets are stored as displacements and blend as p0 + sum w d", "[MorphGeometry]")
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    const osg::Vec3Array& base = vertices(*m);
+    REQUIRE(m->addTarget(scaled(base, 2.0f).get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f, "double") == 0);
+    REQUIRE(m->addTarget(scaled(base, 0.0f, osg::Vec3(0, 0, 1)).get(), nullptr, MorphGeometry::RELATIVE, 0.0f, "up") ==
+            1);
+    CHECK((*m->getTargetDisplacements(0))[5] == base[5]);
+    CHECK((*m->getTargetDisplacements(1))[5] == osg::Vec3(0, 0, 1));
+    for (unsigned int v : {0u, 5u, 77u})
+    {
+        const osg::Vec3 p = m->blendedPosition(v, {0.5f, 0.25f});
+        const osg::Vec3 expected = base[v] * 1.5f + osg::Vec3(0, 0, 0.25f);
+        CHECK((p - expected).length() < 1e-6f);
+    }
+}
+
+TEST_CASE("bad targets are refused with a message naming them", "[MorphGeometry]")
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    const osg::Vec3Array& base = vertices(*m);
+    NotifyCapture capture;
+    osg::ref_ptr<osg::Vec3Array> shortArray = new osg::Vec3Array(3);
+    CHECK(m->addTarget(shortArray.get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f, "short") == -1);
+    CHECK(capture.contains("target 0 'short' ignored: 3 positions for"));
+    osg::ref_ptr<osg::Vec3Array> nan = scaled(base, 1.0f);
+    (*nan)[4].y() = std::numeric_limits<float>::quiet_NaN();
+    CHECK(m->addTarget(nan.get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f, "nan") == -1);
+    CHECK(capture.contains("'nan' ignored: it has NaN or infinite coordinates"));
+    osg::ref_ptr<osg::Vec3Array> inf = scaled(base, 1.0f);
+    (*inf)[0].x() = std::numeric_limits<float>::infinity();
+    CHECK(m->addTarget(inf.get()) == -1);
+    CHECK(m->addTarget(nullptr) == -1);
+    CHECK(m->getNumTargets() == 0);
+
+    osg::ref_ptr<MorphGeometry> empty = new MorphGeometry;
+    CHECK(empty->addTarget(shortArray.get()) == -1);
+    CHECK(capture.contains("no Vec3Array vertices to morph"));
+
+    for (unsigned int i = 0; i < MorphGeometry::getMaxNumTargets(); ++i)
+        REQUIRE(m->addTarget(scaled(base, 1.0f).get()) >= 0);
+    CHECK(m->addTarget(scaled(base, 1.0f).get()) == -1);
+    CHECK(capture.contains("at most 32 targets"));
+
+    SECTION("normals of the wrong size are dropped, the target kept")
+    {
+        osg::ref_ptr<MorphGeometry> n = sphereMorph();
+        osg::ref_ptr<osg::Vec3Array> fewNormals = new osg::Vec3Array(2);
+        CHECK(n->addTarget(scaled(vertices(*n), 2.0f).get(), fewNormals.get()) == 0);
+        CHECK(n->getTargetNormalDisplacements(0) == nullptr);
+    }
+}
+
+TEST_CASE("weights: NaN rejected, clamped to [0,1] unless allowed", "[MorphGeometry]")
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    m->addTarget(scaled(vertices(*m), 2.0f).get(), nullptr, MorphGeometry::ABSOLUTE, 0.5f);
+    NotifyCapture capture;
+    m->setWeight(0, std::numeric_limits<float>::quiet_NaN());
+    CHECK(m->getWeight(0) == 0.5f);
+    CHECK(capture.contains("rejected"));
+    m->setWeight(0, 2.0f);
+    CHECK(m->getWeight(0) == 1.0f);
+    m->setWeight(0, -1.0f);
+    CHECK(m->getWeight(0) == 0.0f);
+    m->setAllowWeightsOutsideUnitRange(true);
+    m->setWeight(0, 2.0f);
+    CHECK(m->getWeight(0) == 2.0f);
+    m->setWeight(0, -1.0f);
+    CHECK(m->getWeight(0) == -1.0f);
+}
+
+TEST_CASE("the time curves, wrapped in double", "[MorphGeometry]")
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    m->setPeriod(4.0);
+    const double knees[] = {0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0};
+    for (double t : knees)
+    {
+        const double phase = std::fmod(t / 4.0, 1.0);
+        m->setCurve(MorphGeometry::SMOOTH_THERE_AND_BACK);
+        CHECK(m->curveValue(t) == Approx(smoothstep(0, 0.5, phase) - smoothstep(0.5, 1, phase)).margin(1e-12));
+        m->setCurve(MorphGeometry::LINEAR_THERE_AND_BACK);
+        CHECK(m->curveValue(t) == Approx(1 - std::fabs(2 * phase - 1)).margin(1e-12));
+        m->setCurve(MorphGeometry::SMOOTH_ONE_WAY);
+        CHECK(m->curveValue(t) == Approx(smoothstep(0, 1, phase)).margin(1e-12));
+        m->setCurve(MorphGeometry::LINEAR_ONE_WAY);
+        CHECK(m->curveValue(t) == Approx(phase).margin(1e-12));
+    }
+    m->setCurve(MorphGeometry::SMOOTH_THERE_AND_BACK);
+    CHECK(m->curveValue(2.0) == Approx(1.0)); // the peak at half the period
+    CHECK(m->curveValue(1.0) == Approx(0.5)); // the knee
+    for (double late : {1e5, 1e7})
+        for (double t : {0.3, 1.0, 2.7}) CHECK(std::fabs(m->curveValue(late + t) - m->curveValue(t)) < 1e-8);
+
+    NotifyCapture capture;
+    m->setPeriod(0.0);
+    m->setPeriod(std::numeric_limits<double>::quiet_NaN());
+    CHECK(m->getPeriod() == 4.0);
+    CHECK(capture.contains("Period"));
+}
+
+TEST_CASE("time-driven and sequence weights", "[MorphGeometry]")
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    for (int i = 0; i < 3; ++i)
+        m->addTarget(scaled(vertices(*m), 1.0f + i).get(), nullptr, MorphGeometry::ABSOLUTE, 0.8f);
+    m->setWeightMode(MorphGeometry::TIME_DRIVEN);
+    m->setPeriod(2.0);
+    std::vector<float> w = m->effectiveWeights(0.5); // the knee: curve 0.5
+    CHECK(w[0] == Approx(0.4));
+    CHECK(w[2] == Approx(0.4));
+
+    m->setWeightMode(MorphGeometry::SEQUENCE);
+    m->setCurve(MorphGeometry::LINEAR_ONE_WAY);
+    w = m->effectiveWeights(2.0 * 0.5); // u = 1.5: halfway from target 0 to target 1
+    CHECK(w[0] == Approx(0.5));
+    CHECK(w[1] == Approx(0.5));
+    CHECK(w[2] == 0.0f);
+    w = m->effectiveWeights(2.0 * 0.1); // u = 0.3: base towards target 0
+    CHECK(w[0] == Approx(0.3));
+    CHECK(w[1] == 0.0f);
+}
+
+TEST_CASE("a static morph does no per-frame work; a driven one asks for update traversal", "[MorphGeometry]")
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    m->addTarget(scaled(vertices(*m), 2.0f).get(), nullptr, MorphGeometry::ABSOLUTE, 0.3f);
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(m.get());
+    CHECK(m->getUpdateCallback() == nullptr);
+    CHECK(geode->getNumChildrenRequiringUpdateTraversal() == 0);
+    CHECK(m->getMorphStateSet()->getDataVariance() != osg::Object::DYNAMIC);
+    m->setWeightMode(MorphGeometry::TIME_DRIVEN);
+    CHECK(geode->getNumChildrenRequiringUpdateTraversal() == 1);
+    CHECK(m->getMorphStateSet()->getDataVariance() == osg::Object::DYNAMIC);
+    CHECK(m->getUpdateCallback() == nullptr);
+    m->setWeightMode(MorphGeometry::STATIC);
+    CHECK(geode->getNumChildrenRequiringUpdateTraversal() == 0);
+}
+
+TEST_CASE("defines: target count, normal morphing only with normals", "[MorphGeometry]")
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    const osg::Vec3Array& base = vertices(*m);
+    m->addTarget(scaled(base, 2.0f).get());
+    m->addTarget(scaled(base, 3.0f).get());
+    const osg::StateSet* ss = m->getMorphStateSet();
+    CHECK(ss->getDefinePair("SFX_MORPH_TARGETS")->first == "2");
+    CHECK(ss->getDefinePair("SFX_MORPH_NORMALS") == nullptr);
+    CHECK(ss->getDefinePair("SFX_MORPH_VERTEX_COLORS") == nullptr);
+    m->addTarget(scaled(base, 3.0f).get(), scaled(base, -1.0f).get());
+    CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_NORMALS") != nullptr);
+    m->setMorphNormals(false);
+    CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_NORMALS") == nullptr);
+    // The geometry's own texture units stay free.
+    const osg::StateSet::TextureAttributeList& units = m->getMorphStateSet()->getTextureAttributeList();
+    for (unsigned int u = 0; u < units.size() && u < 6; ++u) CHECK(units[u].empty());
+}
+
+TEST_CASE("the bounding box covers every reachable shape", "[MorphGeometry]")
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    const osg::Vec3Array& base = vertices(*m);
+    m->addTarget(scaled(base, 1.0f, osg::Vec3(5, 0, 0)).get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f);
+    m->addTarget(scaled(base, 3.0f).get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f);
+    const osg::BoundingBox box = m->getBoundingBox();
+    // Union of base [-1,1]^3, the moved copy [4,6]x[-1,1]^2, the 3x copy [-3,3]^3, and their sums:
+    // the per-axis sum of extremes: x up to 1 + 5 + 2 = 8, down to -1 - 2 = -3.
+    CHECK(box.xMax() >= 8.0f - 1e-4f);
+    CHECK(box.xMin() <= -3.0f + 1e-4f);
+    CHECK(box.zMax() >= 3.0f - 1e-4f);
+    CHECK(box.xMax() <= 8.0f + 1e-3f); // and not much more
+
+    m->setAllowWeightsOutsideUnitRange(true);
+    m->setWeight(0, -2.0f);
+    CHECK(m->getBoundingBox().xMin() <= -1.0f - 10.0f + 1e-3f - 2.0f);
+}
+
+TEST_CASE("meshes as they come: strips, fans, no normals, colours and texcoords kept", "[MorphGeometry]")
+{
+    osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
+    osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
+    for (int i = 0; i < 6; ++i) v->push_back(osg::Vec3(float(i % 3), float(i / 3), 0));
+    g->setVertexArray(v.get());
+    g->setColorArray(new osg::Vec4Array(6), osg::Array::BIND_PER_VERTEX);
+    g->setTexCoordArray(0, new osg::Vec2Array(6), osg::Array::BIND_PER_VERTEX);
+    g->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLE_STRIP, 0, 6));
+    g->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLE_FAN, 0, 4));
+    osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*g);
+    CHECK(m->getColorArray() != nullptr);
+    CHECK(m->getTexCoordArray(0) != nullptr);
+    CHECK(m->getNumPrimitiveSets() == 2);
+    NotifyCapture capture;
+    osg::setNotifyLevel(osg::NOTICE);
+    CHECK(m->addTarget(scaled(*v, 2.0f).get(), scaled(*v, 1.0f).get()) == 0);
+    osg::setNotifyLevel(osg::WARN);
+    CHECK(m->getTargetNormalDisplacements(0) == nullptr); // no normals to morph: ignored, no crash
+    CHECK(capture.contains("no per-vertex normals"));
+    CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_VERTEX_COLORS") != nullptr);
+}
+
+TEST_CASE("the builder projects a unit sphere onto a cube of side 2 at known points", "[MorphGeometry][builder]")
+{
+    osg::ref_ptr<osg::Geometry> sphere = osgShaderFX::examples::createSphereGeometry(osg::Vec3(), 1.0f, 24, 12);
+    osg::ref_ptr<osg::Geode> cube = new osg::Geode;
+    cube->addDrawable(osgShaderFX::examples::createBoxGeometry(1.0f).get());
+    osg::ref_ptr<osg::Vec3Array> positions = new osg::Vec3Array, normals = new osg::Vec3Array;
+    MorphTargetReport report;
+    unsigned int calls = 0;
+    REQUIRE(osgShaderFX::projectOntoTarget(*sphere, *cube, osg::Vec3(), *positions, *normals, &report,
+                                           [&](unsigned int, unsigned int) { return ++calls > 0; }));
+    CHECK(calls >= 1);
+    CHECK(report.vertices == vertices(*sphere).size());
+    CHECK(report.misses == 0);
+    CHECK(report.multipleHits == 0);
+    for (std::size_t i = 0; i < positions->size(); ++i)
+    {
+        const osg::Vec3 d = vertices(*sphere)[i];
+        // From the centre, direction d meets the cube at d / max|d_i|; the normal is that face's axis.
+        const float m = std::max({std::fabs(d.x()), std::fabs(d.y()), std::fabs(d.z())});
+        INFO("vertex " << i);
+        CHECK(((*positions)[i] - d / m).length() < 1e-4f);
+        int axis = 0;
+        for (int c = 1; c < 3; ++c)
+            if (std::fabs(d[c]) > std::fabs(d[axis])) axis = c;
+        float second = 0.0f;
+        for (int c = 0; c < 3; ++c)
+            if (c != axis) second = std::max(second, std::fabs(d[c]));
+        if (std::fabs(d[axis]) - second > 1e-3f) // not on an edge: one face, one normal
+        {
+            osg::Vec3 n;
+            n[axis] = d[axis] > 0 ? 1.0f : -1.0f;
+            CHECK(((*normals)[i] - n).length() < 1e-4f);
+        }
+    }
+}
+
+TEST_CASE("the builder reports misses and multiple hits, and refuses empty targets", "[MorphGeometry][builder]")
+{
+    osg::ref_ptr<osg::Geometry> sphere = osgShaderFX::examples::createSphereGeometry(osg::Vec3(), 1.0f, 16, 8);
+    osg::ref_ptr<osg::Vec3Array> positions = new osg::Vec3Array, normals = new osg::Vec3Array;
+    MorphTargetReport report;
+
+    SECTION("a small box off to the side: most rays miss and take the closest surface point")
+    {
+        osg::ref_ptr<osg::MatrixTransform> away = new osg::MatrixTransform(osg::Matrix::translate(5, 5, 5));
+        osg::ref_ptr<osg::Geode> box = new osg::Geode;
+        box->addDrawable(osgShaderFX::examples::createBoxGeometry(0.5f).get());
+        away->addChild(box.get());
+        REQUIRE(osgShaderFX::projectOntoTarget(*sphere, *away, osg::Vec3(), *positions, *normals, &report));
+        CHECK(report.misses > report.vertices / 2);
+        for (const osg::Vec3& p : *positions)
+        {
+            CHECK(p.x() >= 4.5f - 1e-4f);
+            CHECK(p.x() <= 5.5f + 1e-4f);
+        }
+    }
+    SECTION("a centre outside the cube: rays cross it twice; the nearest hit is kept")
+    {
+        osg::ref_ptr<osg::Geode> cube = new osg::Geode;
+        cube->addDrawable(osgShaderFX::examples::createBoxGeometry(2.0f).get());
+        REQUIRE(osgShaderFX::projectOntoTarget(*sphere, *cube, osg::Vec3(-5, 0, 0), *positions, *normals, &report));
+        CHECK(report.multipleHits > 0);
+        // Every ray from (-5,0,0) through the unit sphere enters by the face x = -2 first.
+        for (const osg::Vec3& p : *positions) CHECK(std::fabs(p.x() + 2.0f) < 1e-4f);
+    }
+    SECTION("an empty or zero-area target")
+    {
+        NotifyCapture capture;
+        osg::ref_ptr<osg::Geode> empty = new osg::Geode;
+        CHECK_FALSE(osgShaderFX::projectOntoTarget(*sphere, *empty, osg::Vec3(), *positions, *normals, &report));
+        osg::ref_ptr<osg::Geometry> flat = new osg::Geometry;
+        osg::ref_ptr<osg::Vec3Array> line = new osg::Vec3Array;
+        for (int i = 0; i < 3; ++i) line->push_back(osg::Vec3(float(i), 0, 0));
+        flat->setVertexArray(line.get());
+        flat->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, 3));
+        empty->addDrawable(flat.get());
+        CHECK_FALSE(osgShaderFX::projectOntoTarget(*sphere, *empty, osg::Vec3(), *positions, *normals, &report));
+        CHECK(capture.contains("no triangles of non-zero area"));
+        CHECK(positions->empty());
+    }
+}
+
+TEST_CASE("every MorphGeometry property and target survives .osgt and .osgb", "[MorphGeometry][serializer]")
+{
+    const std::string fileType = GENERATE(std::string("Ascii"), std::string("Binary"));
+    INFO(fileType);
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    const osg::Vec3Array& base = vertices(*m);
+    m->setAllowWeightsOutsideUnitRange(true);
+    m->addTarget(scaled(base, 2.0f).get(), scaled(base, -1.0f).get(), MorphGeometry::ABSOLUTE, 1.5f, "big \"one\"");
+    m->addTarget(scaled(base, 0.0f, osg::Vec3(0, 1, 0)).get(), nullptr, MorphGeometry::RELATIVE, -0.5f, "");
+    m->setWeightMode(MorphGeometry::SEQUENCE);
+    m->setCurve(MorphGeometry::LINEAR_ONE_WAY);
+    m->setPeriod(7.25);
+    m->setMorphNormals(false);
+    osg::ref_ptr<osg::Node> node = read(write(*m, fileType), fileType);
+    auto* back = dynamic_cast<MorphGeometry*>(node.get());
+    REQUIRE(back != nullptr);
+    CHECK(back->getAllowWeightsOutsideUnitRange());
+    CHECK(back->getWeightMode() == MorphGeometry::SEQUENCE);
+    CHECK(back->getCurve() == MorphGeometry::LINEAR_ONE_WAY);
+    CHECK(back->getPeriod() == 7.25);
+    CHECK_FALSE(back->getMorphNormals());
+    REQUIRE(back->getNumTargets() == 2);
+    CHECK(back->getTargetName(0) == "big \"one\"");
+    CHECK(back->getWeight(0) == 1.5f);
+    CHECK(back->getWeight(1) == -0.5f);
+    // Binary is exact; .osgt writes floats with OSG's 7 significant digits.
+    const osg::Vec3Array &a = *back->getTargetDisplacements(0), &b = *m->getTargetDisplacements(0);
+    REQUIRE(a.size() == b.size());
+    float worst = 0.0f;
+    for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, (a[i] - b[i]).length());
+    CHECK(worst <= (fileType == "Binary" ? 0.0f : 1e-5f));
+    CHECK(back->getTargetNormalDisplacements(0) != nullptr);
+    CHECK(back->getTargetNormalDisplacements(1) == nullptr);
+    CHECK(vertices(*back).size() == base.size());
+}
+
+TEST_CASE("a target array of the wrong size in a file is dropped with a message", "[MorphGeometry][serializer]")
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph(8);
+    m->addTarget(scaled(vertices(*m), 2.0f).get(), nullptr, MorphGeometry::ABSOLUTE, 1.0f, "good");
+    std::string text = write(*m, "Ascii");
+    // Cut one vertex from the stored displacements: "vector N {" -> N-1 with a row removed.
+    const std::size_t at = text.find("Displacements");
+    REQUIRE(at != std::string::npos);
+    const std::size_t open = text.find("vector ", at);
+    REQUIRE(open != std::string::npos);
+    const std::size_t countStart = open + 7, countEnd = text.find(' ', countStart);
+    const int count = std::stoi(text.substr(countStart, countEnd - countStart));
+    text.replace(countStart, countEnd - countStart, std::to_string(count - 1));
+    const std::size_t firstRow = text.find('\n', countEnd) + 1;
+    text.erase(firstRow, text.find('\n', firstRow) + 1 - firstRow);
+    NotifyCapture capture;
+    osg::ref_ptr<osg::Node> node = read(text, "Ascii");
+    auto* back = dynamic_cast<MorphGeometry*>(node.get());
+    REQUIRE(back != nullptr);
+    CHECK(back->getNumTargets() == 0);
+    CHECK(capture.contains("'good' ignored"));
+}
