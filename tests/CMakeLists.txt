@@ -61,6 +61,7 @@ catch_discover_tests(osgShaderFXUnitTests
 add_executable(osgShaderFXRenderTests
     render/AnisotropicEffectRenderTest.cpp
     render/DiffuseSphereRenderTest.cpp
+    render/MorphGeometryRenderTest.cpp
     render/OffscreenRendererTest.cpp
     render/RenderToolTest.cpp)
 # osgShaderFXExamples brings the offscreen library, with OSMesa first on the link line.
