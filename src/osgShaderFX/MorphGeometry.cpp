@@ -16,6 +16,7 @@ namespace {
 
 const int kPositionUnit = 6;
 const int kNormalUnit = 7;
+const float kMaxCoordinate = 1e18f;
 
 bool finite(const osg::Vec3& v)
 {
@@ -84,11 +85,19 @@ int MorphGeometry::addTarget(const osg::Vec3Array* positions, const osg::Vec3Arr
         return -1;
     }
     for (const osg::Vec3& p : *positions)
+    {
         if (!finite(p))
         {
             OSG_WARN << what << " ignored: it has NaN or infinite coordinates" << std::endl;
             return -1;
         }
+        // Beyond this, squared lengths overflow float and bounds (so culling) break.
+        if (std::fabs(p.x()) > kMaxCoordinate || std::fabs(p.y()) > kMaxCoordinate || std::fabs(p.z()) > kMaxCoordinate)
+        {
+            OSG_WARN << what << " ignored: coordinates beyond " << kMaxCoordinate << std::endl;
+            return -1;
+        }
+    }
     const osg::Vec3Array* baseNormals = dynamic_cast<const osg::Vec3Array*>(getNormalArray());
     const bool perVertexNormals = baseNormals && baseNormals->size() == base->size();
     if (normals && !perVertexNormals)

@@ -229,3 +229,222 @@ TEST_CASE("the morph example matches its golden in both GL modes", "[render][Mor
     // The file stores floats with 7 digits: a rounding step at most.
     CHECK(test::compareImages(*fromFile, *compat, tight).passed);
 }
+
+namespace {
+
+struct StabilityCase
+{
+    const char* name;
+    std::function<osg::ref_ptr<MorphGeometry>()> build;
+    double time = 0.0;
+};
+
+osg::ref_ptr<osg::Vec3Array> transformed(const osg::Vec3Array& a, const std::function<osg::Vec3(const osg::Vec3&)>& f)
+{
+    osg::ref_ptr<osg::Vec3Array> out = new osg::Vec3Array;
+    for (const osg::Vec3& v : a) out->push_back(f(v));
+    return out;
+}
+
+osg::ref_ptr<MorphGeometry> sphereMorph(unsigned int segments = 16)
+{
+    return new MorphGeometry(*examples::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2),
+                             osg::CopyOp::DEEP_COPY_ARRAYS);
+}
+
+const osg::Vec3Array& baseOf(const MorphGeometry& m)
+{
+    return *static_cast<const osg::Vec3Array*>(m.getVertexArray());
+}
+
+osg::ref_ptr<MorphGeometry> withWeight(float weight, bool allowOutside)
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    m->setAllowWeightsOutsideUnitRange(allowOutside);
+    m->addTarget(transformed(baseOf(*m), [](const osg::Vec3& p) { return p * 2.0f; }).get(), nullptr,
+                 MorphGeometry::ABSOLUTE, weight);
+    return m;
+}
+
+osg::ref_ptr<MorphGeometry> timeDriven()
+{
+    osg::ref_ptr<MorphGeometry> m = withWeight(1.0f, false);
+    m->setWeightMode(MorphGeometry::TIME_DRIVEN);
+    return m;
+}
+
+std::vector<StabilityCase> stabilityCases()
+{
+    std::vector<StabilityCase> cases;
+    auto add = [&](const char* name, std::function<osg::ref_ptr<MorphGeometry>()> build, double time = 0.0) {
+        cases.push_back({name, build, time});
+    };
+    add("weight 0", [] { return withWeight(0.0f, false); });
+    add("weight 1", [] { return withWeight(1.0f, false); });
+    add("weight -1 clamped", [] { return withWeight(-1.0f, false); });
+    add("weight 2 clamped", [] { return withWeight(2.0f, false); });
+    add("weight -1 allowed", [] { return withWeight(-1.0f, true); });
+    add("weight 2 allowed", [] { return withWeight(2.0f, true); });
+    add("weight NaN rejected", [] {
+        osg::ref_ptr<MorphGeometry> m = withWeight(0.5f, false);
+        m->setWeight(0, std::numeric_limits<float>::quiet_NaN());
+        return m;
+    });
+    add("normals that cancel (n and -n at 0.5)", [] {
+        osg::ref_ptr<MorphGeometry> m = sphereMorph();
+        const osg::Vec3Array& normals = *static_cast<const osg::Vec3Array*>(m->getNormalArray());
+        m->addTarget(new osg::Vec3Array(baseOf(*m)), transformed(normals, [](const osg::Vec3& n) { return -n; }).get(),
+                     MorphGeometry::ABSOLUTE, 0.5f);
+        return m;
+    });
+    add("degenerate triangles (a target collapsing every vertex to one point)", [] {
+        osg::ref_ptr<MorphGeometry> m = sphereMorph();
+        m->addTarget(transformed(baseOf(*m), [](const osg::Vec3&) { return osg::Vec3(0.2f, 0, 0); }).get(), nullptr,
+                     MorphGeometry::ABSOLUTE, 1.0f);
+        return m;
+    });
+    add("time 0", timeDriven, 0.0);
+    add("time 1e5 s", timeDriven, 1e5 + 1.0);
+    add("time 1e7 s", timeDriven, 1e7 + 1.0);
+    add(
+        "time-driven weight 2 allowed",
+        [] {
+            osg::ref_ptr<MorphGeometry> m = withWeight(2.0f, true);
+            m->setWeightMode(MorphGeometry::TIME_DRIVEN);
+            return m;
+        },
+        2.0);
+    add("eight targets at once", [] {
+        osg::ref_ptr<MorphGeometry> m = sphereMorph();
+        for (int i = 0; i < 8; ++i)
+            m->addTarget(transformed(baseOf(*m), [i](const osg::Vec3& p) { return p * (0.1f * i); }).get(), nullptr,
+                         MorphGeometry::RELATIVE, 0.125f);
+        return m;
+    });
+    add("32 targets", [] {
+        osg::ref_ptr<MorphGeometry> m = sphereMorph();
+        for (unsigned int i = 0; i < MorphGeometry::getMaxNumTargets(); ++i)
+            m->addTarget(transformed(baseOf(*m), [](const osg::Vec3& p) { return p * 0.01f; }).get(), nullptr,
+                         MorphGeometry::RELATIVE, 1.0f);
+        return m;
+    });
+    add(
+        "sequence halfway",
+        [] {
+            osg::ref_ptr<MorphGeometry> m = withWeight(1.0f, false);
+            m->addTarget(new osg::Vec3Array(baseOf(*m)), nullptr, MorphGeometry::ABSOLUTE, 1.0f);
+            m->setWeightMode(MorphGeometry::SEQUENCE);
+            return m;
+        },
+        1.5);
+    add("no normals", [] {
+        osg::ref_ptr<osg::Geometry> g = examples::createSphereGeometry(osg::Vec3(), 1.0f, 16, 8);
+        g->setNormalArray(nullptr);
+        osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*g, osg::CopyOp::DEEP_COPY_ARRAYS);
+        m->addTarget(transformed(baseOf(*m), [](const osg::Vec3& p) { return p * 1.5f; }).get(),
+                     transformed(baseOf(*m), [](const osg::Vec3& p) { return p; }).get(), MorphGeometry::ABSOLUTE,
+                     1.0f);
+        return m;
+    });
+    add("triangle strip and fan, not indexed", [] {
+        osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
+        osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
+        for (int i = 0; i < 8; ++i) v->push_back(osg::Vec3(float(i % 4) - 1.5f, 0, float(i / 4) - 0.5f));
+        g->setVertexArray(v.get());
+        g->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLE_STRIP, 0, 4));
+        g->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLE_FAN, 4, 4));
+        osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*g, osg::CopyOp::DEEP_COPY_ARRAYS);
+        m->addTarget(transformed(*v, [](const osg::Vec3& p) { return p + osg::Vec3(0, 0, 0.5f); }).get(), nullptr,
+                     MorphGeometry::ABSOLUTE, 0.7f);
+        return m;
+    });
+    add("huge displacement (1e17, the largest accepted is 1e18)", [] {
+        osg::ref_ptr<MorphGeometry> m = sphereMorph();
+        m->addTarget(transformed(baseOf(*m), [](const osg::Vec3& p) { return p * 1e17f; }).get(), nullptr,
+                     MorphGeometry::RELATIVE, 1e-17f);
+        return m;
+    });
+    for (bool relative : {true, false})
+        add(relative ? "offset 1e6, relative small displacements" : "offset 1e6, absolute small displacements",
+            [relative] {
+                osg::ref_ptr<osg::Geometry> g = examples::createSphereGeometry(osg::Vec3(1e6f, 0, 0), 1.0f, 16, 8);
+                osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*g, osg::CopyOp::DEEP_COPY_ARRAYS);
+                auto d = [](const osg::Vec3& p) { return osg::Vec3(0.001f * float(p.y()), 0, 0); };
+                m->addTarget(relative ? transformed(baseOf(*m), d).get()
+                                      : transformed(baseOf(*m), [d](const osg::Vec3& p) { return p + d(p); }).get(),
+                             nullptr, relative ? MorphGeometry::RELATIVE : MorphGeometry::ABSOLUTE, 1.0f);
+                return m;
+            });
+    return cases;
+}
+
+} // namespace
+
+TEST_CASE("MorphGeometry stays finite on stiff and extreme inputs", "[render][MorphGeometry][RGBA32F]")
+{
+    const std::vector<StabilityCase> cases = stabilityCases();
+    REQUIRE(cases.size() >= 20);
+    for (const StabilityCase& c : cases)
+    {
+        INFO(c.name);
+        osg::ref_ptr<MorphGeometry> m = c.build();
+        REQUIRE(m.valid());
+        // Shaded, framed from the bound: every texel finite.
+        osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+        geode->addDrawable(m.get());
+        offscreen::RenderSettings settings;
+        settings.width = settings.height = 48;
+        settings.pixelFormat = PixelFormat::RGBA32F;
+        settings.time = c.time;
+        offscreen::OffscreenRenderer renderer;
+        osg::ref_ptr<osg::Image> image = renderer.render(geode.get(), settings);
+        REQUIRE(image.valid());
+        const test::NonFiniteScan scan = test::scanNonFinite(*image);
+        INFO("first non-finite texel (" << scan.firstX << ", " << scan.firstY << ")");
+        CHECK(scan.clean());
+        CHECK(std::isfinite(m->getBoundingBox().radius()));
+
+        // And every vertex's position as the GPU computed it, against the CPU blend.
+        const std::vector<osg::Vec3> positions = renderPositions(*m, GLMode::Compatibility, c.time);
+        const std::vector<float> weights = m->effectiveWeights(c.time);
+        double worst = 0.0;
+        for (std::size_t v = 0; v < positions.size(); ++v)
+        {
+            const osg::Vec3 expected = m->blendedPosition(unsigned(v), weights);
+            CHECK(std::isfinite(positions[v].x() + positions[v].y() + positions[v].z()));
+            const double scale = std::max(1.0, double(expected.length()));
+            worst = std::max(worst, double((positions[v] - expected).length()) / scale);
+        }
+        INFO("worst relative position difference " << worst);
+        CHECK(worst < 1e-6);
+    }
+}
+
+TEST_CASE("relative storage keeps small displacements at a 1e6 offset; absolute loses them", "[MorphGeometry]")
+{
+    // The same 1e-3-scale displacements given both ways, measured against double.
+    osg::ref_ptr<osg::Geometry> g = examples::createSphereGeometry(osg::Vec3(1e6f, 0, 0), 1.0f, 16, 8);
+    const osg::Vec3Array& base = *static_cast<const osg::Vec3Array*>(g->getVertexArray());
+    osg::ref_ptr<osg::Vec3Array> relative = new osg::Vec3Array, absolute = new osg::Vec3Array;
+    std::vector<double> exact;
+    for (const osg::Vec3& p : base)
+    {
+        const double d = 0.001 * double(p.y());
+        exact.push_back(d);
+        // Along x, the axis of the offset, where absolute positions round to steps of 0.0625.
+        relative->push_back(osg::Vec3(float(d), 0, 0));
+        absolute->push_back(p + osg::Vec3(float(d), 0, 0));
+    }
+    osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*g, osg::CopyOp::DEEP_COPY_ARRAYS);
+    m->addTarget(relative.get(), nullptr, MorphGeometry::RELATIVE);
+    m->addTarget(absolute.get(), nullptr, MorphGeometry::ABSOLUTE);
+    double relativeError = 0.0, absoluteError = 0.0;
+    for (std::size_t v = 0; v < base.size(); ++v)
+    {
+        relativeError = std::max(relativeError, std::fabs((*m->getTargetDisplacements(0))[v].x() - exact[v]));
+        absoluteError = std::max(absoluteError, std::fabs((*m->getTargetDisplacements(1))[v].x() - exact[v]));
+    }
+    INFO("stored displacement error: relative " << relativeError << ", absolute " << absoluteError);
+    CHECK(relativeError < 1e-9); // float rounding of a 1e-3 value
+    CHECK(absoluteError > 1e-4); // 1e6 + 1e-3 rounds to the float grid of 1e6 (steps of 0.0625)
+}
