@@ -6,3 +6,8 @@ target_link_libraries(osgshaderfx_benchmark_offscreen PRIVATE osgShaderFXExample
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgFX)
 add_executable(osgshaderfx_benchmark_aniso AnisotropicEffectBenchmark.cpp)
 target_link_libraries(osgshaderfx_benchmark_aniso PRIVATE osgShaderFXRenderSupport "${OSGFX_LIBRARY}")
+
+# Compared with osgAnimation::MorphGeometry.
+find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgAnimation)
+add_executable(osgshaderfx_benchmark_morph MorphGeometryBenchmark.cpp)
+target_link_libraries(osgshaderfx_benchmark_morph PRIVATE osgShaderFXExamples "${OSGANIMATION_LIBRARY}")

@@ -1,0 +1,222 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * MorphGeometry, in one run:
+ *  1. ms per frame at 512x512, sphere meshes of ~100k and ~1M vertices, the
+ *     weight animated: the static mesh (the floor: the same MorphGeometry and
+ *     shader at weight 0), one and eight animated targets, and
+ *     osgAnimation::MorphGeometry with MorphTransformSoftware, interleaved
+ *     over rounds; plain fixed-function drawing beside them.
+ *  2. GPU memory per vertex per target.
+ *  3. The target builder's rate: a 100k-vertex source onto a 100k-triangle target.
+ *  4. Stored displacement error of relative against absolute targets at
+ *     large offsets, against double (both cost the same per frame).
+ *
+ *   osgshaderfx_benchmark_morph [--quick]
+ */
+#include "DiffuseSphere.h"
+#include "MorphScene.h"
+
+#include <offscreen/OffscreenRenderer.h>
+#include <osgShaderFX/MorphGeometry.h>
+
+#include <osg/Geode>
+#include <osgAnimation/MorphGeometry>
+#include <osgAnimation/MorphTransformSoftware>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <vector>
+
+using namespace osgShaderFX;
+
+namespace {
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+double msPerFrame(osg::Node* scene, unsigned int frames)
+{
+    offscreen::RenderSettings s;
+    s.width = s.height = 512;
+    s.warmupFrames = frames + 2;
+    s.time = 0.77 * (frames + 3) / 60.0 + 1.3; // the weight moves every frame
+    offscreen::OffscreenRenderer renderer;
+    if (!renderer.render(scene, s))
+    {
+        std::fprintf(stderr, "render failed: %s\n", renderer.error().c_str());
+        std::exit(1);
+    }
+    const std::vector<double>& t = renderer.frameSeconds();
+    return median(std::vector<double>(t.begin() + 3, t.end())) * 1000.0;
+}
+
+osg::ref_ptr<osg::Vec3Array> bulged(const osg::Vec3Array& base, float amount)
+{
+    osg::ref_ptr<osg::Vec3Array> out = new osg::Vec3Array;
+    for (const osg::Vec3& p : base) out->push_back(p * (1.0f + amount * p.z() * p.z()));
+    return out;
+}
+
+osg::ref_ptr<osg::Node> inGeode(osg::Drawable* d)
+{
+    osg::ref_ptr<osg::Geode> g = new osg::Geode;
+    g->addDrawable(d);
+    return g;
+}
+
+// Animates an osgAnimation::MorphGeometry's weight from the simulation time and morphs it on the CPU.
+class SoftwareMorphDriver : public osg::Drawable::UpdateCallback
+{
+public:
+    void update(osg::NodeVisitor* nv, osg::Drawable* drawable) override
+    {
+        auto* geometry = static_cast<osgAnimation::MorphGeometry*>(drawable);
+        const double t = nv->getFrameStamp() ? nv->getFrameStamp()->getSimulationTime() : 0.0;
+        geometry->setWeight(0, float(0.5 + 0.5 * std::sin(t)));
+        geometry->transformSoftwareMethod();
+    }
+};
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
+    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    offscreen::keepMesaBuffersInHeap();
+    const unsigned int frames = quick ? 5 : 15;
+    const int rounds = quick ? 1 : 3;
+
+    struct Variant
+    {
+        const char* name;
+        std::function<osg::ref_ptr<osg::Node>(osg::Geometry& sphere)> build;
+    };
+    const std::vector<Variant> variants = {
+        {"MorphGeometry static, weight 0 (floor)",
+         [](osg::Geometry& s) -> osg::ref_ptr<osg::Node> {
+             osg::ref_ptr<MorphGeometry> m = new MorphGeometry(s, osg::CopyOp::DEEP_COPY_ARRAYS);
+             m->addTarget(bulged(*static_cast<osg::Vec3Array*>(s.getVertexArray()), 0.5f).get());
+             return inGeode(m.get());
+         }},
+        {"MorphGeometry, 1 target animated",
+         [](osg::Geometry& s) -> osg::ref_ptr<osg::Node> {
+             osg::ref_ptr<MorphGeometry> m = new MorphGeometry(s, osg::CopyOp::DEEP_COPY_ARRAYS);
+             m->addTarget(bulged(*static_cast<osg::Vec3Array*>(s.getVertexArray()), 0.5f).get(), nullptr,
+                          MorphGeometry::ABSOLUTE, 1.0f);
+             m->setWeightMode(MorphGeometry::TIME_DRIVEN);
+             return inGeode(m.get());
+         }},
+        {"MorphGeometry, 1 target + normals",
+         [](osg::Geometry& s) -> osg::ref_ptr<osg::Node> {
+             osg::ref_ptr<MorphGeometry> m = new MorphGeometry(s, osg::CopyOp::DEEP_COPY_ARRAYS);
+             const osg::Vec3Array& v = *static_cast<osg::Vec3Array*>(s.getVertexArray());
+             m->addTarget(bulged(v, 0.5f).get(), static_cast<osg::Vec3Array*>(s.getNormalArray()),
+                          MorphGeometry::ABSOLUTE, 1.0f);
+             m->setWeightMode(MorphGeometry::TIME_DRIVEN);
+             return inGeode(m.get());
+         }},
+        {"MorphGeometry, 8 targets animated",
+         [](osg::Geometry& s) -> osg::ref_ptr<osg::Node> {
+             osg::ref_ptr<MorphGeometry> m = new MorphGeometry(s, osg::CopyOp::DEEP_COPY_ARRAYS);
+             for (int i = 0; i < 8; ++i)
+                 m->addTarget(bulged(*static_cast<osg::Vec3Array*>(s.getVertexArray()), 0.1f * (i + 1)).get(), nullptr,
+                              MorphGeometry::ABSOLUTE, 0.125f);
+             m->setWeightMode(MorphGeometry::TIME_DRIVEN);
+             return inGeode(m.get());
+         }},
+        {"osgAnimation software, animated",
+         [](osg::Geometry& s) -> osg::ref_ptr<osg::Node> {
+             osg::ref_ptr<osgAnimation::MorphGeometry> m = new osgAnimation::MorphGeometry(s);
+             osg::ref_ptr<osg::Geometry> target = new osg::Geometry(s, osg::CopyOp::DEEP_COPY_ARRAYS);
+             target->setVertexArray(bulged(*static_cast<osg::Vec3Array*>(s.getVertexArray()), 0.5f).get());
+             m->addMorphTarget(target.get(), 0.0f);
+             m->setMorphTransformImplementation(new osgAnimation::MorphTransformSoftware);
+             m->setUseDisplayList(false);
+             m->setUseVertexBufferObjects(true);
+             m->setUpdateCallback(new SoftwareMorphDriver);
+             return inGeode(m.get());
+         }},
+        {"plain osg::Geometry, fixed function",
+         [](osg::Geometry& s) -> osg::ref_ptr<osg::Node> {
+             return inGeode(new osg::Geometry(s, osg::CopyOp::DEEP_COPY_ARRAYS));
+         }},
+    };
+
+    const unsigned int segments[2] = {446, 1414}; // 447 x 224 = 100128 and 1415 x 708 = 1001820 vertices
+    osg::ref_ptr<osg::Geometry> spheres[2];
+    unsigned int vertexCounts[2];
+    for (int i = 0; i < 2; ++i)
+    {
+        spheres[i] = examples::createSphereGeometry(osg::Vec3(), 1.0f, segments[i], segments[i] / 2);
+        vertexCounts[i] = spheres[i]->getVertexArray()->getNumElements();
+    }
+    std::vector<std::vector<double>> ms(variants.size() * 2);
+    for (int round = 0; round < rounds; ++round)
+        for (int i = 0; i < 2; ++i)
+            for (std::size_t v = 0; v < variants.size(); ++v)
+                ms[2 * v + i].push_back(msPerFrame(variants[v].build(*spheres[i]).get(), frames));
+
+    std::printf("1. ms per frame at 512x512 (median of %u frames, median of %d rounds), ratio to the static floor\n",
+                frames, rounds);
+    std::printf("%-40s %8u vertices %7s %8u vertices %7s\n", "", vertexCounts[0], "ratio", vertexCounts[1], "ratio");
+    const double floor0 = median(ms[0]), floor1 = median(ms[1]);
+    for (std::size_t v = 0; v < variants.size(); ++v)
+    {
+        const double a = median(ms[2 * v]), b = median(ms[2 * v + 1]);
+        std::printf("%-40s %14.2f ms %6.2fx %14.2f ms %6.2fx\n", variants[v].name, a, a / floor0, b, b / floor1);
+    }
+    std::printf("osgAnimation::MorphTransformHardware: not run (it loads a morphing.vert that neither OSG nor its\n"
+                "data ship, and crashes in init() unless sources are set by hand)\n");
+
+    // 2. Memory.
+    std::printf("\n2. GPU memory per vertex per target: positions %zu bytes (RGB32F texture buffer), with normals %zu "
+                "bytes (osgAnimation::MorphTransformHardware: 24)\n",
+                sizeof(osg::Vec3), 2 * sizeof(osg::Vec3));
+
+    // 3. Builder rate.
+    osg::ref_ptr<osg::Geode> target = new osg::Geode;
+    target->addDrawable(examples::createSphereGeometry(osg::Vec3(), 1.3f, 316, 158).get()); // 99856 triangles
+    osg::ref_ptr<osg::Vec3Array> positions = new osg::Vec3Array, normals = new osg::Vec3Array;
+    MorphTargetReport report;
+    projectOntoTarget(*spheres[0], *target, osg::Vec3(0.05f, 0.02f, 0.01f), *positions, *normals, &report);
+    std::printf("\n3. target builder: %u vertices onto 99856 triangles in %.3f s: %.0f vertices/s (%u misses, %u "
+                "multiple hits)\n",
+                report.vertices, report.seconds, report.vertices / report.seconds, report.misses, report.multipleHits);
+    osg::ref_ptr<osg::Geode> box = new osg::Geode;
+    box->addDrawable(examples::createBoxGeometry(1.0f).get());
+    projectOntoTarget(*spheres[0], *box, osg::Vec3(), *positions, *normals, &report);
+    std::printf("   onto a 12-triangle box: %.0f vertices/s\n", report.vertices / report.seconds);
+
+    // 4. Relative against absolute storage.
+    std::printf("\n4. stored displacement error against double, displacement 1e-3 along the offset\n");
+    std::printf("%12s %16s %16s\n", "offset", "relative", "absolute");
+    for (double offset : {1e2, 1e3, 1e4, 1e5, 1e6, 1e7})
+    {
+        osg::ref_ptr<osg::Geometry> g = examples::createSphereGeometry(osg::Vec3(float(offset), 0, 0), 1.0f, 32, 16);
+        const osg::Vec3Array& base = *static_cast<osg::Vec3Array*>(g->getVertexArray());
+        osg::ref_ptr<osg::Vec3Array> rel = new osg::Vec3Array, abs = new osg::Vec3Array;
+        std::vector<double> exact;
+        for (const osg::Vec3& p : base)
+        {
+            exact.push_back(1e-3 * (0.5 + 0.5 * double(p.y())));
+            rel->push_back(osg::Vec3(float(exact.back()), 0, 0));
+            abs->push_back(osg::Vec3(float(double(p.x()) + exact.back()), p.y(), p.z()));
+        }
+        osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*g, osg::CopyOp::DEEP_COPY_ARRAYS);
+        m->addTarget(rel.get(), nullptr, MorphGeometry::RELATIVE);
+        m->addTarget(abs.get(), nullptr, MorphGeometry::ABSOLUTE);
+        double e[2] = {0.0, 0.0};
+        for (std::size_t v = 0; v < base.size(); ++v)
+            for (int t = 0; t < 2; ++t)
+                e[t] = std::max(e[t], std::fabs(double((*m->getTargetDisplacements(t))[v].x()) - exact[v]));
+        std::printf("%12.0e %16.3e %16.3e\n", offset, e[0], e[1]);
+    }
+    return 0;
+}
