@@ -7,6 +7,8 @@ add_library(osgShaderFXExamples STATIC
     common/DiffuseSphere.h
     common/ExampleMain.cpp
     common/ExampleMain.h
+    common/GrassScene.cpp
+    common/GrassScene.h
     common/MorphScene.cpp
     common/MorphScene.h)
 osgshaderfx_embed_shaders(osgShaderFXExamples
@@ -30,6 +32,7 @@ function(osgshaderfx_add_example name)
 endfunction()
 
 osgshaderfx_add_example(osgshaderfx_aniso)
+osgshaderfx_add_example(osgshaderfx_grass RENDER_ARGS --time 2 --eye 0,-14,5 --center 0,0,0.4 --up 0,0,1)
 osgshaderfx_add_example(osgshaderfx_morph RENDER_ARGS --time 1)
 osgshaderfx_add_example(osgshaderfx_sphere)
 

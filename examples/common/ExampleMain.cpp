@@ -26,6 +26,7 @@ int runExample(int argc, char** argv, const std::string& description, const Scen
                                 "Render offscreen (OSMesa) to <file> instead of opening a window");
     usage->addCommandLineOption("--size <W>x<H>", "Offscreen image size (default 512x512)");
     usage->addCommandLineOption("--time <seconds>", "Simulation time of the offscreen frame (default 0)");
+    usage->addCommandLineOption("--eye <x,y,z> --center <x,y,z> --up <x,y,z>", "Offscreen camera (default: framed)");
     usage->addCommandLineOption("--aliasing", "Vertex attribute aliasing and osg_ matrix uniforms on (GL3 style)");
     if (arguments.read("-h") || arguments.read("--help"))
     {
@@ -53,6 +54,19 @@ int runExample(int argc, char** argv, const std::string& description, const Scen
     }
     double time = 0.0;
     if (arguments.read("--time", time)) settings.time = std::max(0.0, time);
+    std::string eye, center, up;
+    if (arguments.read("--eye", eye) && arguments.read("--center", center) && arguments.read("--up", up))
+    {
+        auto vec = [](const std::string& text, osg::Vec3d& v) {
+            return std::sscanf(text.c_str(), "%lf,%lf,%lf", &v.x(), &v.y(), &v.z()) == 3;
+        };
+        if (!vec(eye, settings.view.eye) || !vec(center, settings.view.center) || !vec(up, settings.view.up))
+        {
+            std::cerr << name << ": --eye, --center and --up expect x,y,z" << std::endl;
+            return 2;
+        }
+        settings.frameFromBound = false;
+    }
     const bool aliasing = arguments.read("--aliasing");
     if (aliasing) settings.glMode = offscreen::GLMode::Aliasing;
 

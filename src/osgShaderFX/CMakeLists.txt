@@ -2,6 +2,7 @@
 set(OSGSHADERFX_PUBLIC_HEADERS
     "${PROJECT_SOURCE_DIR}/include/osgShaderFX/AnisotropicEffect.h"
     "${PROJECT_SOURCE_DIR}/include/osgShaderFX/Export.h"
+    "${PROJECT_SOURCE_DIR}/include/osgShaderFX/GrassField.h"
     "${PROJECT_SOURCE_DIR}/include/osgShaderFX/MorphGeometry.h"
     "${PROJECT_SOURCE_DIR}/include/osgShaderFX/ShaderLoader.h"
     "${PROJECT_BINARY_DIR}/include/osgShaderFX/Version.h")
@@ -10,6 +11,10 @@ set(OSGSHADERFX_SHADERS
     "${PROJECT_SOURCE_DIR}/shaders/AnisotropicEffect.glsl"
     "${PROJECT_SOURCE_DIR}/shaders/AnisotropicEffect.vert"
     "${PROJECT_SOURCE_DIR}/shaders/AnisotropicEffect.frag"
+    "${PROJECT_SOURCE_DIR}/shaders/GrassField.vert"
+    "${PROJECT_SOURCE_DIR}/shaders/GrassField.frag"
+    "${PROJECT_SOURCE_DIR}/shaders/GrassFieldGround.vert"
+    "${PROJECT_SOURCE_DIR}/shaders/GrassFieldGround.frag"
     "${PROJECT_SOURCE_DIR}/shaders/MorphGeometry.vert"
     "${PROJECT_SOURCE_DIR}/shaders/MorphGeometry.frag"
     "${PROJECT_SOURCE_DIR}/shaders/ShaderLoader.glsl"
@@ -20,6 +25,7 @@ configure_file("${PROJECT_SOURCE_DIR}/include/osgShaderFX/Version.h.in"
 
 add_library(osgShaderFX SHARED
     AnisotropicEffect.cpp
+    GrassField.cpp
     MorphGeometry.cpp
     MorphGeometryBuilder.cpp
     ShaderLoader.cpp

@@ -1,0 +1,233 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
+#ifndef OSGSHADERFX_GRASSFIELD_H
+#define OSGSHADERFX_GRASSFIELD_H 1
+
+#include <osgShaderFX/Export.h>
+
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/Image>
+#include <osg/Node>
+#include <osg/TextureBuffer>
+#include <osg/Uniform>
+#include <osg/Vec2>
+#include <osg/Vec3>
+#include <osg/Vec4>
+
+#include <OpenThreads/Mutex>
+
+#include <vector>
+
+namespace osgShaderFX {
+
+/** A field of grass objects (two alpha-textured quads crossing at their
+ * centre, the thesis's) on a rectangle or on the upward-facing surface of a
+ * ground node, whose tops sway in a sum-of-sines wind and turn yellower as
+ * they bend.
+ *
+ * Unlike the thesis (one osg::Geode per object, sorted blending with the
+ * depth test off, an unseeded rand()), the field is one instanced draw per
+ * tile: each object is 32 bytes in a texture buffer (root, rotation, width,
+ * height, tint), tiles are culled with bounds grown by the blade height and
+ * the largest sway, and nothing per object is an OSG object. Placement comes
+ * from the seed through its own generator, the same on every machine.
+ * Transparency is alpha testing by default (order-independent, depth test
+ * and write on); alpha-to-coverage and the thesis's sorted blending are
+ * options. Wind phases are wrapped in double on the CPU, so the field sways
+ * the same after 1e7 s as after 1 s.
+ */
+class OSGSHADERFX_EXPORT GrassField : public osg::Node
+{
+public:
+    enum SineMethod
+    {
+        NATIVE_SINE = 0, ///< GLSL sin()
+        TAYLOR = 1,      ///< the thesis's Taylor polynomial of getTaylorOrder() (7: error 0.075, jumps at the wrap)
+        POLYNOMIAL = 2   ///< x (pi^2 - x^2)(c0 + c1 x^2 + c2 x^4): zero at +-pi, error 4.0e-4 (default)
+    };
+
+    enum Transparency
+    {
+        ALPHA_TEST = 0,        ///< discard below getAlphaCutoff(), depth test and write on (default)
+        ALPHA_TO_COVERAGE = 1, ///< alpha to coverage where the context has multisampling, else alpha test
+        SORTED_BLEND = 2       ///< the thesis's blending in the transparent bin (tiles sorted, not objects)
+    };
+
+    enum GroundMode
+    {
+        GROUND_AUTO = 0, ///< the textured ground quad when no ground node is given (default)
+        GROUND_ON = 1,
+        GROUND_OFF = 2
+    };
+
+    /// One wave of the wind: amplitude (radians of bend per unit strength),
+    /// temporal frequency (Hz), spatial wavelength (m) and phase (radians).
+    struct Wave
+    {
+        float amplitude = 0.3f;
+        float frequency = 0.5f;
+        float wavelength = 8.0f;
+        float phase = 0.0f;
+    };
+
+    /// Objects at most (32 bytes each: 512 MiB).
+    static unsigned int getMaxCount() { return 16u * 1024u * 1024u; }
+
+    GrassField();
+    GrassField(const GrassField& copy, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
+    META_Node(osgShaderFX, GrassField);
+
+    /// The rectangle, in the xy plane at height getGroundHeight(); default (-10,-10)..(10,10).
+    void setAreaMin(const osg::Vec2& v);
+    const osg::Vec2& getAreaMin() const { return _areaMin; }
+    void setAreaMax(const osg::Vec2& v);
+    const osg::Vec2& getAreaMax() const { return _areaMax; }
+    /// z of the flat field and its ground quad; default 0.
+    void setGroundHeight(float z);
+    float getGroundHeight() const { return _groundHeight; }
+
+    /// A model to grow on: objects sit where rays cast down over the area
+    /// meet its upward-facing surface (normal z > 0.5). Default none.
+    void setGroundNode(osg::Node* node);
+    osg::Node* getGroundNode() const { return _groundNode.get(); }
+
+    /// Number of objects; default 2000. Beyond getMaxCount() refused with a message.
+    void setCount(unsigned int count);
+    unsigned int getCount() const { return _count; }
+    /// Objects per square metre; when > 0 it sets the count from the area. Default 0.
+    void setDensity(float density);
+    float getDensity() const { return _density; }
+    /// Placement seed; default 1.
+    void setSeed(unsigned int seed);
+    unsigned int getSeed() const { return _seed; }
+
+    /// Object width and height ranges (m); defaults 0.3..0.5 and 0.4..0.7.
+    void setWidthRange(const osg::Vec2& minMax);
+    const osg::Vec2& getWidthRange() const { return _widthRange; }
+    void setHeightRange(const osg::Vec2& minMax);
+    const osg::Vec2& getHeightRange() const { return _heightRange; }
+    /// Random rotation about z; default true.
+    void setRandomRotation(bool on);
+    bool getRandomRotation() const { return _randomRotation; }
+
+    void setGroundMode(GroundMode mode);
+    GroundMode getGroundMode() const { return _groundMode; }
+
+    /// Grass texture (alpha = coverage); default null: a procedural one.
+    void setGrassImage(osg::Image* image);
+    osg::Image* getGrassImage() const { return _grassImage.get(); }
+
+    /// How much the bend turns green to yellow, 0 (off) .. 1; default 0.6.
+    void setColorShift(float strength);
+    float getColorShift() const { return _colorShift; }
+
+    /// Wind direction in the xy plane (normalised when used); default (1, 0.3).
+    void setWindDirection(const osg::Vec2& direction);
+    const osg::Vec2& getWindDirection() const { return _windDirection; }
+    /// Scale of every wave's bend, 0 (still: no per-frame work) .. 4; default 1.
+    void setWindStrength(float strength);
+    float getWindStrength() const { return _windStrength; }
+    /// The waves summed (at most 8); defaults: two, a slow long one and a quick short one.
+    void setWaves(const std::vector<Wave>& waves);
+    const std::vector<Wave>& getWaves() const { return _waves; }
+
+    void setSineMethod(SineMethod method);
+    SineMethod getSineMethod() const { return _sineMethod; }
+    /// Order of the TAYLOR polynomial, odd, 1..15; default 7.
+    void setTaylorOrder(int order);
+    int getTaylorOrder() const { return _taylorOrder; }
+
+    void setTransparency(Transparency t);
+    Transparency getTransparency() const { return _transparency; }
+    /// Alpha below which fragments are discarded; default 0.5.
+    void setAlphaCutoff(float cutoff);
+    float getAlphaCutoff() const { return _alphaCutoff; }
+
+    /// Distance (m) where objects start to fade and where they are gone; 0, 0 (default): no fade.
+    void setFadeRange(const osg::Vec2& startEnd);
+    const osg::Vec2& getFadeRange() const { return _fadeRange; }
+
+    /// Side of a square tile (m), 0.5..1000; default 8.
+    void setTileSize(float size);
+    float getTileSize() const { return _tileSize; }
+
+    // --- derived, for inspection and tests ------------------------------
+    /// Builds the field now if a setter changed something (otherwise on the first cull).
+    void build();
+    unsigned int getNumObjects();
+    /// Object i: root (x, y, z) and rotation (radians); width, height, tint, 0.
+    void getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& size);
+    unsigned int getNumTiles();
+    /// The instanced geometry of tile i (one DrawArrays with numInstances).
+    osg::Geometry* getTileGeometry(unsigned int i);
+    /// Seconds the last build took.
+    double getBuildSeconds() const { return _buildSeconds; }
+
+    /// For tests: instead of the grass, draw two points per object, its root
+    /// and its top vertex, at pixels 2i and 2i+1 of a `width`-wide RGBA32F
+    /// target, each carrying its offset from the object's stored root. 0: off.
+    void setProbeWidth(int width);
+    int getProbeWidth() const { return _probeWidth; }
+
+    /// The wave phases at `time`: 2 pi f t + phase, wrapped to [-pi, pi) in double.
+    std::vector<double> wavePhases(double simulationTime) const;
+    /// The bend angle of an object at (x, y) at `time`, in double (the exact sine).
+    double bendAngle(double x, double y, double simulationTime) const;
+    /// The top's offset from the root for a blade of height h bent by `angle`.
+    osg::Vec3d topOffset(double height, double angle) const;
+    /// Stated maximum error of the method's sine on [-pi, pi].
+    static double sineMethodError(SineMethod method, int taylorOrder);
+    /// The method's sine, as the shader evaluates it (for a wrapped argument).
+    static double methodSine(SineMethod method, int taylorOrder, double x);
+
+    void traverse(osg::NodeVisitor& nv) override;
+    osg::BoundingSphere computeBound() const override;
+    void resizeGLObjectBuffers(unsigned int maxSize) override;
+    void releaseGLObjects(osg::State* state = nullptr) const override;
+
+protected:
+    ~GrassField() override;
+
+    void dirty();
+    void rebuild();
+    void place(std::vector<osg::Vec4>& data);
+    void updateWind(double simulationTime);
+    void updateTraversalNeed();
+
+    osg::Vec2 _areaMin, _areaMax;
+    float _groundHeight;
+    osg::ref_ptr<osg::Node> _groundNode;
+    unsigned int _count;
+    float _density;
+    unsigned int _seed;
+    osg::Vec2 _widthRange, _heightRange;
+    bool _randomRotation;
+    GroundMode _groundMode;
+    osg::ref_ptr<osg::Image> _grassImage;
+    float _colorShift;
+    osg::Vec2 _windDirection;
+    float _windStrength;
+    std::vector<Wave> _waves;
+    SineMethod _sineMethod;
+    int _taylorOrder;
+    Transparency _transparency;
+    float _alphaCutoff;
+    osg::Vec2 _fadeRange;
+    float _tileSize;
+    int _probeWidth = 0;
+
+    // Derived, rebuilt from the above; never serialized.
+    OpenThreads::Mutex _mutex;
+    bool _dirty = true;
+    bool _needsUpdate = false;
+    double _buildSeconds = 0.0;
+    unsigned int _numObjects = 0;
+    osg::ref_ptr<osg::Group> _content; ///< tiles and the ground quad, traversed but not a child
+    std::vector<osg::ref_ptr<osg::Geometry>> _tiles;
+    osg::ref_ptr<osg::Vec4Array> _objects;
+    osg::ref_ptr<osg::Uniform> _phases;
+};
+
+} // namespace osgShaderFX
+
+#endif

@@ -1,0 +1,35 @@
+// Stage: fragment, osgShaderFX::GrassField: the alpha-textured blade, yellower as it bends.
+// Inputs: sfx_texCoord, sfx_bend (radians), sfx_tint, sfx_fade. Uniforms: sfx_grassTexture,
+// sfx_grassColorShift, sfx_grassAlphaCutoff. Outputs: gl_FragColor (alpha tested or blended).
+#pragma import_defines(SFX_GRASS_COLOR_SHIFT, SFX_GRASS_ALPHA_TEST, SFX_GRASS_PROBE)
+uniform sampler2D sfx_grassTexture;
+uniform float sfx_grassColorShift;
+uniform float sfx_grassAlphaCutoff;
+
+in vec2 sfx_texCoord;
+in float sfx_bend;
+in float sfx_tint;
+in float sfx_fade;
+#ifdef SFX_GRASS_PROBE
+in vec4 sfx_probe;
+#endif
+
+void main()
+{
+#ifdef SFX_GRASS_PROBE
+    gl_FragColor = sfx_probe;
+#else
+    vec4 color = texture(sfx_grassTexture, sfx_texCoord);
+    color.a *= sfx_fade;
+#ifdef SFX_GRASS_ALPHA_TEST
+    if (color.a < sfx_grassAlphaCutoff) discard;
+#endif
+    color.rgb *= 0.85 + 0.3 * sfx_tint;
+#ifdef SFX_GRASS_COLOR_SHIFT
+    // The thesis took the mean offset off the green; here the bend turns green to straw.
+    float shift = sfx_grassColorShift * min(sfx_bend, 1.0);
+    color.rgb = mix(color.rgb, vec3(color.g * 0.95, color.g * 0.85, color.b * 0.4), shift);
+#endif
+    gl_FragColor = color;
+#endif
+}

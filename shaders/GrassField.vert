@@ -1,0 +1,111 @@
+// Stage: vertex, osgShaderFX::GrassField: one instance per grass object, the tile's objects in a row.
+// Inputs: sfx_Vertex = (offset across the quad -0.5..0.5, quad 0 or 1, height fraction 0 or 1),
+// sfx_MultiTexCoord0, gl_InstanceID. Uniforms: sfx_grassObjects (texture buffer, 2 texels per object:
+// root.xyz + rotation, width, height, tint, 0), sfx_grassFirstObject (per tile), sfx_grassWind
+// (direction xy, strength), sfx_grassWaves[] (amplitude, 2 pi / wavelength, phase wrapped on the CPU),
+// sfx_grassFade (start, end). Outputs: texture coordinate, bend, tint, fade.
+#pragma import_defines(SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_PROBE)
+
+#ifndef SFX_GRASS_WAVES
+#define SFX_GRASS_WAVES 1
+#endif
+#ifndef SFX_GRASS_SINE
+#define SFX_GRASS_SINE 2
+#endif
+#ifndef SFX_GRASS_TAYLOR_ORDER
+#define SFX_GRASS_TAYLOR_ORDER 7
+#endif
+
+uniform samplerBuffer sfx_grassObjects;
+uniform int sfx_grassFirstObject;
+#ifdef SFX_GRASS_WIND
+uniform vec3 sfx_grassWind;
+uniform vec4 sfx_grassWaves[SFX_GRASS_WAVES];
+#endif
+#ifdef SFX_GRASS_FADE
+uniform vec2 sfx_grassFade;
+#endif
+#ifdef SFX_GRASS_PROBE
+uniform int sfx_probeWidth;
+uniform int sfx_probeHeight;
+out vec4 sfx_probe;
+#endif
+
+out vec2 sfx_texCoord;
+out float sfx_bend;
+out float sfx_tint;
+out float sfx_fade;
+
+const float sfx_PI = 3.14159265358979;
+const float sfx_TWO_PI = 6.28318530717959;
+
+// x wrapped to [-pi, pi).
+float sfx_grassWrap(float x)
+{
+    return x - sfx_TWO_PI * floor((x + sfx_PI) / sfx_TWO_PI);
+}
+
+// sin(x) for x in [-pi, pi), by the chosen method.
+float sfx_grassSin(float x)
+{
+#if SFX_GRASS_SINE == 0
+    return sin(x);
+#elif SFX_GRASS_SINE == 1
+    // The thesis: x - x^3/3! + x^5/5! - ..., up to the given odd order.
+    float x2 = x * x, term = x, sum = x;
+    for (int n = 3; n <= SFX_GRASS_TAYLOR_ORDER; n += 2)
+    {
+        term *= -x2 / float((n - 1) * n);
+        sum += term;
+    }
+    return sum;
+#else
+    // Zero at +-pi, so continuous across the wrap; least-squares fit, error 4.0e-4.
+    float x2 = x * x;
+    return x * (9.86960440108936 - x2) * (0.101253748130879 + x2 * (-0.00653072690477553 + x2 * 0.000145281186131652));
+#endif
+}
+
+void main()
+{
+    int id = sfx_grassFirstObject + gl_InstanceID;
+    vec4 rootRotation = texelFetch(sfx_grassObjects, 2 * id);
+    vec4 size = texelFetch(sfx_grassObjects, 2 * id + 1);
+    vec3 root = rootRotation.xyz;
+
+    float bend = 0.0;
+    vec2 direction = vec2(1.0, 0.0);
+#ifdef SFX_GRASS_WIND
+    direction = sfx_grassWind.xy;
+    float along = dot(direction, root.xy);
+    for (int k = 0; k < SFX_GRASS_WAVES; ++k)
+        bend += sfx_grassWaves[k].x * sfx_grassSin(sfx_grassWrap(sfx_grassWaves[k].z - sfx_grassWaves[k].y * along));
+    // Never past horizontal: the top stays above its root.
+    bend = clamp(bend * sfx_grassWind.z, -1.4, 1.4);
+#endif
+    // Only the top moves, on an arc: its distance to the root stays the height.
+    vec3 top = vec3(direction * sin(bend), cos(bend)) * size.y;
+    float angle = rootRotation.w + sfx_Vertex.y * 1.5707963267949;
+    vec3 across = vec3(cos(angle), sin(angle), 0.0) * (sfx_Vertex.x * size.x);
+    vec3 position = root + across + sfx_Vertex.z * top;
+
+    sfx_texCoord = sfx_MultiTexCoord0.xy;
+    sfx_bend = abs(bend);
+    sfx_tint = size.z;
+    sfx_fade = 1.0;
+#ifdef SFX_GRASS_FADE
+    float distance = length((sfx_ModelViewMatrix * vec4(root, 1.0)).xyz);
+    sfx_fade = 1.0 - smoothstep(sfx_grassFade.x, sfx_grassFade.y, distance);
+#endif
+#ifdef SFX_GRASS_PROBE
+    // Two points per object, its root vertex and its top vertex (the probe geometry's
+    // vertices 0 and 1), at pixels 2 id and 2 id + 1, carrying their offset from the stored root.
+    sfx_probe = vec4(position - root, 1.0);
+    int index = 2 * id + gl_VertexID;
+    vec2 pixel = vec2(index % sfx_probeWidth, index / sfx_probeWidth) + 0.5;
+    gl_Position = vec4(pixel / vec2(sfx_probeWidth, sfx_probeHeight) * 2.0 - 1.0, 0.0, 1.0);
+    gl_PointSize = 1.0;
+#else
+    gl_Position = sfx_ModelViewProjectionMatrix * vec4(position, 1.0);
+#endif
+}

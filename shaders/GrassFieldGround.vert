@@ -1,0 +1,9 @@
+// Stage: vertex, osgShaderFX::GrassField's ground quad. Inputs: sfx_Vertex, sfx_MultiTexCoord0.
+// Uniforms: none beyond the matrices. Outputs: sfx_groundTexCoord (repeating every metre or two).
+out vec2 sfx_groundTexCoord;
+
+void main()
+{
+    sfx_groundTexCoord = sfx_MultiTexCoord0.xy;
+    gl_Position = sfx_ModelViewProjectionMatrix * sfx_Vertex;
+}
