@@ -39,106 +39,23 @@ const std::vector<std::pair<const char*, Effect::TangentSource>> kTangentSources
     {"TANGENT_MAP", Effect::TANGENT_MAP},
     {"PROCEDURAL", Effect::PROCEDURAL}};
 
-#define SFX_ENUM_PROPERTY(PROP, NAMES)                                                                                 \
-    bool check##PROP(const Effect& e)                                                                                  \
-    {                                                                                                                  \
-        return e.get##PROP() != defaults()->get##PROP();                                                               \
-    }                                                                                                                  \
-    bool read##PROP(osgDB::InputStream& is, Effect& e)                                                                 \
-    {                                                                                                                  \
-        auto value = e.get##PROP();                                                                                    \
-        if (readEnum(is, value, NAMES, kOwner, #PROP)) e.set##PROP(value);                                             \
-        return true;                                                                                                   \
-    }                                                                                                                  \
-    bool write##PROP(osgDB::OutputStream& os, const Effect& e)                                                         \
-    {                                                                                                                  \
-        writeEnum(os, e.get##PROP(), NAMES);                                                                           \
-        os << std::endl;                                                                                               \
-        return true;                                                                                                   \
-    }
-
-#define SFX_NUMBER_PROPERTY(PROP, TYPE, INTEGER)                                                                       \
-    bool check##PROP(const Effect& e)                                                                                  \
-    {                                                                                                                  \
-        return e.get##PROP() != defaults()->get##PROP();                                                               \
-    }                                                                                                                  \
-    bool read##PROP(osgDB::InputStream& is, Effect& e)                                                                 \
-    {                                                                                                                  \
-        double value = 0.0;                                                                                            \
-        std::string token;                                                                                             \
-        if (readNumber(is, value, INTEGER, token))                                                                     \
-            e.set##PROP(static_cast<TYPE>(value));                                                                     \
-        else                                                                                                           \
-            warnBadValue(kOwner, #PROP, token, "keeping the default");                                                 \
-        return true;                                                                                                   \
-    }                                                                                                                  \
-    bool write##PROP(osgDB::OutputStream& os, const Effect& e)                                                         \
-    {                                                                                                                  \
-        writeNumber(os, e.get##PROP(), INTEGER);                                                                       \
-        os << std::endl;                                                                                               \
-        return true;                                                                                                   \
-    }
-
-#define SFX_VEC_PROPERTY(PROP, VEC, N)                                                                                 \
-    bool check##PROP(const Effect& e)                                                                                  \
-    {                                                                                                                  \
-        return e.get##PROP() != defaults()->get##PROP();                                                               \
-    }                                                                                                                  \
-    bool read##PROP(osgDB::InputStream& is, Effect& e)                                                                 \
-    {                                                                                                                  \
-        VEC value;                                                                                                     \
-        if (readFloats<N>(is, value.ptr(), kOwner, #PROP)) e.set##PROP(value);                                         \
-        return true;                                                                                                   \
-    }                                                                                                                  \
-    bool write##PROP(osgDB::OutputStream& os, const Effect& e)                                                         \
-    {                                                                                                                  \
-        for (int i = 0; i < N; ++i) os << e.get##PROP()[i];                                                            \
-        os << std::endl;                                                                                               \
-        return true;                                                                                                   \
-    }
-
-// Images: written as OSG writes images (file name, or the pixels inline for
-// images that have none). One that cannot be read back is reported by name
-// of the property and the effect keeps working without it.
-#define SFX_IMAGE_PROPERTY(PROP, WITHOUT)                                                                              \
-    bool check##PROP(const Effect& e)                                                                                  \
-    {                                                                                                                  \
-        return e.get##PROP() != nullptr;                                                                               \
-    }                                                                                                                  \
-    bool read##PROP(osgDB::InputStream& is, Effect& e)                                                                 \
-    {                                                                                                                  \
-        osg::ref_ptr<osg::Image> image = is.readImage();                                                               \
-        if (image.valid() && image->data())                                                                            \
-            e.set##PROP(image.get());                                                                                  \
-        else                                                                                                           \
-            OSG_WARN << "osgShaderFX::" << kOwner << ": property " #PROP ": the image could not be read"               \
-                     << (image.valid() ? " ('" + image->getFileName() + "')" : std::string()) << "; " WITHOUT          \
-                     << std::endl;                                                                                     \
-        return true;                                                                                                   \
-    }                                                                                                                  \
-    bool write##PROP(osgDB::OutputStream& os, const Effect& e)                                                         \
-    {                                                                                                                  \
-        os.writeImage(e.get##PROP());                                                                                  \
-        return true;                                                                                                   \
-    }
-
-SFX_ENUM_PROPERTY(Evaluation, kEvaluations)
-SFX_ENUM_PROPERTY(TableIndexing, kIndexings)
-SFX_NUMBER_PROPERTY(TableResolution, int, true)
-SFX_ENUM_PROPERTY(TableFilter, kFilters)
-SFX_IMAGE_PROPERTY(LookupImage, "the table is generated instead")
-SFX_ENUM_PROPERTY(TangentSource, kTangentSources)
-SFX_NUMBER_PROPERTY(TangentAttributeIndex, int, true)
-SFX_IMAGE_PROPERTY(TangentMap, "procedural tangents are used instead")
-SFX_VEC_PROPERTY(ProceduralAxis, osg::Vec3f, 3)
-SFX_VEC_PROPERTY(ProceduralCenter, osg::Vec3f, 3)
-SFX_VEC_PROPERTY(AmbientColor, osg::Vec4f, 4)
-SFX_VEC_PROPERTY(DiffuseColor, osg::Vec4f, 4)
-SFX_VEC_PROPERTY(SpecularColor, osg::Vec4f, 4)
-SFX_NUMBER_PROPERTY(Exponent, float, false)
-SFX_IMAGE_PROPERTY(DiffuseMap, "the diffuse colour is used alone")
-SFX_IMAGE_PROPERTY(SpecularMap, "the specular colour is used alone")
-SFX_NUMBER_PROPERTY(FirstTextureUnit, int, true)
+SFX_STRICT_ENUM(Effect, Evaluation, kEvaluations)
+SFX_STRICT_ENUM(Effect, TableIndexing, kIndexings)
+SFX_STRICT_NUMBER(Effect, TableResolution, int, true)
+SFX_STRICT_ENUM(Effect, TableFilter, kFilters)
+SFX_STRICT_IMAGE(Effect, LookupImage, "the table is generated instead")
+SFX_STRICT_ENUM(Effect, TangentSource, kTangentSources)
+SFX_STRICT_NUMBER(Effect, TangentAttributeIndex, int, true)
+SFX_STRICT_IMAGE(Effect, TangentMap, "procedural tangents are used instead")
+SFX_STRICT_VEC(Effect, ProceduralAxis, osg::Vec3f, 3)
+SFX_STRICT_VEC(Effect, ProceduralCenter, osg::Vec3f, 3)
+SFX_STRICT_VEC(Effect, AmbientColor, osg::Vec4f, 4)
+SFX_STRICT_VEC(Effect, DiffuseColor, osg::Vec4f, 4)
+SFX_STRICT_VEC(Effect, SpecularColor, osg::Vec4f, 4)
+SFX_STRICT_NUMBER(Effect, Exponent, float, false)
+SFX_STRICT_IMAGE(Effect, DiffuseMap, "the diffuse colour is used alone")
+SFX_STRICT_IMAGE(Effect, SpecularMap, "the specular colour is used alone")
+SFX_STRICT_NUMBER(Effect, FirstTextureUnit, int, true)
 
 // Lights { N  Light { osg::Light }  EyeSpace TRUE|FALSE ... }
 const unsigned int kMaxLightsInFile = 64;

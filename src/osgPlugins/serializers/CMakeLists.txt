@@ -2,6 +2,7 @@
 # under exactly this name in <libdir>/osgPlugins-<OSG version>/.
 add_library(osgdb_serializers_osgshaderfx MODULE
     AnisotropicEffect.cpp
+    GrassField.cpp
     LibraryWrapper.cpp
     MorphGeometry.cpp
     StrictValues.h)

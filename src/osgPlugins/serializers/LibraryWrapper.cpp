@@ -25,6 +25,7 @@
 
 // For static builds: pull every wrapper in.
 USE_SERIALIZER_WRAPPER(osgShaderFX_AnisotropicEffect)
+USE_SERIALIZER_WRAPPER(osgShaderFX_GrassField)
 USE_SERIALIZER_WRAPPER(osgShaderFX_MorphGeometry)
 
 // Lets a test or tool confirm which build of the plugin OSG loaded.

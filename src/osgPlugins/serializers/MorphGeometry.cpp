@@ -35,54 +35,12 @@ const std::vector<std::pair<const char*, Morph::Curve>> kCurves = {
     {"LINEAR_ONE_WAY", Morph::LINEAR_ONE_WAY}};
 const std::vector<std::pair<const char*, bool>> kBools = {{"FALSE", false}, {"TRUE", true}};
 
-#define SFX_MORPH_ENUM(PROP, NAMES)                                                                                    \
-    bool check##PROP(const Morph& m)                                                                                   \
-    {                                                                                                                  \
-        return m.get##PROP() != defaults()->get##PROP();                                                               \
-    }                                                                                                                  \
-    bool read##PROP(osgDB::InputStream& is, Morph& m)                                                                  \
-    {                                                                                                                  \
-        auto value = m.get##PROP();                                                                                    \
-        if (readEnum(is, value, NAMES, kOwner, #PROP)) m.set##PROP(value);                                             \
-        return true;                                                                                                   \
-    }                                                                                                                  \
-    bool write##PROP(osgDB::OutputStream& os, const Morph& m)                                                          \
-    {                                                                                                                  \
-        writeEnum(os, m.get##PROP(), NAMES);                                                                           \
-        os << std::endl;                                                                                               \
-        return true;                                                                                                   \
-    }
+SFX_STRICT_ENUM(Morph, AllowWeightsOutsideUnitRange, kBools)
+SFX_STRICT_ENUM(Morph, WeightMode, kModes)
+SFX_STRICT_ENUM(Morph, Curve, kCurves)
+SFX_STRICT_ENUM(Morph, MorphNormals, kBools)
 
-SFX_MORPH_ENUM(AllowWeightsOutsideUnitRange, kBools)
-SFX_MORPH_ENUM(WeightMode, kModes)
-SFX_MORPH_ENUM(Curve, kCurves)
-SFX_MORPH_ENUM(MorphNormals, kBools)
-
-bool checkPeriod(const Morph& m)
-{
-    return m.getPeriod() != defaults()->getPeriod();
-}
-
-bool readPeriod(osgDB::InputStream& is, Morph& m)
-{
-    double value = 0.0;
-    std::string token;
-    if (is.isBinary())
-        is >> value;
-    else if (!readNumber(is, value, false, token))
-    {
-        warnBadValue(kOwner, "Period", token, "keeping the default");
-        return true;
-    }
-    m.setPeriod(value);
-    return true;
-}
-
-bool writePeriod(osgDB::OutputStream& os, const Morph& m)
-{
-    os << m.getPeriod() << std::endl;
-    return true;
-}
+SFX_STRICT_NUMBER(Morph, Period, double, false)
 
 // Targets N { Target { Name "..." Weight w Displacements <array> Normals TRUE <array> | FALSE } ... }
 const unsigned int kMaxTargetsInFile = 1024;

@@ -8,6 +8,7 @@
 #ifndef OSGSHADERFX_SERIALIZERS_STRICTVALUES_H
 #define OSGSHADERFX_SERIALIZERS_STRICTVALUES_H 1
 
+#include <osg/Image>
 #include <osg/Notify>
 #include <osg/Vec3f>
 #include <osg/Vec4f>
@@ -138,6 +139,92 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
         }
     os << std::string(names.front().first);
 }
+
+// Serializer functions for one property of class CLASS, for ADD_USER_SERIALIZER(PROP). The including
+// file provides `kOwner` (the class name for messages) and `defaults()` (a new CLASS: the constructor
+// is the one place a default is written). Values go through the class's validating setters.
+#define SFX_STRICT_ENUM(CLASS, PROP, NAMES)                                                                            \
+    bool check##PROP(const CLASS& o)                                                                                   \
+    {                                                                                                                  \
+        return o.get##PROP() != defaults()->get##PROP();                                                               \
+    }                                                                                                                  \
+    bool read##PROP(osgDB::InputStream& is, CLASS& o)                                                                  \
+    {                                                                                                                  \
+        auto value = o.get##PROP();                                                                                    \
+        if (osgShaderFX::serializers::readEnum(is, value, NAMES, kOwner, #PROP)) o.set##PROP(value);                   \
+        return true;                                                                                                   \
+    }                                                                                                                  \
+    bool write##PROP(osgDB::OutputStream& os, const CLASS& o)                                                          \
+    {                                                                                                                  \
+        osgShaderFX::serializers::writeEnum(os, o.get##PROP(), NAMES);                                                 \
+        os << std::endl;                                                                                               \
+        return true;                                                                                                   \
+    }
+
+#define SFX_STRICT_NUMBER(CLASS, PROP, TYPE, INTEGER)                                                                  \
+    bool check##PROP(const CLASS& o)                                                                                   \
+    {                                                                                                                  \
+        return o.get##PROP() != defaults()->get##PROP();                                                               \
+    }                                                                                                                  \
+    bool read##PROP(osgDB::InputStream& is, CLASS& o)                                                                  \
+    {                                                                                                                  \
+        double value = 0.0;                                                                                            \
+        std::string token;                                                                                             \
+        if (osgShaderFX::serializers::readNumber(is, value, INTEGER, token))                                           \
+            o.set##PROP(static_cast<TYPE>(value));                                                                     \
+        else                                                                                                           \
+            osgShaderFX::serializers::warnBadValue(kOwner, #PROP, token, "keeping the default");                       \
+        return true;                                                                                                   \
+    }                                                                                                                  \
+    bool write##PROP(osgDB::OutputStream& os, const CLASS& o)                                                          \
+    {                                                                                                                  \
+        osgShaderFX::serializers::writeNumber(os, o.get##PROP(), INTEGER);                                             \
+        os << std::endl;                                                                                               \
+        return true;                                                                                                   \
+    }
+
+#define SFX_STRICT_VEC(CLASS, PROP, VEC, N)                                                                            \
+    bool check##PROP(const CLASS& o)                                                                                   \
+    {                                                                                                                  \
+        return o.get##PROP() != defaults()->get##PROP();                                                               \
+    }                                                                                                                  \
+    bool read##PROP(osgDB::InputStream& is, CLASS& o)                                                                  \
+    {                                                                                                                  \
+        VEC value;                                                                                                     \
+        if (osgShaderFX::serializers::readFloats<N>(is, value.ptr(), kOwner, #PROP)) o.set##PROP(value);               \
+        return true;                                                                                                   \
+    }                                                                                                                  \
+    bool write##PROP(osgDB::OutputStream& os, const CLASS& o)                                                          \
+    {                                                                                                                  \
+        for (int i = 0; i < N; ++i) os << o.get##PROP()[i];                                                            \
+        os << std::endl;                                                                                               \
+        return true;                                                                                                   \
+    }
+
+// Images: written as OSG writes images (file name, or the pixels inline for
+// images that have none). One that cannot be read back is reported by the
+// property's name and the object works on without it.
+#define SFX_STRICT_IMAGE(CLASS, PROP, WITHOUT)                                                                         \
+    bool check##PROP(const CLASS& o)                                                                                   \
+    {                                                                                                                  \
+        return o.get##PROP() != nullptr;                                                                               \
+    }                                                                                                                  \
+    bool read##PROP(osgDB::InputStream& is, CLASS& o)                                                                  \
+    {                                                                                                                  \
+        osg::ref_ptr<osg::Image> image = is.readImage();                                                               \
+        if (image.valid() && image->data())                                                                            \
+            o.set##PROP(image.get());                                                                                  \
+        else                                                                                                           \
+            OSG_WARN << "osgShaderFX::" << kOwner << ": property " #PROP ": the image could not be read"               \
+                     << (image.valid() ? " ('" + image->getFileName() + "')" : std::string()) << "; " WITHOUT          \
+                     << std::endl;                                                                                     \
+        return true;                                                                                                   \
+    }                                                                                                                  \
+    bool write##PROP(osgDB::OutputStream& os, const CLASS& o)                                                          \
+    {                                                                                                                  \
+        os.writeImage(o.get##PROP());                                                                                  \
+        return true;                                                                                                   \
+    }
 
 } // namespace serializers
 } // namespace osgShaderFX
