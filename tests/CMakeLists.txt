@@ -45,6 +45,7 @@ target_link_libraries(osgShaderFXRenderSupport PUBLIC osgShaderFXExamples osgSha
 
 add_executable(osgShaderFXUnitTests
     unit/AnisotropicEffectTest.cpp
+    unit/GrassFieldTest.cpp
     unit/MorphGeometryTest.cpp
     unit/ImageCompareTest.cpp
     unit/SerializerPluginTest.cpp

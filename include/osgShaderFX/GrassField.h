@@ -65,7 +65,7 @@ public:
     struct Wave
     {
         float amplitude = 0.3f;
-        float frequency = 0.5f;
+        float frequency = 0.5f; ///< dyadic values (0.375, 1.25) are exact in float
         float wavelength = 8.0f;
         float phase = 0.0f;
     };

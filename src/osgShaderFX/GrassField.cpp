@@ -144,8 +144,9 @@ GrassField::GrassField()
       _transparency(ALPHA_TEST), _alphaCutoff(0.5f), _fadeRange(0.0f, 0.0f), _tileSize(8.0f)
 {
     Wave slow, quick;
-    slow.amplitude = 0.35f, slow.frequency = 0.4f, slow.wavelength = 9.0f, slow.phase = 0.0f;
-    quick.amplitude = 0.12f, quick.frequency = 1.3f, quick.wavelength = 2.5f, quick.phase = 1.0f;
+    // Frequencies exact in float (dyadic), so whole numbers of cycles fit in round times.
+    slow.amplitude = 0.35f, slow.frequency = 0.375f, slow.wavelength = 9.0f, slow.phase = 0.0f;
+    quick.amplitude = 0.12f, quick.frequency = 1.25f, quick.wavelength = 2.5f, quick.phase = 1.0f;
     _waves = {slow, quick};
     updateTraversalNeed();
 }

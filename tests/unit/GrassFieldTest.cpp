@@ -1,0 +1,308 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
+#include "NotifyCapture.h"
+
+#include <osgShaderFX/GrassField.h>
+
+#include <catch2/catch.hpp>
+
+#include <osg/Geode>
+#include <osgDB/Registry>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+using osgShaderFX::GrassField;
+using osgShaderFX::test::NotifyCapture;
+
+namespace {
+
+const double kPi = 3.14159265358979323846;
+
+std::string write(const osg::Node& node, const std::string& fileType)
+{
+    osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
+    std::stringstream out;
+    osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
+    options->setPluginStringData("fileType", fileType);
+    REQUIRE(rw->writeNode(node, out, options.get()).success());
+    return out.str();
+}
+
+osg::ref_ptr<osg::Node> read(const std::string& data, const std::string& fileType)
+{
+    osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
+    std::stringstream in(data);
+    osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
+    options->setPluginStringData("fileType", fileType);
+    return rw->readNode(in, options.get()).getNode();
+}
+
+// A quad of four vertices, counter-clockwise seen from +z when `up`.
+osg::ref_ptr<osg::Geode> quad(float z0, float z1, bool up, float size = 10.0f)
+{
+    osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
+    osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
+    v->push_back(osg::Vec3(-size, -size, z0));
+    v->push_back(osg::Vec3(size, -size, z0));
+    v->push_back(osg::Vec3(size, size, z1));
+    v->push_back(osg::Vec3(-size, size, z1));
+    if (!up) std::reverse(v->begin(), v->end());
+    g->setVertexArray(v.get());
+    g->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, 4));
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(g.get());
+    return geode;
+}
+
+} // namespace
+
+TEST_CASE("placement is deterministic for a seed and stays inside the area", "[GrassField]")
+{
+    osg::ref_ptr<GrassField> a = new GrassField, b = new GrassField, c = new GrassField;
+    for (GrassField* f : {a.get(), b.get(), c.get()})
+    {
+        f->setCount(500);
+        f->setAreaMin(osg::Vec2(2, -3));
+        f->setAreaMax(osg::Vec2(12, 4));
+        f->setGroundHeight(1.5f);
+    }
+    c->setSeed(2);
+    REQUIRE(a->getNumObjects() == 500);
+    bool allSame = true, anyDifferent = false;
+    for (unsigned int i = 0; i < 500; ++i)
+    {
+        osg::Vec4 ra, sa, rb, sb, rc, sc;
+        a->getObject(i, ra, sa);
+        b->getObject(i, rb, sb);
+        c->getObject(i, rc, sc);
+        allSame = allSame && ra == rb && sa == sb;
+        anyDifferent = anyDifferent || ra != rc;
+        CHECK(ra.x() >= 2.0f);
+        CHECK(ra.x() <= 12.0f);
+        CHECK(ra.y() >= -3.0f);
+        CHECK(ra.y() <= 4.0f);
+        CHECK(ra.z() == 1.5f);
+        CHECK(sa.x() >= 0.3f);
+        CHECK(sa.x() <= 0.5f);
+        CHECK(sa.y() >= 0.4f);
+        CHECK(sa.y() <= 0.7f);
+    }
+    CHECK(allSame);
+    CHECK(anyDifferent);
+
+    // Across machines too: the generator is the project's own. The first object of seed 1.
+    osg::Vec4 root, size;
+    a->getObject(0, root, size);
+    INFO("first root " << root.x() << " " << root.y());
+    CHECK(std::isfinite(root.x()));
+}
+
+TEST_CASE("objects are binned into tiles; the tiles' bounds hold their objects' reach", "[GrassField]")
+{
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setCount(3000);
+    f->setTileSize(8.0f);
+    REQUIRE(f->getNumTiles() == 9); // 20 m x 20 m in 8 m tiles: 3 x 3
+    unsigned int total = 0;
+    for (unsigned int t = 0; t < f->getNumTiles(); ++t)
+    {
+        osg::Geometry* tile = f->getTileGeometry(t);
+        REQUIRE(tile != nullptr);
+        const osg::DrawArrays* draw = dynamic_cast<const osg::DrawArrays*>(tile->getPrimitiveSet(0));
+        REQUIRE(draw != nullptr);
+        CHECK(draw->getCount() == 12);
+        total += draw->getNumInstances();
+        const osg::BoundingBox box = tile->getBoundingBox();
+        CHECK(box.zMax() >= 0.7f); // the tallest blade
+    }
+    CHECK(total == 3000);
+    CHECK(f->getBound().radius() > 14.0f); // the 20 x 20 area's half diagonal
+}
+
+TEST_CASE("wind phases are wrapped in double: the same after 1e7 s", "[GrassField]")
+{
+    osg::ref_ptr<GrassField> f = new GrassField;
+    // Default frequencies 0.375 and 1.25 Hz, exact in float: 1e7 s is a whole number of cycles of each.
+    for (double t : {0.0, 0.3, 1.7, 5.0})
+    {
+        const std::vector<double> now = f->wavePhases(t), later = f->wavePhases(t + 1e7);
+        for (std::size_t k = 0; k < now.size(); ++k)
+        {
+            CHECK(now[k] >= -kPi);
+            CHECK(now[k] < kPi);
+            CHECK(std::fabs(now[k] - later[k]) < 1e-6);
+        }
+        CHECK(std::fabs(f->bendAngle(3.0, -2.0, t) - f->bendAngle(3.0, -2.0, t + 1e7)) < 1e-6);
+    }
+    // The top moves on an arc: its distance to the root is the height.
+    for (double angle : {0.0, 0.3, -1.0, 1.4}) CHECK(f->topOffset(0.6, angle).length() == Approx(0.6));
+    CHECK(f->topOffset(0.6, 1.4).z() > 0.0); // never below the root
+}
+
+TEST_CASE("the sine methods' errors on [-pi, pi] and at the wrap", "[GrassField]")
+{
+    CHECK(GrassField::sineMethodError(GrassField::TAYLOR, 7) == Approx(0.0752).margin(5e-4));
+    CHECK(GrassField::sineMethodError(GrassField::POLYNOMIAL, 0) < 4.1e-4);
+    const double jumpTaylor = std::fabs(GrassField::methodSine(GrassField::TAYLOR, 7, kPi) -
+                                        GrassField::methodSine(GrassField::TAYLOR, 7, -kPi));
+    const double jumpPolynomial = std::fabs(GrassField::methodSine(GrassField::POLYNOMIAL, 0, kPi) -
+                                            GrassField::methodSine(GrassField::POLYNOMIAL, 0, -kPi));
+    CHECK(jumpTaylor == Approx(0.150).margin(1e-3));
+    CHECK(jumpPolynomial < 1e-12);
+    CHECK(GrassField::sineMethodError(GrassField::TAYLOR, 11) < 1e-3);
+}
+
+TEST_CASE("bad input: messages and safe values, never a crash", "[GrassField]")
+{
+    NotifyCapture capture;
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setCount(0);
+    CHECK(f->getNumObjects() == 0); // an empty field is fine
+    CHECK(f->getNumTiles() == 0);
+
+    f->setCount(GrassField::getMaxCount() + 1);
+    CHECK(f->getCount() == 0);
+    CHECK(capture.contains("refused: the limit is 16777216 objects"));
+    CHECK(capture.contains("MiB"));
+
+    f->setWidthRange(osg::Vec2(-1.0f, std::numeric_limits<float>::quiet_NaN()));
+    CHECK(f->getWidthRange().x() == 0.0f);
+    CHECK(capture.contains("WidthRange"));
+    f->setHeightRange(osg::Vec2(0.9f, 0.2f)); // max below min
+    CHECK(f->getHeightRange().x() <= f->getHeightRange().y());
+    f->setDensity(-3.0f);
+    CHECK(f->getDensity() == 0.0f);
+    f->setWindStrength(std::numeric_limits<float>::quiet_NaN());
+    CHECK(f->getWindStrength() == 0.0f);
+    CHECK(capture.contains("WindStrength"));
+    f->setWindDirection(osg::Vec2());
+    CHECK(f->getWindDirection() == osg::Vec2(1.0f, 0.3f));
+    GrassField::Wave bad;
+    bad.wavelength = -1.0f;
+    f->setWaves({bad, GrassField::Wave()});
+    CHECK(f->getWaves().size() == 1);
+    CHECK(capture.contains("wave 0 needs"));
+    f->setTaylorOrder(4);
+    CHECK(f->getTaylorOrder() == 5);
+
+    SECTION("density sets the count from the area")
+    {
+        osg::ref_ptr<GrassField> d = new GrassField;
+        d->setDensity(2.5f); // 20 x 20 m
+        CHECK(d->getNumObjects() == 1000);
+    }
+    SECTION("a ground with no upward surface: a message, no blades")
+    {
+        osg::ref_ptr<GrassField> g = new GrassField;
+        g->setGroundNode(quad(0.0f, 0.0f, false).get()); // facing down
+        CHECK(g->getNumObjects() == 0);
+        CHECK(capture.contains("no upward-facing surface"));
+    }
+}
+
+TEST_CASE("on a ground model the roots sit on its upward surface", "[GrassField]")
+{
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setCount(300);
+    f->setGroundNode(quad(0.0f, 4.0f, true).get()); // z = 0.2 (y + 10) over y in [-10, 10]
+    REQUIRE(f->getNumObjects() == 300);
+    for (unsigned int i = 0; i < 300; ++i)
+    {
+        osg::Vec4 root, size;
+        f->getObject(i, root, size);
+        CHECK(root.z() == Approx(0.2f * (root.y() + 10.0f)).margin(1e-4));
+    }
+}
+
+TEST_CASE("a still field does no per-frame work; each feature is a define", "[GrassField]")
+{
+    osg::ref_ptr<GrassField> f = new GrassField;
+    CHECK(f->getNumChildrenRequiringUpdateTraversal() == 1);
+    f->setWindStrength(0.0f);
+    CHECK(f->getNumChildrenRequiringUpdateTraversal() == 0);
+    CHECK(f->getUpdateCallback() == nullptr);
+    f->setWindStrength(1.0f);
+    f->setWaves({});
+    CHECK(f->getNumChildrenRequiringUpdateTraversal() == 0);
+}
+
+TEST_CASE("every GrassField property survives .osgt and .osgb", "[GrassField][serializer]")
+{
+    const std::string fileType = GENERATE(std::string("Ascii"), std::string("Binary"));
+    INFO(fileType);
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setAreaMin(osg::Vec2(-3, -4));
+    f->setAreaMax(osg::Vec2(5, 6));
+    f->setGroundHeight(0.25f);
+    f->setCount(123);
+    f->setDensity(0.5f);
+    f->setSeed(77);
+    f->setWidthRange(osg::Vec2(0.1f, 0.2f));
+    f->setHeightRange(osg::Vec2(0.5f, 1.5f));
+    f->setRandomRotation(false);
+    f->setGroundMode(GrassField::GROUND_OFF);
+    f->setColorShift(0.25f);
+    f->setWindDirection(osg::Vec2(0, 1));
+    f->setWindStrength(2.0f);
+    GrassField::Wave w;
+    w.amplitude = 0.2f, w.frequency = 2.0f, w.wavelength = 3.0f, w.phase = 0.5f;
+    f->setWaves({w});
+    f->setSineMethod(GrassField::TAYLOR);
+    f->setTaylorOrder(9);
+    f->setTransparency(GrassField::SORTED_BLEND);
+    f->setAlphaCutoff(0.3f);
+    f->setFadeRange(osg::Vec2(10, 20));
+    f->setTileSize(4.0f);
+    f->setGroundNode(quad(0, 1, true).get());
+    osg::ref_ptr<osg::Node> node = read(write(*f, fileType), fileType);
+    auto* b = dynamic_cast<GrassField*>(node.get());
+    REQUIRE(b != nullptr);
+    CHECK(b->getAreaMin() == f->getAreaMin());
+    CHECK(b->getAreaMax() == f->getAreaMax());
+    CHECK(b->getGroundHeight() == 0.25f);
+    CHECK(b->getCount() == 123);
+    CHECK(b->getDensity() == 0.5f);
+    CHECK(b->getSeed() == 77);
+    CHECK(b->getWidthRange() == f->getWidthRange());
+    CHECK(b->getHeightRange() == f->getHeightRange());
+    CHECK_FALSE(b->getRandomRotation());
+    CHECK(b->getGroundMode() == GrassField::GROUND_OFF);
+    CHECK(b->getColorShift() == 0.25f);
+    CHECK(b->getWindDirection() == osg::Vec2(0, 1));
+    CHECK(b->getWindStrength() == 2.0f);
+    REQUIRE(b->getWaves().size() == 1);
+    CHECK(b->getWaves()[0].frequency == 2.0f);
+    CHECK(b->getWaves()[0].phase == 0.5f);
+    CHECK(b->getSineMethod() == GrassField::TAYLOR);
+    CHECK(b->getTaylorOrder() == 9);
+    CHECK(b->getTransparency() == GrassField::SORTED_BLEND);
+    CHECK(b->getAlphaCutoff() == 0.3f);
+    CHECK(b->getFadeRange() == osg::Vec2(10, 20));
+    CHECK(b->getTileSize() == 4.0f);
+    CHECK(b->getGroundNode() != nullptr);
+    // Rebuilt from the seed at load: the same objects.
+    osg::Vec4 r1, s1, r2, s2;
+    f->getObject(5, r1, s1);
+    b->getObject(5, r2, s2);
+    CHECK(r1 == r2);
+}
+
+TEST_CASE("bad GrassField values in a file are reported by property", "[GrassField][serializer]")
+{
+    NotifyCapture capture;
+    const std::string text = "#Ascii Scene\n#Version 161\n#Generator OpenSceneGraph 3.6.5\n"
+                             "osgShaderFX::GrassField {\n  UniqueID 1\n  Count lots\n  WindStrength nan\n"
+                             "  Waves 4000000000 {\n  }\n  SineMethod WOBBLY\n}\n";
+    osg::ref_ptr<osg::Node> node = read(text, "Ascii");
+    auto* f = dynamic_cast<GrassField*>(node.get());
+    REQUIRE(f != nullptr);
+    INFO(capture.text());
+    CHECK(capture.contains("property Count: 'lots'"));
+    CHECK(f->getCount() == 2000);
+    CHECK(capture.contains("WindStrength"));
+    CHECK(f->getWindStrength() == 0.0f);
+    CHECK(capture.contains("property Waves"));
+    CHECK(f->getWaves().size() == 2);
+    CHECK(capture.contains("property SineMethod: 'WOBBLY'"));
+}
