@@ -62,6 +62,7 @@ catch_discover_tests(osgShaderFXUnitTests
 add_executable(osgShaderFXRenderTests
     render/AnisotropicEffectRenderTest.cpp
     render/DiffuseSphereRenderTest.cpp
+    render/GrassFieldRenderTest.cpp
     render/MorphGeometryRenderTest.cpp
     render/OffscreenRendererTest.cpp
     render/RenderToolTest.cpp)

@@ -625,7 +625,11 @@ void GrassField::rebuild()
         probe->setVertexArray(two.get());
         probe->setTexCoordArray(0, new osg::Vec2Array(2));
         probe->addPrimitiveSet(new osg::DrawArrays(GL_POINTS, 0, 2, int(n)));
-        probe->setComputeBoundingBoxCallback(new TileBound(osg::BoundingBox(-1, -1, -1, 1, 1, 1)));
+        // The field's bound, so neither frustum nor small-feature culling drops the probe.
+        const osg::BoundingSphere fieldBound = computeBound();
+        osg::BoundingBox all;
+        all.expandBy(fieldBound);
+        probe->setComputeBoundingBoxCallback(new TileBound(all));
         probe->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_grassFirstObject", 0));
         tilesGeode->addDrawable(probe.get());
         _tiles.push_back(probe);

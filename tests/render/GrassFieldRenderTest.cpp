@@ -1,0 +1,246 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * GrassField under OSMesa. The probe mode draws each object's root and top
+ * vertex as points at known pixels of an RGBA32F target, carrying their
+ * offset from the stored root: compared with the CPU reference in double
+ * for each sine method, within that method's stated error.
+ */
+#include "GrassScene.h"
+#include "ImageCompare.h"
+
+#include <offscreen/OffscreenRenderer.h>
+#include <osgShaderFX/GrassField.h>
+
+#include <catch2/catch.hpp>
+
+#include <osg/Geode>
+#include <osg/Material>
+#include <osg/ShapeDrawable>
+#include <osgDB/ReadFile>
+
+#include <atomic>
+#include <cmath>
+
+using namespace osgShaderFX;
+using offscreen::GLMode;
+using offscreen::PixelFormat;
+
+namespace {
+
+const int kProbeWidth = 64;
+
+struct Probe
+{
+    std::vector<osg::Vec3> root, top; // offsets from the stored root, per object
+};
+
+Probe probeField(GrassField& field, double time, GLMode mode = GLMode::Compatibility)
+{
+    field.setProbeWidth(kProbeWidth);
+    const unsigned int n = field.getNumObjects();
+    offscreen::RenderSettings settings;
+    settings.width = kProbeWidth;
+    settings.height = (2 * n + kProbeWidth - 1) / kProbeWidth;
+    settings.pixelFormat = PixelFormat::RGBA32F;
+    settings.time = time;
+    settings.glMode = mode;
+    settings.clearColor = osg::Vec4(std::nanf(""), 0, 0, 0); // an object not drawn shows
+    offscreen::OffscreenRenderer renderer;
+    osg::ref_ptr<osg::Image> image = renderer.render(&field, settings);
+    INFO(renderer.error());
+    REQUIRE(image.valid());
+    Probe p;
+    for (unsigned int i = 0; i < n; ++i)
+    {
+        for (int k = 0; k < 2; ++k)
+        {
+            const unsigned int index = 2 * i + k;
+            const osg::Vec4 c = test::pixelAt(*image, int(index % kProbeWidth), int(index / kProbeWidth));
+            (k == 0 ? p.root : p.top).push_back(osg::Vec3(c.r(), c.g(), c.b()));
+        }
+    }
+    field.setProbeWidth(0);
+    return p;
+}
+
+osg::ref_ptr<GrassField> smallField()
+{
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setCount(800);
+    f->setAreaMin(osg::Vec2(-30, -20));
+    f->setAreaMax(osg::Vec2(40, 25));
+    f->setWindStrength(1.5f);
+    return f;
+}
+
+} // namespace
+
+TEST_CASE("roots never move; tops follow the CPU wind within each sine method's error", "[render][GrassField]")
+{
+    const GrassField::SineMethod method = GENERATE(GrassField::NATIVE_SINE, GrassField::TAYLOR, GrassField::POLYNOMIAL);
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    osg::ref_ptr<GrassField> field = smallField();
+    field->setSineMethod(method);
+    double amplitudes = 0.0;
+    for (const GrassField::Wave& w : field->getWaves()) amplitudes += std::fabs(w.amplitude);
+    // A sine off by e moves the bend by at most e * sum|a| * strength, the top by that times its height;
+    // plus float rounding of the spatial phase over a 70 m field (about 1e-5 rad).
+    const double bendError =
+        GrassField::sineMethodError(method, field->getTaylorOrder()) * amplitudes * field->getWindStrength() + 2e-5;
+    for (double t : {0.0, 0.8, 3.3})
+    {
+        const Probe p = probeField(*field, t, mode);
+        double worstRoot = 0.0, worstTop = 0.0, worstLength = 0.0;
+        for (unsigned int i = 0; i < p.root.size(); ++i)
+        {
+            osg::Vec4 root, size;
+            field->getObject(i, root, size);
+            const double rootMoved = p.root[i].length();
+            worstRoot = std::max(worstRoot, std::isfinite(rootMoved) ? rootMoved : 1e30);
+            const osg::Vec3d expected = field->topOffset(size.y(), field->bendAngle(root.x(), root.y(), t));
+            const double d = (osg::Vec3d(p.top[i]) - expected).length();
+
+            worstTop = std::max(worstTop, std::isfinite(d) ? d / size.y() : 1e30);
+            const double length = std::fabs(p.top[i].length() - size.y());
+            worstLength = std::max(worstLength, std::isfinite(length) ? length : 1e30);
+        }
+        INFO("method " << int(method) << ", t = " << t << ": root moved " << worstRoot << ", top off by " << worstTop
+                       << " of the height (bound " << bendError << "), |top| - height " << worstLength);
+        CHECK(worstRoot == 0.0);
+        CHECK(worstTop <= bendError);
+        CHECK(worstLength < 1e-5);
+    }
+}
+
+TEST_CASE("the field at t and at t + 1e7 s is the same within 1e-5", "[render][GrassField]")
+{
+    osg::ref_ptr<GrassField> field = smallField();
+    for (double t : {0.5, 2.25})
+    {
+        const Probe now = probeField(*field, t), later = probeField(*field, t + 1e7);
+        double worst = 0.0;
+        for (std::size_t i = 0; i < now.top.size(); ++i)
+            worst = std::max(worst, double((now.top[i] - later.top[i]).length()));
+        INFO("t = " << t << ": worst difference " << worst);
+        CHECK(worst < 1e-5);
+    }
+}
+
+namespace {
+
+// Counts the draws of each tile: a tile that is culled is never drawn.
+class CountingDraw : public osg::Drawable::DrawCallback
+{
+public:
+    explicit CountingDraw(std::atomic<int>& counter) : _counter(counter) {}
+    void drawImplementation(osg::RenderInfo& info, const osg::Drawable* drawable) const override
+    {
+        ++_counter;
+        drawable->drawImplementation(info);
+    }
+
+private:
+    std::atomic<int>& _counter;
+};
+
+} // namespace
+
+TEST_CASE("a camera that sees one corner draws only the tiles it sees", "[render][GrassField]")
+{
+    osg::ref_ptr<GrassField> field = new GrassField;
+    field->setCount(4000);
+    field->setTileSize(5.0f); // 20 m x 20 m: 4 x 4 tiles
+    REQUIRE(field->getNumTiles() == 16);
+    std::atomic<int> draws{0};
+    for (unsigned int t = 0; t < field->getNumTiles(); ++t)
+        field->getTileGeometry(t)->setDrawCallback(new CountingDraw(draws));
+
+    offscreen::RenderSettings settings;
+    settings.width = settings.height = 64;
+    settings.warmupFrames = 0;
+    settings.frameFromBound = false;
+    // Straight down onto the corner tile (x, y in [5, 10]) from 3 m up with a 30 degree view:
+    // the view's footprint is 1.6 m across, well inside that tile and its grown bound.
+    settings.view = {osg::Vec3d(7.5, 7.5, 3.0), osg::Vec3d(7.5, 7.5, 0.0), osg::Vec3d(0, 1, 0)};
+    offscreen::OffscreenRenderer renderer;
+    REQUIRE(renderer.render(field.get(), settings).valid());
+    INFO("tiles drawn in one frame: " << draws.load());
+    CHECK(draws.load() == 1);
+
+    draws = 0;
+    settings.frameFromBound = true; // the whole field
+    REQUIRE(renderer.render(field.get(), settings).valid());
+    CHECK(draws.load() == 16);
+}
+
+TEST_CASE("grass and ground depth-test correctly against an opaque object", "[render][GrassField]")
+{
+    osg::ref_ptr<GrassField> field = examples::createGrassScene(20000);
+    field->setWindStrength(0.0f);
+    osg::ref_ptr<osg::Geode> post = new osg::Geode;
+    // A red post, 0.4 m square and 2 m tall, standing in the grass.
+    post->addDrawable(new osg::ShapeDrawable(new osg::Box(osg::Vec3(0, 0, 1.0f), 0.4f, 0.4f, 2.0f)));
+    osg::ref_ptr<osg::Material> red = new osg::Material;
+    red->setDiffuse(osg::Material::FRONT_AND_BACK, osg::Vec4(1, 0, 0, 1));
+    red->setAmbient(osg::Material::FRONT_AND_BACK, osg::Vec4(0.3f, 0, 0, 1));
+    post->getOrCreateStateSet()->setAttributeAndModes(red.get());
+    osg::ref_ptr<osg::Group> root = new osg::Group;
+    root->addChild(field.get());
+    root->addChild(post.get());
+
+    offscreen::RenderSettings settings;
+    settings.width = settings.height = 96;
+    settings.frameFromBound = false;
+    settings.fovy = 20.0;
+    settings.view = {osg::Vec3d(0, -6, 1.4), osg::Vec3d(0, 0, 1.0), osg::Vec3d(0, 0, 1)};
+    offscreen::OffscreenRenderer renderer;
+    osg::ref_ptr<osg::Image> image = renderer.render(root.get(), settings);
+    REQUIRE(image.valid());
+    auto isRed = [](const osg::Vec4& c) { return c.r() > 0.3f && c.g() < 0.15f && c.b() < 0.15f; };
+    auto isGreen = [](const osg::Vec4& c) { return c.g() > c.r() && c.g() > 0.2f; };
+
+    // High on the post, above every blade: red, though grass behind it is drawn too.
+    int redHigh = 0, greenLowOnPost = 0;
+    for (int x = 44; x <= 51; ++x)
+    {
+        redHigh += isRed(test::pixelAt(*image, x, 80));
+        // Low on the post, blades in front of it cover parts of it.
+        greenLowOnPost += isGreen(test::pixelAt(*image, x, 4));
+    }
+    INFO("red pixels high on the post " << redHigh << ", grass pixels low on it " << greenLowOnPost);
+    CHECK(redHigh == 8);
+    CHECK(greenLowOnPost >= 1);
+    CHECK(isGreen(test::pixelAt(*image, 10, 20))); // the field itself
+}
+
+TEST_CASE("the grass example matches its golden; its .osgt renders the same", "[render][GrassField][golden]")
+{
+    offscreen::RenderSettings settings;
+    settings.width = 200;
+    settings.height = 150;
+    settings.time = 2.0;
+    settings.frameFromBound = false;
+    settings.view = {osg::Vec3d(0, -14, 5), osg::Vec3d(0, 0, 0.4), osg::Vec3d(0, 0, 1)};
+    offscreen::OffscreenRenderer renderer;
+    osg::ref_ptr<osg::Image> built = renderer.render(examples::createGrassScene().get(), settings);
+    REQUIRE(built.valid());
+    std::string report;
+    CHECK(test::matchesGolden(*built, "GrassField/field", test::Tolerance(), report));
+    INFO(report);
+    osg::ref_ptr<osg::Node> loaded = osgDB::readRefNodeFile(std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/grass.osgt");
+    REQUIRE(loaded.valid());
+    osg::ref_ptr<osg::Image> fromFile = renderer.render(loaded.get(), settings);
+    REQUIRE(fromFile.valid());
+    test::Tolerance none;
+    none.maxDelta = 0.0;
+    none.meanDelta = 0.0;
+    none.maxFractionOver = 0.0;
+    CHECK(test::compareImages(*fromFile, *built, none).passed);
+    settings.glMode = GLMode::Aliasing;
+    osg::ref_ptr<osg::Image> aliasing = renderer.render(examples::createGrassScene().get(), settings);
+    REQUIRE(aliasing.valid());
+    test::Tolerance tight;
+    tight.maxDelta = 2.0;
+    tight.meanDelta = 0.05;
+    CHECK(test::compareImages(*aliasing, *built, tight).passed);
+}
