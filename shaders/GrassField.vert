@@ -74,17 +74,20 @@ void main()
     vec3 root = rootRotation.xyz;
 
     float bend = 0.0;
-    vec2 direction = vec2(1.0, 0.0);
+    vec3 top = vec3(0.0, 0.0, size.y);
 #ifdef SFX_GRASS_WIND
-    direction = sfx_grassWind.xy;
-    float along = dot(direction, root.xy);
-    for (int k = 0; k < SFX_GRASS_WAVES; ++k)
-        bend += sfx_grassWaves[k].x * sfx_grassSin(sfx_grassWrap(sfx_grassWaves[k].z - sfx_grassWaves[k].y * along));
-    // Never past horizontal: the top stays above its root.
-    bend = clamp(bend * sfx_grassWind.z, -1.4, 1.4);
-#endif
     // Only the top moves, on an arc: its distance to the root stays the height.
-    vec3 top = vec3(direction * sin(bend), cos(bend)) * size.y;
+    if (sfx_Vertex.z > 0.0)
+    {
+        vec2 direction = sfx_grassWind.xy;
+        float along = dot(direction, root.xy);
+        for (int k = 0; k < SFX_GRASS_WAVES; ++k)
+            bend += sfx_grassWaves[k].x * sfx_grassSin(sfx_grassWrap(sfx_grassWaves[k].z - sfx_grassWaves[k].y * along));
+        // Never past horizontal: the top stays above its root.
+        bend = clamp(bend * sfx_grassWind.z, -1.4, 1.4);
+        top = vec3(direction * sin(bend), cos(bend)) * size.y;
+    }
+#endif
     float angle = rootRotation.w + sfx_Vertex.y * 1.5707963267949;
     vec3 across = vec3(cos(angle), sin(angle), 0.0) * (sfx_Vertex.x * size.x);
     vec3 position = root + across + sfx_Vertex.z * top;

@@ -158,7 +158,7 @@ public:
     /// Object i: root (x, y, z) and rotation (radians); width, height, tint, 0.
     void getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& size);
     unsigned int getNumTiles();
-    /// The instanced geometry of tile i (one DrawArrays with numInstances).
+    /// The instanced geometry of tile i (8 template vertices, one DrawElementsUByte with numInstances).
     osg::Geometry* getTileGeometry(unsigned int i);
     /// Seconds the last build took.
     double getBuildSeconds() const { return _buildSeconds; }

@@ -25,7 +25,7 @@ namespace {
 const double kPi = 3.14159265358979323846;
 const double kMaxBend = 1.4; // radians: the shader's clamp, short of horizontal
 const unsigned int kMaxWaves = 8;
-const unsigned int kTemplateVertices = 12; // two quads, two triangles each
+const unsigned int kTemplateVertices = 12; // indices: two quads, two triangles each
 
 // splitmix64: the same sequence on every machine and compiler, unlike the
 // standard distributions.
@@ -593,16 +593,17 @@ void GrassField::rebuild()
         }
     }
 
-    // The template: two quads crossing at the object's centre.
+    // The template: two quads crossing at the object's centre, 8 vertices
+    // indexed as 4 triangles (the post-transform cache shades each vertex once).
     osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;
     osg::ref_ptr<osg::Vec2Array> uvs = new osg::Vec2Array;
     for (float quad : {0.0f, 1.0f})
-        for (const osg::Vec2& c :
-             {osg::Vec2(0, 0), osg::Vec2(1, 0), osg::Vec2(1, 1), osg::Vec2(0, 0), osg::Vec2(1, 1), osg::Vec2(0, 1)})
+        for (const osg::Vec2& c : {osg::Vec2(0, 0), osg::Vec2(1, 0), osg::Vec2(1, 1), osg::Vec2(0, 1)})
         {
             corners->push_back(osg::Vec3(c.x() - 0.5f, quad, c.y()));
             uvs->push_back(c);
         }
+    const GLubyte indices[kTemplateVertices] = {0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7};
 
     const bool wind = _windStrength > 0.0f && !_waves.empty();
     float maxAmplitude = 0.0f;
@@ -654,7 +655,9 @@ void GrassField::rebuild()
             tile->setUseVertexBufferObjects(true);
             tile->setVertexArray(corners.get());
             tile->setTexCoordArray(0, uvs.get());
-            tile->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, kTemplateVertices, int(count)));
+            osg::ref_ptr<osg::DrawElementsUByte> draw =
+                new osg::DrawElementsUByte(GL_TRIANGLES, kTemplateVertices, indices, int(count));
+            tile->addPrimitiveSet(draw.get());
             tile->setComputeBoundingBoxCallback(new TileBound(box));
             tile->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_grassFirstObject", int(first)));
             tilesGeode->addDrawable(tile.get());

@@ -11,3 +11,6 @@ target_link_libraries(osgshaderfx_benchmark_aniso PRIVATE osgShaderFXRenderSuppo
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgAnimation)
 add_executable(osgshaderfx_benchmark_morph MorphGeometryBenchmark.cpp)
 target_link_libraries(osgshaderfx_benchmark_morph PRIVATE osgShaderFXExamples "${OSGANIMATION_LIBRARY}")
+
+add_executable(osgshaderfx_benchmark_grass GrassFieldBenchmark.cpp)
+target_link_libraries(osgshaderfx_benchmark_grass PRIVATE osgShaderFXOffscreen osgShaderFX::osgShaderFX)

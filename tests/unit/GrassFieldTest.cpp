@@ -109,9 +109,10 @@ TEST_CASE("objects are binned into tiles; the tiles' bounds hold their objects' 
     {
         osg::Geometry* tile = f->getTileGeometry(t);
         REQUIRE(tile != nullptr);
-        const osg::DrawArrays* draw = dynamic_cast<const osg::DrawArrays*>(tile->getPrimitiveSet(0));
+        const osg::DrawElementsUByte* draw = dynamic_cast<const osg::DrawElementsUByte*>(tile->getPrimitiveSet(0));
         REQUIRE(draw != nullptr);
-        CHECK(draw->getCount() == 12);
+        CHECK(draw->getNumIndices() == 12); // one instance: two quads as four triangles over 8 vertices
+        CHECK(tile->getVertexArray()->getNumElements() == 8);
         total += draw->getNumInstances();
         const osg::BoundingBox box = tile->getBoundingBox();
         CHECK(box.zMax() >= 0.7f); // the tallest blade

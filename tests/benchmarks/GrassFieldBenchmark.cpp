@@ -1,0 +1,224 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * GrassField at 1k, 10k, 100k and 1M objects (about 15 per square metre, the
+ * camera framing the field) at 512x512, in one run: ms per frame, build
+ * time, bytes per object and resident memory growth, beside the same quads
+ * drawn static in one geometry (the floor) and, up to 100k, the thesis's
+ * design (one Geode per object, sorted transparent bin, depth test off);
+ * then the sine methods' error against their frame time.
+ *
+ *   osgshaderfx_benchmark_grass [--quick]
+ */
+#include <offscreen/OffscreenRenderer.h>
+#include <osgShaderFX/GrassField.h>
+
+#include <osg/AlphaFunc>
+#include <osg/BlendFunc>
+#include <osg/Depth>
+#include <osg/Geode>
+#include <osg/Texture2D>
+#include <osg/Timer>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace osgShaderFX;
+
+namespace {
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+double residentMiB()
+{
+    std::ifstream statm("/proc/self/statm");
+    long pages = 0, resident = 0;
+    statm >> pages >> resident;
+    return resident * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+double msPerFrame(osg::Node* scene, unsigned int frames)
+{
+    offscreen::RenderSettings s;
+    s.width = s.height = 512;
+    s.warmupFrames = frames + 2;
+    s.time = 3.0;
+    offscreen::OffscreenRenderer renderer;
+    if (!renderer.render(scene, s)) std::exit(1);
+    const std::vector<double>& t = renderer.frameSeconds();
+    return median(std::vector<double>(t.begin() + 3, t.end())) * 1000.0;
+}
+
+osg::ref_ptr<GrassField> makeField(unsigned int count)
+{
+    osg::ref_ptr<GrassField> f = new GrassField;
+    const float half = 0.5f * std::sqrt(count / 15.0f);
+    f->setAreaMin(osg::Vec2(-half, -half));
+    f->setAreaMax(osg::Vec2(half, half));
+    f->setCount(count);
+    f->setGroundMode(GrassField::GROUND_OFF); // the comparisons draw grass only
+    f->setTileSize(std::max(8.0f, half / 8.0f));
+    return f;
+}
+
+// The quads of every object, static, in one geometry (vertices placed on the CPU).
+osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject)
+{
+    osg::ref_ptr<osg::Image> image = new osg::Image;
+    image->allocateImage(8, 8, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+    std::fill(image->data(), image->data() + image->getTotalSizeInBytes(), 180);
+    osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(image.get());
+    osg::ref_ptr<osg::Group> root = new osg::Group;
+    osg::ref_ptr<osg::Geometry> one;
+    osg::ref_ptr<osg::Vec3Array> vertices;
+    osg::ref_ptr<osg::Vec2Array> uvs;
+    auto flush = [&]() {
+        if (!one) return;
+        one->setVertexArray(vertices.get());
+        one->setTexCoordArray(0, uvs.get());
+        one->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, int(vertices->size())));
+        osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+        geode->addDrawable(one.get());
+        root->addChild(geode.get());
+        one = nullptr;
+    };
+    const unsigned int n = field.getNumObjects();
+    for (unsigned int i = 0; i < n; ++i)
+    {
+        if (!one)
+        {
+            one = new osg::Geometry;
+            one->setUseDisplayList(false);
+            one->setUseVertexBufferObjects(true);
+            vertices = new osg::Vec3Array;
+            uvs = new osg::Vec2Array;
+        }
+        osg::Vec4 r, s;
+        field.getObject(i, r, s);
+        for (int q = 0; q < 2; ++q)
+        {
+            const float a = r.w() + q * 1.5707963f;
+            const osg::Vec3 across(std::cos(a) * 0.5f * s.x(), std::sin(a) * 0.5f * s.x(), 0.0f);
+            const osg::Vec3 root3(r.x(), r.y(), r.z()), up(0, 0, s.y());
+            vertices->push_back(root3 - across), uvs->push_back(osg::Vec2(0, 0));
+            vertices->push_back(root3 + across), uvs->push_back(osg::Vec2(1, 0));
+            vertices->push_back(root3 + across + up), uvs->push_back(osg::Vec2(1, 1));
+            vertices->push_back(root3 - across + up), uvs->push_back(osg::Vec2(0, 1));
+        }
+        if (oneGeodePerObject) flush();
+    }
+    flush();
+    osg::StateSet* ss = root->getOrCreateStateSet();
+    ss->setTextureAttributeAndModes(0, texture.get());
+    ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+    if (oneGeodePerObject)
+    {
+        // The thesis: blending, sorted back to front, depth test off.
+        ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+        ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+        ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+    }
+    else
+        ss->setAttributeAndModes(new osg::AlphaFunc(osg::AlphaFunc::GREATER, 0.5f));
+    return root;
+}
+
+// Resident memory a build of `count` objects adds, in a child forked before
+// anything is allocated for it, so freed memory of earlier runs is not reused.
+double buildGrowthMiB(unsigned int count)
+{
+    int fds[2];
+    if (pipe(fds) != 0) return -1.0;
+    const pid_t pid = fork();
+    if (pid == 0)
+    {
+        close(fds[0]);
+        const double before = residentMiB();
+        osg::ref_ptr<GrassField> field = makeField(count);
+        field->build();
+        const double grown = residentMiB() - before;
+        const ssize_t written = write(fds[1], &grown, sizeof(grown));
+        _exit(written == sizeof(grown) ? 0 : 1);
+    }
+    close(fds[1]);
+    double grown = -1.0;
+    if (read(fds[0], &grown, sizeof(grown)) != sizeof(grown)) grown = -1.0;
+    close(fds[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return grown;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
+    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    offscreen::keepMesaBuffersInHeap();
+    const unsigned int frames = quick ? 4 : 10;
+
+    std::printf("GrassField at 512x512, ~15 objects per square metre, median of %u frames\n", frames);
+    std::printf("%9s | %29s | %10s %10s %8s %9s | %29s\n", "objects", "floor: one static geometry", "GrassField",
+                "ratio", "build ms", "B/object", "thesis: Geode per object");
+    std::printf("%9s | %14s %14s | %10s %10s %8s %9s | %14s %14s\n", "", "ms/frame", "build ms", "ms/frame", "", "",
+                "(RSS MiB)", "ms/frame", "build ms");
+    for (unsigned int count : {1000u, 10000u, 100000u, 1000000u})
+    {
+        const double grown = buildGrowthMiB(count);
+        osg::ref_ptr<GrassField> field = makeField(count);
+        const osg::Timer_t t0 = osg::Timer::instance()->tick();
+        field->build();
+        const double buildMs = osg::Timer::instance()->delta_m(t0, osg::Timer::instance()->tick());
+        const double ours = msPerFrame(field.get(), frames);
+
+        const osg::Timer_t t1 = osg::Timer::instance()->tick();
+        osg::ref_ptr<osg::Node> floor = staticFloor(*field, false);
+        const double floorBuild = osg::Timer::instance()->delta_m(t1, osg::Timer::instance()->tick());
+        const double floorMs = msPerFrame(floor.get(), frames);
+
+        char thesis[64] = "             -              -";
+        if (count <= (quick ? 10000u : 100000u))
+        {
+            const osg::Timer_t t2 = osg::Timer::instance()->tick();
+            osg::ref_ptr<osg::Node> perObject = staticFloor(*field, true);
+            const double thesisBuild = osg::Timer::instance()->delta_m(t2, osg::Timer::instance()->tick());
+            std::snprintf(thesis, sizeof(thesis), "%14.2f %14.1f", msPerFrame(perObject.get(), frames), thesisBuild);
+        }
+        std::printf("%9u | %14.2f %14.1f | %10.2f %9.2fx %8.1f %4.0f (%+5.1f) | %s\n", count, floorMs, floorBuild, ours,
+                    ours / floorMs, buildMs, 32.0, grown, thesis);
+    }
+
+    std::printf("\nSine methods at 100k objects: error on [-pi, pi] against frame time\n");
+    std::printf("%-24s %12s %12s\n", "method", "max error", "ms/frame");
+    osg::ref_ptr<GrassField> field = makeField(100000);
+    const struct
+    {
+        const char* name;
+        GrassField::SineMethod method;
+        int order;
+    } methods[] = {{"GLSL sin", GrassField::NATIVE_SINE, 7},
+                   {"Taylor, order 5", GrassField::TAYLOR, 5},
+                   {"Taylor, order 7 (thesis)", GrassField::TAYLOR, 7},
+                   {"Taylor, order 9", GrassField::TAYLOR, 9},
+                   {"polynomial, zero at +-pi", GrassField::POLYNOMIAL, 7}};
+    for (const auto& m : methods)
+    {
+        field->setSineMethod(m.method);
+        field->setTaylorOrder(m.order);
+        std::printf("%-24s %12.2e %12.2f\n", m.name, GrassField::sineMethodError(m.method, m.order),
+                    msPerFrame(field.get(), frames));
+    }
+    return 0;
+}
