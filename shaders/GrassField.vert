@@ -4,7 +4,7 @@
 // root.xyz + rotation, width, height, tint, 0), sfx_grassFirstObject (per tile), sfx_grassWind
 // (direction xy, strength), sfx_grassWaves[] (amplitude, 2 pi / wavelength, phase wrapped on the CPU),
 // sfx_grassFade (start, end). Outputs: texture coordinate, bend, tint, fade.
-#pragma import_defines(SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_PROBE)
+#pragma import_defines(SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_PROBE)
 
 #ifndef SFX_GRASS_WAVES
 #define SFX_GRASS_WAVES 1
@@ -99,6 +99,11 @@ void main()
 #ifdef SFX_GRASS_FADE
     float distance = length((sfx_ModelViewMatrix * vec4(root, 1.0)).xyz);
     sfx_fade = 1.0 - smoothstep(sfx_grassFade.x, sfx_grassFade.y, distance);
+#ifdef SFX_GRASS_THINNING
+    // Each object leaves at its own distance (its random tint picks it): far grass thins out.
+    bool dropped = size.z >= sfx_fade;
+    sfx_fade = 1.0;
+#endif
 #endif
 #ifdef SFX_GRASS_PROBE
     // Two points per object, its root vertex and its top vertex (the probe geometry's
@@ -110,5 +115,8 @@ void main()
     gl_PointSize = 1.0;
 #else
     gl_Position = sfx_ModelViewProjectionMatrix * vec4(position, 1.0);
+#if defined(SFX_GRASS_FADE) && defined(SFX_GRASS_THINNING)
+    if (dropped) gl_Position = vec4(0.0, 0.0, 2.0, 1.0); // beyond the far plane: clipped whole
+#endif
 #endif
 }

@@ -147,6 +147,12 @@ public:
     void setFadeRange(const osg::Vec2& startEnd);
     const osg::Vec2& getFadeRange() const { return _fadeRange; }
 
+    /// Within the fade range, drop whole objects (each at its own random
+    /// distance) instead of fading their alpha: far grass thins out and the
+    /// vertex and fragment work of dropped objects is skipped. Default false.
+    void setThinning(bool on);
+    bool getThinning() const { return _thinning; }
+
     /// Side of a square tile (m), 0.5..1000; default 8.
     void setTileSize(float size);
     float getTileSize() const { return _tileSize; }
@@ -213,6 +219,7 @@ protected:
     Transparency _transparency;
     float _alphaCutoff;
     osg::Vec2 _fadeRange;
+    bool _thinning = false;
     float _tileSize;
     int _probeWidth = 0;
 

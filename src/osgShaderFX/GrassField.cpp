@@ -157,7 +157,8 @@ GrassField::GrassField(const GrassField& c, const osg::CopyOp& copyop)
       _heightRange(c._heightRange), _randomRotation(c._randomRotation), _groundMode(c._groundMode),
       _grassImage(c._grassImage), _colorShift(c._colorShift), _windDirection(c._windDirection),
       _windStrength(c._windStrength), _waves(c._waves), _sineMethod(c._sineMethod), _taylorOrder(c._taylorOrder),
-      _transparency(c._transparency), _alphaCutoff(c._alphaCutoff), _fadeRange(c._fadeRange), _tileSize(c._tileSize)
+      _transparency(c._transparency), _alphaCutoff(c._alphaCutoff), _fadeRange(c._fadeRange), _thinning(c._thinning),
+      _tileSize(c._tileSize)
 {
     updateTraversalNeed();
 }
@@ -381,6 +382,12 @@ void GrassField::setFadeRange(const osg::Vec2& startEnd)
     }
     else
         _fadeRange = startEnd;
+    dirty();
+}
+
+void GrassField::setThinning(bool on)
+{
+    _thinning = on;
     dirty();
 }
 
@@ -687,6 +694,7 @@ void GrassField::rebuild()
     if (_fadeRange.y() > 0.0f)
     {
         ss->setDefine("SFX_GRASS_FADE");
+        if (_thinning) ss->setDefine("SFX_GRASS_THINNING");
         ss->addUniform(new osg::Uniform("sfx_grassFade", _fadeRange));
     }
     if (_probeWidth > 0)

@@ -244,3 +244,40 @@ TEST_CASE("the grass example matches its golden; its .osgt renders the same", "[
     tight.meanDelta = 0.05;
     CHECK(test::compareImages(*aliasing, *built, tight).passed);
 }
+
+TEST_CASE("far grass fades or thins out", "[render][GrassField]")
+{
+    auto covered = [](GrassField& field) {
+        offscreen::RenderSettings settings;
+        settings.width = 128;
+        settings.height = 64;
+        settings.frameFromBound = false;
+        settings.fovy = 40.0;
+        settings.headlight = false;
+        settings.view = {osg::Vec3d(0, -12, 5), osg::Vec3d(0, 3, 0), osg::Vec3d(0, 0, 1)};
+        offscreen::OffscreenRenderer renderer;
+        osg::ref_ptr<osg::Image> image = renderer.render(&field, settings);
+        REQUIRE(image.valid());
+        // The camera looks down the field: grass beyond 14 m is gone when faded.
+        int count = 0;
+        for (int y = 0; y < image->t(); ++y)
+            for (int x = 0; x < image->s(); ++x)
+            {
+                const osg::Vec4 c = test::pixelAt(*image, x, y);
+                count += c.g() > c.r() && c.g() > 0.1f;
+            }
+        return count;
+    };
+    osg::ref_ptr<GrassField> field = examples::createGrassScene(8000);
+    field->setGroundMode(GrassField::GROUND_OFF);
+    field->setWindStrength(0.0f);
+    const int all = covered(*field);
+    field->setFadeRange(osg::Vec2(6.0f, 14.0f));
+    const int faded = covered(*field);
+    field->setThinning(true);
+    const int thinned = covered(*field);
+    INFO("grass pixels: all " << all << ", faded " << faded << ", thinned " << thinned);
+    CHECK(faded < all * 3 / 4);
+    CHECK(thinned < all * 3 / 4);
+    CHECK(thinned > all / 5); // the near grass stays
+}

@@ -254,6 +254,7 @@ TEST_CASE("every GrassField property survives .osgt and .osgb", "[GrassField][se
     f->setTransparency(GrassField::SORTED_BLEND);
     f->setAlphaCutoff(0.3f);
     f->setFadeRange(osg::Vec2(10, 20));
+    f->setThinning(true);
     f->setTileSize(4.0f);
     f->setGroundNode(quad(0, 1, true).get());
     osg::ref_ptr<osg::Node> node = read(write(*f, fileType), fileType);
@@ -280,6 +281,7 @@ TEST_CASE("every GrassField property survives .osgt and .osgb", "[GrassField][se
     CHECK(b->getTransparency() == GrassField::SORTED_BLEND);
     CHECK(b->getAlphaCutoff() == 0.3f);
     CHECK(b->getFadeRange() == osg::Vec2(10, 20));
+    CHECK(b->getThinning());
     CHECK(b->getTileSize() == 4.0f);
     CHECK(b->getGroundNode() != nullptr);
     // Rebuilt from the seed at load: the same objects.

@@ -54,6 +54,7 @@ SFX_STRICT_NUMBER(Field, TaylorOrder, int, true)
 SFX_STRICT_ENUM(Field, Transparency, kTransparencies)
 SFX_STRICT_NUMBER(Field, AlphaCutoff, float, false)
 SFX_STRICT_VEC(Field, FadeRange, osg::Vec2f, 2)
+SFX_STRICT_ENUM(Field, Thinning, kBools)
 SFX_STRICT_NUMBER(Field, TileSize, float, false)
 
 bool checkGroundNode(const Field& f)
@@ -155,5 +156,6 @@ REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_GrassField, new osgShade
     ADD_USER_SERIALIZER(Transparency);
     ADD_USER_SERIALIZER(AlphaCutoff);
     ADD_USER_SERIALIZER(FadeRange);
+    ADD_USER_SERIALIZER(Thinning);
     ADD_USER_SERIALIZER(TileSize);
 }
