@@ -16,6 +16,7 @@
 
 #include <OpenThreads/Mutex>
 
+#include <functional>
 #include <vector>
 
 namespace osgShaderFX {
@@ -196,7 +197,8 @@ protected:
 
     void dirty();
     void rebuild();
-    void place(std::vector<osg::Vec4>& data);
+    /// Calls `emit(root and rotation, size)` for every object, in the seed's order.
+    void place(const std::function<void(const osg::Vec4&, const osg::Vec4&)>& emit);
     void updateWind(double simulationTime);
     void updateTraversalNeed();
 

@@ -481,7 +481,7 @@ osg::Vec3d GrassField::topOffset(double height, double angle) const
     return osg::Vec3d(direction.x() * std::sin(angle), direction.y() * std::sin(angle), std::cos(angle)) * height;
 }
 
-void GrassField::place(std::vector<osg::Vec4>& data)
+void GrassField::place(const std::function<void(const osg::Vec4&, const osg::Vec4&)>& emit)
 {
     const osg::Vec2 lo(std::min(_areaMin.x(), _areaMax.x()), std::min(_areaMin.y(), _areaMax.y()));
     const osg::Vec2 hi(std::max(_areaMin.x(), _areaMax.x()), std::max(_areaMin.y(), _areaMax.y()));
@@ -495,16 +495,15 @@ void GrassField::place(std::vector<osg::Vec4>& data)
         wanted = getMaxCount();
     }
     const unsigned int count = static_cast<unsigned int>(wanted);
-    data.clear();
-    data.reserve(2 * std::size_t(count));
     Random random(_seed);
+    unsigned int placed = 0;
     auto push = [&](const osg::Vec3& root) {
         const float rotation = _randomRotation ? random.between(0.0f, float(kPi)) : 0.0f;
         const float width = random.between(_widthRange.x(), _widthRange.y());
         const float height = random.between(_heightRange.x(), _heightRange.y());
         const float tint = random.unit();
-        data.push_back(osg::Vec4(root, rotation));
-        data.push_back(osg::Vec4(width, height, tint, 0.0f));
+        emit(osg::Vec4(root, rotation), osg::Vec4(width, height, tint, 0.0f));
+        ++placed;
     };
 
     if (!_groundNode)
@@ -527,7 +526,7 @@ void GrassField::place(std::vector<osg::Vec4>& data)
     const float top = bound.center().z() + bound.radius() + 1.0f, bottom = bound.center().z() - bound.radius() - 1.0f;
     const unsigned int attempts = count * 4 + 64;
     unsigned int tried = 0;
-    while (data.size() / 2 < count && tried < attempts)
+    while (placed < count && tried < attempts)
     {
         osg::ref_ptr<osgUtil::IntersectorGroup> group = new osgUtil::IntersectorGroup;
         std::vector<osg::ref_ptr<osgUtil::LineSegmentIntersector>> rays;
@@ -543,7 +542,7 @@ void GrassField::place(std::vector<osg::Vec4>& data)
         _groundNode->accept(visitor);
         for (auto& ray : rays)
         {
-            if (data.size() / 2 >= count) break;
+            if (placed >= count) break;
             if (!ray->containsIntersections()) continue;
             const auto& hit = ray->getFirstIntersection();
             osg::Vec3 normal = hit.getWorldIntersectNormal();
@@ -551,15 +550,15 @@ void GrassField::place(std::vector<osg::Vec4>& data)
             if (normal.z() > 0.5f) push(hit.getWorldIntersectPoint());
         }
     }
-    if (data.empty())
+    if (placed == 0)
     {
         OSG_WARN << "osgShaderFX::GrassField: the ground node has no upward-facing surface under the area; no blades"
                  << std::endl;
     }
-    else if (data.size() / 2 < count)
+    else if (placed < count)
     {
-        OSG_NOTICE << "osgShaderFX::GrassField: " << data.size() / 2 << " of " << count
-                   << " objects found upward-facing ground" << std::endl;
+        OSG_NOTICE << "osgShaderFX::GrassField: " << placed << " of " << count << " objects found upward-facing ground"
+                   << std::endl;
     }
 }
 
@@ -567,37 +566,62 @@ void GrassField::rebuild()
 {
     const osg::Timer_t start = osg::Timer::instance()->tick();
     _dirty = false;
-    std::vector<osg::Vec4> placed;
-    place(placed);
-    const unsigned int n = static_cast<unsigned int>(placed.size() / 2);
-    _numObjects = n;
+    // Placement is deterministic, so it runs twice instead of buffering: once
+    // to count objects per tile, once to write each straight into its slot
+    // (one 32-byte record per object is all that is ever allocated for it).
+    // Rays cast onto a ground model are not repeated: those objects are kept.
+    std::vector<osg::Vec4> grounded;
+    auto forEachObject = [&](const std::function<void(const osg::Vec4&, const osg::Vec4&)>& f) {
+        if (!_groundNode)
+            place(f);
+        else
+            for (std::size_t i = 0; i + 1 < grounded.size(); i += 2) f(grounded[i], grounded[i + 1]);
+    };
+    if (_groundNode)
+        place([&](const osg::Vec4& a, const osg::Vec4& b) {
+            grounded.push_back(a);
+            grounded.push_back(b);
+        });
 
-    // Bin by tile with a counting sort: each tile's objects become one contiguous run.
     float minX = std::numeric_limits<float>::max(), minY = minX, maxX = -minX, maxY = -minX;
-    for (unsigned int i = 0; i < n; ++i)
+    unsigned int n = 0;
+    if (_groundNode)
     {
-        minX = std::min(minX, placed[2 * i].x()), maxX = std::max(maxX, placed[2 * i].x());
-        minY = std::min(minY, placed[2 * i].y()), maxY = std::max(maxY, placed[2 * i].y());
+        forEachObject([&](const osg::Vec4& r, const osg::Vec4&) {
+            minX = std::min(minX, r.x()), maxX = std::max(maxX, r.x());
+            minY = std::min(minY, r.y()), maxY = std::max(maxY, r.y());
+            ++n;
+        });
     }
-    const int tilesX = n ? std::max(1, int(std::ceil((maxX - minX) / _tileSize + 1e-6f))) : 0;
-    const int tilesY = n ? std::max(1, int(std::ceil((maxY - minY) / _tileSize + 1e-6f))) : 0;
-    auto tileOf = [&](unsigned int i) {
-        const int tx = std::min(tilesX - 1, int((placed[2 * i].x() - minX) / _tileSize));
-        const int ty = std::min(tilesY - 1, int((placed[2 * i].y() - minY) / _tileSize));
+    else
+    {
+        minX = std::min(_areaMin.x(), _areaMax.x()), maxX = std::max(_areaMin.x(), _areaMax.x());
+        minY = std::min(_areaMin.y(), _areaMax.y()), maxY = std::max(_areaMin.y(), _areaMax.y());
+    }
+    const int tilesX = std::max(1, int(std::ceil((maxX - minX) / _tileSize + 1e-6f)));
+    const int tilesY = std::max(1, int(std::ceil((maxY - minY) / _tileSize + 1e-6f)));
+    auto tileOf = [&](const osg::Vec4& r) {
+        const int tx = std::clamp(int((r.x() - minX) / _tileSize), 0, tilesX - 1);
+        const int ty = std::clamp(int((r.y() - minY) / _tileSize), 0, tilesY - 1);
         return ty * tilesX + tx;
     };
     std::vector<unsigned int> tileStart(std::size_t(tilesX) * tilesY + 1, 0);
-    for (unsigned int i = 0; i < n; ++i) ++tileStart[tileOf(i) + 1];
+    n = 0;
+    forEachObject([&](const osg::Vec4& r, const osg::Vec4&) {
+        ++tileStart[tileOf(r) + 1];
+        ++n;
+    });
+    _numObjects = n;
     for (std::size_t t = 1; t < tileStart.size(); ++t) tileStart[t] += tileStart[t - 1];
     _objects = new osg::Vec4Array(2 * std::size_t(std::max(1u, n)));
     {
         std::vector<unsigned int> cursor(tileStart.begin(), tileStart.end() - 1);
-        for (unsigned int i = 0; i < n; ++i)
-        {
-            const unsigned int slot = cursor[tileOf(i)]++;
-            (*_objects)[2 * slot] = placed[2 * i];
-            (*_objects)[2 * slot + 1] = placed[2 * i + 1];
-        }
+        osg::Vec4* out = &(*_objects)[0];
+        forEachObject([&](const osg::Vec4& r, const osg::Vec4& size) {
+            const unsigned int slot = cursor[tileOf(r)]++;
+            out[2 * slot] = r;
+            out[2 * slot + 1] = size;
+        });
     }
 
     // The template: two quads crossing at the object's centre, 8 vertices
@@ -765,6 +789,8 @@ void GrassField::rebuild()
     }
     _content = content;
     _buildSeconds = osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick());
+    OSG_INFO << "osgShaderFX::GrassField: built " << n << " objects in " << _tiles.size() << " tiles in "
+             << _buildSeconds * 1000.0 << " ms" << std::endl;
 }
 
 void GrassField::updateWind(double t)

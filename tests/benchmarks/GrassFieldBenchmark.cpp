@@ -27,7 +27,6 @@
 #include <functional>
 #include <vector>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 using namespace osgShaderFX;
@@ -134,29 +133,17 @@ osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject)
     return root;
 }
 
-// Resident memory a build of `count` objects adds, in a child forked before
-// anything is allocated for it, so freed memory of earlier runs is not reused.
-double buildGrowthMiB(unsigned int count)
+// Resident memory a build of `count` objects adds, measured by a fresh run of
+// this program (`--rss-child N`): in this process freed memory of earlier runs
+// would be reused and hide the growth.
+double buildGrowthMiB(const char* self, unsigned int count)
 {
-    int fds[2];
-    if (pipe(fds) != 0) return -1.0;
-    const pid_t pid = fork();
-    if (pid == 0)
-    {
-        close(fds[0]);
-        const double before = residentMiB();
-        osg::ref_ptr<GrassField> field = makeField(count);
-        field->build();
-        const double grown = residentMiB() - before;
-        const ssize_t written = write(fds[1], &grown, sizeof(grown));
-        _exit(written == sizeof(grown) ? 0 : 1);
-    }
-    close(fds[1]);
+    const std::string command = std::string("'") + self + "' --rss-child " + std::to_string(count);
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return -1.0;
     double grown = -1.0;
-    if (read(fds[0], &grown, sizeof(grown)) != sizeof(grown)) grown = -1.0;
-    close(fds[0]);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    if (std::fscanf(pipe, "%lf", &grown) != 1) grown = -1.0;
+    pclose(pipe);
     return grown;
 }
 
@@ -165,6 +152,14 @@ double buildGrowthMiB(unsigned int count)
 int main(int argc, char** argv)
 {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
+    if (argc > 2 && std::strcmp(argv[1], "--rss-child") == 0)
+    {
+        const double before = residentMiB();
+        osg::ref_ptr<GrassField> field = makeField(static_cast<unsigned int>(std::atoi(argv[2])));
+        field->build();
+        std::printf("%f\n", residentMiB() - before);
+        return 0;
+    }
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
     offscreen::keepMesaBuffersInHeap();
     const unsigned int frames = quick ? 4 : 10;
@@ -176,7 +171,7 @@ int main(int argc, char** argv)
                 "(RSS MiB)", "ms/frame", "build ms");
     for (unsigned int count : {1000u, 10000u, 100000u, 1000000u})
     {
-        const double grown = buildGrowthMiB(count);
+        const double grown = buildGrowthMiB(argv[0], count);
         osg::ref_ptr<GrassField> field = makeField(count);
         const osg::Timer_t t0 = osg::Timer::instance()->tick();
         field->build();
