@@ -1,7 +1,7 @@
 // Stage: vertex, osgShaderFX::GrassField: one instance per grass object, the tile's objects in a row.
 // Inputs: sfx_Vertex = (offset across the quad -0.5..0.5, quad 0 or 1, height fraction 0 or 1),
 // sfx_MultiTexCoord0, gl_InstanceID. Uniforms: sfx_grassObjects (texture buffer, 2 texels per object:
-// root.xyz + rotation, width, height, tint, 0), sfx_grassFirstObject (per tile), sfx_grassWind
+// root.xyz + cos(rotation), width, height, tint, sin(rotation)), sfx_grassFirstObject (per tile), sfx_grassWind
 // (direction xy, strength), sfx_grassWaves[] (amplitude, 2 pi / wavelength, phase wrapped on the CPU),
 // sfx_grassFade (start, end). Outputs: texture coordinate, bend, tint, fade.
 #pragma import_defines(SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_PROBE)
@@ -88,8 +88,10 @@ void main()
         top = vec3(direction * sin(bend), cos(bend)) * size.y;
     }
 #endif
-    float angle = rootRotation.w + sfx_Vertex.y * 1.5707963267949;
-    vec3 across = vec3(cos(angle), sin(angle), 0.0) * (sfx_Vertex.x * size.x);
+    // The second quad is the first turned by 90 degrees: (c, s) -> (-s, c). No trigonometry per vertex.
+    vec2 facing = vec2(rootRotation.w, size.w);
+    vec2 axis = sfx_Vertex.y > 0.5 ? vec2(-facing.y, facing.x) : facing;
+    vec3 across = vec3(axis, 0.0) * (sfx_Vertex.x * size.x);
     vec3 position = root + across + sfx_Vertex.z * top;
 
     sfx_texCoord = sfx_MultiTexCoord0.xy;

@@ -28,8 +28,8 @@ namespace osgShaderFX {
  *
  * Unlike the thesis (one osg::Geode per object, sorted blending with the
  * depth test off, an unseeded rand()), the field is one instanced draw per
- * tile: each object is 32 bytes in a texture buffer (root, rotation, width,
- * height, tint), tiles are culled with bounds grown by the blade height and
+ * tile: each object is 32 bytes in a texture buffer (root, rotation as cosine
+ * and sine, width, height, tint), tiles are culled with bounds grown by the blade height and
  * the largest sway, and nothing per object is an OSG object. Placement comes
  * from the seed through its own generator, the same on every machine.
  * Transparency is alpha testing by default (order-independent, depth test
@@ -162,7 +162,7 @@ public:
     /// Builds the field now if a setter changed something (otherwise on the first cull).
     void build();
     unsigned int getNumObjects();
-    /// Object i: root (x, y, z) and rotation (radians); width, height, tint, 0.
+    /// Object i as stored: root (x, y, z) and cos(rotation); width, height, tint, sin(rotation).
     void getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& size);
     unsigned int getNumTiles();
     /// The instanced geometry of tile i (8 template vertices, one DrawElementsUByte with numInstances).

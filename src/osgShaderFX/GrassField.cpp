@@ -502,7 +502,8 @@ void GrassField::place(const std::function<void(const osg::Vec4&, const osg::Vec
         const float width = random.between(_widthRange.x(), _widthRange.y());
         const float height = random.between(_heightRange.x(), _heightRange.y());
         const float tint = random.unit();
-        emit(osg::Vec4(root, rotation), osg::Vec4(width, height, tint, 0.0f));
+        // The shader wants the rotation's cosine and sine, not the angle.
+        emit(osg::Vec4(root, std::cos(rotation)), osg::Vec4(width, height, tint, std::sin(rotation)));
         ++placed;
     };
 

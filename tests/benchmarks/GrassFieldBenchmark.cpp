@@ -107,8 +107,8 @@ osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject)
         field.getObject(i, r, s);
         for (int q = 0; q < 2; ++q)
         {
-            const float a = r.w() + q * 1.5707963f;
-            const osg::Vec3 across(std::cos(a) * 0.5f * s.x(), std::sin(a) * 0.5f * s.x(), 0.0f);
+            const osg::Vec2 axis = q == 0 ? osg::Vec2(r.w(), s.w()) : osg::Vec2(-s.w(), r.w());
+            const osg::Vec3 across(axis.x() * 0.5f * s.x(), axis.y() * 0.5f * s.x(), 0.0f);
             const osg::Vec3 root3(r.x(), r.y(), r.z()), up(0, 0, s.y());
             vertices->push_back(root3 - across), uvs->push_back(osg::Vec2(0, 0));
             vertices->push_back(root3 + across), uvs->push_back(osg::Vec2(1, 0));
