@@ -20,6 +20,7 @@ osgshaderfx_embed_shaders(osgShaderFXTestSupport
     FILES
         "${PROJECT_SOURCE_DIR}/shaders/tests/Passthrough.vert"
         "${PROJECT_SOURCE_DIR}/shaders/tests/Constant.frag"
+        "${PROJECT_SOURCE_DIR}/shaders/tests/MorphAttribute.vert"
         "${PROJECT_SOURCE_DIR}/shaders/tests/NonFinite.frag"
         "${PROJECT_SOURCE_DIR}/shaders/tests/SimulationTime.frag")
 target_include_directories(osgShaderFXTestSupport PUBLIC support)

@@ -10,7 +10,8 @@ target_link_libraries(osgshaderfx_benchmark_aniso PRIVATE osgShaderFXRenderSuppo
 # Compared with osgAnimation::MorphGeometry.
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgAnimation)
 add_executable(osgshaderfx_benchmark_morph MorphGeometryBenchmark.cpp)
-target_link_libraries(osgshaderfx_benchmark_morph PRIVATE osgShaderFXExamples "${OSGANIMATION_LIBRARY}")
+target_link_libraries(osgshaderfx_benchmark_morph PRIVATE osgShaderFXExamples osgShaderFXTestSupport
+    "${OSGANIMATION_LIBRARY}")
 
 add_executable(osgshaderfx_benchmark_grass GrassFieldBenchmark.cpp)
 target_link_libraries(osgshaderfx_benchmark_grass PRIVATE osgShaderFXOffscreen osgShaderFX::osgShaderFX)

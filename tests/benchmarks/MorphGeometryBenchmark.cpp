@@ -15,9 +15,11 @@
  */
 #include "DiffuseSphere.h"
 #include "MorphScene.h"
+#include "TestShaders.h"
 
 #include <offscreen/OffscreenRenderer.h>
 #include <osgShaderFX/MorphGeometry.h>
+#include <osgShaderFX/ShaderLoader.h>
 
 #include <osg/Geode>
 #include <osgAnimation/MorphGeometry>
@@ -83,6 +85,44 @@ public:
     }
 };
 
+// The weight of the attribute-path variant, from the simulation time.
+class WeightFromTime : public osg::UniformCallback
+{
+public:
+    void operator()(osg::Uniform* uniform, osg::NodeVisitor* nv) override
+    {
+        const double t = nv->getFrameStamp() ? nv->getFrameStamp()->getSimulationTime() : 0.0;
+        uniform->set(float(0.5 + 0.5 * std::sin(t)));
+    }
+};
+
+// One target read from vertex attribute 6 instead of the texture buffer: the
+// other GPU path, measured to choose between them.
+osg::ref_ptr<osg::Node> attributePath(osg::Geometry& s)
+{
+    osg::ref_ptr<osg::Geometry> g = new osg::Geometry(s, osg::CopyOp::DEEP_COPY_ARRAYS);
+    g->setUseDisplayList(false);
+    g->setUseVertexBufferObjects(true);
+    const osg::Vec3Array& v = *static_cast<osg::Vec3Array*>(s.getVertexArray());
+    osg::ref_ptr<osg::Vec3Array> displacement = bulged(v, 0.5f);
+    for (std::size_t i = 0; i < v.size(); ++i) (*displacement)[i] -= v[i];
+    g->setVertexAttribArray(6, displacement.get(), osg::Array::BIND_PER_VERTEX);
+    osg::ref_ptr<osg::Program> program = new osg::Program;
+    program->addShader(
+        loadShader(osg::Shader::VERTEX, "MorphAttribute.vert", test::findTestShader("MorphAttribute.vert")).get());
+    program->addShader(loadShader(osg::Shader::FRAGMENT, "MorphGeometry.frag").get());
+    program->addBindAttribLocation("sfx_morphTarget", 6);
+    osg::StateSet* ss = g->getOrCreateStateSet();
+    ss->setAttributeAndModes(program.get());
+    ss->addUniform(new osg::Uniform("sfx_morphColor", osg::Vec4(0.85f, 0.75f, 0.55f, 1.0f)));
+    osg::ref_ptr<osg::Uniform> weight = new osg::Uniform("sfx_morphWeight", 0.0f);
+    weight->setUpdateCallback(new WeightFromTime);
+    weight->setDataVariance(osg::Object::DYNAMIC);
+    ss->setDataVariance(osg::Object::DYNAMIC);
+    ss->addUniform(weight.get());
+    return inGeode(g.get());
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -113,6 +153,7 @@ int main(int argc, char** argv)
              m->setWeightMode(MorphGeometry::TIME_DRIVEN);
              return inGeode(m.get());
          }},
+        {"1 target from a vertex attribute", [](osg::Geometry& s) { return attributePath(s); }},
         {"MorphGeometry, 1 target + normals",
          [](osg::Geometry& s) -> osg::ref_ptr<osg::Node> {
              osg::ref_ptr<MorphGeometry> m = new MorphGeometry(s, osg::CopyOp::DEEP_COPY_ARRAYS);
