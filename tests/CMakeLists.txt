@@ -12,6 +12,8 @@ add_library(osgShaderFXTestSupport STATIC
     support/ImageCompare.h
     support/NotifyCapture.cpp
     support/NotifyCapture.h
+    support/SerializerRoundTrip.cpp
+    support/SerializerRoundTrip.h
     support/TestMain.cpp
     support/TestShaders.cpp
     support/TestShaders.h)
@@ -41,7 +43,9 @@ set(OSGSHADERFX_TEST_ENVIRONMENT
 # Scenes shared by the render tests and the benchmarks (they need the examples' geometry).
 add_library(osgShaderFXRenderSupport STATIC
     support/AnisotropicTestScene.cpp
-    support/AnisotropicTestScene.h)
+    support/AnisotropicTestScene.h
+    support/RenderHelpers.cpp
+    support/RenderHelpers.h)
 target_link_libraries(osgShaderFXRenderSupport PUBLIC osgShaderFXExamples osgShaderFXTestSupport)
 
 add_executable(osgShaderFXUnitTests

@@ -10,6 +10,7 @@
 #include "AnisotropicTestScene.h"
 #include "DiffuseSphere.h"
 #include "ImageCompare.h"
+#include "RenderHelpers.h"
 
 #include <offscreen/OffscreenRenderer.h>
 #include <osgShaderFX/AnisotropicEffect.h>
@@ -71,14 +72,7 @@ offscreen::RenderSettings probeSettings(GLMode mode, PixelFormat format = PixelF
     return settings;
 }
 
-osg::ref_ptr<osg::Image> renderOrFail(osg::Node* scene, const offscreen::RenderSettings& settings)
-{
-    offscreen::OffscreenRenderer renderer;
-    osg::ref_ptr<osg::Image> image = renderer.render(scene, settings);
-    INFO(renderer.error());
-    REQUIRE(image.valid());
-    return image;
-}
+using test::renderOrFail;
 
 const test::PinholeView kView{kEye, glm::dvec3(0.0), glm::dvec3(0, 0, 1), kFovy, kSize, kSize};
 

@@ -7,6 +7,7 @@
  */
 #include "DiffuseSphere.h"
 #include "ImageCompare.h"
+#include "RenderHelpers.h"
 #include "TestShaders.h"
 
 #include <offscreen/OffscreenRenderer.h>
@@ -110,14 +111,7 @@ std::vector<ProbePoint> probePoints()
     return points;
 }
 
-osg::ref_ptr<osg::Image> renderOrFail(osg::Node* scene, const offscreen::RenderSettings& settings)
-{
-    offscreen::OffscreenRenderer renderer;
-    osg::ref_ptr<osg::Image> image = renderer.render(scene, settings);
-    INFO(renderer.error());
-    REQUIRE(image.valid());
-    return image;
-}
+using test::renderOrFail;
 
 } // namespace
 

@@ -1,6 +1,7 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
 #include "DiffuseSphere.h"
 #include "ImageCompare.h"
+#include "RenderHelpers.h"
 #include "TestShaders.h"
 
 #include <offscreen/OffscreenRenderer.h>
@@ -16,14 +17,7 @@ using offscreen::GLMode;
 
 namespace {
 
-osg::ref_ptr<osg::Image> renderOrFail(osg::Node* scene, const offscreen::RenderSettings& settings)
-{
-    offscreen::OffscreenRenderer renderer;
-    osg::ref_ptr<osg::Image> image = renderer.render(scene, settings);
-    INFO(renderer.error());
-    REQUIRE(image.valid());
-    return image;
-}
+using test::renderOrFail;
 
 offscreen::RenderSettings small()
 {

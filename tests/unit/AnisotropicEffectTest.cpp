@@ -1,5 +1,6 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
 #include "NotifyCapture.h"
+#include "SerializerRoundTrip.h"
 
 #include <osgShaderFX/AnisotropicEffect.h>
 
@@ -8,7 +9,6 @@
 #include <osg/Geode>
 #include <osg/Geometry>
 #include <osgDB/ReadFile>
-#include <osgDB/Registry>
 #include <osgDB/WriteFile>
 
 #include <algorithm>
@@ -16,7 +16,6 @@
 #include <functional>
 #include <initializer_list>
 #include <limits>
-#include <sstream>
 
 using osgShaderFX::AnisotropicEffect;
 using osgShaderFX::test::NotifyCapture;
@@ -131,23 +130,14 @@ void checkSameProperties(const AnisotropicEffect& a, const AnisotropicEffect& b)
 
 std::string write(const osg::Node& node, const std::string& extension)
 {
-    osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension(extension);
-    REQUIRE(rw != nullptr);
-    std::stringstream out;
-    osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
-    options->setPluginStringData("fileType", extension == "osgt" ? "Ascii" : "Binary");
-    REQUIRE(rw->writeNode(node, out, options.get()).success());
-    return out.str();
+    const std::string data = osgShaderFX::test::writeNodeToString(node, extension == "osgt" ? "Ascii" : "Binary");
+    REQUIRE_FALSE(data.empty());
+    return data;
 }
 
 osg::ref_ptr<osg::Node> read(const std::string& data, const std::string& extension)
 {
-    osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension(extension);
-    REQUIRE(rw != nullptr);
-    std::stringstream in(data);
-    osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
-    options->setPluginStringData("fileType", extension == "osgt" ? "Ascii" : "Binary");
-    return rw->readNode(in, options.get()).getNode();
+    return osgShaderFX::test::readNodeFromString(data, extension == "osgt" ? "Ascii" : "Binary");
 }
 
 osg::ref_ptr<AnisotropicEffect> readEffect(const std::string& properties)

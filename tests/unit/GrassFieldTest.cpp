@@ -1,16 +1,15 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
 #include "NotifyCapture.h"
+#include "SerializerRoundTrip.h"
 
 #include <osgShaderFX/GrassField.h>
 
 #include <catch2/catch.hpp>
 
 #include <osg/Geode>
-#include <osgDB/Registry>
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 using osgShaderFX::GrassField;
 using osgShaderFX::test::NotifyCapture;
@@ -21,21 +20,14 @@ const double kPi = 3.14159265358979323846;
 
 std::string write(const osg::Node& node, const std::string& fileType)
 {
-    osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
-    std::stringstream out;
-    osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
-    options->setPluginStringData("fileType", fileType);
-    REQUIRE(rw->writeNode(node, out, options.get()).success());
-    return out.str();
+    const std::string data = osgShaderFX::test::writeNodeToString(node, fileType);
+    REQUIRE_FALSE(data.empty());
+    return data;
 }
 
 osg::ref_ptr<osg::Node> read(const std::string& data, const std::string& fileType)
 {
-    osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
-    std::stringstream in(data);
-    osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
-    options->setPluginStringData("fileType", fileType);
-    return rw->readNode(in, options.get()).getNode();
+    return osgShaderFX::test::readNodeFromString(data, fileType);
 }
 
 // A quad of four vertices, counter-clockwise seen from +z when `up`.

@@ -2,6 +2,7 @@
 #include "DiffuseSphere.h"
 #include "MorphScene.h"
 #include "NotifyCapture.h"
+#include "SerializerRoundTrip.h"
 
 #include <osgShaderFX/MorphGeometry.h>
 
@@ -9,11 +10,9 @@
 
 #include <osg/Geode>
 #include <osg/MatrixTransform>
-#include <osgDB/Registry>
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 using osgShaderFX::MorphGeometry;
 using osgShaderFX::MorphTargetReport;
@@ -47,21 +46,14 @@ double smoothstep(double e0, double e1, double x)
 
 std::string write(const osg::Node& node, const std::string& fileType)
 {
-    osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
-    std::stringstream out;
-    osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
-    options->setPluginStringData("fileType", fileType);
-    REQUIRE(rw->writeNode(node, out, options.get()).success());
-    return out.str();
+    const std::string data = osgShaderFX::test::writeNodeToString(node, fileType);
+    REQUIRE_FALSE(data.empty());
+    return data;
 }
 
 osg::ref_ptr<osg::Node> read(const std::string& data, const std::string& fileType)
 {
-    osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
-    std::stringstream in(data);
-    osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
-    options->setPluginStringData("fileType", fileType);
-    return rw->readNode(in, options.get()).getNode();
+    return osgShaderFX::test::readNodeFromString(data, fileType);
 }
 
 } // namespace

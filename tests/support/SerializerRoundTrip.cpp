@@ -1,0 +1,41 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
+#include "SerializerRoundTrip.h"
+
+#include <osgDB/Registry>
+
+#include <sstream>
+
+namespace osgShaderFX {
+namespace test {
+
+namespace {
+
+osg::ref_ptr<osgDB::Options> optionsFor(const std::string& fileType)
+{
+    // Streams carry no extension: the plugin reads the type from this option.
+    osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
+    options->setPluginStringData("fileType", fileType);
+    return options;
+}
+
+} // namespace
+
+std::string writeNodeToString(const osg::Node& node, const std::string& fileType)
+{
+    osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
+    if (!rw) return std::string();
+    std::stringstream out;
+    if (!rw->writeNode(node, out, optionsFor(fileType).get()).success()) return std::string();
+    return out.str();
+}
+
+osg::ref_ptr<osg::Node> readNodeFromString(const std::string& data, const std::string& fileType)
+{
+    osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
+    if (!rw) return nullptr;
+    std::stringstream in(data);
+    return rw->readNode(in, optionsFor(fileType).get()).getNode();
+}
+
+} // namespace test
+} // namespace osgShaderFX

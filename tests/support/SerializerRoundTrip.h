@@ -1,0 +1,23 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ * .osgt/.osgb through osgDB's own reader and writer, in memory. */
+#ifndef OSGSHADERFX_TESTS_SERIALIZERROUNDTRIP_H
+#define OSGSHADERFX_TESTS_SERIALIZERROUNDTRIP_H 1
+
+#include <osg/Node>
+#include <osg/ref_ptr>
+
+#include <string>
+
+namespace osgShaderFX {
+namespace test {
+
+/// `node` as OSG's osg2 plugin writes it; fileType "Ascii" (.osgt) or "Binary" (.osgb).
+std::string writeNodeToString(const osg::Node& node, const std::string& fileType);
+
+/// The node read back from `data`, or null.
+osg::ref_ptr<osg::Node> readNodeFromString(const std::string& data, const std::string& fileType);
+
+} // namespace test
+} // namespace osgShaderFX
+
+#endif
