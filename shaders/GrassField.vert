@@ -1,7 +1,7 @@
 // Stage: vertex, osgShaderFX::GrassField: one instance per grass object, the tile's objects in a row.
 // Inputs: sfx_Vertex = (offset across the quad -0.5..0.5, quad 0 or 1, height fraction 0 or 1),
-// sfx_MultiTexCoord0, gl_InstanceID. Uniforms: sfx_grassObjects (texture buffer, 2 texels per object:
-// root.xyz + cos(rotation), width, height, tint, sin(rotation)), sfx_grassFirstObject (per tile), sfx_grassWind
+// sfx_MultiTexCoord0, per instance sfx_grassRoot (root.xyz, cos(rotation)) and sfx_grassSize (width,
+// height, tint, sin(rotation)), gl_InstanceID. Uniforms: sfx_grassFirstObject (per tile), sfx_grassWind
 // (direction xy, strength), sfx_grassWaves[] (amplitude, 2 pi / wavelength, phase wrapped on the CPU),
 // sfx_grassFade (start, end). Outputs: texture coordinate, bend, tint, fade.
 #pragma import_defines(SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_PROBE)
@@ -16,7 +16,8 @@
 #define SFX_GRASS_TAYLOR_ORDER 7
 #endif
 
-uniform samplerBuffer sfx_grassObjects;
+in vec4 sfx_grassRoot;
+in vec4 sfx_grassSize;
 uniform int sfx_grassFirstObject;
 #ifdef SFX_GRASS_WIND
 uniform vec3 sfx_grassWind;
@@ -69,8 +70,8 @@ float sfx_grassSin(float x)
 void main()
 {
     int id = sfx_grassFirstObject + gl_InstanceID;
-    vec4 rootRotation = texelFetch(sfx_grassObjects, 2 * id);
-    vec4 size = texelFetch(sfx_grassObjects, 2 * id + 1);
+    vec4 rootRotation = sfx_grassRoot;
+    vec4 size = sfx_grassSize;
     vec3 root = rootRotation.xyz;
 
     float bend = 0.0;

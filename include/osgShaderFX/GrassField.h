@@ -8,7 +8,6 @@
 #include <osg/Geometry>
 #include <osg/Image>
 #include <osg/Node>
-#include <osg/TextureBuffer>
 #include <osg/Uniform>
 #include <osg/Vec2>
 #include <osg/Vec3>
@@ -28,8 +27,8 @@ namespace osgShaderFX {
  *
  * Unlike the thesis (one osg::Geode per object, sorted blending with the
  * depth test off, an unseeded rand()), the field is one instanced draw per
- * tile: each object is 32 bytes in a texture buffer (root, rotation as cosine
- * and sine, width, height, tint), tiles are culled with bounds grown by the blade height and
+ * tile: each object is 32 bytes in two per-instance vertex attributes (root,
+ * rotation as cosine and sine, width, height, tint), tiles are culled with bounds grown by the blade height and
  * the largest sway, and nothing per object is an OSG object. Placement comes
  * from the seed through its own generator, the same on every machine.
  * Transparency is alpha testing by default (order-independent, depth test
@@ -233,7 +232,8 @@ protected:
     unsigned int _numObjects = 0;
     osg::ref_ptr<osg::Group> _content; ///< tiles and the ground quad, traversed but not a child
     std::vector<osg::ref_ptr<osg::Geometry>> _tiles;
-    osg::ref_ptr<osg::Vec4Array> _objects;
+    std::vector<unsigned int> _tileFirst; ///< global index of each tile's first object (+ the total)
+    std::vector<osg::ref_ptr<osg::Vec4Array>> _tileRoots, _tileSizes; ///< per tile; null where a tile is empty
     osg::ref_ptr<osg::Uniform> _phases;
 };
 

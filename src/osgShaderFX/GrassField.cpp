@@ -8,6 +8,7 @@
 #include <osg/Notify>
 #include <osg/Texture2D>
 #include <osg/Timer>
+#include <osg/VertexAttribDivisor>
 #include <osgUtil/CullVisitor>
 #include <osgUtil/IntersectionVisitor>
 #include <osgUtil/LineSegmentIntersector>
@@ -26,6 +27,9 @@ const double kPi = 3.14159265358979323846;
 const double kMaxBend = 1.4; // radians: the shader's clamp, short of horizontal
 const unsigned int kMaxWaves = 8;
 const unsigned int kTemplateVertices = 12; // indices: two quads, two triangles each
+// Per-instance attributes, in slots free in both OSG modes.
+const unsigned int kRootAttribute = 6;
+const unsigned int kSizeAttribute = 7;
 
 // splitmix64: the same sequence on every machine and compiler, unlike the
 // standard distributions.
@@ -614,14 +618,26 @@ void GrassField::rebuild()
     });
     _numObjects = n;
     for (std::size_t t = 1; t < tileStart.size(); ++t) tileStart[t] += tileStart[t - 1];
-    _objects = new osg::Vec4Array(2 * std::size_t(std::max(1u, n)));
+    // Per tile, two per-instance attribute arrays (root + cos, size + sin):
+    // 32 bytes per object, read by the vertex stage with a divisor of 1.
+    _tileFirst.assign(tileStart.begin(), tileStart.end());
+    std::vector<osg::ref_ptr<osg::Vec4Array>>&roots = _tileRoots, &sizes = _tileSizes;
+    roots.assign(tileStart.size() - 1, nullptr);
+    sizes.assign(tileStart.size() - 1, nullptr);
+    for (std::size_t t = 0; t + 1 < tileStart.size(); ++t)
     {
-        std::vector<unsigned int> cursor(tileStart.begin(), tileStart.end() - 1);
-        osg::Vec4* out = &(*_objects)[0];
+        const unsigned int count = tileStart[t + 1] - tileStart[t];
+        if (count == 0) continue;
+        roots[t] = new osg::Vec4Array(count);
+        sizes[t] = new osg::Vec4Array(count);
+    }
+    {
+        std::vector<unsigned int> cursor(tileStart.size() - 1, 0);
         forEachObject([&](const osg::Vec4& r, const osg::Vec4& size) {
-            const unsigned int slot = cursor[tileOf(r)]++;
-            out[2 * slot] = r;
-            out[2 * slot + 1] = size;
+            const int t = tileOf(r);
+            const unsigned int slot = cursor[t]++;
+            (*roots[t])[slot] = r;
+            (*sizes[t])[slot] = size;
         });
     }
 
@@ -658,6 +674,16 @@ void GrassField::rebuild()
         probe->setVertexArray(two.get());
         probe->setTexCoordArray(0, new osg::Vec2Array(2));
         probe->addPrimitiveSet(new osg::DrawArrays(GL_POINTS, 0, 2, int(n)));
+        osg::ref_ptr<osg::Vec4Array> allRoots = new osg::Vec4Array, allSizes = new osg::Vec4Array;
+        allRoots->reserve(n), allSizes->reserve(n);
+        for (std::size_t t = 0; t < roots.size(); ++t)
+            if (roots[t].valid())
+            {
+                allRoots->insert(allRoots->end(), roots[t]->begin(), roots[t]->end());
+                allSizes->insert(allSizes->end(), sizes[t]->begin(), sizes[t]->end());
+            }
+        probe->setVertexAttribArray(kRootAttribute, allRoots.get(), osg::Array::BIND_PER_VERTEX);
+        probe->setVertexAttribArray(kSizeAttribute, allSizes.get(), osg::Array::BIND_PER_VERTEX);
         // The field's bound, so neither frustum nor small-feature culling drops the probe.
         const osg::BoundingSphere fieldBound = computeBound();
         osg::BoundingBox all;
@@ -673,11 +699,7 @@ void GrassField::rebuild()
             const unsigned int first = tileStart[t], count = tileStart[t + 1] - first;
             if (count == 0) continue;
             osg::BoundingBox box;
-            for (unsigned int i = first; i < first + count; ++i)
-            {
-                const osg::Vec4& r = (*_objects)[2 * i];
-                box.expandBy(osg::Vec3(r.x(), r.y(), r.z()));
-            }
+            for (const osg::Vec4& r : *roots[t]) box.expandBy(osg::Vec3(r.x(), r.y(), r.z()));
             // Grown by what a blade can reach: its height up, its sway and half width sideways.
             box.expandBy(osg::Vec3(box.xMin() - reach, box.yMin() - reach, box.zMin()));
             box.expandBy(osg::Vec3(box.xMax() + reach, box.yMax() + reach, box.zMax() + _heightRange.y()));
@@ -687,6 +709,8 @@ void GrassField::rebuild()
             tile->setUseVertexBufferObjects(true);
             tile->setVertexArray(corners.get());
             tile->setTexCoordArray(0, uvs.get());
+            tile->setVertexAttribArray(kRootAttribute, roots[t].get(), osg::Array::BIND_PER_VERTEX);
+            tile->setVertexAttribArray(kSizeAttribute, sizes[t].get(), osg::Array::BIND_PER_VERTEX);
             osg::ref_ptr<osg::DrawElementsUByte> draw =
                 new osg::DrawElementsUByte(GL_TRIANGLES, kTemplateVertices, indices, int(count));
             tile->addPrimitiveSet(draw.get());
@@ -704,10 +728,11 @@ void GrassField::rebuild()
     program->addShader(loadShader(osg::Shader::VERTEX, "GrassField.vert").get());
     program->addShader(loadShader(osg::Shader::FRAGMENT, "GrassField.frag").get());
     ss->setAttributeAndModes(program.get());
-    osg::ref_ptr<osg::TextureBuffer> buffer = new osg::TextureBuffer(_objects.get());
-    buffer->setInternalFormat(GL_RGBA32F_ARB);
-    ss->setTextureAttribute(1, buffer.get());
-    ss->addUniform(new osg::Uniform("sfx_grassObjects", 1));
+    program->addBindAttribLocation("sfx_grassRoot", kRootAttribute);
+    program->addBindAttribLocation("sfx_grassSize", kSizeAttribute);
+    // One record per instance, not per vertex.
+    ss->setAttribute(new osg::VertexAttribDivisor(kRootAttribute, 1));
+    ss->setAttribute(new osg::VertexAttribDivisor(kSizeAttribute, 1));
     ss->setTextureAttribute(0, texture(_grassImage.valid() ? _grassImage.get() : createGrassImage().get(), false));
     ss->addUniform(new osg::Uniform("sfx_grassTexture", 0));
     ss->addUniform(new osg::Uniform("sfx_grassColorShift", _colorShift));
@@ -819,9 +844,12 @@ unsigned int GrassField::getNumObjects()
 void GrassField::getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& size)
 {
     build();
-    if (i >= _numObjects) return;
-    rootRotation = (*_objects)[2 * i];
-    size = (*_objects)[2 * i + 1];
+    if (i >= _numObjects || _tileFirst.size() < 2) return;
+    // The tile holding global index i: tiles are runs in index order.
+    const std::size_t t = std::upper_bound(_tileFirst.begin(), _tileFirst.end(), i) - _tileFirst.begin() - 1;
+    const unsigned int local = i - _tileFirst[t];
+    rootRotation = (*_tileRoots[t])[local];
+    size = (*_tileSizes[t])[local];
 }
 
 unsigned int GrassField::getNumTiles()
