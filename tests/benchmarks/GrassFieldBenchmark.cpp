@@ -3,7 +3,7 @@
  * GrassField at 1k, 10k, 100k and 1M objects (about 15 per square metre, the
  * camera framing the field) at 512x512, in one run: ms per frame, build
  * time, bytes per object and resident memory growth, beside the same quads
- * drawn static in one geometry (the floor) and, up to 100k, the thesis's
+ * with the same blade texture drawn static in one geometry (the floor) and, up to 100k, the thesis's
  * design (one Geode per object, sorted transparent bin, depth test off);
  * then the sine methods' error against their frame time.
  *
@@ -59,9 +59,32 @@ double msPerFrame(osg::Node* scene, unsigned int frames)
     return median(std::vector<double>(t.begin() + 3, t.end())) * 1000.0;
 }
 
+// The blade texture both the field and the floor use, so they shade the same
+// fragments: vertical strips of coverage, gaps between (alpha tested at 0.5).
+osg::Image* bladeImage()
+{
+    static osg::Image* image = nullptr; // never freed: no static ref_ptr
+    if (!image)
+    {
+        image = new osg::Image;
+        image->ref();
+        image->allocateImage(64, 128, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+        for (int y = 0; y < 128; ++y)
+            for (int x = 0; x < 64; ++x)
+            {
+                unsigned char* p = image->data(x, y);
+                const bool blade = (x * 7 + y / 16) % 9 < 3 + (y < 64 ? 2 : 0);
+                p[0] = 60, p[1] = static_cast<unsigned char>(120 + y / 2), p[2] = 30;
+                p[3] = blade ? 255 : 0;
+            }
+    }
+    return image;
+}
+
 osg::ref_ptr<GrassField> makeField(unsigned int count)
 {
     osg::ref_ptr<GrassField> f = new GrassField;
+    f->setGrassImage(bladeImage());
     const float half = 0.5f * std::sqrt(count / 15.0f);
     f->setAreaMin(osg::Vec2(-half, -half));
     f->setAreaMax(osg::Vec2(half, half));
@@ -74,10 +97,7 @@ osg::ref_ptr<GrassField> makeField(unsigned int count)
 // The quads of every object, static, in one geometry (vertices placed on the CPU).
 osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject)
 {
-    osg::ref_ptr<osg::Image> image = new osg::Image;
-    image->allocateImage(8, 8, 1, GL_RGBA, GL_UNSIGNED_BYTE);
-    std::fill(image->data(), image->data() + image->getTotalSizeInBytes(), 180);
-    osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(image.get());
+    osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(bladeImage());
     osg::ref_ptr<osg::Group> root = new osg::Group;
     osg::ref_ptr<osg::Geometry> one;
     osg::ref_ptr<osg::Vec3Array> vertices;
