@@ -94,6 +94,20 @@ TEST_CASE("osgshaderfx_render fails with one line and no PNG on bad input", "[re
         out << "#Ascii Scene\n#Version 161\n#Generator nobody\nthis is not a scene {\n";
     }
 
+    // What OSG's own reader does not survive: a quote cut off (it loops
+    // forever) and an absurd array size (std::bad_alloc escapes).
+    const std::string cut = folder + "/cut.osgt", huge = folder + "/huge.osgt";
+    {
+        std::ofstream out(cut);
+        out << "#Ascii Scene\n#Version 161\n#Generator OpenSceneGraph 3.6.5\n\nosg::Geode {\n  UniqueID 1\n  Name "
+               "\"cut";
+    }
+    {
+        std::ofstream out(huge);
+        out << "#Ascii Scene\n#Version 161\n#Generator OpenSceneGraph 3.6.5\n\nosg::Geometry {\n  UniqueID 1\n"
+               "  VertexArray TRUE {\n    osg::Vec3Array {\n      UniqueID 2\n      vector 4000000000 {\n";
+    }
+
     struct Case
     {
         const char* name;
@@ -104,6 +118,8 @@ TEST_CASE("osgshaderfx_render fails with one line and no PNG on bad input", "[re
     const Case cases[] = {
         {"missing file", "'" + folder + "/missing.osgt' -o '" + png + "'", 1, "no such file"},
         {"unreadable file", "'" + garbage + "' -o '" + png + "'", 1, "could not read a scene"},
+        {"quote cut off", "'" + cut + "' -o '" + png + "'", 1, "a quoted string runs to the end"},
+        {"absurd array size", "'" + huge + "' -o '" + png + "'", 1, "an array size in it is absurd"},
         {"unknown option", "scene.osgt -o '" + png + "' --shiny", 2, "unknown option --shiny"},
         {"malformed size", "scene.osgt -o '" + png + "' --size 12by5", 2, "--size expects WxH"},
         {"malformed vector", "scene.osgt -o '" + png + "' --eye 1,2 --center 0,0,0 --up 0,0,1", 2,

@@ -18,7 +18,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <fstream>
 #include <iostream>
+#include <new>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -78,7 +80,8 @@ public:
     {
         std::string text = message ? message : "";
         while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
-        if (!text.empty()) _messages.push_back({severity, text});
+        // A reader stuck in a loop repeats itself: keep the first few only.
+        if (!text.empty() && _messages.size() < 64) _messages.push_back({severity, text});
     }
     std::string first() const { return _messages.empty() ? std::string() : _messages.front().second; }
     void replay() const
@@ -89,6 +92,29 @@ public:
 private:
     std::vector<std::pair<osg::NotifySeverity, std::string>> _messages;
 };
+
+// OSG 3.6.5's ASCII reader loops forever on a file cut off inside a quoted
+// string; refuse such a file before it gets there.
+bool hasUnterminatedQuote(const std::string& fileName)
+{
+    std::ifstream in(fileName, std::ios::binary);
+    char header[6] = {0};
+    in.read(header, 6);
+    if (std::string(header, 6) != "#Ascii") return false;
+    in.seekg(0);
+    bool inside = false, escaped = false;
+    char c = 0;
+    while (in.get(c))
+    {
+        if (escaped)
+            escaped = false;
+        else if (c == '\\' && inside)
+            escaped = true;
+        else if (c == '"')
+            inside = !inside;
+    }
+    return inside;
+}
 
 struct Arguments
 {
@@ -184,6 +210,12 @@ int run(int argc, char** argv)
         std::cerr << "osgshaderfx_render: no such file: " << args.scene << std::endl;
         return 1;
     }
+    if (hasUnterminatedQuote(args.scene))
+    {
+        std::cerr << "osgshaderfx_render: could not read a scene from " << args.scene
+                  << " (a quoted string runs to the end of the file)" << std::endl;
+        return 1;
+    }
     osg::ref_ptr<BufferedNotifyHandler> buffer = new BufferedNotifyHandler;
     osg::ref_ptr<osg::NotifyHandler> previous = osg::getNotifyHandler();
     osg::setNotifyHandler(buffer.get());
@@ -191,6 +223,13 @@ int run(int argc, char** argv)
     try
     {
         scene = osgDB::readRefNodeFile(args.scene);
+    }
+    catch (const std::bad_alloc&)
+    {
+        osg::setNotifyHandler(previous.get());
+        std::cerr << "osgshaderfx_render: could not read a scene from " << args.scene
+                  << " (out of memory: an array size in it is absurd)" << std::endl;
+        return 1;
     }
     catch (...)
     {
