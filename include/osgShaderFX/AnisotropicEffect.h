@@ -206,7 +206,8 @@ protected:
     void rebuild();
     void rebuildTable();
     void updateLightUniforms();
-    void prepareTangentsOf(osg::Node* node);
+    unsigned int prepareTangentsOf(const std::vector<osg::Node*>& nodes);
+    void prepareNewChild(osg::Node* child);
 
     Evaluation _evaluation;
     TableIndexing _tableIndexing;

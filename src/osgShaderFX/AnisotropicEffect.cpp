@@ -67,6 +67,7 @@ public:
     void apply(osg::Geometry& geometry) override
     {
         ++geometries;
+        bool changed = false;
         const osg::Array* vertices = geometry.getVertexArray();
         const unsigned int count = vertices ? vertices->getNumElements() : 0;
         osg::Array* tangents = geometry.getVertexAttribArray(_index);
@@ -77,6 +78,7 @@ public:
                      << std::endl;
             geometry.setVertexAttribArray(_index, nullptr);
             tangents = nullptr;
+            changed = true;
         }
         if (!tangents && _generate && count > 0 && geometry.getTexCoordArray(0) && geometry.getNormalArray())
         {
@@ -88,16 +90,18 @@ public:
                 geometry.setVertexAttribArray(_index, generated, osg::Array::BIND_PER_VERTEX);
                 tangents = generated;
                 ++generatedFor;
+                changed = true;
             }
         }
-        if (!tangents)
+        if (tangents)
         {
-            ++without;
-            return;
+            ++withTangents;
+            changed = zeroNonFinite(geometry, *tangents) > 0 || changed;
         }
-        ++withTangents;
-        zeroNonFinite(geometry, *tangents);
-        geometry.dirtyGLObjects();
+        else
+            ++without;
+        // Only a geometry whose arrays changed needs its GL objects rebuilt.
+        if (changed) geometry.dirtyGLObjects();
     }
 
     unsigned int geometries = 0, withTangents = 0, generatedFor = 0, without = 0;
@@ -112,7 +116,7 @@ private:
         return bad;
     }
 
-    void zeroNonFinite(osg::Geometry& geometry, osg::Array& tangents)
+    unsigned int zeroNonFinite(osg::Geometry& geometry, osg::Array& tangents)
     {
         unsigned int bad = 0;
         if (auto* v3 = dynamic_cast<osg::Vec3Array*>(&tangents)) bad = zero(*v3);
@@ -120,6 +124,7 @@ private:
         if (bad)
             OSG_WARN << "osgShaderFX::AnisotropicEffect: geometry '" << geometry.getName() << "' has " << bad
                      << " non-finite tangents; they fall back to the procedural direction" << std::endl;
+        return bad;
     }
 
     unsigned int _index;
@@ -442,9 +447,17 @@ void AnisotropicEffect::rebuildTable()
 
 unsigned int AnisotropicEffect::prepareTangents()
 {
+    std::vector<osg::Node*> children;
+    for (unsigned int i = 0; i < getNumChildren(); ++i) children.push_back(getChild(i));
+    return prepareTangentsOf(children);
+}
+
+unsigned int AnisotropicEffect::prepareTangentsOf(const std::vector<osg::Node*>& nodes)
+{
     const bool generate = _tangentSource == AUTOMATIC;
     TangentVisitor visitor(static_cast<unsigned int>(_tangentAttributeIndex), generate);
-    for (unsigned int i = 0; i < getNumChildren(); ++i) getChild(i)->accept(visitor);
+    for (osg::Node* node : nodes)
+        if (node) node->accept(visitor);
     if (visitor.generatedFor > 0)
         OSG_NOTICE << "osgShaderFX::AnisotropicEffect: generated tangents from texture coordinates for "
                    << visitor.generatedFor << " geometr" << (visitor.generatedFor == 1 ? "y" : "ies") << std::endl;
@@ -457,37 +470,37 @@ unsigned int AnisotropicEffect::prepareTangents()
     return visitor.geometries;
 }
 
-void AnisotropicEffect::prepareTangentsOf(osg::Node* node)
+void AnisotropicEffect::prepareNewChild(osg::Node* child)
 {
-    if (!node || (_tangentSource != AUTOMATIC && _tangentSource != TANGENT_ATTRIBUTE)) return;
-    prepareTangents();
+    // Only the new subgraph: the other children were prepared when they came.
+    if (child && (_tangentSource == AUTOMATIC || _tangentSource == TANGENT_ATTRIBUTE)) prepareTangentsOf({child});
 }
 
 bool AnisotropicEffect::addChild(osg::Node* child)
 {
     if (!osg::Group::addChild(child)) return false;
-    prepareTangentsOf(child);
+    prepareNewChild(child);
     return true;
 }
 
 bool AnisotropicEffect::insertChild(unsigned int index, osg::Node* child)
 {
     if (!osg::Group::insertChild(index, child)) return false;
-    prepareTangentsOf(child);
+    prepareNewChild(child);
     return true;
 }
 
 bool AnisotropicEffect::replaceChild(osg::Node* origChild, osg::Node* newChild)
 {
     if (!osg::Group::replaceChild(origChild, newChild)) return false;
-    prepareTangentsOf(newChild);
+    prepareNewChild(newChild);
     return true;
 }
 
 bool AnisotropicEffect::setChild(unsigned int i, osg::Node* node)
 {
     if (!osg::Group::setChild(i, node)) return false;
-    prepareTangentsOf(node);
+    prepareNewChild(node);
     return true;
 }
 

@@ -399,6 +399,16 @@ TEST_CASE("tangents: found, generated from texture coordinates, or reported", "[
     CHECK(capture.contains("generated tangents from texture coordinates for 1 geometry"));
     CHECK(capture.contains("1 geometry has neither tangents nor texture coordinates"));
 
+    // A second child is prepared alone: the first is not generated again.
+    capture.clear();
+    osg::ref_ptr<osg::Geode> second = new osg::Geode;
+    second->addDrawable(quad(true).get());
+    osg::setNotifyLevel(osg::NOTICE);
+    e->addChild(second.get());
+    osg::setNotifyLevel(osg::WARN);
+    CHECK(capture.contains("generated tangents from texture coordinates for 1 geometry"));
+    CHECK_FALSE(capture.contains("neither tangents nor texture coordinates"));
+
     SECTION("a tangent array of the wrong size is dropped with a message")
     {
         bare->setVertexAttribArray(6, new osg::Vec3Array(3), osg::Array::BIND_PER_VERTEX);
