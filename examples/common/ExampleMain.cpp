@@ -55,14 +55,17 @@ int runExample(int argc, char** argv, const std::string& description, const Scen
     double time = 0.0;
     if (arguments.read("--time", time)) settings.time = std::max(0.0, time);
     std::string eye, center, up;
-    if (arguments.read("--eye", eye) && arguments.read("--center", center) && arguments.read("--up", up))
+    const bool hasEye = arguments.read("--eye", eye), hasCenter = arguments.read("--center", center),
+               hasUp = arguments.read("--up", up);
+    if (hasEye || hasCenter || hasUp)
     {
         auto vec = [](const std::string& text, osg::Vec3d& v) {
             return std::sscanf(text.c_str(), "%lf,%lf,%lf", &v.x(), &v.y(), &v.z()) == 3;
         };
-        if (!vec(eye, settings.view.eye) || !vec(center, settings.view.center) || !vec(up, settings.view.up))
+        if (!(hasEye && hasCenter && hasUp) || !vec(eye, settings.view.eye) || !vec(center, settings.view.center) ||
+            !vec(up, settings.view.up))
         {
-            std::cerr << name << ": --eye, --center and --up expect x,y,z" << std::endl;
+            std::cerr << name << ": --eye, --center and --up go together, each x,y,z" << std::endl;
             return 2;
         }
         settings.frameFromBound = false;

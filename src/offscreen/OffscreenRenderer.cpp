@@ -127,7 +127,7 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const Rende
         viewer.setUpViewerAsEmbeddedInWindow(0, 0, totalWidth, height);
         viewer.setLightingMode(settings.headlight ? osg::View::HEADLIGHT : osg::View::NO_LIGHT);
         viewer.setSceneData(scene);
-        // The tool renders what it is given; osgviewer's optimizer would change the scene.
+        // The OSMesa context stays current for the whole render and the readback.
         viewer.setReleaseContextAtEndOfFrameHint(false);
 
         osg::Camera* camera = viewer.getCamera();
