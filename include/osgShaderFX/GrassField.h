@@ -97,7 +97,9 @@ public:
     /// Objects per square metre; when > 0 it sets the count from the area. Default 0.
     void setDensity(float density);
     float getDensity() const { return _density; }
-    /// Placement seed; default 1.
+    /// Placement seed; default 1. Objects come from the splitmix64 stream started
+    /// at seed * 0x9E3779B97F4A7C15 + 0x632BE59BD9B4E019, 24-bit uniform floats,
+    /// drawn per object as x, y, [rotation], width, height, tint: the same on every machine.
     void setSeed(unsigned int seed);
     unsigned int getSeed() const { return _seed; }
 

@@ -142,13 +142,7 @@ TEST_CASE("several lights sum as in the formula in both GL modes", "[render][Ani
     // A second light, number 3, from the other side, dimmer.
     const test::DirectionalLight second{glm::normalize(glm::dvec3(0.8, -0.3, -0.4)), glm::dvec3(0.3, 0.4, 0.6),
                                         glm::dvec3(0.5, 0.5, 0.5)};
-    osg::ref_ptr<osg::LightSource> source = new osg::LightSource;
-    osg::Light* light = source->getLight();
-    light->setLightNum(3);
-    light->setPosition(osg::Vec4(second.direction.x, second.direction.y, second.direction.z, 0.0f));
-    light->setDiffuse(osg::Vec4(second.diffuse.r, second.diffuse.g, second.diffuse.b, 1.0f));
-    light->setSpecular(osg::Vec4(second.specular.r, second.specular.g, second.specular.b, 1.0f));
-    scene.root->insertChild(0, source.get());
+    osg::Light* light = test::addDirectionalLight(*scene.root, 3, second);
     scene.effect->addLight(light);
     osg::ref_ptr<osg::Image> image = renderOrFail(scene.root.get(), probeSettings(glMode));
 
@@ -203,10 +197,7 @@ TEST_CASE("the ornament scene and its .osgt match the reviewed golden", "[render
         osgDB::readRefNodeFile(std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/anisotropic.osgt");
     REQUIRE(loaded.valid());
     osg::ref_ptr<osg::Image> fromFile = renderOrFail(loaded.get(), settings);
-    test::Tolerance none;
-    none.maxDelta = 0.0;
-    none.meanDelta = 0.0;
-    none.maxFractionOver = 0.0;
+    const test::Tolerance none = test::Tolerance::identical();
     const test::Comparison c = test::compareImages(*fromFile, *built, none);
     INFO(c.summary());
     CHECK(c.passed);

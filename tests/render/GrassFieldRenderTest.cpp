@@ -231,10 +231,7 @@ TEST_CASE("the grass example matches its golden; its .osgt renders the same", "[
     REQUIRE(loaded.valid());
     osg::ref_ptr<osg::Image> fromFile = renderer.render(loaded.get(), settings);
     REQUIRE(fromFile.valid());
-    test::Tolerance none;
-    none.maxDelta = 0.0;
-    none.meanDelta = 0.0;
-    none.maxFractionOver = 0.0;
+    const test::Tolerance none = test::Tolerance::identical();
     CHECK(test::compareImages(*fromFile, *built, none).passed);
     settings.glMode = GLMode::Aliasing;
     osg::ref_ptr<osg::Image> aliasing = renderer.render(examples::createGrassScene().get(), settings);

@@ -40,10 +40,7 @@ TEST_CASE("renders are independent of each other and of the mode used before", "
     osg::ref_ptr<osg::Image> again = renderOrFail(scene.get(), compat);
     REQUIRE(first->s() == 96);
     REQUIRE(first->t() == 64);
-    test::Tolerance none;
-    none.maxDelta = 0.0;
-    none.meanDelta = 0.0;
-    none.maxFractionOver = 0.0;
+    const test::Tolerance none = test::Tolerance::identical();
     CHECK(test::compareImages(*again, *first, none).passed);
     CHECK(test::compareImages(*between, *first, test::Tolerance()).passed);
 }

@@ -15,6 +15,9 @@ namespace test {
 /// The light of the reference scene: light 0, directional.
 DirectionalLight referenceLight(const glm::dvec3& direction = glm::normalize(glm::dvec3(-0.5, -0.7, 0.5)));
 
+/// A LightSource for light `number` shining from `light.direction`, added first under `root`.
+osg::Light* addDirectionalLight(osg::Group& root, unsigned int number, const DirectionalLight& light);
+
 struct ReferenceScene
 {
     osg::ref_ptr<osg::Group> root;

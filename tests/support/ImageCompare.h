@@ -28,6 +28,9 @@ struct Tolerance
     double meanDelta = 0.5;         ///< mean over all RGB channel values
     double pixelThreshold = 5.0;    ///< a pixel "differs" when a channel is further off than this
     double maxFractionOver = 0.001; ///< at most this fraction of pixels differs
+
+    /// Bit-identical RGB: for renders that must not differ at all.
+    static Tolerance identical() { return {0.0, 0.0, 0.0, 0.0}; }
 };
 
 struct Comparison

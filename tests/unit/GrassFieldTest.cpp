@@ -9,6 +9,7 @@
 #include <osg/Geode>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 using osgShaderFX::GrassField;
@@ -83,11 +84,25 @@ TEST_CASE("placement is deterministic for a seed and stays inside the area", "[G
     CHECK(allSame);
     CHECK(anyDifferent);
 
-    // Across machines too: the generator is the project's own. The first object of seed 1.
-    osg::Vec4 root, size;
-    a->getObject(0, root, size);
-    INFO("first root " << root.x() << " " << root.y());
-    CHECK(std::isfinite(root.x()));
+    // Across machines too: placement is the documented splitmix64 stream (integer arithmetic only),
+    // re-implemented here from Vigna's reference. The first object of seed 1 sits at its first two draws.
+    std::uint64_t state = 1ull * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull;
+    auto next = [&state]() {
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    };
+    const float ux = float(next() >> 40) / 16777216.0f, uy = float(next() >> 40) / 16777216.0f;
+    osg::Vec4 first, firstSize;
+    bool found = false;
+    for (unsigned int i = 0; i < 500 && !found; ++i)
+    {
+        a->getObject(i, first, firstSize); // objects are stored by tile: look for it
+        found = first.x() == 2.0f + 10.0f * ux && first.y() == -3.0f + 7.0f * uy;
+    }
+    INFO("expected the first object at " << 2.0f + 10.0f * ux << ", " << -3.0f + 7.0f * uy);
+    CHECK(found);
 }
 
 TEST_CASE("objects are binned into tiles; the tiles' bounds hold their objects' reach", "[GrassField]")
