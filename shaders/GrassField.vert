@@ -1,11 +1,14 @@
-// Stage: vertex, osgShaderFX::GrassField: one instance per grass object, the tile's objects in a row.
-// Inputs: sfx_Vertex = (offset across the quad -0.5..0.5, quad 0 or 1, height fraction 0 or 1),
-// sfx_MultiTexCoord0, per instance sfx_grassRoot (root.xyz, cos(rotation)) and sfx_grassSize (width,
-// height, tint, sin(rotation)), gl_InstanceID. Uniforms: sfx_grassFirstObject (per tile), sfx_grassWind
-// (direction xy, strength), sfx_grassWaves[] (amplitude, 2 pi / wavelength, phase wrapped on the CPU),
-// sfx_grassFade (start, end). Outputs: texture coordinate, bend, tint, fade.
-#pragma import_defines(SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_PROBE)
+// Stage: vertex, osgShaderFX::GrassField: SFX_GRASS_BATCH grass objects per instance, 8 vertices each.
+// Inputs: sfx_Vertex = (offset across the quad -0.5..0.5, quad 0 or 1, height fraction 0 or 1) of the
+// template, gl_VertexID (8 per object), gl_InstanceID. Uniforms: sfx_grassObjects (per tile, texel 2 i:
+// root.xyz, cos(rotation); 2 i + 1: width, height, tint, sin(rotation)), sfx_grassObjectCount (per tile),
+// sfx_grassWind (direction xy, strength), sfx_grassWaves[] (amplitude, 2 pi / wavelength, phase wrapped
+// on the CPU), sfx_grassFade (start, end). Outputs: texture coordinate, bend, tint, fade.
+#pragma import_defines(SFX_GRASS_BATCH, SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_PROBE)
 
+#ifndef SFX_GRASS_BATCH
+#define SFX_GRASS_BATCH 32
+#endif
 #ifndef SFX_GRASS_WAVES
 #define SFX_GRASS_WAVES 1
 #endif
@@ -16,9 +19,8 @@
 #define SFX_GRASS_TAYLOR_ORDER 7
 #endif
 
-in vec4 sfx_grassRoot;
-in vec4 sfx_grassSize;
-uniform int sfx_grassFirstObject;
+uniform samplerBuffer sfx_grassObjects;
+uniform int sfx_grassObjectCount;
 #ifdef SFX_GRASS_WIND
 uniform vec3 sfx_grassWind;
 uniform vec4 sfx_grassWaves[SFX_GRASS_WAVES];
@@ -69,25 +71,31 @@ float sfx_grassSin(float x)
 
 void main()
 {
-    int id = sfx_grassFirstObject + gl_InstanceID;
-    vec4 rootRotation = sfx_grassRoot;
-    vec4 size = sfx_grassSize;
+#ifdef SFX_GRASS_PROBE
+    int id = gl_InstanceID; // one object per instance: its root and top vertex
+#else
+    int id = gl_InstanceID * SFX_GRASS_BATCH + gl_VertexID / 8;
+#endif
+    // The tile's last batch may be short: its missing objects are clipped below.
+    bool missing = id >= sfx_grassObjectCount;
+    id = min(id, sfx_grassObjectCount - 1);
+    vec4 rootRotation = texelFetch(sfx_grassObjects, 2 * id);
+    vec4 size = texelFetch(sfx_grassObjects, 2 * id + 1);
     vec3 root = rootRotation.xyz;
 
     float bend = 0.0;
     vec3 top = vec3(0.0, 0.0, size.y);
 #ifdef SFX_GRASS_WIND
-    // Only the top moves, on an arc: its distance to the root stays the height.
-    if (sfx_Vertex.z > 0.0)
-    {
-        vec2 direction = sfx_grassWind.xy;
-        float along = dot(direction, root.xy);
-        for (int k = 0; k < SFX_GRASS_WAVES; ++k)
-            bend += sfx_grassWaves[k].x * sfx_grassSin(sfx_grassWrap(sfx_grassWaves[k].z - sfx_grassWaves[k].y * along));
-        // Never past horizontal: the top stays above its root.
-        bend = clamp(bend * sfx_grassWind.z, -1.4, 1.4);
-        top = vec3(direction * sin(bend), cos(bend)) * size.y;
-    }
+    // Only the top moves, on an arc: its distance to the root stays the height. Every vertex
+    // evaluates it and the roots multiply it by 0 (a branch on the height costs more on a SIMD
+    // vertex stage, where each vector holds roots and tops).
+    vec2 direction = sfx_grassWind.xy;
+    float along = dot(direction, root.xy);
+    for (int k = 0; k < SFX_GRASS_WAVES; ++k)
+        bend += sfx_grassWaves[k].x * sfx_grassSin(sfx_grassWrap(sfx_grassWaves[k].z - sfx_grassWaves[k].y * along));
+    // Never past horizontal: the top stays above its root.
+    bend = clamp(bend * sfx_grassWind.z, -1.4, 1.4);
+    top = vec3(direction * sin(bend), cos(bend)) * size.y;
 #endif
     // The second quad is the first turned by 90 degrees: (c, s) -> (-s, c). No trigonometry per vertex.
     vec2 facing = vec2(rootRotation.w, size.w);
@@ -95,8 +103,8 @@ void main()
     vec3 across = vec3(axis, 0.0) * (sfx_Vertex.x * size.x);
     vec3 position = root + across + sfx_Vertex.z * top;
 
-    sfx_texCoord = sfx_MultiTexCoord0.xy;
-    sfx_bend = abs(bend);
+    sfx_texCoord = vec2(sfx_Vertex.x + 0.5, sfx_Vertex.z);
+    sfx_bend = sfx_Vertex.z * abs(bend);
     sfx_tint = size.z;
     sfx_fade = 1.0;
 #ifdef SFX_GRASS_FADE
@@ -104,7 +112,7 @@ void main()
     sfx_fade = 1.0 - smoothstep(sfx_grassFade.x, sfx_grassFade.y, distance);
 #ifdef SFX_GRASS_THINNING
     // Each object leaves at its own distance (its random tint picks it): far grass thins out.
-    bool dropped = size.z >= sfx_fade;
+    missing = missing || size.z >= sfx_fade;
     sfx_fade = 1.0;
 #endif
 #endif
@@ -118,8 +126,6 @@ void main()
     gl_PointSize = 1.0;
 #else
     gl_Position = sfx_ModelViewProjectionMatrix * vec4(position, 1.0);
-#if defined(SFX_GRASS_FADE) && defined(SFX_GRASS_THINNING)
-    if (dropped) gl_Position = vec4(0.0, 0.0, 2.0, 1.0); // beyond the far plane: clipped whole
-#endif
+    if (missing) gl_Position = vec4(0.0, 0.0, 2.0, 1.0); // beyond the far plane: clipped whole
 #endif
 }

@@ -166,7 +166,10 @@ public:
     /// Object i as stored: root (x, y, z) and cos(rotation); width, height, tint, sin(rotation).
     void getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& size);
     unsigned int getNumTiles();
-    /// The instanced geometry of tile i (8 template vertices, one DrawElementsUByte with numInstances).
+    /// Objects drawn per instance.
+    static unsigned int getBatchSize();
+    /// The instanced geometry of tile i: a template of getBatchSize() objects (8 vertices each) and one
+    /// DrawArrays(GL_QUADS) with ceil(objects / getBatchSize()) instances; the objects in a texture buffer.
     osg::Geometry* getTileGeometry(unsigned int i);
     /// Seconds the last build took.
     double getBuildSeconds() const { return _buildSeconds; }
@@ -235,7 +238,7 @@ protected:
     osg::ref_ptr<osg::Group> _content; ///< tiles and the ground quad, traversed but not a child
     std::vector<osg::ref_ptr<osg::Geometry>> _tiles;
     std::vector<unsigned int> _tileFirst; ///< global index of each tile's first object (+ the total)
-    std::vector<osg::ref_ptr<osg::Vec4Array>> _tileRoots, _tileSizes; ///< per tile; null where a tile is empty
+    std::vector<osg::ref_ptr<osg::Vec4Array>> _tileObjects; ///< per tile, 2 texels per object; null where empty
     osg::ref_ptr<osg::Uniform> _phases;
 };
 

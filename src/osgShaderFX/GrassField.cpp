@@ -7,8 +7,8 @@
 #include <osg/Depth>
 #include <osg/Notify>
 #include <osg/Texture2D>
+#include <osg/TextureBuffer>
 #include <osg/Timer>
-#include <osg/VertexAttribDivisor>
 #include <osgUtil/CullVisitor>
 #include <osgUtil/IntersectionVisitor>
 #include <osgUtil/LineSegmentIntersector>
@@ -26,10 +26,10 @@ namespace {
 const double kPi = 3.14159265358979323846;
 const double kMaxBend = 1.4; // radians: the shader's clamp, short of horizontal
 const unsigned int kMaxWaves = 8;
-const unsigned int kTemplateVertices = 12; // indices: two quads, two triangles each
-// Per-instance attributes, in slots free in both OSG modes.
-const unsigned int kRootAttribute = 6;
-const unsigned int kSizeAttribute = 7;
+// Objects per instance: the vertex stage's per-instance cost (large in
+// llvmpipe) is paid once per batch, not once per 8-vertex object.
+const unsigned int kBatch = 32;
+const unsigned int kObjectUnit = 1; // the objects' texture buffer; the blade texture is unit 0
 
 // splitmix64: the same sequence on every machine and compiler, unlike the
 // standard distributions.
@@ -115,6 +115,15 @@ osg::ref_ptr<osg::Image> createGroundImage()
         }
     image->setFileName("GrassField procedural ground");
     return image;
+}
+
+// A tile's (or the probe's) objects: the texture buffer and how many there are.
+void addObjectBuffer(osg::StateSet& ss, osg::Vec4Array* objects, unsigned int count)
+{
+    osg::ref_ptr<osg::TextureBuffer> buffer = new osg::TextureBuffer(objects);
+    buffer->setInternalFormat(GL_RGBA32F_ARB);
+    ss.setTextureAttribute(kObjectUnit, buffer.get());
+    ss.addUniform(new osg::Uniform("sfx_grassObjectCount", int(count)));
 }
 
 osg::ref_ptr<osg::Texture2D> texture(osg::Image* image, bool repeat)
@@ -618,40 +627,36 @@ void GrassField::rebuild()
     });
     _numObjects = n;
     for (std::size_t t = 1; t < tileStart.size(); ++t) tileStart[t] += tileStart[t - 1];
-    // Per tile, two per-instance attribute arrays (root + cos, size + sin):
-    // 32 bytes per object, read by the vertex stage with a divisor of 1.
+    // Per tile, one array of two texels per object (root + cos, size + sin):
+    // 32 bytes per object, read by the vertex stage from a texture buffer.
     _tileFirst.assign(tileStart.begin(), tileStart.end());
-    std::vector<osg::ref_ptr<osg::Vec4Array>>&roots = _tileRoots, &sizes = _tileSizes;
-    roots.assign(tileStart.size() - 1, nullptr);
-    sizes.assign(tileStart.size() - 1, nullptr);
+    std::vector<osg::ref_ptr<osg::Vec4Array>>& objects = _tileObjects;
+    objects.assign(tileStart.size() - 1, nullptr);
     for (std::size_t t = 0; t + 1 < tileStart.size(); ++t)
     {
         const unsigned int count = tileStart[t + 1] - tileStart[t];
-        if (count == 0) continue;
-        roots[t] = new osg::Vec4Array(count);
-        sizes[t] = new osg::Vec4Array(count);
+        if (count > 0) objects[t] = new osg::Vec4Array(2 * count);
     }
     {
         std::vector<unsigned int> cursor(tileStart.size() - 1, 0);
         forEachObject([&](const osg::Vec4& r, const osg::Vec4& size) {
             const int t = tileOf(r);
             const unsigned int slot = cursor[t]++;
-            (*roots[t])[slot] = r;
-            (*sizes[t])[slot] = size;
+            (*objects[t])[2 * slot] = r;
+            (*objects[t])[2 * slot + 1] = size;
         });
     }
 
-    // The template: two quads crossing at the object's centre, 8 vertices
-    // indexed as 4 triangles (the post-transform cache shades each vertex once).
+    // The template: kBatch objects of two quads crossing at the object's
+    // centre, drawn as GL_QUADS without indices (in llvmpipe both cost more
+    // per vertex: indices and triangles; the shaders need a compatibility
+    // context anyway). Vertex 8 k + j is corner j of the instance's object k.
     osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;
-    osg::ref_ptr<osg::Vec2Array> uvs = new osg::Vec2Array;
-    for (float quad : {0.0f, 1.0f})
-        for (const osg::Vec2& c : {osg::Vec2(0, 0), osg::Vec2(1, 0), osg::Vec2(1, 1), osg::Vec2(0, 1)})
-        {
-            corners->push_back(osg::Vec3(c.x() - 0.5f, quad, c.y()));
-            uvs->push_back(c);
-        }
-    const GLubyte indices[kTemplateVertices] = {0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7};
+    corners->reserve(8 * kBatch);
+    for (unsigned int k = 0; k < kBatch; ++k)
+        for (float quad : {0.0f, 1.0f})
+            for (const osg::Vec2& c : {osg::Vec2(0, 0), osg::Vec2(1, 0), osg::Vec2(1, 1), osg::Vec2(0, 1)})
+                corners->push_back(osg::Vec3(c.x() - 0.5f, quad, c.y()));
 
     const bool wind = _windStrength > 0.0f && !_waves.empty();
     float maxAmplitude = 0.0f;
@@ -672,34 +677,31 @@ void GrassField::rebuild()
         two->push_back(osg::Vec3(0, 0, 0));
         two->push_back(osg::Vec3(0, 0, 1));
         probe->setVertexArray(two.get());
-        probe->setTexCoordArray(0, new osg::Vec2Array(2));
         probe->addPrimitiveSet(new osg::DrawArrays(GL_POINTS, 0, 2, int(n)));
-        osg::ref_ptr<osg::Vec4Array> allRoots = new osg::Vec4Array, allSizes = new osg::Vec4Array;
-        allRoots->reserve(n), allSizes->reserve(n);
-        for (std::size_t t = 0; t < roots.size(); ++t)
-            if (roots[t].valid())
-            {
-                allRoots->insert(allRoots->end(), roots[t]->begin(), roots[t]->end());
-                allSizes->insert(allSizes->end(), sizes[t]->begin(), sizes[t]->end());
-            }
-        probe->setVertexAttribArray(kRootAttribute, allRoots.get(), osg::Array::BIND_PER_VERTEX);
-        probe->setVertexAttribArray(kSizeAttribute, allSizes.get(), osg::Array::BIND_PER_VERTEX);
+        osg::ref_ptr<osg::Vec4Array> every = new osg::Vec4Array;
+        every->reserve(2 * n);
+        for (const osg::ref_ptr<osg::Vec4Array>& tile : objects)
+            if (tile.valid()) every->insert(every->end(), tile->begin(), tile->end());
+        addObjectBuffer(*probe->getOrCreateStateSet(), every.get(), n);
         // The field's bound, so neither frustum nor small-feature culling drops the probe.
         const osg::BoundingSphere fieldBound = computeBound();
         osg::BoundingBox all;
         all.expandBy(fieldBound);
         probe->setComputeBoundingBoxCallback(new TileBound(all));
-        probe->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_grassFirstObject", 0));
         tilesGeode->addDrawable(probe.get());
         _tiles.push_back(probe);
     }
     else
         for (int t = 0; t + 1 < int(tileStart.size()); ++t)
         {
-            const unsigned int first = tileStart[t], count = tileStart[t + 1] - first;
+            const unsigned int count = tileStart[t + 1] - tileStart[t];
             if (count == 0) continue;
             osg::BoundingBox box;
-            for (const osg::Vec4& r : *roots[t]) box.expandBy(osg::Vec3(r.x(), r.y(), r.z()));
+            for (std::size_t i = 0; i < objects[t]->size(); i += 2)
+            {
+                const osg::Vec4& r = (*objects[t])[i];
+                box.expandBy(osg::Vec3(r.x(), r.y(), r.z()));
+            }
             // Grown by what a blade can reach: its height up, its sway and half width sideways.
             box.expandBy(osg::Vec3(box.xMin() - reach, box.yMin() - reach, box.zMin()));
             box.expandBy(osg::Vec3(box.xMax() + reach, box.yMax() + reach, box.zMax() + _heightRange.y()));
@@ -708,14 +710,11 @@ void GrassField::rebuild()
             tile->setUseDisplayList(false);
             tile->setUseVertexBufferObjects(true);
             tile->setVertexArray(corners.get());
-            tile->setTexCoordArray(0, uvs.get());
-            tile->setVertexAttribArray(kRootAttribute, roots[t].get(), osg::Array::BIND_PER_VERTEX);
-            tile->setVertexAttribArray(kSizeAttribute, sizes[t].get(), osg::Array::BIND_PER_VERTEX);
-            osg::ref_ptr<osg::DrawElementsUByte> draw =
-                new osg::DrawElementsUByte(GL_TRIANGLES, kTemplateVertices, indices, int(count));
-            tile->addPrimitiveSet(draw.get());
+            // The last batch may be short: its missing objects are clipped in the shader.
+            tile->addPrimitiveSet(
+                new osg::DrawArrays(GL_QUADS, 0, int(corners->size()), int((count + kBatch - 1) / kBatch)));
             tile->setComputeBoundingBoxCallback(new TileBound(box));
-            tile->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_grassFirstObject", int(first)));
+            addObjectBuffer(*tile->getOrCreateStateSet(), objects[t].get(), count);
             tilesGeode->addDrawable(tile.get());
             _tiles.push_back(tile);
         }
@@ -728,11 +727,8 @@ void GrassField::rebuild()
     program->addShader(loadShader(osg::Shader::VERTEX, "GrassField.vert").get());
     program->addShader(loadShader(osg::Shader::FRAGMENT, "GrassField.frag").get());
     ss->setAttributeAndModes(program.get());
-    program->addBindAttribLocation("sfx_grassRoot", kRootAttribute);
-    program->addBindAttribLocation("sfx_grassSize", kSizeAttribute);
-    // One record per instance, not per vertex.
-    ss->setAttribute(new osg::VertexAttribDivisor(kRootAttribute, 1));
-    ss->setAttribute(new osg::VertexAttribDivisor(kSizeAttribute, 1));
+    ss->addUniform(new osg::Uniform("sfx_grassObjects", int(kObjectUnit)));
+    ss->setDefine("SFX_GRASS_BATCH", std::to_string(kBatch));
     ss->setTextureAttribute(0, texture(_grassImage.valid() ? _grassImage.get() : createGrassImage().get(), false));
     ss->addUniform(new osg::Uniform("sfx_grassTexture", 0));
     ss->addUniform(new osg::Uniform("sfx_grassColorShift", _colorShift));
@@ -848,8 +844,13 @@ void GrassField::getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& s
     // The tile holding global index i: tiles are runs in index order.
     const std::size_t t = std::upper_bound(_tileFirst.begin(), _tileFirst.end(), i) - _tileFirst.begin() - 1;
     const unsigned int local = i - _tileFirst[t];
-    rootRotation = (*_tileRoots[t])[local];
-    size = (*_tileSizes[t])[local];
+    rootRotation = (*_tileObjects[t])[2 * local];
+    size = (*_tileObjects[t])[2 * local + 1];
+}
+
+unsigned int GrassField::getBatchSize()
+{
+    return kBatch;
 }
 
 unsigned int GrassField::getNumTiles()

@@ -18,6 +18,7 @@
 #include <osg/ShapeDrawable>
 #include <osgDB/ReadFile>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -171,6 +172,60 @@ TEST_CASE("a camera that sees one corner draws only the tiles it sees", "[render
     settings.frameFromBound = true; // the whole field
     REQUIRE(renderer.render(field.get(), settings).valid());
     CHECK(draws.load() == 16);
+}
+
+TEST_CASE("a tile's short last batch draws each object once", "[render][GrassField]")
+{
+    // One object in a batch of GrassField::getBatchSize(): the batch's other slots must draw
+    // nothing. Blended at alpha 0.5 over black, one layer gives 0.5 c; a slot that repeated the
+    // object would lay a second one over it, 0.75 c.
+    osg::ref_ptr<osg::Image> halfWhite = new osg::Image;
+    halfWhite->allocateImage(4, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+    std::fill(halfWhite->data(), halfWhite->data() + halfWhite->getTotalSizeInBytes(), 255);
+    for (unsigned int i = 0; i < 16; ++i) halfWhite->data()[4 * i + 3] = 128;
+    osg::ref_ptr<GrassField> field = new GrassField;
+    field->setCount(1);
+    field->setAreaMin(osg::Vec2(-0.01f, -0.01f));
+    field->setAreaMax(osg::Vec2(0.01f, 0.01f));
+    field->setWidthRange(osg::Vec2(1.0f, 1.0f));
+    field->setHeightRange(osg::Vec2(1.0f, 1.0f));
+    field->setRandomRotation(false); // quads in the xz and yz planes
+    field->setWindStrength(0.0f);
+    field->setColorShift(0.0f);
+    field->setGroundMode(GrassField::GROUND_OFF);
+    field->setGrassImage(halfWhite.get());
+    field->setTransparency(GrassField::SORTED_BLEND);
+    REQUIRE(field->getNumObjects() == 1);
+    REQUIRE(GrassField::getBatchSize() > 1);
+    osg::Vec4 root, size;
+    field->getObject(0, root, size);
+
+    // Facing the xz quad; the yz quad is edge-on (its plane holds the eye).
+    offscreen::RenderSettings settings;
+    settings.width = settings.height = 48;
+    settings.frameFromBound = false;
+    settings.headlight = false;
+    settings.view = {osg::Vec3d(root.x(), root.y() - 4.0, 0.5), osg::Vec3d(root.x(), root.y(), 0.5),
+                     osg::Vec3d(0, 0, 1)};
+    offscreen::OffscreenRenderer renderer;
+    osg::ref_ptr<osg::Image> image = renderer.render(field.get(), settings);
+    REQUIRE(image.valid());
+    const float expected = (128.0f / 255.0f) * (0.85f + 0.3f * size.z());
+    int covered = 0, wrong = 0;
+    float brightest = 0.0f;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 48; ++x)
+        {
+            const float r = test::pixelAt(*image, x, y).r();
+            if (r < 1.0f / 255.0f) continue;
+            ++covered;
+            brightest = std::max(brightest, r);
+            wrong += std::fabs(r - expected) > 2.0f / 255.0f;
+        }
+    INFO("covered " << covered << ", off by more than 2/255: " << wrong << ", brightest " << brightest * 255.0f
+                    << " against " << expected * 255.0f << " (/255)");
+    CHECK(covered > 300); // the 1 m quad at 4 m with a 30 degree view: about 500 pixels
+    CHECK(wrong == 0);
 }
 
 TEST_CASE("grass and ground depth-test correctly against an opaque object", "[render][GrassField]")

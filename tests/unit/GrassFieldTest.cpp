@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <osg/Geode>
+#include <osg/TextureBuffer>
 
 #include <cmath>
 #include <cstdint>
@@ -116,11 +117,23 @@ TEST_CASE("objects are binned into tiles; the tiles' bounds hold their objects' 
     {
         osg::Geometry* tile = f->getTileGeometry(t);
         REQUIRE(tile != nullptr);
-        const osg::DrawElementsUByte* draw = dynamic_cast<const osg::DrawElementsUByte*>(tile->getPrimitiveSet(0));
+        const osg::DrawArrays* draw = dynamic_cast<const osg::DrawArrays*>(tile->getPrimitiveSet(0));
         REQUIRE(draw != nullptr);
-        CHECK(draw->getNumIndices() == 12); // one instance: two quads as four triangles over 8 vertices
-        CHECK(tile->getVertexArray()->getNumElements() == 8);
-        total += draw->getNumInstances();
+        // One instance: a batch of objects, two quads of 4 vertices each.
+        const unsigned int batch = GrassField::getBatchSize();
+        CHECK(draw->getMode() == GL_QUADS);
+        CHECK(draw->getCount() == GLsizei(8 * batch));
+        CHECK(tile->getVertexArray()->getNumElements() == 8 * batch);
+        int count = 0;
+        REQUIRE(tile->getStateSet()->getUniform("sfx_grassObjectCount") != nullptr);
+        tile->getStateSet()->getUniform("sfx_grassObjectCount")->get(count);
+        CHECK(unsigned(draw->getNumInstances()) == (unsigned(count) + batch - 1) / batch);
+        // The objects' buffer: two RGBA32F texels (32 bytes) per object, nothing else per object.
+        const osg::TextureBuffer* buffer = dynamic_cast<const osg::TextureBuffer*>(
+            tile->getStateSet()->getTextureAttribute(1, osg::StateAttribute::TEXTURE));
+        REQUIRE(buffer != nullptr);
+        CHECK(buffer->getBufferData()->getTotalDataSize() == 32u * unsigned(count));
+        total += unsigned(count);
         const osg::BoundingBox box = tile->getBoundingBox();
         CHECK(box.zMax() >= 0.7f); // the tallest blade
     }
