@@ -1,7 +1,7 @@
 // Stage: vertex, osgShaderFX::GrassField: SFX_GRASS_BATCH grass objects per instance, 8 vertices each.
 // Inputs: sfx_Vertex = (offset across the quad -0.5..0.5, quad 0 or 1, height fraction 0 or 1) of the
-// template, gl_VertexID (8 per object), gl_InstanceID. Uniforms: sfx_grassObjects (per tile, texel 2 i:
-// root.xyz, cos(rotation); 2 i + 1: width, height, tint, sin(rotation)), sfx_grassObjectCount (per tile),
+// template, gl_VertexID (8 per object), gl_InstanceID. Uniforms: sfx_grassObjects (texel 2 i: root.xyz,
+// cos(rotation); 2 i + 1: width, height, tint, sin(rotation)), sfx_grassTile (per tile: first object, count),
 // sfx_grassWind (direction xy, strength), sfx_grassWaves[] (amplitude, 2 pi / wavelength, phase wrapped
 // on the CPU), sfx_grassFade (start, end). Outputs: texture coordinate, bend, tint, fade.
 #pragma import_defines(SFX_GRASS_BATCH, SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_PROBE)
@@ -20,7 +20,7 @@
 #endif
 
 uniform samplerBuffer sfx_grassObjects;
-uniform int sfx_grassObjectCount;
+uniform ivec2 sfx_grassTile;
 #ifdef SFX_GRASS_WIND
 uniform vec3 sfx_grassWind;
 uniform vec4 sfx_grassWaves[SFX_GRASS_WAVES];
@@ -72,13 +72,13 @@ float sfx_grassSin(float x)
 void main()
 {
 #ifdef SFX_GRASS_PROBE
-    int id = gl_InstanceID; // one object per instance: its root and top vertex
+    int local = gl_InstanceID; // one object per instance: its root and top vertex
 #else
-    int id = gl_InstanceID * SFX_GRASS_BATCH + gl_VertexID / 8;
+    int local = gl_InstanceID * SFX_GRASS_BATCH + gl_VertexID / 8;
 #endif
     // The tile's last batch may be short: its missing objects are clipped below.
-    bool missing = id >= sfx_grassObjectCount;
-    id = min(id, sfx_grassObjectCount - 1);
+    bool missing = local >= sfx_grassTile.y;
+    int id = sfx_grassTile.x + min(local, sfx_grassTile.y - 1);
     vec4 rootRotation = texelFetch(sfx_grassObjects, 2 * id);
     vec4 size = texelFetch(sfx_grassObjects, 2 * id + 1);
     vec3 root = rootRotation.xyz;

@@ -27,8 +27,9 @@ namespace osgShaderFX {
  *
  * Unlike the thesis (one osg::Geode per object, sorted blending with the
  * depth test off, an unseeded rand()), the field is one instanced draw per
- * tile: each object is 32 bytes in two per-instance vertex attributes (root,
- * rotation as cosine and sine, width, height, tint), tiles are culled with bounds grown by the blade height and
+ * tile, each instance a batch of getBatchSize() objects: each object is 32
+ * bytes in one texture buffer (root, rotation as cosine and sine, width,
+ * height, tint), tiles are culled with bounds grown by the blade height and
  * the largest sway, and nothing per object is an OSG object. Placement comes
  * from the seed through its own generator, the same on every machine.
  * Transparency is alpha testing by default (order-independent, depth test
@@ -70,7 +71,8 @@ public:
         float phase = 0.0f;
     };
 
-    /// Objects at most (32 bytes each: 512 MiB).
+    /// Objects at most (32 bytes each: 512 MiB; two texels each, so the context's
+    /// GL_MAX_TEXTURE_BUFFER_SIZE must reach 2 x count: 2^27 in llvmpipe and current desktop drivers).
     static unsigned int getMaxCount() { return 16u * 1024u * 1024u; }
 
     GrassField();
@@ -237,8 +239,7 @@ protected:
     unsigned int _numObjects = 0;
     osg::ref_ptr<osg::Group> _content; ///< tiles and the ground quad, traversed but not a child
     std::vector<osg::ref_ptr<osg::Geometry>> _tiles;
-    std::vector<unsigned int> _tileFirst; ///< global index of each tile's first object (+ the total)
-    std::vector<osg::ref_ptr<osg::Vec4Array>> _tileObjects; ///< per tile, 2 texels per object; null where empty
+    osg::ref_ptr<osg::Vec4Array> _objects; ///< 2 texels per object, sorted by tile
     osg::ref_ptr<osg::Uniform> _phases;
 };
 

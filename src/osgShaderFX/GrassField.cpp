@@ -15,6 +15,11 @@
 
 #include <OpenThreads/ScopedLock>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -117,13 +122,28 @@ osg::ref_ptr<osg::Image> createGroundImage()
     return image;
 }
 
-// A tile's (or the probe's) objects: the texture buffer and how many there are.
-void addObjectBuffer(osg::StateSet& ss, osg::Vec4Array* objects, unsigned int count)
+// A tile's run of the object buffer: its first object and how many.
+osg::ref_ptr<osg::Uniform> tileUniform(unsigned int first, unsigned int count)
 {
-    osg::ref_ptr<osg::TextureBuffer> buffer = new osg::TextureBuffer(objects);
-    buffer->setInternalFormat(GL_RGBA32F_ARB);
-    ss.setTextureAttribute(kObjectUnit, buffer.get());
-    ss.addUniform(new osg::Uniform("sfx_grassObjectCount", int(count)));
+    osg::ref_ptr<osg::Uniform> u = new osg::Uniform(osg::Uniform::INT_VEC2, "sfx_grassTile");
+    u->set(int(first), int(count));
+    return u;
+}
+
+// Room for `size` elements, its pages made resident in one call where Linux
+// can (MADV_POPULATE_WRITE, 5.14+): first touching them one by one costs a
+// fault per 4 KiB page, measured here at 14 ms for 4 MiB against 1.4 ms
+// populated, more than placing 100k objects takes.
+void reservePopulated(osg::Vec4Array& array, std::size_t size)
+{
+    array.reserve(size);
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+    const std::uintptr_t page = std::uintptr_t(sysconf(_SC_PAGESIZE));
+    const std::uintptr_t data = reinterpret_cast<std::uintptr_t>(array.asVector().data());
+    const std::uintptr_t begin = (data + page - 1) & ~(page - 1);
+    const std::uintptr_t end = (data + size * sizeof(osg::Vec4)) & ~(page - 1);
+    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE); // a hint: failure is fine
+#endif
 }
 
 osg::ref_ptr<osg::Texture2D> texture(osg::Image* image, bool repeat)
@@ -627,23 +647,19 @@ void GrassField::rebuild()
     });
     _numObjects = n;
     for (std::size_t t = 1; t < tileStart.size(); ++t) tileStart[t] += tileStart[t - 1];
-    // Per tile, one array of two texels per object (root + cos, size + sin):
-    // 32 bytes per object, read by the vertex stage from a texture buffer.
-    _tileFirst.assign(tileStart.begin(), tileStart.end());
-    std::vector<osg::ref_ptr<osg::Vec4Array>>& objects = _tileObjects;
-    objects.assign(tileStart.size() - 1, nullptr);
-    for (std::size_t t = 0; t + 1 < tileStart.size(); ++t)
+    // All objects in one array sorted by tile, two texels each (root + cos,
+    // size + sin): 32 bytes per object, read by the vertex stage from a
+    // texture buffer. Each tile draws its run of it.
+    _objects = new osg::Vec4Array;
+    reservePopulated(*_objects, 2 * std::size_t(n));
+    _objects->resize(2 * std::size_t(n));
     {
-        const unsigned int count = tileStart[t + 1] - tileStart[t];
-        if (count > 0) objects[t] = new osg::Vec4Array(2 * count);
-    }
-    {
-        std::vector<unsigned int> cursor(tileStart.size() - 1, 0);
+        std::vector<unsigned int> cursor(tileStart.begin(), tileStart.end() - 1);
+        osg::Vec4Array& objects = *_objects;
         forEachObject([&](const osg::Vec4& r, const osg::Vec4& size) {
-            const int t = tileOf(r);
-            const unsigned int slot = cursor[t]++;
-            (*objects[t])[2 * slot] = r;
-            (*objects[t])[2 * slot + 1] = size;
+            const std::size_t slot = cursor[tileOf(r)]++;
+            objects[2 * slot] = r;
+            objects[2 * slot + 1] = size;
         });
     }
 
@@ -678,11 +694,7 @@ void GrassField::rebuild()
         two->push_back(osg::Vec3(0, 0, 1));
         probe->setVertexArray(two.get());
         probe->addPrimitiveSet(new osg::DrawArrays(GL_POINTS, 0, 2, int(n)));
-        osg::ref_ptr<osg::Vec4Array> every = new osg::Vec4Array;
-        every->reserve(2 * n);
-        for (const osg::ref_ptr<osg::Vec4Array>& tile : objects)
-            if (tile.valid()) every->insert(every->end(), tile->begin(), tile->end());
-        addObjectBuffer(*probe->getOrCreateStateSet(), every.get(), n);
+        probe->getOrCreateStateSet()->addUniform(tileUniform(0, n));
         // The field's bound, so neither frustum nor small-feature culling drops the probe.
         const osg::BoundingSphere fieldBound = computeBound();
         osg::BoundingBox all;
@@ -697,9 +709,9 @@ void GrassField::rebuild()
             const unsigned int count = tileStart[t + 1] - tileStart[t];
             if (count == 0) continue;
             osg::BoundingBox box;
-            for (std::size_t i = 0; i < objects[t]->size(); i += 2)
+            for (unsigned int i = tileStart[t]; i < tileStart[t + 1]; ++i)
             {
-                const osg::Vec4& r = (*objects[t])[i];
+                const osg::Vec4& r = (*_objects)[2 * i];
                 box.expandBy(osg::Vec3(r.x(), r.y(), r.z()));
             }
             // Grown by what a blade can reach: its height up, its sway and half width sideways.
@@ -714,7 +726,7 @@ void GrassField::rebuild()
             tile->addPrimitiveSet(
                 new osg::DrawArrays(GL_QUADS, 0, int(corners->size()), int((count + kBatch - 1) / kBatch)));
             tile->setComputeBoundingBoxCallback(new TileBound(box));
-            addObjectBuffer(*tile->getOrCreateStateSet(), objects[t].get(), count);
+            tile->getOrCreateStateSet()->addUniform(tileUniform(tileStart[t], count));
             tilesGeode->addDrawable(tile.get());
             _tiles.push_back(tile);
         }
@@ -727,6 +739,9 @@ void GrassField::rebuild()
     program->addShader(loadShader(osg::Shader::VERTEX, "GrassField.vert").get());
     program->addShader(loadShader(osg::Shader::FRAGMENT, "GrassField.frag").get());
     ss->setAttributeAndModes(program.get());
+    osg::ref_ptr<osg::TextureBuffer> objectBuffer = new osg::TextureBuffer(_objects.get());
+    objectBuffer->setInternalFormat(GL_RGBA32F_ARB);
+    ss->setTextureAttribute(kObjectUnit, objectBuffer.get());
     ss->addUniform(new osg::Uniform("sfx_grassObjects", int(kObjectUnit)));
     ss->setDefine("SFX_GRASS_BATCH", std::to_string(kBatch));
     ss->setTextureAttribute(0, texture(_grassImage.valid() ? _grassImage.get() : createGrassImage().get(), false));
@@ -840,12 +855,9 @@ unsigned int GrassField::getNumObjects()
 void GrassField::getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& size)
 {
     build();
-    if (i >= _numObjects || _tileFirst.size() < 2) return;
-    // The tile holding global index i: tiles are runs in index order.
-    const std::size_t t = std::upper_bound(_tileFirst.begin(), _tileFirst.end(), i) - _tileFirst.begin() - 1;
-    const unsigned int local = i - _tileFirst[t];
-    rootRotation = (*_tileObjects[t])[2 * local];
-    size = (*_tileObjects[t])[2 * local + 1];
+    if (i >= _numObjects || !_objects) return;
+    rootRotation = (*_objects)[2 * std::size_t(i)];
+    size = (*_objects)[2 * std::size_t(i) + 1];
 }
 
 unsigned int GrassField::getBatchSize()

@@ -177,7 +177,7 @@ int main(int argc, char** argv)
         const double before = residentMiB();
         osg::ref_ptr<GrassField> field = makeField(static_cast<unsigned int>(std::atoi(argv[2])));
         field->build();
-        std::printf("%f\n", residentMiB() - before);
+        std::printf("%f %f\n", residentMiB() - before, field->getBuildSeconds() * 1000.0);
         return 0;
     }
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;

@@ -124,20 +124,21 @@ TEST_CASE("objects are binned into tiles; the tiles' bounds hold their objects' 
         CHECK(draw->getMode() == GL_QUADS);
         CHECK(draw->getCount() == GLsizei(8 * batch));
         CHECK(tile->getVertexArray()->getNumElements() == 8 * batch);
-        int count = 0;
-        REQUIRE(tile->getStateSet()->getUniform("sfx_grassObjectCount") != nullptr);
-        tile->getStateSet()->getUniform("sfx_grassObjectCount")->get(count);
+        int first = 0, count = 0;
+        REQUIRE(tile->getStateSet()->getUniform("sfx_grassTile") != nullptr);
+        tile->getStateSet()->getUniform("sfx_grassTile")->get(first, count);
+        CHECK(first == int(total)); // tiles are runs of the object buffer, in order
         CHECK(unsigned(draw->getNumInstances()) == (unsigned(count) + batch - 1) / batch);
-        // The objects' buffer: two RGBA32F texels (32 bytes) per object, nothing else per object.
-        const osg::TextureBuffer* buffer = dynamic_cast<const osg::TextureBuffer*>(
-            tile->getStateSet()->getTextureAttribute(1, osg::StateAttribute::TEXTURE));
-        REQUIRE(buffer != nullptr);
-        CHECK(buffer->getBufferData()->getTotalDataSize() == 32u * unsigned(count));
         total += unsigned(count);
         const osg::BoundingBox box = tile->getBoundingBox();
         CHECK(box.zMax() >= 0.7f); // the tallest blade
     }
     CHECK(total == 3000);
+    // The objects' buffer, shared by the tiles: two RGBA32F texels (32 bytes) per object, nothing else.
+    const osg::TextureBuffer* buffer = dynamic_cast<const osg::TextureBuffer*>(
+        f->getTileGeometry(0)->getParent(0)->getStateSet()->getTextureAttribute(1, osg::StateAttribute::TEXTURE));
+    REQUIRE(buffer != nullptr);
+    CHECK(buffer->getBufferData()->getTotalDataSize() == 32u * 3000u);
     CHECK(f->getBound().radius() > 14.0f); // the 20 x 20 area's half diagonal
 }
 
