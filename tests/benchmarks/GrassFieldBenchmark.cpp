@@ -2,8 +2,9 @@
  *
  * GrassField at 1k, 10k, 100k and 1M objects (about 15 per square metre, the
  * camera framing the field) at 512x512, in one run: ms per frame, build
- * time, bytes per object and resident memory growth, beside the same quads
- * with the same blade texture drawn static in one geometry (the floor) and, up to 100k, the thesis's
+ * time (warm, and in a fresh process), bytes per object and resident memory
+ * growth, interleaved round by round with the same quads and blade texture
+ * drawn static in one geometry (the floor) and, up to 100k, the thesis's
  * design (one Geode per object, sorted transparent bin, depth test off);
  * then the sine methods' error against their frame time.
  *
@@ -17,6 +18,7 @@
 #include <osg/Depth>
 #include <osg/Geode>
 #include <osg/Texture2D>
+#include <osg/TextureBuffer>
 #include <osg/Timer>
 
 #include <algorithm>
@@ -153,18 +155,42 @@ osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject)
     return root;
 }
 
-// Resident memory a build of `count` objects adds, measured by a fresh run of
-// this program (`--rss-child N`): in this process freed memory of earlier runs
-// would be reused and hide the growth.
-double buildGrowthMiB(const char* self, unsigned int count)
+struct FreshBuild
 {
-    const std::string command = std::string("'") + self + "' --rss-child " + std::to_string(count);
+    double residentMiB = -1.0;
+    double buildMs = -1.0;
+};
+
+// Resident memory a build of `count` objects adds and the build's time,
+// measured by a fresh run of this program (`--fresh-build N`): in this
+// process freed memory of earlier runs would be reused and hide the growth
+// and the cost of first touching new pages.
+FreshBuild freshBuild(const char* self, unsigned int count)
+{
+    const std::string command = std::string("'") + self + "' --fresh-build " + std::to_string(count);
+    FreshBuild b;
     FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return -1.0;
-    double grown = -1.0;
-    if (std::fscanf(pipe, "%lf", &grown) != 1) grown = -1.0;
+    if (!pipe) return b;
+    if (std::fscanf(pipe, "%lf %lf", &b.residentMiB, &b.buildMs) != 2) b = FreshBuild();
     pclose(pipe);
-    return grown;
+    return b;
+}
+
+// The field's stored bytes per object: its object buffer, which the tiles share.
+double bytesPerObject(GrassField& field)
+{
+    if (field.getNumTiles() == 0 || field.getTileGeometry(0)->getNumParents() == 0) return 0.0;
+    const osg::StateSet* ss = field.getTileGeometry(0)->getParent(0)->getStateSet();
+    const osg::TextureBuffer* buffer =
+        ss ? dynamic_cast<const osg::TextureBuffer*>(ss->getTextureAttribute(1, osg::StateAttribute::TEXTURE))
+           : nullptr;
+    if (!buffer || !buffer->getBufferData()) return 0.0;
+    return double(buffer->getBufferData()->getTotalDataSize()) / field.getNumObjects();
+}
+
+template <typename T> double msSince(T start)
+{
+    return osg::Timer::instance()->delta_m(start, osg::Timer::instance()->tick());
 }
 
 } // namespace
@@ -172,7 +198,7 @@ double buildGrowthMiB(const char* self, unsigned int count)
 int main(int argc, char** argv)
 {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
-    if (argc > 2 && std::strcmp(argv[1], "--rss-child") == 0)
+    if (argc > 2 && std::strcmp(argv[1], "--fresh-build") == 0)
     {
         const double before = residentMiB();
         osg::ref_ptr<GrassField> field = makeField(static_cast<unsigned int>(std::atoi(argv[2])));
@@ -182,37 +208,49 @@ int main(int argc, char** argv)
     }
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
     offscreen::keepMesaBuffersInHeap();
-    const unsigned int frames = quick ? 4 : 10;
+    const unsigned int frames = quick ? 4 : 10, rounds = quick ? 2 : 3;
 
-    std::printf("GrassField at 512x512, ~15 objects per square metre, median of %u frames\n", frames);
-    std::printf("%9s | %29s | %10s %10s %8s %9s | %29s\n", "objects", "floor: one static geometry", "GrassField",
-                "ratio", "build ms", "B/object", "thesis: Geode per object");
-    std::printf("%9s | %14s %14s | %10s %10s %8s %9s | %14s %14s\n", "", "ms/frame", "build ms", "ms/frame", "", "",
-                "(RSS MiB)", "ms/frame", "build ms");
+    std::printf("GrassField at 512x512, ~15 objects per square metre; ms/frame: median of %u frames, median of %u "
+                "interleaved rounds;\nratio: median of the rounds' ratios. Build: in this process (warm) and in a "
+                "fresh one.\n",
+                frames, rounds);
+    std::printf("%9s | %22s | %8s %6s %15s %8s %6s | %22s\n", "objects", "floor: static geometry", "GrassField",
+                "ratio", "build ms", "B/object", "RSS", "thesis: Geode/object");
+    std::printf("%9s | %10s %11s | %10s %6s %7s %7s %8s %6s | %10s %11s\n", "", "ms/frame", "build ms", "ms/frame", "",
+                "warm", "fresh", "", "MiB", "ms/frame", "build ms");
     for (unsigned int count : {1000u, 10000u, 100000u, 1000000u})
     {
-        const double grown = buildGrowthMiB(argv[0], count);
+        const FreshBuild fresh = freshBuild(argv[0], count);
         osg::ref_ptr<GrassField> field = makeField(count);
-        const osg::Timer_t t0 = osg::Timer::instance()->tick();
+        osg::Timer_t start = osg::Timer::instance()->tick();
         field->build();
-        const double buildMs = osg::Timer::instance()->delta_m(t0, osg::Timer::instance()->tick());
-        const double ours = msPerFrame(field.get(), frames);
-
-        const osg::Timer_t t1 = osg::Timer::instance()->tick();
+        const double buildMs = msSince(start);
+        start = osg::Timer::instance()->tick();
         osg::ref_ptr<osg::Node> floor = staticFloor(*field, false);
-        const double floorBuild = osg::Timer::instance()->delta_m(t1, osg::Timer::instance()->tick());
-        const double floorMs = msPerFrame(floor.get(), frames);
-
-        char thesis[64] = "             -              -";
+        const double floorBuild = msSince(start);
+        osg::ref_ptr<osg::Node> perObject;
+        double thesisBuild = 0.0;
         if (count <= (quick ? 10000u : 100000u))
         {
-            const osg::Timer_t t2 = osg::Timer::instance()->tick();
-            osg::ref_ptr<osg::Node> perObject = staticFloor(*field, true);
-            const double thesisBuild = osg::Timer::instance()->delta_m(t2, osg::Timer::instance()->tick());
-            std::snprintf(thesis, sizeof(thesis), "%14.2f %14.1f", msPerFrame(perObject.get(), frames), thesisBuild);
+            start = osg::Timer::instance()->tick();
+            perObject = staticFloor(*field, true);
+            thesisBuild = msSince(start);
         }
-        std::printf("%9u | %14.2f %14.1f | %10.2f %9.2fx %8.1f %4.0f (%+5.1f) | %s\n", count, floorMs, floorBuild, ours,
-                    ours / floorMs, buildMs, 32.0, grown, thesis);
+
+        std::vector<double> ours, floors, thesis, ratios;
+        for (unsigned int r = 0; r < rounds; ++r)
+        {
+            floors.push_back(msPerFrame(floor.get(), frames));
+            ours.push_back(msPerFrame(field.get(), frames));
+            ratios.push_back(ours.back() / floors.back());
+            if (perObject.valid()) thesis.push_back(msPerFrame(perObject.get(), frames));
+        }
+        char thesisColumns[64] = "         -           -";
+        if (perObject.valid())
+            std::snprintf(thesisColumns, sizeof(thesisColumns), "%10.2f %11.1f", median(thesis), thesisBuild);
+        std::printf("%9u | %10.2f %11.1f | %10.2f %5.2fx %7.1f %7.1f %8.2f %+6.1f | %s\n", count, median(floors),
+                    floorBuild, median(ours), median(ratios), buildMs, fresh.buildMs, bytesPerObject(*field),
+                    fresh.residentMiB, thesisColumns);
     }
 
     std::printf("\nSine methods at 100k objects: error on [-pi, pi] against frame time\n");
