@@ -189,8 +189,9 @@ TEST_CASE("the ornament scene and its .osgt match the reviewed golden", "[render
     settings.height = 120;
     std::string report;
     osg::ref_ptr<osg::Image> built = renderOrFail(examples::createAnisotropicScene().get(), settings);
-    CHECK(test::matchesGolden(*built, "AnisotropicEffect/ornaments", test::Tolerance(), report));
+    const bool matched = test::matchesGolden(*built, "AnisotropicEffect/ornaments", test::Tolerance(), report);
     INFO(report);
+    CHECK(matched);
 
     // The artist's file: loaded through osgDB and the plugin like osgviewer does.
     osg::ref_ptr<osg::Node> loaded =

@@ -211,8 +211,9 @@ TEST_CASE("the morph example matches its golden in both GL modes", "[render][Mor
     osg::ref_ptr<osg::Image> compat = renderer.render(scene.get(), settings);
     REQUIRE(compat.valid());
     std::string report;
-    CHECK(test::matchesGolden(*compat, "MorphGeometry/sphere_to_box", test::Tolerance(), report));
+    const bool matched = test::matchesGolden(*compat, "MorphGeometry/sphere_to_box", test::Tolerance(), report);
     INFO(report);
+    CHECK(matched);
     settings.glMode = GLMode::Aliasing;
     osg::ref_ptr<osg::Image> aliasing = renderer.render(scene.get(), settings);
     REQUIRE(aliasing.valid());
