@@ -1,5 +1,5 @@
 // Stage: fragment, osgShaderFX::GrassField: the alpha-textured blade, yellower as it bends.
-// Inputs: sfx_texCoord, sfx_bend (radians), sfx_tint, sfx_fade. Uniforms: sfx_grassTexture,
+// Inputs: sfx_texCoord, sfx_sway (the bend's sine, 0 at the root), sfx_tint, sfx_fade. Uniforms: sfx_grassTexture,
 // sfx_grassColorShift, sfx_grassAlphaCutoff. Outputs: gl_FragColor (alpha tested or blended).
 #pragma import_defines(SFX_GRASS_COLOR_SHIFT, SFX_GRASS_ALPHA_TEST, SFX_GRASS_PROBE)
 uniform sampler2D sfx_grassTexture;
@@ -7,7 +7,7 @@ uniform float sfx_grassColorShift;
 uniform float sfx_grassAlphaCutoff;
 
 in vec2 sfx_texCoord;
-in float sfx_bend;
+in float sfx_sway;
 in float sfx_tint;
 in float sfx_fade;
 #ifdef SFX_GRASS_PROBE
@@ -27,7 +27,7 @@ void main()
     color.rgb *= 0.85 + 0.3 * sfx_tint;
 #ifdef SFX_GRASS_COLOR_SHIFT
     // The thesis took the mean offset off the green; here the bend turns green to straw.
-    float shift = sfx_grassColorShift * min(sfx_bend, 1.0);
+    float shift = sfx_grassColorShift * sfx_sway;
     color.rgb = mix(color.rgb, vec3(color.g * 0.95, color.g * 0.85, color.b * 0.4), shift);
 #endif
     gl_FragColor = color;

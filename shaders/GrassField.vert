@@ -3,7 +3,7 @@
 // template, gl_VertexID (8 per object), gl_InstanceID. Uniforms: sfx_grassObjects (texel 2 i: root.xyz,
 // cos(rotation); 2 i + 1: width, height, tint, sin(rotation)), sfx_grassTile (per tile: first object, count),
 // sfx_grassWind (direction xy, strength), sfx_grassWaves[] (amplitude, 2 pi / wavelength, phase wrapped
-// on the CPU), sfx_grassFade (start, end). Outputs: texture coordinate, bend, tint, fade.
+// on the CPU), sfx_grassFade (start, end). Outputs: texture coordinate, sway, tint, fade.
 #pragma import_defines(SFX_GRASS_BATCH, SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_PROBE)
 
 #ifndef SFX_GRASS_BATCH
@@ -35,7 +35,7 @@ out vec4 sfx_probe;
 #endif
 
 out vec2 sfx_texCoord;
-out float sfx_bend;
+out float sfx_sway;
 out float sfx_tint;
 out float sfx_fade;
 
@@ -83,19 +83,21 @@ void main()
     vec4 size = texelFetch(sfx_grassObjects, 2 * id + 1);
     vec3 root = rootRotation.xyz;
 
-    float bend = 0.0;
+    float sway = 0.0;
     vec3 top = vec3(0.0, 0.0, size.y);
 #ifdef SFX_GRASS_WIND
     // Only the top moves, on an arc: its distance to the root stays the height. Every vertex
     // evaluates it and the roots multiply it by 0 (a branch on the height costs more on a SIMD
     // vertex stage, where each vector holds roots and tops).
+    // The waves sum to the sway, the bend's sine: the top moves sideways by sway * height and
+    // stays on the circle (no sin and cos of the angle per vertex).
     vec2 direction = sfx_grassWind.xy;
     float along = dot(direction, root.xy);
     for (int k = 0; k < SFX_GRASS_WAVES; ++k)
-        bend += sfx_grassWaves[k].x * sfx_grassSin(sfx_grassWrap(sfx_grassWaves[k].z - sfx_grassWaves[k].y * along));
+        sway += sfx_grassWaves[k].x * sfx_grassSin(sfx_grassWrap(sfx_grassWaves[k].z - sfx_grassWaves[k].y * along));
     // Never past horizontal: the top stays above its root.
-    bend = clamp(bend * sfx_grassWind.z, -1.4, 1.4);
-    top = vec3(direction * sin(bend), cos(bend)) * size.y;
+    sway = clamp(sway * sfx_grassWind.z, -0.985, 0.985);
+    top = vec3(direction * sway, sqrt(1.0 - sway * sway)) * size.y;
 #endif
     // The second quad is the first turned by 90 degrees: (c, s) -> (-s, c). No trigonometry per vertex.
     vec2 facing = vec2(rootRotation.w, size.w);
@@ -104,7 +106,7 @@ void main()
     vec3 position = root + across + sfx_Vertex.z * top;
 
     sfx_texCoord = vec2(sfx_Vertex.x + 0.5, sfx_Vertex.z);
-    sfx_bend = sfx_Vertex.z * abs(bend);
+    sfx_sway = sfx_Vertex.z * abs(sway);
     sfx_tint = size.z;
     sfx_fade = 1.0;
 #ifdef SFX_GRASS_FADE

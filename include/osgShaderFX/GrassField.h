@@ -61,8 +61,10 @@ public:
         GROUND_OFF = 2
     };
 
-    /// One wave of the wind: amplitude (radians of bend per unit strength),
-    /// temporal frequency (Hz), spatial wavelength (m) and phase (radians).
+    /// One wave of the wind: amplitude (the top's sideways sway as a fraction
+    /// of the blade height, i.e. the bend's sine, per unit strength; the sum
+    /// is clamped to 0.985, short of horizontal), temporal frequency (Hz),
+    /// spatial wavelength (m) and phase (radians).
     struct Wave
     {
         float amplitude = 0.3f;
@@ -184,7 +186,8 @@ public:
 
     /// The wave phases at `time`: 2 pi f t + phase, wrapped to [-pi, pi) in double.
     std::vector<double> wavePhases(double simulationTime) const;
-    /// The bend angle of an object at (x, y) at `time`, in double (the exact sine).
+    /// The bend angle of an object at (x, y) at `time`, in double (the exact sine): the
+    /// arcsine of the clamped sway.
     double bendAngle(double x, double y, double simulationTime) const;
     /// The top's offset from the root for a blade of height h bent by `angle`.
     osg::Vec3d topOffset(double height, double angle) const;

@@ -29,7 +29,7 @@ namespace osgShaderFX {
 namespace {
 
 const double kPi = 3.14159265358979323846;
-const double kMaxBend = 1.4; // radians: the shader's clamp, short of horizontal
+const double kMaxSway = 0.985; // the shader's clamp of the sway (the bend's sine), short of horizontal
 const unsigned int kMaxWaves = 8;
 // Objects per instance: the vertex stage's per-instance cost (large in
 // llvmpipe) is paid once per batch, not once per 8-vertex object.
@@ -501,10 +501,10 @@ double GrassField::bendAngle(double x, double y, double t) const
     direction.normalize();
     const double along = direction.x() * x + direction.y() * y;
     const std::vector<double> phases = wavePhases(t);
-    double bend = 0.0;
+    double sway = 0.0;
     for (std::size_t k = 0; k < _waves.size(); ++k)
-        bend += _waves[k].amplitude * std::sin(phases[k] - 2.0 * kPi / _waves[k].wavelength * along);
-    return std::clamp(bend * _windStrength, -kMaxBend, kMaxBend);
+        sway += _waves[k].amplitude * std::sin(phases[k] - 2.0 * kPi / _waves[k].wavelength * along);
+    return std::asin(std::clamp(sway * _windStrength, -kMaxSway, kMaxSway));
 }
 
 osg::Vec3d GrassField::topOffset(double height, double angle) const
@@ -677,8 +677,8 @@ void GrassField::rebuild()
     const bool wind = _windStrength > 0.0f && !_waves.empty();
     float maxAmplitude = 0.0f;
     for (const Wave& w : _waves) maxAmplitude += std::fabs(w.amplitude);
-    const float maxBend = wind ? float(std::min(kMaxBend, double(maxAmplitude * _windStrength))) : 0.0f;
-    const float reach = _heightRange.y() * std::sin(maxBend) + 0.5f * _widthRange.y();
+    const float maxSway = wind ? float(std::min(kMaxSway, double(maxAmplitude * _windStrength))) : 0.0f;
+    const float reach = _heightRange.y() * maxSway + 0.5f * _widthRange.y();
 
     osg::ref_ptr<osg::Group> content = new osg::Group;
     osg::ref_ptr<osg::Geode> tilesGeode = new osg::Geode;
@@ -881,7 +881,7 @@ osg::BoundingSphere GrassField::computeBound() const
 {
     // From the parameters alone, so no build is needed to cull the field.
     osg::BoundingBox box;
-    const float reach = _heightRange.y() * float(std::sin(kMaxBend)) + _widthRange.y();
+    const float reach = _heightRange.y() * float(kMaxSway) + _widthRange.y();
     if (_groundNode.valid())
     {
         const osg::BoundingSphere g = _groundNode->getBound();

@@ -84,10 +84,13 @@ TEST_CASE("roots never move; tops follow the CPU wind within each sine method's 
     field->setSineMethod(method);
     double amplitudes = 0.0;
     for (const GrassField::Wave& w : field->getWaves()) amplitudes += std::fabs(w.amplitude);
-    // A sine off by e moves the bend by at most e * sum|a| * strength, the top by that times its height;
-    // plus float rounding of the spatial phase over a 70 m field (about 1e-5 rad).
-    const double bendError =
-        GrassField::sineMethodError(method, field->getTaylorOrder()) * amplitudes * field->getWindStrength() + 2e-5;
+    // A sine off by e moves the sway s (the bend's sine) by at most ds = e * sum|a| * strength; the top,
+    // (s, sqrt(1 - s^2)) times the height, moves by ds / sqrt(1 - s^2) of it, s at most sum|a| * strength
+    // (+ ds); plus float rounding of the spatial phase over a 70 m field (about 1e-5 rad).
+    const double swayError =
+        GrassField::sineMethodError(method, field->getTaylorOrder()) * amplitudes * field->getWindStrength();
+    const double maxSway = std::min(0.985, amplitudes * field->getWindStrength() + swayError);
+    const double bendError = swayError / std::sqrt(1.0 - maxSway * maxSway) + 2e-5;
     for (double t : {0.0, 0.8, 3.3})
     {
         const Probe p = probeField(*field, t, mode);
@@ -280,8 +283,9 @@ TEST_CASE("the grass example matches its golden; its .osgt renders the same", "[
     osg::ref_ptr<osg::Image> built = renderer.render(examples::createGrassScene().get(), settings);
     REQUIRE(built.valid());
     std::string report;
-    CHECK(test::matchesGolden(*built, "GrassField/field", test::Tolerance(), report));
+    const bool matched = test::matchesGolden(*built, "GrassField/field", test::Tolerance(), report);
     INFO(report);
+    CHECK(matched);
     osg::ref_ptr<osg::Node> loaded = osgDB::readRefNodeFile(std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/grass.osgt");
     REQUIRE(loaded.valid());
     osg::ref_ptr<osg::Image> fromFile = renderer.render(loaded.get(), settings);
