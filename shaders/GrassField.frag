@@ -1,15 +1,18 @@
 // Stage: fragment, osgShaderFX::GrassField: the alpha-textured blade, yellower as it bends.
-// Inputs: sfx_texCoord, sfx_sway (the bend's sine, 0 at the root), sfx_tint, sfx_fade. Uniforms: sfx_grassTexture,
-// sfx_grassColorShift, sfx_grassAlphaCutoff. Outputs: gl_FragColor (alpha tested or blended).
-#pragma import_defines(SFX_GRASS_COLOR_SHIFT, SFX_GRASS_ALPHA_TEST, SFX_GRASS_PROBE)
+// Inputs: sfx_texCoord, sfx_sway (the bend's sine, 0 at the root), sfx_brightness, sfx_fade (fading without
+// thinning). Uniforms: sfx_grassTexture, sfx_grassColorShift, sfx_grassAlphaCutoff. Outputs: gl_FragColor
+// (alpha tested or blended).
+#pragma import_defines(SFX_GRASS_COLOR_SHIFT, SFX_GRASS_ALPHA_TEST, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_PROBE)
 uniform sampler2D sfx_grassTexture;
 uniform float sfx_grassColorShift;
 uniform float sfx_grassAlphaCutoff;
 
 in vec2 sfx_texCoord;
 in float sfx_sway;
-in float sfx_tint;
-in float sfx_fade;
+flat in float sfx_brightness;
+#if defined(SFX_GRASS_FADE) && !defined(SFX_GRASS_THINNING)
+flat in float sfx_fade;
+#endif
 #ifdef SFX_GRASS_PROBE
 in vec4 sfx_probe;
 #endif
@@ -20,11 +23,13 @@ void main()
     gl_FragColor = sfx_probe;
 #else
     vec4 color = texture(sfx_grassTexture, sfx_texCoord);
+#if defined(SFX_GRASS_FADE) && !defined(SFX_GRASS_THINNING)
     color.a *= sfx_fade;
+#endif
 #ifdef SFX_GRASS_ALPHA_TEST
     if (color.a < sfx_grassAlphaCutoff) discard;
 #endif
-    color.rgb *= 0.85 + 0.3 * sfx_tint;
+    color.rgb *= sfx_brightness;
 #ifdef SFX_GRASS_COLOR_SHIFT
     // The thesis took the mean offset off the green; here the bend turns green to straw.
     float shift = sfx_grassColorShift * sfx_sway;

@@ -3,7 +3,7 @@
 // template, gl_VertexID (8 per object), gl_InstanceID. Uniforms: sfx_grassObjects (texel 2 i: root.xyz,
 // cos(rotation); 2 i + 1: width, height, tint, sin(rotation)), sfx_grassTile (per tile: first object, count),
 // sfx_grassWind (direction xy, strength), sfx_grassWaves[] (amplitude, 2 pi / wavelength, phase wrapped
-// on the CPU), sfx_grassFade (start, end). Outputs: texture coordinate, sway, tint, fade.
+// on the CPU), sfx_grassFade (start, end). Outputs: texture coordinate, sway, brightness, fade (with fading, not thinning).
 #pragma import_defines(SFX_GRASS_BATCH, SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_PROBE)
 
 #ifndef SFX_GRASS_BATCH
@@ -36,8 +36,10 @@ out vec4 sfx_probe;
 
 out vec2 sfx_texCoord;
 out float sfx_sway;
-out float sfx_tint;
-out float sfx_fade;
+flat out float sfx_brightness;
+#if defined(SFX_GRASS_FADE) && !defined(SFX_GRASS_THINNING)
+flat out float sfx_fade;
+#endif
 
 const float sfx_PI = 3.14159265358979;
 const float sfx_TWO_PI = 6.28318530717959;
@@ -107,15 +109,15 @@ void main()
 
     sfx_texCoord = vec2(sfx_Vertex.x + 0.5, sfx_Vertex.z);
     sfx_sway = sfx_Vertex.z * abs(sway);
-    sfx_tint = size.z;
-    sfx_fade = 1.0;
+    sfx_brightness = 0.85 + 0.3 * size.z; // the object's random tint
 #ifdef SFX_GRASS_FADE
     float distance = length((sfx_ModelViewMatrix * vec4(root, 1.0)).xyz);
-    sfx_fade = 1.0 - smoothstep(sfx_grassFade.x, sfx_grassFade.y, distance);
+    float fade = 1.0 - smoothstep(sfx_grassFade.x, sfx_grassFade.y, distance);
 #ifdef SFX_GRASS_THINNING
     // Each object leaves at its own distance (its random tint picks it): far grass thins out.
-    missing = missing || size.z >= sfx_fade;
-    sfx_fade = 1.0;
+    missing = missing || size.z >= fade;
+#else
+    sfx_fade = fade;
 #endif
 #endif
 #ifdef SFX_GRASS_PROBE
