@@ -1,14 +1,15 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
  *
  * GrassField at 1k, 10k, 100k and 1M objects (about 15 per square metre, the
- * camera framing the field) at 512x512, in one run: ms per frame, build
- * time (warm, and in a fresh process), bytes per object and resident memory
+ * whole field in view, seen from 30 degrees above and edge-on) at 512x512,
+ * in one run: ms per frame, build time (warm, and in a fresh process), bytes
+ * per object and resident memory
  * growth, interleaved round by round with the same quads and blade texture
  * drawn static in one geometry (the floor) and, up to 100k, the thesis's
  * design (one Geode per object, sorted transparent bin, depth test off);
  * then the sine methods' error against their frame time.
  *
- *   osgshaderfx_benchmark_grass [--quick]
+ *   osgshaderfx_benchmark_grass [--quick] [--images DIR]   (DIR: each scene's last frame, from above)
  */
 #include <offscreen/OffscreenRenderer.h>
 #include <osgShaderFX/GrassField.h>
@@ -27,6 +28,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include <unistd.h>
@@ -49,14 +51,33 @@ double residentMiB()
     return resident * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
-double msPerFrame(osg::Node* scene, unsigned int frames)
+// The field's bound framed as the render tool frames it (the whole field in
+// view, so tile culling gains nothing), seen from `elevation` degrees above.
+offscreen::CameraView fieldView(const osg::BoundingSphere& bound, double elevation)
+{
+    offscreen::CameraView v = offscreen::frameBound(bound, 30.0, 1.0);
+    const double distance = (v.eye - v.center).length(), e = osg::DegreesToRadians(elevation);
+    v.eye = v.center + osg::Vec3d(0.0, -std::cos(e), std::sin(e)) * distance;
+    return v;
+}
+
+// Where --images writes each scene's last frame, for checking that floor and field draw alike.
+std::string imageDirectory;
+
+double msPerFrame(osg::Node* scene, unsigned int frames, const offscreen::CameraView& view,
+                  const std::string& imageName = std::string())
 {
     offscreen::RenderSettings s;
     s.width = s.height = 512;
     s.warmupFrames = frames + 2;
     s.time = 3.0;
+    s.frameFromBound = false;
+    s.view = view;
     offscreen::OffscreenRenderer renderer;
-    if (!renderer.render(scene, s)) std::exit(1);
+    osg::ref_ptr<osg::Image> image = renderer.render(scene, s);
+    if (!image) std::exit(1);
+    if (!imageDirectory.empty() && !imageName.empty())
+        offscreen::writeOpaqueImage(*image, imageDirectory + "/" + imageName + ".png");
     const std::vector<double>& t = renderer.frameSeconds();
     return median(std::vector<double>(t.begin() + 3, t.end())) * 1000.0;
 }
@@ -99,7 +120,13 @@ osg::ref_ptr<GrassField> makeField(unsigned int count)
 // The quads of every object, static, in one geometry (vertices placed on the CPU).
 osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject)
 {
+    // Sampled as the field samples it: OSG's default wrap (GL_CLAMP) would blend the transparent
+    // border into far mipmap levels and alpha-test away most of the distant blades.
     osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(bladeImage());
+    texture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
+    texture->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
+    texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR_MIPMAP_LINEAR);
+    texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
     osg::ref_ptr<osg::Group> root = new osg::Group;
     osg::ref_ptr<osg::Geometry> one;
     osg::ref_ptr<osg::Vec3Array> vertices;
@@ -206,18 +233,32 @@ int main(int argc, char** argv)
         std::printf("%f %f\n", residentMiB() - before, field->getBuildSeconds() * 1000.0);
         return 0;
     }
-    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    bool quick = false;
+    for (int i = 1; i < argc; ++i)
+    {
+        if (std::strcmp(argv[i], "--quick") == 0)
+            quick = true;
+        else if (std::strcmp(argv[i], "--images") == 0 && i + 1 < argc)
+            imageDirectory = argv[++i];
+        else
+        {
+            std::fprintf(stderr, "usage: %s [--quick] [--images DIR]\n", argv[0]);
+            return 2;
+        }
+    }
     offscreen::keepMesaBuffersInHeap();
     const unsigned int frames = quick ? 4 : 10, rounds = quick ? 2 : 3;
 
-    std::printf("GrassField at 512x512, ~15 objects per square metre; ms/frame: median of %u frames, median of %u "
-                "interleaved rounds;\nratio: median of the rounds' ratios. Build: in this process (warm) and in a "
-                "fresh one.\n",
+    std::printf("GrassField at 512x512, ~15 objects per square metre, the whole field in view; ms/frame: median of "
+                "%u frames, median of %u interleaved rounds;\nratio: median of the rounds' ratios. Build: in this "
+                "process (warm) and in a fresh one.\n",
                 frames, rounds);
+    std::printf("\nSeen from 30 degrees above (the example's view; fragment work as in use):\n");
     std::printf("%9s | %22s | %8s %6s %15s %8s %6s | %22s\n", "objects", "floor: static geometry", "GrassField",
                 "ratio", "build ms", "B/object", "RSS", "thesis: Geode/object");
     std::printf("%9s | %10s %11s | %10s %6s %7s %7s %8s %6s | %10s %11s\n", "", "ms/frame", "build ms", "ms/frame", "",
                 "warm", "fresh", "", "MiB", "ms/frame", "build ms");
+    std::vector<std::string> edgeOnRows;
     for (unsigned int count : {1000u, 10000u, 100000u, 1000000u})
     {
         const FreshBuild fresh = freshBuild(argv[0], count);
@@ -237,13 +278,19 @@ int main(int argc, char** argv)
             thesisBuild = msSince(start);
         }
 
-        std::vector<double> ours, floors, thesis, ratios;
+        const offscreen::CameraView above = fieldView(field->getBound(), 30.0),
+                                    edgeOn = fieldView(field->getBound(), 0.0);
+        std::vector<double> ours, floors, thesis, ratios, oursEdge, floorsEdge, ratiosEdge;
         for (unsigned int r = 0; r < rounds; ++r)
         {
-            floors.push_back(msPerFrame(floor.get(), frames));
-            ours.push_back(msPerFrame(field.get(), frames));
+            const std::string n = std::to_string(count);
+            floors.push_back(msPerFrame(floor.get(), frames, above, "floor_" + n));
+            ours.push_back(msPerFrame(field.get(), frames, above, "field_" + n));
             ratios.push_back(ours.back() / floors.back());
-            if (perObject.valid()) thesis.push_back(msPerFrame(perObject.get(), frames));
+            if (perObject.valid()) thesis.push_back(msPerFrame(perObject.get(), frames, above));
+            floorsEdge.push_back(msPerFrame(floor.get(), frames, edgeOn));
+            oursEdge.push_back(msPerFrame(field.get(), frames, edgeOn));
+            ratiosEdge.push_back(oursEdge.back() / floorsEdge.back());
         }
         char thesisColumns[64] = "         -           -";
         if (perObject.valid())
@@ -251,7 +298,14 @@ int main(int argc, char** argv)
         std::printf("%9u | %10.2f %11.1f | %10.2f %5.2fx %7.1f %7.1f %8.2f %+6.1f | %s\n", count, median(floors),
                     floorBuild, median(ours), median(ratios), buildMs, fresh.buildMs, bytesPerObject(*field),
                     fresh.residentMiB, thesisColumns);
+        char row[160];
+        std::snprintf(row, sizeof(row), "%9u | %10.2f | %10.2f %5.2fx", count, median(floorsEdge), median(oursEdge),
+                      median(ratiosEdge));
+        edgeOnRows.push_back(row);
     }
+    std::printf("\nSeen edge-on (the field a strip a few pixels high: almost all vertex work):\n");
+    std::printf("%9s | %10s | %10s %6s\n", "objects", "floor", "GrassField", "ratio");
+    for (const std::string& row : edgeOnRows) std::printf("%s\n", row.c_str());
 
     std::printf("\nSine methods at 100k objects: error on [-pi, pi] against frame time\n");
     std::printf("%-24s %12s %12s\n", "method", "max error", "ms/frame");
@@ -271,7 +325,7 @@ int main(int argc, char** argv)
         field->setSineMethod(m.method);
         field->setTaylorOrder(m.order);
         std::printf("%-24s %12.2e %12.2f\n", m.name, GrassField::sineMethodError(m.method, m.order),
-                    msPerFrame(field.get(), frames));
+                    msPerFrame(field.get(), frames, fieldView(field->getBound(), 30.0)));
     }
     return 0;
 }
