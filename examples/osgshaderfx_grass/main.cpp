@@ -1,6 +1,6 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
  *
- * osgshaderfx_grass: the thesis's wind-swept field, one instanced draw per tile.
+ * osgshaderfx_grass: the thesis's wind-swept field, one draw per tile.
  *
  *   osgshaderfx_grass [--count N] [--ground model.osgt] [--offscreen OUT.png --time SECONDS] [--write scene.osgt]
  */

@@ -26,11 +26,11 @@ namespace osgShaderFX {
  * they bend.
  *
  * Unlike the thesis (one osg::Geode per object, sorted blending with the
- * depth test off, an unseeded rand()), the field is one instanced draw per
- * tile, each instance a batch of getBatchSize() objects: each object is 32
- * bytes in one texture buffer (root, rotation as cosine and sine, width,
- * height, tint), tiles are culled with bounds grown by the blade height and
- * the largest sway, and nothing per object is an OSG object. Placement comes
+ * depth test off, an unseeded rand()), the field is one draw per
+ * tile from a shared template: each object is 24 bytes in one texture buffer
+ * (root, the rotation's cosine, width, height; the tint is a hash of its
+ * index), tiles are culled with bounds grown by the blade height and the
+ * largest sway, and nothing per object is an OSG object. Placement comes
  * from the seed through its own generator, the same on every machine.
  * Transparency is alpha testing by default (order-independent, depth test
  * and write on); alpha-to-coverage and the thesis's sorted blending are
@@ -73,7 +73,7 @@ public:
         float phase = 0.0f;
     };
 
-    /// Objects at most (32 bytes each: 512 MiB; two texels each, so the context's
+    /// Objects at most (24 bytes each: 384 MiB; two texels each, so the context's
     /// GL_MAX_TEXTURE_BUFFER_SIZE must reach 2 x count: 2^27 in llvmpipe and current desktop drivers).
     static unsigned int getMaxCount() { return 16u * 1024u * 1024u; }
 
@@ -167,13 +167,12 @@ public:
     /// Builds the field now if a setter changed something (otherwise on the first cull).
     void build();
     unsigned int getNumObjects();
-    /// Object i as stored: root (x, y, z) and cos(rotation); width, height, tint, sin(rotation).
+    /// Object i: root (x, y, z) and cos(rotation); width, height, tint, sin(rotation). Stored are
+    /// the root, the cosine, width and height (24 bytes); tint and sine are derived as the shader does.
     void getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& size);
     unsigned int getNumTiles();
-    /// Objects drawn per instance.
-    static unsigned int getBatchSize();
-    /// The instanced geometry of tile i: a template of getBatchSize() objects (8 vertices each) and one
-    /// DrawArrays(GL_QUADS) with ceil(objects / getBatchSize()) instances; the objects in a texture buffer.
+    /// The geometry of tile i: the shared template (8 vertices per object of the largest tile) and one
+    /// DrawArrays(GL_QUADS) of 8 x its objects; the objects in the field's texture buffer.
     osg::Geometry* getTileGeometry(unsigned int i);
     /// Seconds the last build took.
     double getBuildSeconds() const { return _buildSeconds; }
@@ -242,7 +241,7 @@ protected:
     unsigned int _numObjects = 0;
     osg::ref_ptr<osg::Group> _content; ///< tiles and the ground quad, traversed but not a child
     std::vector<osg::ref_ptr<osg::Geometry>> _tiles;
-    osg::ref_ptr<osg::Vec4Array> _objects; ///< 2 texels per object, sorted by tile
+    osg::ref_ptr<osg::Vec3Array> _objects; ///< 2 RGB texels per object, sorted by tile
     osg::ref_ptr<osg::Uniform> _phases;
 };
 

@@ -31,10 +31,24 @@ namespace {
 const double kPi = 3.14159265358979323846;
 const double kMaxSway = 0.985; // the shader's clamp of the sway (the bend's sine), short of horizontal
 const unsigned int kMaxWaves = 8;
-// Objects per instance: the vertex stage's per-instance cost (large in
-// llvmpipe) is paid once per batch, not once per 8-vertex object.
-const unsigned int kBatch = 32;
 const unsigned int kObjectUnit = 1; // the objects' texture buffer; the blade texture is unit 0
+
+// An object's tint from its index, as the shader computes it (uint arithmetic
+// wraps the same in both): not stored, so an object is 24 bytes.
+float objectTint(unsigned int index)
+{
+    std::uint32_t h = std::uint32_t(index) * 0x9E3779B1u;
+    h ^= h >> 16;
+    h *= 0x85EBCA6Bu;
+    h ^= h >> 13;
+    return float(h >> 8) * (1.0f / 16777216.0f);
+}
+
+// The sine of a rotation in [0, pi) from its cosine, as the shader computes it.
+float rotationSine(float cosine)
+{
+    return std::sqrt(std::max(0.0f, 1.0f - cosine * cosine));
+}
 
 // splitmix64: the same sequence on every machine and compiler, unlike the
 // standard distributions.
@@ -122,26 +136,19 @@ osg::ref_ptr<osg::Image> createGroundImage()
     return image;
 }
 
-// A tile's run of the object buffer: its first object and how many.
-osg::ref_ptr<osg::Uniform> tileUniform(unsigned int first, unsigned int count)
-{
-    osg::ref_ptr<osg::Uniform> u = new osg::Uniform(osg::Uniform::INT_VEC2, "sfx_grassTile");
-    u->set(int(first), int(count));
-    return u;
-}
 
 // Room for `size` elements, its pages made resident in one call where Linux
 // can (MADV_POPULATE_WRITE, 5.14+): first touching them one by one costs a
 // fault per 4 KiB page, measured here at 14 ms for 4 MiB against 1.4 ms
 // populated, more than placing 100k objects takes.
-void reservePopulated(osg::Vec4Array& array, std::size_t size)
+void reservePopulated(osg::Vec3Array& array, std::size_t size)
 {
     array.reserve(size);
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
     const std::uintptr_t page = std::uintptr_t(sysconf(_SC_PAGESIZE));
     const std::uintptr_t data = reinterpret_cast<std::uintptr_t>(array.asVector().data());
     const std::uintptr_t begin = (data + page - 1) & ~(page - 1);
-    const std::uintptr_t end = (data + size * sizeof(osg::Vec4)) & ~(page - 1);
+    const std::uintptr_t end = (data + size * sizeof(osg::Vec3)) & ~(page - 1);
     if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE); // a hint: failure is fine
 #endif
 }
@@ -236,7 +243,7 @@ void GrassField::setCount(unsigned int count)
     if (count > getMaxCount())
     {
         OSG_WARN << "osgShaderFX::GrassField: Count " << count << " refused: the limit is " << getMaxCount()
-                 << " objects, and " << count << " would need " << (double(count) * 32.0 / (1024.0 * 1024.0))
+                 << " objects, and " << count << " would need " << (double(count) * 24.0 / (1024.0 * 1024.0))
                  << " MiB for their data alone; keeping " << _count << std::endl;
         return;
     }
@@ -523,7 +530,7 @@ void GrassField::place(const std::function<void(const osg::Vec4&, const osg::Vec
     if (wanted > getMaxCount())
     {
         OSG_WARN << "osgShaderFX::GrassField: Density " << _density << " over the area asks for " << wanted
-                 << " objects, beyond the limit of " << getMaxCount() << " (" << wanted * 32.0 / (1024.0 * 1024.0)
+                 << " objects, beyond the limit of " << getMaxCount() << " (" << wanted * 24.0 / (1024.0 * 1024.0)
                  << " MiB); using " << getMaxCount() << std::endl;
         wanted = getMaxCount();
     }
@@ -647,29 +654,33 @@ void GrassField::rebuild()
     });
     _numObjects = n;
     for (std::size_t t = 1; t < tileStart.size(); ++t) tileStart[t] += tileStart[t - 1];
-    // All objects in one array sorted by tile, two texels each (root + cos,
-    // size + sin): 32 bytes per object, read by the vertex stage from a
-    // texture buffer. Each tile draws its run of it.
-    _objects = new osg::Vec4Array;
+    // All objects in one array sorted by tile, two RGB texels each (root;
+    // cosine of the rotation, width, height): 24 bytes per object, read by the
+    // vertex stage from a texture buffer. The rotation is in [0, pi), so its
+    // sine is the cosine's complement; the tint is a hash of the index.
+    _objects = new osg::Vec3Array;
     reservePopulated(*_objects, 2 * std::size_t(n));
     _objects->resize(2 * std::size_t(n));
+    unsigned int largestTile = 0;
+    for (std::size_t t = 0; t + 1 < tileStart.size(); ++t) largestTile = std::max(largestTile, tileStart[t + 1] - tileStart[t]);
     {
         std::vector<unsigned int> cursor(tileStart.begin(), tileStart.end() - 1);
-        osg::Vec4Array& objects = *_objects;
+        osg::Vec3Array& objects = *_objects;
         forEachObject([&](const osg::Vec4& r, const osg::Vec4& size) {
             const std::size_t slot = cursor[tileOf(r)]++;
-            objects[2 * slot] = r;
-            objects[2 * slot + 1] = size;
+            objects[2 * slot] = osg::Vec3(r.x(), r.y(), r.z());
+            objects[2 * slot + 1] = osg::Vec3(r.w(), size.x(), size.y());
         });
     }
 
-    // The template: kBatch objects of two quads crossing at the object's
-    // centre, drawn as GL_QUADS without indices (in llvmpipe both cost more
-    // per vertex: indices and triangles; the shaders need a compatibility
-    // context anyway). Vertex 8 k + j is corner j of the instance's object k.
+    // The template, shared by the tiles: the largest tile's objects, two quads
+    // crossing at each object's centre, drawn as GL_QUADS without indices or
+    // instances (in llvmpipe indices, triangles and instancing all cost more
+    // per vertex; the shaders need a compatibility context anyway). Vertex
+    // 8 k + j is corner j of the tile's object k: each tile draws 8 x its count.
     osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;
-    corners->reserve(8 * kBatch);
-    for (unsigned int k = 0; k < kBatch; ++k)
+    corners->reserve(8 * std::size_t(largestTile));
+    for (unsigned int k = 0; k < largestTile; ++k)
         for (float quad : {0.0f, 1.0f})
             for (const osg::Vec2& c : {osg::Vec2(0, 0), osg::Vec2(1, 0), osg::Vec2(1, 1), osg::Vec2(0, 1)})
                 corners->push_back(osg::Vec3(c.x() - 0.5f, quad, c.y()));
@@ -690,11 +701,14 @@ void GrassField::rebuild()
         probe->setUseDisplayList(false);
         probe->setUseVertexBufferObjects(true);
         osg::ref_ptr<osg::Vec3Array> two = new osg::Vec3Array;
-        two->push_back(osg::Vec3(0, 0, 0));
-        two->push_back(osg::Vec3(0, 0, 1));
+        for (unsigned int i = 0; i < n; ++i)
+        {
+            two->push_back(osg::Vec3(0, 0, 0));
+            two->push_back(osg::Vec3(0, 0, 1));
+        }
         probe->setVertexArray(two.get());
-        probe->addPrimitiveSet(new osg::DrawArrays(GL_POINTS, 0, 2, int(n)));
-        probe->getOrCreateStateSet()->addUniform(tileUniform(0, n));
+        probe->addPrimitiveSet(new osg::DrawArrays(GL_POINTS, 0, int(2 * n)));
+        probe->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_grassFirstObject", 0));
         // The field's bound, so neither frustum nor small-feature culling drops the probe.
         const osg::BoundingSphere fieldBound = computeBound();
         osg::BoundingBox all;
@@ -711,8 +725,7 @@ void GrassField::rebuild()
             osg::BoundingBox box;
             for (unsigned int i = tileStart[t]; i < tileStart[t + 1]; ++i)
             {
-                const osg::Vec4& r = (*_objects)[2 * i];
-                box.expandBy(osg::Vec3(r.x(), r.y(), r.z()));
+                box.expandBy((*_objects)[2 * std::size_t(i)]);
             }
             // Grown by what a blade can reach: its height up, its sway and half width sideways.
             box.expandBy(osg::Vec3(box.xMin() - reach, box.yMin() - reach, box.zMin()));
@@ -722,11 +735,9 @@ void GrassField::rebuild()
             tile->setUseDisplayList(false);
             tile->setUseVertexBufferObjects(true);
             tile->setVertexArray(corners.get());
-            // The last batch may be short: its missing objects are clipped in the shader.
-            tile->addPrimitiveSet(
-                new osg::DrawArrays(GL_QUADS, 0, int(corners->size()), int((count + kBatch - 1) / kBatch)));
+            tile->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, int(8 * count)));
             tile->setComputeBoundingBoxCallback(new TileBound(box));
-            tile->getOrCreateStateSet()->addUniform(tileUniform(tileStart[t], count));
+            tile->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_grassFirstObject", int(tileStart[t])));
             tilesGeode->addDrawable(tile.get());
             _tiles.push_back(tile);
         }
@@ -740,10 +751,9 @@ void GrassField::rebuild()
     program->addShader(loadShader(osg::Shader::FRAGMENT, "GrassField.frag").get());
     ss->setAttributeAndModes(program.get());
     osg::ref_ptr<osg::TextureBuffer> objectBuffer = new osg::TextureBuffer(_objects.get());
-    objectBuffer->setInternalFormat(GL_RGBA32F_ARB);
+    objectBuffer->setInternalFormat(GL_RGB32F_ARB);
     ss->setTextureAttribute(kObjectUnit, objectBuffer.get());
     ss->addUniform(new osg::Uniform("sfx_grassObjects", int(kObjectUnit)));
-    ss->setDefine("SFX_GRASS_BATCH", std::to_string(kBatch));
     ss->setTextureAttribute(0, texture(_grassImage.valid() ? _grassImage.get() : createGrassImage().get(), false));
     ss->addUniform(new osg::Uniform("sfx_grassTexture", 0));
     ss->addUniform(new osg::Uniform("sfx_grassColorShift", _colorShift));
@@ -856,13 +866,10 @@ void GrassField::getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& s
 {
     build();
     if (i >= _numObjects || !_objects) return;
-    rootRotation = (*_objects)[2 * std::size_t(i)];
-    size = (*_objects)[2 * std::size_t(i) + 1];
-}
-
-unsigned int GrassField::getBatchSize()
-{
-    return kBatch;
+    const osg::Vec3& root = (*_objects)[2 * std::size_t(i)];
+    const osg::Vec3& shape = (*_objects)[2 * std::size_t(i) + 1];
+    rootRotation.set(root.x(), root.y(), root.z(), shape.x());
+    size.set(shape.y(), shape.z(), objectTint(i), rotationSine(shape.x()));
 }
 
 unsigned int GrassField::getNumTiles()

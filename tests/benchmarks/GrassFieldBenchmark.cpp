@@ -203,7 +203,8 @@ FreshBuild freshBuild(const char* self, unsigned int count)
     return b;
 }
 
-// The field's stored bytes per object: its object buffer, which the tiles share.
+// The field's stored bytes per object: its object buffer and the template the
+// tiles share (the largest tile's vertices), over the objects.
 double bytesPerObject(GrassField& field)
 {
     if (field.getNumTiles() == 0 || field.getTileGeometry(0)->getNumParents() == 0) return 0.0;
@@ -212,7 +213,8 @@ double bytesPerObject(GrassField& field)
         ss ? dynamic_cast<const osg::TextureBuffer*>(ss->getTextureAttribute(1, osg::StateAttribute::TEXTURE))
            : nullptr;
     if (!buffer || !buffer->getBufferData()) return 0.0;
-    return double(buffer->getBufferData()->getTotalDataSize()) / field.getNumObjects();
+    const double shared = field.getTileGeometry(0)->getVertexArray()->getTotalDataSize();
+    return (double(buffer->getBufferData()->getTotalDataSize()) + shared) / field.getNumObjects();
 }
 
 template <typename T> double msSince(T start)

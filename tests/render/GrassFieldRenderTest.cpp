@@ -177,11 +177,11 @@ TEST_CASE("a camera that sees one corner draws only the tiles it sees", "[render
     CHECK(draws.load() == 16);
 }
 
-TEST_CASE("a tile's short last batch draws each object once", "[render][GrassField]")
+TEST_CASE("a blended object is drawn once", "[render][GrassField]")
 {
-    // One object in a batch of GrassField::getBatchSize(): the batch's other slots must draw
-    // nothing. Blended at alpha 0.5 over black, one layer gives 0.5 c; a slot that repeated the
-    // object would lay a second one over it, 0.75 c.
+    // Nothing else may be drawn over a lone object (an object drawn twice, or the template drawn
+    // past the tile's count onto its last object). Blended at alpha 0.5 over black, one layer
+    // gives 0.5 c; a second one over it, 0.75 c.
     osg::ref_ptr<osg::Image> halfWhite = new osg::Image;
     halfWhite->allocateImage(4, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE);
     std::fill(halfWhite->data(), halfWhite->data() + halfWhite->getTotalSizeInBytes(), 255);
@@ -199,7 +199,6 @@ TEST_CASE("a tile's short last batch draws each object once", "[render][GrassFie
     field->setGrassImage(halfWhite.get());
     field->setTransparency(GrassField::SORTED_BLEND);
     REQUIRE(field->getNumObjects() == 1);
-    REQUIRE(GrassField::getBatchSize() > 1);
     osg::Vec4 root, size;
     field->getObject(0, root, size);
 

@@ -9,6 +9,7 @@
 #include <osg/Geode>
 #include <osg/TextureBuffer>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -119,26 +120,43 @@ TEST_CASE("objects are binned into tiles; the tiles' bounds hold their objects' 
         REQUIRE(tile != nullptr);
         const osg::DrawArrays* draw = dynamic_cast<const osg::DrawArrays*>(tile->getPrimitiveSet(0));
         REQUIRE(draw != nullptr);
-        // One instance: a batch of objects, two quads of 4 vertices each.
-        const unsigned int batch = GrassField::getBatchSize();
+        // Two quads of 4 vertices per object, from the shared template, not instanced.
         CHECK(draw->getMode() == GL_QUADS);
-        CHECK(draw->getCount() == GLsizei(8 * batch));
-        CHECK(tile->getVertexArray()->getNumElements() == 8 * batch);
-        int first = 0, count = 0;
-        REQUIRE(tile->getStateSet()->getUniform("sfx_grassTile") != nullptr);
-        tile->getStateSet()->getUniform("sfx_grassTile")->get(first, count);
+        CHECK(draw->getNumInstances() == 0);
+        CHECK(draw->getFirst() == 0);
+        CHECK(draw->getCount() % 8 == 0);
+        CHECK(tile->getVertexArray() == f->getTileGeometry(0)->getVertexArray());
+        CHECK(tile->getVertexArray()->getNumElements() >= unsigned(draw->getCount()));
+        int first = -1;
+        REQUIRE(tile->getStateSet()->getUniform("sfx_grassFirstObject") != nullptr);
+        tile->getStateSet()->getUniform("sfx_grassFirstObject")->get(first);
         CHECK(first == int(total)); // tiles are runs of the object buffer, in order
-        CHECK(unsigned(draw->getNumInstances()) == (unsigned(count) + batch - 1) / batch);
-        total += unsigned(count);
+        total += unsigned(draw->getCount()) / 8;
         const osg::BoundingBox box = tile->getBoundingBox();
         CHECK(box.zMax() >= 0.7f); // the tallest blade
     }
     CHECK(total == 3000);
-    // The objects' buffer, shared by the tiles: two RGBA32F texels (32 bytes) per object, nothing else.
+    // The objects' buffer, shared by the tiles: two RGB32F texels (24 bytes) per object, nothing else.
     const osg::TextureBuffer* buffer = dynamic_cast<const osg::TextureBuffer*>(
         f->getTileGeometry(0)->getParent(0)->getStateSet()->getTextureAttribute(1, osg::StateAttribute::TEXTURE));
     REQUIRE(buffer != nullptr);
-    CHECK(buffer->getBufferData()->getTotalDataSize() == 32u * 3000u);
+    CHECK(buffer->getInternalFormat() == GLint(GL_RGB32F_ARB));
+    CHECK(buffer->getBufferData()->getTotalDataSize() == 24u * 3000u);
+    // The template holds the largest tile: 8 vertices of 12 bytes per object of it, shared.
+    unsigned int largest = 0;
+    for (unsigned int t = 0; t < f->getNumTiles(); ++t)
+        largest = std::max(largest, unsigned(f->getTileGeometry(t)->getPrimitiveSet(0)->getNumIndices()) / 8);
+    CHECK(f->getTileGeometry(0)->getVertexArray()->getNumElements() == 8 * largest);
+    // The derived parts of an object are what the shader derives: a unit rotation, a tint in [0, 1).
+    for (unsigned int i = 0; i < 3000; i += 97)
+    {
+        osg::Vec4 r, s;
+        f->getObject(i, r, s);
+        CHECK(r.w() * r.w() + s.w() * s.w() == Approx(1.0f).margin(1e-6));
+        CHECK(s.w() >= 0.0f); // the rotation is in [0, pi)
+        CHECK(s.z() >= 0.0f);
+        CHECK(s.z() < 1.0f);
+    }
     CHECK(f->getBound().radius() > 14.0f); // the 20 x 20 area's half diagonal
 }
 
