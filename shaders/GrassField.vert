@@ -68,14 +68,11 @@ float sfx_grassSin(float x)
 #endif
 }
 
-// An object's tint in [0, 1) from its index (GrassField.cpp's objectTint).
+// An object's tint in [0, 1) from its index, Fibonacci hashing (GrassField.cpp's objectTint): the
+// top 24 bits of index * 2^32 / golden ratio, converted as a signed int (cheaper than from uint).
 float sfx_grassTint(int id)
 {
-    uint h = uint(id) * 0x9E3779B1u;
-    h ^= h >> 16;
-    h *= 0x85EBCA6Bu;
-    h ^= h >> 13;
-    return float(h >> 8) * (1.0 / 16777216.0);
+    return float(int((uint(id) * 0x9E3779B1u) >> 8)) * (1.0 / 16777216.0);
 }
 
 void main()

@@ -33,15 +33,14 @@ const double kMaxSway = 0.985; // the shader's clamp of the sway (the bend's sin
 const unsigned int kMaxWaves = 8;
 const unsigned int kObjectUnit = 1; // the objects' texture buffer; the blade texture is unit 0
 
-// An object's tint from its index, as the shader computes it (uint arithmetic
-// wraps the same in both): not stored, so an object is 24 bytes.
+// An object's tint from its index, as the shader computes it: Fibonacci
+// hashing (the top 24 bits of index * 2^32 / golden ratio; uint arithmetic
+// wraps the same in both), uniform over [0, 1). Not stored, so an object is
+// 24 bytes. Objects within a tile are in placement order, so neighbours in
+// index are not neighbours on the ground.
 float objectTint(unsigned int index)
 {
-    std::uint32_t h = std::uint32_t(index) * 0x9E3779B1u;
-    h ^= h >> 16;
-    h *= 0x85EBCA6Bu;
-    h ^= h >> 13;
-    return float(h >> 8) * (1.0f / 16777216.0f);
+    return float((std::uint32_t(index) * 0x9E3779B1u) >> 8) * (1.0f / 16777216.0f);
 }
 
 // The sine of a rotation in [0, pi) from its cosine, as the shader computes it.
