@@ -171,8 +171,9 @@ public:
     /// the root, the cosine, width and height (24 bytes); tint and sine are derived as the shader does.
     void getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& size);
     unsigned int getNumTiles();
-    /// The geometry of tile i: the shared template (8 vertices per object of the largest tile) and one
-    /// DrawArrays(GL_QUADS) of 8 x its objects; the objects in the field's texture buffer.
+    /// Drawable i, a tile or (where a tile holds more than 4096 objects) part of one: the shared template
+    /// (8 vertices per object of the largest) and one DrawArrays(GL_QUADS) of 8 x its objects, which are a
+    /// run of the field's texture buffer starting at its uniform sfx_grassFirstObject.
     osg::Geometry* getTileGeometry(unsigned int i);
     /// Seconds the last build took.
     double getBuildSeconds() const { return _buildSeconds; }

@@ -16,8 +16,8 @@
 #include <OpenThreads/ScopedLock>
 
 #if defined(__linux__)
-#include <sys/mman.h>
-#include <unistd.h>
+#    include <sys/mman.h>
+#    include <unistd.h>
 #endif
 
 #include <algorithm>
@@ -32,6 +32,9 @@ const double kPi = 3.14159265358979323846;
 const double kMaxSway = 0.985; // the shader's clamp of the sway (the bend's sine), short of horizontal
 const unsigned int kMaxWaves = 8;
 const unsigned int kObjectUnit = 1; // the objects' texture buffer; the blade texture is unit 0
+// Objects per drawable at most: a denser tile is drawn in several, so the
+// shared template (8 vertices per object of the largest) stays under 400 KiB.
+const unsigned int kMaxDrawObjects = 4096;
 
 // An object's tint from its index, as the shader computes it: Fibonacci
 // hashing (the top 24 bits of index * 2^32 / golden ratio; uint arithmetic
@@ -135,7 +138,6 @@ osg::ref_ptr<osg::Image> createGroundImage()
     return image;
 }
 
-
 // Room for `size` elements, its pages made resident in one call where Linux
 // can (MADV_POPULATE_WRITE, 5.14+): first touching them one by one costs a
 // fault per 4 KiB page, measured here at 14 ms for 4 MiB against 1.4 ms
@@ -148,7 +150,8 @@ void reservePopulated(osg::Vec3Array& array, std::size_t size)
     const std::uintptr_t data = reinterpret_cast<std::uintptr_t>(array.asVector().data());
     const std::uintptr_t begin = (data + page - 1) & ~(page - 1);
     const std::uintptr_t end = (data + size * sizeof(osg::Vec3)) & ~(page - 1);
-    if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE); // a hint: failure is fine
+    if (end > begin)
+        madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE); // a hint: failure is fine
 #endif
 }
 
@@ -660,8 +663,9 @@ void GrassField::rebuild()
     _objects = new osg::Vec3Array;
     reservePopulated(*_objects, 2 * std::size_t(n));
     _objects->resize(2 * std::size_t(n));
-    unsigned int largestTile = 0;
-    for (std::size_t t = 0; t + 1 < tileStart.size(); ++t) largestTile = std::max(largestTile, tileStart[t + 1] - tileStart[t]);
+    unsigned int largestDraw = 0;
+    for (std::size_t t = 0; t + 1 < tileStart.size(); ++t)
+        largestDraw = std::max(largestDraw, std::min(kMaxDrawObjects, tileStart[t + 1] - tileStart[t]));
     {
         std::vector<unsigned int> cursor(tileStart.begin(), tileStart.end() - 1);
         osg::Vec3Array& objects = *_objects;
@@ -672,14 +676,14 @@ void GrassField::rebuild()
         });
     }
 
-    // The template, shared by the tiles: the largest tile's objects, two quads
-    // crossing at each object's centre, drawn as GL_QUADS without indices or
-    // instances (in llvmpipe indices, triangles and instancing all cost more
-    // per vertex; the shaders need a compatibility context anyway). Vertex
-    // 8 k + j is corner j of the tile's object k: each tile draws 8 x its count.
+    // The template, shared by the drawables: the largest one's objects, two
+    // quads crossing at each object's centre, drawn as GL_QUADS without
+    // indices or instances (in llvmpipe indices, triangles and instancing all
+    // cost more per vertex; the shaders need a compatibility context anyway).
+    // Vertex 8 k + j is corner j of the drawable's object k.
     osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;
-    corners->reserve(8 * std::size_t(largestTile));
-    for (unsigned int k = 0; k < largestTile; ++k)
+    corners->reserve(8 * std::size_t(largestDraw));
+    for (unsigned int k = 0; k < largestDraw; ++k)
         for (float quad : {0.0f, 1.0f})
             for (const osg::Vec2& c : {osg::Vec2(0, 0), osg::Vec2(1, 0), osg::Vec2(1, 1), osg::Vec2(0, 1)})
                 corners->push_back(osg::Vec3(c.x() - 0.5f, quad, c.y()));
@@ -718,28 +722,25 @@ void GrassField::rebuild()
     }
     else
         for (int t = 0; t + 1 < int(tileStart.size()); ++t)
-        {
-            const unsigned int count = tileStart[t + 1] - tileStart[t];
-            if (count == 0) continue;
-            osg::BoundingBox box;
-            for (unsigned int i = tileStart[t]; i < tileStart[t + 1]; ++i)
+            for (unsigned int first = tileStart[t]; first < tileStart[t + 1]; first += kMaxDrawObjects)
             {
-                box.expandBy((*_objects)[2 * std::size_t(i)]);
+                const unsigned int count = std::min(kMaxDrawObjects, tileStart[t + 1] - first);
+                osg::BoundingBox box;
+                for (unsigned int i = first; i < first + count; ++i) box.expandBy((*_objects)[2 * std::size_t(i)]);
+                // Grown by what a blade can reach: its height up, its sway and half width sideways.
+                box.expandBy(osg::Vec3(box.xMin() - reach, box.yMin() - reach, box.zMin()));
+                box.expandBy(osg::Vec3(box.xMax() + reach, box.yMax() + reach, box.zMax() + _heightRange.y()));
+                osg::ref_ptr<osg::Geometry> tile = new osg::Geometry;
+                tile->setName("GrassField tile " + std::to_string(t));
+                tile->setUseDisplayList(false);
+                tile->setUseVertexBufferObjects(true);
+                tile->setVertexArray(corners.get());
+                tile->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, int(8 * count)));
+                tile->setComputeBoundingBoxCallback(new TileBound(box));
+                tile->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_grassFirstObject", int(first)));
+                tilesGeode->addDrawable(tile.get());
+                _tiles.push_back(tile);
             }
-            // Grown by what a blade can reach: its height up, its sway and half width sideways.
-            box.expandBy(osg::Vec3(box.xMin() - reach, box.yMin() - reach, box.zMin()));
-            box.expandBy(osg::Vec3(box.xMax() + reach, box.yMax() + reach, box.zMax() + _heightRange.y()));
-            osg::ref_ptr<osg::Geometry> tile = new osg::Geometry;
-            tile->setName("GrassField tile " + std::to_string(t));
-            tile->setUseDisplayList(false);
-            tile->setUseVertexBufferObjects(true);
-            tile->setVertexArray(corners.get());
-            tile->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, int(8 * count)));
-            tile->setComputeBoundingBoxCallback(new TileBound(box));
-            tile->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_grassFirstObject", int(tileStart[t])));
-            tilesGeode->addDrawable(tile.get());
-            _tiles.push_back(tile);
-        }
     content->addChild(tilesGeode.get());
 
     // Shared state: program, object buffer, texture, wind and look.

@@ -160,6 +160,36 @@ TEST_CASE("objects are binned into tiles; the tiles' bounds hold their objects' 
     CHECK(f->getBound().radius() > 14.0f); // the 20 x 20 area's half diagonal
 }
 
+TEST_CASE("a dense tile is drawn in parts of at most 4096 objects; the template stays small", "[GrassField]")
+{
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setCount(10000);
+    f->setAreaMin(osg::Vec2(0, 0));
+    f->setAreaMax(osg::Vec2(2, 2)); // one 8 m tile
+    f->setGroundMode(GrassField::GROUND_OFF);
+    REQUIRE(f->getNumTiles() == 3); // 4096 + 4096 + 1808
+    unsigned int total = 0;
+    for (unsigned int t = 0; t < f->getNumTiles(); ++t)
+    {
+        osg::Geometry* part = f->getTileGeometry(t);
+        int first = -1;
+        part->getStateSet()->getUniform("sfx_grassFirstObject")->get(first);
+        CHECK(first == int(total));
+        const unsigned int count = part->getPrimitiveSet(0)->getNumIndices() / 8;
+        CHECK(count <= 4096u);
+        total += count;
+        CHECK(part->getVertexArray()->getNumElements() == 8u * 4096u); // shared, the largest part's
+        // Each part's bound holds its objects' roots.
+        for (unsigned int i = unsigned(first); i < total; i += 37)
+        {
+            osg::Vec4 r, size;
+            f->getObject(i, r, size);
+            CHECK(part->getBoundingBox().contains(osg::Vec3(r.x(), r.y(), r.z())));
+        }
+    }
+    CHECK(total == 10000u);
+}
+
 TEST_CASE("wind phases are wrapped in double: the same after 1e7 s", "[GrassField]")
 {
     osg::ref_ptr<GrassField> f = new GrassField;
