@@ -26,11 +26,12 @@ namespace osgShaderFX {
  * they bend.
  *
  * Unlike the thesis (one osg::Geode per object, sorted blending with the
- * depth test off, an unseeded rand()), the field is one draw per
- * tile from a shared template: each object is 24 bytes in one texture buffer
- * (root, the rotation's cosine, width, height; the tint is a hash of its
- * index), tiles are culled with bounds grown by the blade height and the
- * largest sway, and nothing per object is an OSG object. Placement comes
+ * depth test off, an unseeded rand()), the field is one draw per tile (per
+ * 4096 objects of a denser one) from a template the tiles share: each object
+ * is 24 bytes in one texture buffer (root, the rotation's cosine, width,
+ * height; the tint is a hash of its index), tiles are culled with bounds
+ * grown by the blade height and the largest sway, and nothing per object is
+ * an OSG object. Placement comes
  * from the seed through its own generator, the same on every machine.
  * Transparency is alpha testing by default (order-independent, depth test
  * and write on); alpha-to-coverage and the thesis's sorted blending are
