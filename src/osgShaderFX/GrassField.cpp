@@ -754,7 +754,12 @@ void GrassField::rebuild()
     objectBuffer->setInternalFormat(GL_RGB32F_ARB);
     ss->setTextureAttribute(kObjectUnit, objectBuffer.get());
     ss->addUniform(new osg::Uniform("sfx_grassObjects", int(kObjectUnit)));
-    ss->setTextureAttribute(0, texture(_grassImage.valid() ? _grassImage.get() : createGrassImage().get(), false));
+    // Alpha tested, the blades keep their coverage in the far mipmap levels (plain box-filtered
+    // levels average the alpha below the cut-off and distant grass vanishes).
+    osg::ref_ptr<osg::Image> blades = _grassImage.valid() ? _grassImage.get() : createGrassImage().get();
+    if (_transparency != SORTED_BLEND)
+        if (osg::ref_ptr<osg::Image> covered = createCoverageMipmaps(*blades, _alphaCutoff)) blades = covered;
+    ss->setTextureAttribute(0, texture(blades.get(), false));
     ss->addUniform(new osg::Uniform("sfx_grassTexture", 0));
     ss->addUniform(new osg::Uniform("sfx_grassColorShift", _colorShift));
     ss->addUniform(new osg::Uniform("sfx_grassAlphaCutoff", _alphaCutoff));
@@ -870,6 +875,98 @@ void GrassField::getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& s
     const osg::Vec3& shape = (*_objects)[2 * std::size_t(i) + 1];
     rootRotation.set(root.x(), root.y(), root.z(), shape.x());
     size.set(shape.y(), shape.z(), objectTint(i), rotationSine(shape.x()));
+}
+
+osg::ref_ptr<osg::Image> GrassField::createCoverageMipmaps(const osg::Image& source, float cutoff)
+{
+    const int w0 = source.s(), h0 = source.t();
+    auto powerOfTwo = [](int v) { return v > 0 && (v & (v - 1)) == 0; };
+    if (source.getPixelFormat() != GL_RGBA || source.getDataType() != GL_UNSIGNED_BYTE || source.r() != 1 ||
+        source.isMipmap() || !powerOfTwo(w0) || !powerOfTwo(h0) || !(cutoff > 0.0f && cutoff < 1.0f))
+        return nullptr;
+    // Each level box-filtered from the one above, unscaled (colour weighted by alpha, so
+    // transparent texels do not darken the blades); its alpha then scaled so that the fraction of
+    // texels passing the cut-off is level 0's.
+    struct Level
+    {
+        int w, h;
+        std::vector<float> rgba; // unscaled, 0..1
+    };
+    std::vector<Level> levels(1, Level{w0, h0, std::vector<float>(std::size_t(w0) * h0 * 4)});
+    for (int y = 0; y < h0; ++y)
+        for (int x = 0; x < w0; ++x)
+            for (int c = 0; c < 4; ++c)
+                levels[0].rgba[(std::size_t(y) * w0 + x) * 4 + c] = source.data(x, y)[c] / 255.0f;
+    while (levels.back().w > 1 || levels.back().h > 1)
+    {
+        const Level& up = levels.back();
+        Level next{std::max(1, up.w / 2), std::max(1, up.h / 2), {}};
+        next.rgba.assign(std::size_t(next.w) * next.h * 4, 0.0f);
+        for (int y = 0; y < next.h; ++y)
+            for (int x = 0; x < next.w; ++x)
+            {
+                float sum[4] = {0, 0, 0, 0}, plain[3] = {0, 0, 0};
+                int n = 0;
+                for (int dy = 0; dy < 2; ++dy)
+                    for (int dx = 0; dx < 2; ++dx)
+                    {
+                        const int sx = std::min(up.w - 1, 2 * x + dx), sy = std::min(up.h - 1, 2 * y + dy);
+                        const float* p = &up.rgba[(std::size_t(sy) * up.w + sx) * 4];
+                        for (int c = 0; c < 3; ++c) sum[c] += p[c] * p[3], plain[c] += p[c];
+                        sum[3] += p[3];
+                        ++n;
+                    }
+                float* q = &next.rgba[(std::size_t(y) * next.w + x) * 4];
+                for (int c = 0; c < 3; ++c) q[c] = sum[3] > 0.0f ? sum[c] / sum[3] : plain[c] / n;
+                q[3] = sum[3] / n;
+            }
+        levels.push_back(std::move(next));
+    }
+    auto passing = [cutoff](const Level& l, float scale) {
+        std::size_t k = 0;
+        for (std::size_t i = 3; i < l.rgba.size(); i += 4) k += std::min(1.0f, l.rgba[i] * scale) >= cutoff;
+        return double(k) / (l.rgba.size() / 4);
+    };
+    const double target = passing(levels[0], 1.0f);
+
+    std::size_t total = 0;
+    osg::Image::MipmapDataType offsets;
+    for (std::size_t i = 0; i < levels.size(); ++i)
+    {
+        if (i > 0) offsets.push_back(static_cast<unsigned int>(total));
+        total += levels[i].rgba.size();
+    }
+    unsigned char* data = new unsigned char[total];
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < levels.size(); ++i)
+    {
+        // Coverage grows with the scale in steps: find the step at level 0's coverage and take
+        // the scale on whichever side of it comes closer, but not one passing nothing.
+        float lo = 0.0f, hi = 1.0f, scale = 1.0f;
+        if (i > 0)
+        {
+            while (hi < 256.0f && passing(levels[i], hi) < target) hi *= 2.0f;
+            for (int step = 0; step < 24; ++step)
+            {
+                const float mid = 0.5f * (lo + hi);
+                (passing(levels[i], mid) < target ? lo : hi) = mid;
+            }
+            // Never none: a level too small to hold level 0's fraction (1 x 1 holds 0 or 1) keeps some
+            // grass rather than none, so a distant field stays green instead of vanishing.
+            const double below = passing(levels[i], lo), above = passing(levels[i], hi);
+            scale = below > 0.0 && std::fabs(below - target) < std::fabs(above - target) ? lo : hi;
+        }
+        for (std::size_t k = 0; k < levels[i].rgba.size(); ++k)
+        {
+            const float v = (k % 4 == 3 && i > 0) ? std::min(1.0f, levels[i].rgba[k] * scale) : levels[i].rgba[k];
+            data[at++] = static_cast<unsigned char>(std::lround(v * 255.0f));
+        }
+    }
+    osg::ref_ptr<osg::Image> image = new osg::Image;
+    image->setImage(w0, h0, 1, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, data, osg::Image::USE_NEW_DELETE);
+    image->setMipmapLevels(offsets);
+    image->setFileName(source.getFileName());
+    return image;
 }
 
 unsigned int GrassField::getNumTiles()

@@ -120,9 +120,11 @@ osg::ref_ptr<GrassField> makeField(unsigned int count)
 // The quads of every object, static, in one geometry (vertices placed on the CPU).
 osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject)
 {
-    // Sampled as the field samples it: OSG's default wrap (GL_CLAMP) would blend the transparent
-    // border into far mipmap levels and alpha-test away most of the distant blades.
-    osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(bladeImage());
+    // Sampled as the field samples it: its coverage-preserving mipmaps (plain ones let distant
+    // blades fall under the cut-off) and clamped to the edge (OSG's default GL_CLAMP would blend the
+    // transparent border in).
+    osg::ref_ptr<osg::Image> blades = GrassField::createCoverageMipmaps(*bladeImage(), 0.5f);
+    osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(blades.valid() ? blades.get() : bladeImage());
     texture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
     texture->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
     texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR_MIPMAP_LINEAR);

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <vector>
 
 using namespace osgShaderFX;
 using offscreen::GLMode;
@@ -228,6 +229,44 @@ TEST_CASE("a blended object is drawn once", "[render][GrassField]")
                     << " against " << expected * 255.0f << " (/255)");
     CHECK(covered > 300); // the 1 m quad at 4 m with a 30 degree view: about 500 pixels
     CHECK(wrong == 0);
+}
+
+TEST_CASE("a far field keeps its grass: coverage-preserving mipmaps", "[render][GrassField]")
+{
+    // 250 m away a pixel spans about 1 m and a blade less than half of it: the blade texture is read
+    // from its smallest mipmap levels, where box-filtered alpha falls below the cut-off everywhere.
+    osg::ref_ptr<GrassField> field = new GrassField;
+    field->setCount(20000);
+    field->setAreaMin(osg::Vec2(-18, -18));
+    field->setAreaMax(osg::Vec2(18, 18));
+    field->setGroundMode(GrassField::GROUND_OFF);
+    field->setWindStrength(0.0f);
+    offscreen::RenderSettings settings;
+    settings.width = settings.height = 128;
+    settings.frameFromBound = false;
+    const double e = osg::DegreesToRadians(30.0);
+    settings.view = {osg::Vec3d(0, -250 * std::cos(e), 250 * std::sin(e)), osg::Vec3d(0, 0, 0), osg::Vec3d(0, 0, 1)};
+    offscreen::OffscreenRenderer renderer;
+    osg::ref_ptr<osg::Image> image = renderer.render(field.get(), settings);
+    REQUIRE(image.valid());
+    // The area's footprint on screen, from the camera alone (shoelace over its projected corners).
+    const osg::Matrixd toWindow = osg::Matrixd::lookAt(settings.view.eye, settings.view.center, settings.view.up) *
+                                  osg::Matrixd::perspective(settings.fovy, 1.0, 1.0, 1000.0) *
+                                  osg::Matrixd::translate(1, 1, 1) * osg::Matrixd::scale(64, 64, 0.5);
+    std::vector<osg::Vec3d> corners;
+    for (const osg::Vec2d& c : {osg::Vec2d(-18, -18), osg::Vec2d(18, -18), osg::Vec2d(18, 18), osg::Vec2d(-18, 18)})
+        corners.push_back(osg::Vec3d(c.x(), c.y(), 0.0) * toWindow);
+    double footprint = 0.0;
+    for (std::size_t i = 0; i < 4; ++i)
+        footprint += corners[i].x() * corners[(i + 1) % 4].y() - corners[(i + 1) % 4].x() * corners[i].y();
+    footprint = std::fabs(footprint) / 2.0;
+    int grass = 0;
+    for (int y = 0; y < 128; ++y)
+        for (int x = 0; x < 128; ++x) grass += test::pixelAt(*image, x, y).g() > 0.1f;
+    INFO("grass pixels " << grass << " of a " << footprint << "-pixel footprint");
+    CHECK(footprint > 100.0);
+    CHECK(grass >= 0.3 * footprint);
+    CHECK(grass <= 1.1 * footprint + 30); // and nowhere else
 }
 
 TEST_CASE("grass and ground depth-test correctly against an opaque object", "[render][GrassField]")

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 using osgShaderFX::GrassField;
 using osgShaderFX::test::NotifyCapture;
@@ -188,6 +189,59 @@ TEST_CASE("a dense tile is drawn in parts of at most 4096 objects; the template 
         }
     }
     CHECK(total == 10000u);
+}
+
+TEST_CASE("coverage mipmaps keep each level's fraction of texels past the cut-off", "[GrassField]")
+{
+    // Thin vertical blades: 2 of every 7 columns opaque, the rest clear.
+    osg::ref_ptr<osg::Image> blades = new osg::Image;
+    blades->allocateImage(64, 32, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 64; ++x)
+        {
+            unsigned char* p = blades->data(x, y);
+            p[0] = 40, p[1] = 160, p[2] = 30, p[3] = x % 7 < 2 ? 255 : 0;
+        }
+    const double level0 = 2.0 * 9 / 64 + 1.0 / 64; // columns 0,1,7,8,...,56,57,63 of 64
+    osg::ref_ptr<osg::Image> mipmapped = GrassField::createCoverageMipmaps(*blades, 0.5f);
+    REQUIRE(mipmapped.valid());
+    REQUIRE(mipmapped->getNumMipmapLevels() == 7); // 64x32 down to 1x1
+    for (unsigned int level = 0; level < 7; ++level)
+    {
+        const int w = std::max(1, 64 >> level), h = std::max(1, 32 >> level);
+        const unsigned char* data = mipmapped->getMipmapData(level);
+        int passing = 0;
+        std::vector<int> alphas;
+        for (int i = 0; i < w * h; ++i)
+        {
+            passing += data[4 * i + 3] >= 128;
+            alphas.push_back(data[4 * i + 3]);
+            if (data[4 * i + 3] > 0) CHECK(int(data[4 * i + 1]) == Approx(160).margin(1)); // blade colour, not darkened
+        }
+        // A scale keeps the texels' order by alpha, so the fractions a level can reach are those of its
+        // texels at or above each of its alpha values: it must be the one nearest level 0's, never none.
+        std::sort(alphas.begin(), alphas.end());
+        double nearest = 1.0; // all pass
+        for (std::size_t k = 1; k < alphas.size(); ++k)
+            if (alphas[k] != alphas[k - 1] && alphas[k] > 0)
+            {
+                const double reachable = double(alphas.size() - k) / alphas.size();
+                if (std::fabs(reachable - level0) < std::fabs(nearest - level0)) nearest = reachable;
+            }
+        INFO("level " << level << ": " << passing << " of " << w * h << " pass, level 0 " << level0 << ", nearest "
+                      << nearest);
+        CHECK(std::fabs(double(passing) / (w * h) - level0) <= std::fabs(nearest - level0) + 1e-9);
+        CHECK(passing > 0); // box filtering alone: none pass from level 3 on
+    }
+    // Only what it can do right: no other format, no non-power-of-two size, no mipmaps already.
+    osg::ref_ptr<osg::Image> rgb = new osg::Image;
+    rgb->allocateImage(16, 16, 1, GL_RGB, GL_UNSIGNED_BYTE);
+    CHECK_FALSE(GrassField::createCoverageMipmaps(*rgb, 0.5f).valid());
+    osg::ref_ptr<osg::Image> odd = new osg::Image;
+    odd->allocateImage(48, 32, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+    CHECK_FALSE(GrassField::createCoverageMipmaps(*odd, 0.5f).valid());
+    CHECK_FALSE(GrassField::createCoverageMipmaps(*mipmapped, 0.5f).valid());
+    CHECK_FALSE(GrassField::createCoverageMipmaps(*blades, std::nanf("")).valid());
 }
 
 TEST_CASE("wind phases are wrapped in double: the same after 1e7 s", "[GrassField]")
