@@ -892,34 +892,37 @@ osg::ref_ptr<osg::Image> GrassField::createCoverageMipmaps(const osg::Image& sou
         int w, h;
         std::vector<float> rgba; // unscaled, 0..1
     };
-    std::vector<Level> levels(1, Level{w0, h0, std::vector<float>(std::size_t(w0) * h0 * 4)});
-    for (int y = 0; y < h0; ++y)
-        for (int x = 0; x < w0; ++x)
-            for (int c = 0; c < 4; ++c)
-                levels[0].rgba[(std::size_t(y) * w0 + x) * 4 + c] = source.data(x, y)[c] / 255.0f;
-    while (levels.back().w > 1 || levels.back().h > 1)
+    // Level 0 is read from the source itself; levels 1 and on are kept unscaled in floats.
+    const unsigned char* base = source.data();
+    const std::size_t rowStep = source.getRowStepInBytes();
+    auto sourceTexel = [&](int x, int y, int c) { return base[std::size_t(y) * rowStep + 4 * x + c] / 255.0f; };
+    std::vector<Level> levels;
+    int w = w0, h = h0;
+    while (w > 1 || h > 1)
     {
-        const Level& up = levels.back();
-        Level next{std::max(1, up.w / 2), std::max(1, up.h / 2), {}};
+        const Level* up = levels.empty() ? nullptr : &levels.back();
+        auto texel = [&](int x, int y, int c) {
+            return up ? up->rgba[(std::size_t(y) * w + x) * 4 + c] : sourceTexel(x, y, c);
+        };
+        Level next{std::max(1, w / 2), std::max(1, h / 2), {}};
         next.rgba.assign(std::size_t(next.w) * next.h * 4, 0.0f);
         for (int y = 0; y < next.h; ++y)
             for (int x = 0; x < next.w; ++x)
             {
                 float sum[4] = {0, 0, 0, 0}, plain[3] = {0, 0, 0};
-                int n = 0;
                 for (int dy = 0; dy < 2; ++dy)
                     for (int dx = 0; dx < 2; ++dx)
                     {
-                        const int sx = std::min(up.w - 1, 2 * x + dx), sy = std::min(up.h - 1, 2 * y + dy);
-                        const float* p = &up.rgba[(std::size_t(sy) * up.w + sx) * 4];
-                        for (int c = 0; c < 3; ++c) sum[c] += p[c] * p[3], plain[c] += p[c];
-                        sum[3] += p[3];
-                        ++n;
+                        const int sx = std::min(w - 1, 2 * x + dx), sy = std::min(h - 1, 2 * y + dy);
+                        const float a = texel(sx, sy, 3);
+                        for (int c = 0; c < 3; ++c) sum[c] += texel(sx, sy, c) * a, plain[c] += texel(sx, sy, c);
+                        sum[3] += a;
                     }
                 float* q = &next.rgba[(std::size_t(y) * next.w + x) * 4];
-                for (int c = 0; c < 3; ++c) q[c] = sum[3] > 0.0f ? sum[c] / sum[3] : plain[c] / n;
-                q[3] = sum[3] / n;
+                for (int c = 0; c < 3; ++c) q[c] = sum[3] > 0.0f ? sum[c] / sum[3] : plain[c] / 4.0f;
+                q[3] = sum[3] / 4.0f;
             }
+        w = next.w, h = next.h;
         levels.push_back(std::move(next));
     }
     auto passing = [cutoff](const Level& l, float scale) {
@@ -927,39 +930,41 @@ osg::ref_ptr<osg::Image> GrassField::createCoverageMipmaps(const osg::Image& sou
         for (std::size_t i = 3; i < l.rgba.size(); i += 4) k += std::min(1.0f, l.rgba[i] * scale) >= cutoff;
         return double(k) / (l.rgba.size() / 4);
     };
-    const double target = passing(levels[0], 1.0f);
+    std::size_t passing0 = 0;
+    for (int y = 0; y < h0; ++y)
+        for (int x = 0; x < w0; ++x) passing0 += sourceTexel(x, y, 3) >= cutoff;
+    const double target = double(passing0) / (std::size_t(w0) * h0);
 
-    std::size_t total = 0;
+    std::size_t total = std::size_t(w0) * h0 * 4;
     osg::Image::MipmapDataType offsets;
-    for (std::size_t i = 0; i < levels.size(); ++i)
+    for (const Level& l : levels)
     {
-        if (i > 0) offsets.push_back(static_cast<unsigned int>(total));
-        total += levels[i].rgba.size();
+        offsets.push_back(static_cast<unsigned int>(total));
+        total += l.rgba.size();
     }
     unsigned char* data = new unsigned char[total];
-    std::size_t at = 0;
-    for (std::size_t i = 0; i < levels.size(); ++i)
+    for (int y = 0; y < h0; ++y)
+        std::copy(base + y * rowStep, base + y * rowStep + 4 * w0, data + std::size_t(y) * w0 * 4);
+    std::size_t at = std::size_t(w0) * h0 * 4;
+    for (const Level& l : levels)
     {
         // Coverage grows with the scale in steps: find the step at level 0's coverage and take
         // the scale on whichever side of it comes closer, but not one passing nothing.
-        float lo = 0.0f, hi = 1.0f, scale = 1.0f;
-        if (i > 0)
+        float lo = 0.0f, hi = 1.0f;
+        while (hi < 256.0f && passing(l, hi) < target) hi *= 2.0f;
+        for (int step = 0; step < 24; ++step)
         {
-            while (hi < 256.0f && passing(levels[i], hi) < target) hi *= 2.0f;
-            for (int step = 0; step < 24; ++step)
-            {
-                const float mid = 0.5f * (lo + hi);
-                (passing(levels[i], mid) < target ? lo : hi) = mid;
-            }
-            // Never none: a level too small to hold level 0's fraction (1 x 1 holds 0 or 1) keeps some
-            // grass rather than none, so a distant field stays green instead of vanishing.
-            const double below = passing(levels[i], lo), above = passing(levels[i], hi);
-            scale = below > 0.0 && std::fabs(below - target) < std::fabs(above - target) ? lo : hi;
+            const float mid = 0.5f * (lo + hi);
+            (passing(l, mid) < target ? lo : hi) = mid;
         }
-        for (std::size_t k = 0; k < levels[i].rgba.size(); ++k)
+        // Never none: a level too small to hold level 0's fraction (1 x 1 holds 0 or 1) keeps some
+        // grass rather than none, so a distant field stays green instead of vanishing.
+        const double below = passing(l, lo), above = passing(l, hi);
+        const float scale = below > 0.0 && std::fabs(below - target) < std::fabs(above - target) ? lo : hi;
+        for (std::size_t k = 0; k < l.rgba.size(); ++k)
         {
-            const float v = (k % 4 == 3 && i > 0) ? std::min(1.0f, levels[i].rgba[k] * scale) : levels[i].rgba[k];
-            data[at++] = static_cast<unsigned char>(std::lround(v * 255.0f));
+            const float v = k % 4 == 3 ? std::min(1.0f, l.rgba[k] * scale) : l.rgba[k];
+            data[at++] = static_cast<unsigned char>(v * 255.0f + 0.5f);
         }
     }
     osg::ref_ptr<osg::Image> image = new osg::Image;
