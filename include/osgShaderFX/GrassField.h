@@ -120,7 +120,8 @@ public:
     void setGroundMode(GroundMode mode);
     GroundMode getGroundMode() const { return _groundMode; }
 
-    /// Grass texture (alpha = coverage); default null: a procedural one.
+    /// Grass texture (alpha = coverage); default null: a procedural one. Alpha tested, an RGBA8
+    /// power-of-two image is drawn with createCoverageMipmaps(); others with GL's own mipmaps.
     void setGrassImage(osg::Image* image);
     osg::Image* getGrassImage() const { return _grassImage.get(); }
 
