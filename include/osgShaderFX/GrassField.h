@@ -194,8 +194,9 @@ public:
     /// The top's offset from the root for a blade of height h bent by `angle`.
     osg::Vec3d topOffset(double height, double angle) const;
     /// `source` (RGBA8, power-of-two sides, no mipmaps of its own) with mipmap levels whose alpha is
-    /// scaled so that each keeps level 0's fraction of texels at or above `cutoff`: alpha-tested blades
-    /// keep their coverage far away. Null for any other image. The field uses it unless blending.
+    /// scaled so that each keeps as near level 0's fraction of texels at or above `cutoff` as it can
+    /// hold, never none: alpha-tested blades keep their coverage far away. Null for any other image.
+    /// The field uses it unless blending.
     static osg::ref_ptr<osg::Image> createCoverageMipmaps(const osg::Image& source, float cutoff);
     /// Stated maximum error of the method's sine on [-pi, pi].
     static double sineMethodError(SineMethod method, int taylorOrder);
