@@ -1,6 +1,8 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
 #include "SerializerRoundTrip.h"
 
+#include <catch2/catch.hpp>
+
 #include <osgDB/Registry>
 
 #include <sstream>
@@ -35,6 +37,18 @@ osg::ref_ptr<osg::Node> readNodeFromString(const std::string& data, const std::s
     if (!rw) return nullptr;
     std::stringstream in(data);
     return rw->readNode(in, optionsFor(fileType).get()).getNode();
+}
+
+std::string writeNodeOrFail(const osg::Node& node, const std::string& fileType)
+{
+    const std::string data = writeNodeToString(node, fileType);
+    REQUIRE_FALSE(data.empty());
+    return data;
+}
+
+osg::ref_ptr<osg::Node> roundTrip(const osg::Node& node, const std::string& fileType)
+{
+    return readNodeFromString(writeNodeOrFail(node, fileType), fileType);
 }
 
 } // namespace test

@@ -17,6 +17,12 @@ std::string writeNodeToString(const osg::Node& node, const std::string& fileType
 /// The node read back from `data`, or null.
 osg::ref_ptr<osg::Node> readNodeFromString(const std::string& data, const std::string& fileType);
 
+/// writeNodeToString, failing the test (REQUIRE) where nothing was written.
+std::string writeNodeOrFail(const osg::Node& node, const std::string& fileType);
+
+/// `node` written and read back in memory: null where reading failed.
+osg::ref_ptr<osg::Node> roundTrip(const osg::Node& node, const std::string& fileType);
+
 } // namespace test
 } // namespace osgShaderFX
 

@@ -128,16 +128,10 @@ void checkSameProperties(const AnisotropicEffect& a, const AnisotropicEffect& b)
     }
 }
 
-std::string write(const osg::Node& node, const std::string& extension)
+// The osg2 plugin's file type for an extension.
+std::string fileType(const std::string& extension)
 {
-    const std::string data = osgShaderFX::test::writeNodeToString(node, extension == "osgt" ? "Ascii" : "Binary");
-    REQUIRE_FALSE(data.empty());
-    return data;
-}
-
-osg::ref_ptr<osg::Node> read(const std::string& data, const std::string& extension)
-{
-    return osgShaderFX::test::readNodeFromString(data, extension == "osgt" ? "Ascii" : "Binary");
+    return extension == "osgt" ? "Ascii" : "Binary";
 }
 
 osg::ref_ptr<AnisotropicEffect> readEffect(const std::string& properties)
@@ -146,7 +140,7 @@ osg::ref_ptr<AnisotropicEffect> readEffect(const std::string& properties)
         "#Ascii Scene\n#Version 161\n#Generator OpenSceneGraph 3.6.5\nosgShaderFX::AnisotropicEffect {\n"
         "  UniqueID 1\n" +
         properties + "\n}\n";
-    osg::ref_ptr<osg::Node> node = read(text, "osgt");
+    osg::ref_ptr<osg::Node> node = osgShaderFX::test::readNodeFromString(text, "Ascii");
     return dynamic_cast<AnisotropicEffect*>(node.get());
 }
 
@@ -441,14 +435,14 @@ TEST_CASE("every property survives .osgt and .osgb", "[AnisotropicEffect][serial
     INFO(extension);
     osg::ref_ptr<AnisotropicEffect> e = everythingChanged();
     e->addChild(new osg::Geode);
-    osg::ref_ptr<osg::Node> node = read(write(*e, extension), extension);
+    osg::ref_ptr<osg::Node> node = osgShaderFX::test::roundTrip(*e, fileType(extension));
     auto* back = dynamic_cast<AnisotropicEffect*>(node.get());
     REQUIRE(back != nullptr);
     checkSameProperties(*e, *back);
     CHECK(back->getNumChildren() == 1);
 
     osg::ref_ptr<AnisotropicEffect> plain = new AnisotropicEffect;
-    osg::ref_ptr<osg::Node> plainBack = read(write(*plain, extension), extension);
+    osg::ref_ptr<osg::Node> plainBack = osgShaderFX::test::roundTrip(*plain, fileType(extension));
     REQUIRE(dynamic_cast<AnisotropicEffect*>(plainBack.get()) != nullptr);
     checkSameProperties(*plain, *static_cast<AnisotropicEffect*>(plainBack.get()));
 }
@@ -458,7 +452,7 @@ TEST_CASE("defaults are not written; the derived table never is", "[AnisotropicE
     osg::ref_ptr<AnisotropicEffect> e = new AnisotropicEffect;
     e->setEvaluation(AnisotropicEffect::LOOKUP_TEXTURE);
     e->getTable();
-    const std::string text = write(*e, "osgt");
+    const std::string text = osgShaderFX::test::writeNodeOrFail(*e, "Ascii");
     CHECK(text.find("Evaluation LOOKUP_TEXTURE") != std::string::npos);
     for (const char* p : {"Exponent", "TableResolution", "DiffuseColor", "LookupImage", "Lights"})
     {

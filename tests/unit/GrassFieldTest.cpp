@@ -22,18 +22,6 @@ namespace {
 
 const double kPi = 3.14159265358979323846;
 
-std::string write(const osg::Node& node, const std::string& fileType)
-{
-    const std::string data = osgShaderFX::test::writeNodeToString(node, fileType);
-    REQUIRE_FALSE(data.empty());
-    return data;
-}
-
-osg::ref_ptr<osg::Node> read(const std::string& data, const std::string& fileType)
-{
-    return osgShaderFX::test::readNodeFromString(data, fileType);
-}
-
 // A quad of four vertices, counter-clockwise seen from +z when `up`.
 osg::ref_ptr<osg::Geode> quad(float z0, float z1, bool up, float size = 10.0f)
 {
@@ -380,7 +368,7 @@ TEST_CASE("every GrassField property survives .osgt and .osgb", "[GrassField][se
     f->setThinning(true);
     f->setTileSize(4.0f);
     f->setGroundNode(quad(0, 1, true).get());
-    osg::ref_ptr<osg::Node> node = read(write(*f, fileType), fileType);
+    osg::ref_ptr<osg::Node> node = osgShaderFX::test::roundTrip(*f, fileType);
     auto* b = dynamic_cast<GrassField*>(node.get());
     REQUIRE(b != nullptr);
     CHECK(b->getAreaMin() == f->getAreaMin());
@@ -420,7 +408,7 @@ TEST_CASE("bad GrassField values in a file are reported by property", "[GrassFie
     const std::string text = "#Ascii Scene\n#Version 161\n#Generator OpenSceneGraph 3.6.5\n"
                              "osgShaderFX::GrassField {\n  UniqueID 1\n  Count lots\n  WindStrength nan\n"
                              "  Waves 4000000000 {\n  }\n  SineMethod WOBBLY\n}\n";
-    osg::ref_ptr<osg::Node> node = read(text, "Ascii");
+    osg::ref_ptr<osg::Node> node = osgShaderFX::test::readNodeFromString(text, "Ascii");
     auto* f = dynamic_cast<GrassField*>(node.get());
     REQUIRE(f != nullptr);
     INFO(capture.text());

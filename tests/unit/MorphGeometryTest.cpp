@@ -44,18 +44,6 @@ double smoothstep(double e0, double e1, double x)
     return t * t * (3 - 2 * t);
 }
 
-std::string write(const osg::Node& node, const std::string& fileType)
-{
-    const std::string data = osgShaderFX::test::writeNodeToString(node, fileType);
-    REQUIRE_FALSE(data.empty());
-    return data;
-}
-
-osg::ref_ptr<osg::Node> read(const std::string& data, const std::string& fileType)
-{
-    return osgShaderFX::test::readNodeFromString(data, fileType);
-}
-
 } // namespace
 
 TEST_CASE("absolute targets are stored as displacements and blend as p0 + sum w d", "[MorphGeometry]")
@@ -355,7 +343,7 @@ TEST_CASE("every MorphGeometry property and target survives .osgt and .osgb", "[
     m->setCurve(MorphGeometry::LINEAR_ONE_WAY);
     m->setPeriod(7.25);
     m->setMorphNormals(false);
-    osg::ref_ptr<osg::Node> node = read(write(*m, fileType), fileType);
+    osg::ref_ptr<osg::Node> node = osgShaderFX::test::roundTrip(*m, fileType);
     auto* back = dynamic_cast<MorphGeometry*>(node.get());
     REQUIRE(back != nullptr);
     CHECK(back->getAllowWeightsOutsideUnitRange());
@@ -382,7 +370,7 @@ TEST_CASE("a target array of the wrong size in a file is dropped with a message"
 {
     osg::ref_ptr<MorphGeometry> m = sphereMorph(8);
     m->addTarget(scaled(vertices(*m), 2.0f).get(), nullptr, MorphGeometry::ABSOLUTE, 1.0f, "good");
-    std::string text = write(*m, "Ascii");
+    std::string text = osgShaderFX::test::writeNodeOrFail(*m, "Ascii");
     // Cut one vertex from the stored displacements: "vector N {" -> N-1 with a row removed.
     const std::size_t at = text.find("Displacements");
     REQUIRE(at != std::string::npos);
@@ -394,7 +382,7 @@ TEST_CASE("a target array of the wrong size in a file is dropped with a message"
     const std::size_t firstRow = text.find('\n', countEnd) + 1;
     text.erase(firstRow, text.find('\n', firstRow) + 1 - firstRow);
     NotifyCapture capture;
-    osg::ref_ptr<osg::Node> node = read(text, "Ascii");
+    osg::ref_ptr<osg::Node> node = osgShaderFX::test::readNodeFromString(text, "Ascii");
     auto* back = dynamic_cast<MorphGeometry*>(node.get());
     REQUIRE(back != nullptr);
     CHECK(back->getNumTargets() == 0);
