@@ -143,11 +143,15 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
 // Serializer functions for one property of class CLASS, for ADD_USER_SERIALIZER(PROP). The including
 // file provides `kOwner` (the class name for messages) and `defaults()` (a new CLASS: the constructor
 // is the one place a default is written). Values go through the class's validating setters.
-#define SFX_STRICT_ENUM(CLASS, PROP, NAMES)                                                                            \
+// Written only where it differs from the constructor's value.
+#define SFX_CHECK_AGAINST_DEFAULT(CLASS, PROP)                                                                         \
     bool check##PROP(const CLASS& o)                                                                                   \
     {                                                                                                                  \
         return o.get##PROP() != defaults()->get##PROP();                                                               \
-    }                                                                                                                  \
+    }
+
+#define SFX_STRICT_ENUM(CLASS, PROP, NAMES)                                                                            \
+    SFX_CHECK_AGAINST_DEFAULT(CLASS, PROP)                                                                             \
     bool read##PROP(osgDB::InputStream& is, CLASS& o)                                                                  \
     {                                                                                                                  \
         auto value = o.get##PROP();                                                                                    \
@@ -162,10 +166,7 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
     }
 
 #define SFX_STRICT_NUMBER(CLASS, PROP, TYPE, INTEGER)                                                                  \
-    bool check##PROP(const CLASS& o)                                                                                   \
-    {                                                                                                                  \
-        return o.get##PROP() != defaults()->get##PROP();                                                               \
-    }                                                                                                                  \
+    SFX_CHECK_AGAINST_DEFAULT(CLASS, PROP)                                                                             \
     bool read##PROP(osgDB::InputStream& is, CLASS& o)                                                                  \
     {                                                                                                                  \
         double value = 0.0;                                                                                            \
@@ -184,10 +185,7 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
     }
 
 #define SFX_STRICT_VEC(CLASS, PROP, VEC, N)                                                                            \
-    bool check##PROP(const CLASS& o)                                                                                   \
-    {                                                                                                                  \
-        return o.get##PROP() != defaults()->get##PROP();                                                               \
-    }                                                                                                                  \
+    SFX_CHECK_AGAINST_DEFAULT(CLASS, PROP)                                                                             \
     bool read##PROP(osgDB::InputStream& is, CLASS& o)                                                                  \
     {                                                                                                                  \
         VEC value;                                                                                                     \
