@@ -180,9 +180,9 @@ TEST_CASE("a camera that sees one corner draws only the tiles it sees", "[render
 
 TEST_CASE("a blended object is drawn once", "[render][GrassField]")
 {
-    // Nothing else may be drawn over a lone object (an object drawn twice, or the template drawn
-    // past the tile's count onto its last object). Blended at alpha 0.5 over black, one layer
-    // gives 0.5 c; a second one over it, 0.75 c.
+    // Nothing else may be drawn over a lone object: blended at alpha 0.5 over black, one layer gives
+    // 0.5 c, a second one over it 0.75 c. (That each drawable draws 8 vertices per object of its own,
+    // not the shared template's length, the unit tests count.)
     osg::ref_ptr<osg::Image> halfWhite = new osg::Image;
     halfWhite->allocateImage(4, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE);
     std::fill(halfWhite->data(), halfWhite->data() + halfWhite->getTotalSizeInBytes(), 255);
