@@ -60,8 +60,11 @@ add_executable(osgShaderFXUnitTests
 target_link_libraries(osgShaderFXUnitTests PRIVATE osgShaderFXExamples osgShaderFXTestSupport)
 target_compile_definitions(osgShaderFXUnitTests PRIVATE OSGSHADERFX_TEST_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(osgShaderFXUnitTests osgdb_serializers_osgshaderfx)
+# -w NoTests: a test whose name does not reach Catch whole (CMake splits lists
+# at ';') matches nothing, and must fail rather than pass having run nothing.
 catch_discover_tests(osgShaderFXUnitTests
     TEST_PREFIX "unit/"
+    EXTRA_ARGS -w NoTests
     PROPERTIES LABELS unit ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
 
 add_executable(osgShaderFXRenderTests
@@ -81,6 +84,7 @@ add_dependencies(osgShaderFXRenderTests osgdb_serializers_osgshaderfx)
 add_dependencies(osgShaderFXRenderTests osgshaderfx_render)
 catch_discover_tests(osgShaderFXRenderTests
     TEST_PREFIX "render/"
+    EXTRA_ARGS -w NoTests
     PROPERTIES LABELS render ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
 
 add_subdirectory(package)

@@ -77,7 +77,7 @@ osg::ref_ptr<GrassField> smallField()
 
 } // namespace
 
-TEST_CASE("roots never move; tops follow the CPU wind within each sine method's error", "[render][GrassField]")
+TEST_CASE("roots never move, tops follow the CPU wind within each sine method's error", "[render][GrassField]")
 {
     const GrassField::SineMethod method = GENERATE(GrassField::NATIVE_SINE, GrassField::TAYLOR, GrassField::POLYNOMIAL);
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
@@ -309,7 +309,7 @@ TEST_CASE("grass and ground depth-test correctly against an opaque object", "[re
     CHECK(isGreen(test::pixelAt(*image, 10, 20))); // the field itself
 }
 
-TEST_CASE("the grass example matches its golden; its .osgt renders the same", "[render][GrassField][golden]")
+TEST_CASE("the grass example matches its golden, its .osgt renders the same", "[render][GrassField][golden]")
 {
     offscreen::RenderSettings settings;
     settings.width = 200;

@@ -421,7 +421,7 @@ TEST_CASE("MorphGeometry stays finite on stiff and extreme inputs", "[render][Mo
     }
 }
 
-TEST_CASE("relative storage keeps small displacements at a 1e6 offset; absolute loses them", "[MorphGeometry]")
+TEST_CASE("relative storage keeps small displacements at a 1e6 offset, absolute loses them", "[MorphGeometry]")
 {
     // The same 1e-3-scale displacements given both ways, measured against double.
     osg::ref_ptr<osg::Geometry> g = examples::createSphereGeometry(osg::Vec3(1e6f, 0, 0), 1.0f, 16, 8);

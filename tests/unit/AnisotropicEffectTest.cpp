@@ -345,7 +345,7 @@ TEST_CASE("each feature is a define, and only what the scene uses", "[Anisotropi
     CHECK(two->getEffectStateSet()->getDefinePair("SFX_ANISO_LIGHT_COUNT")->first == "2");
 }
 
-TEST_CASE("a static effect does no per-frame work; given lights are mirrored", "[AnisotropicEffect]")
+TEST_CASE("a static effect does no per-frame work, given lights are mirrored", "[AnisotropicEffect]")
 {
     osg::ref_ptr<AnisotropicEffect> e = new AnisotropicEffect;
     e->setEvaluation(AnisotropicEffect::LOOKUP_TEXTURE);
@@ -361,7 +361,7 @@ TEST_CASE("a static effect does no per-frame work; given lights are mirrored", "
     CHECK(e->getNumChildrenRequiringUpdateTraversal() == 0);
 }
 
-TEST_CASE("changing a colour rebuilds no table; changing the exponent does", "[AnisotropicEffect]")
+TEST_CASE("changing a colour rebuilds no table, changing the exponent does", "[AnisotropicEffect]")
 {
     osg::ref_ptr<AnisotropicEffect> e = new AnisotropicEffect;
     e->setEvaluation(AnisotropicEffect::LOOKUP_TEXTURE);
@@ -447,7 +447,7 @@ TEST_CASE("every property survives .osgt and .osgb", "[AnisotropicEffect][serial
     checkSameProperties(*plain, *static_cast<AnisotropicEffect*>(plainBack.get()));
 }
 
-TEST_CASE("defaults are not written; the derived table never is", "[AnisotropicEffect][serializer]")
+TEST_CASE("defaults are not written, the derived table never is", "[AnisotropicEffect][serializer]")
 {
     osg::ref_ptr<AnisotropicEffect> e = new AnisotropicEffect;
     e->setEvaluation(AnisotropicEffect::LOOKUP_TEXTURE);

@@ -96,7 +96,7 @@ TEST_CASE("placement is deterministic for a seed and stays inside the area", "[G
     CHECK(found);
 }
 
-TEST_CASE("objects are binned into tiles; the tiles' bounds hold their objects' reach", "[GrassField]")
+TEST_CASE("objects are binned into tiles, the tiles' bounds hold their objects' reach", "[GrassField]")
 {
     osg::ref_ptr<GrassField> f = new GrassField;
     f->setCount(3000);
@@ -149,7 +149,7 @@ TEST_CASE("objects are binned into tiles; the tiles' bounds hold their objects' 
     CHECK(f->getBound().radius() > 14.0f); // the 20 x 20 area's half diagonal
 }
 
-TEST_CASE("a dense tile is drawn in parts of at most 4096 objects; the template stays small", "[GrassField]")
+TEST_CASE("a dense tile is drawn in parts of at most 4096 objects, the template stays small", "[GrassField]")
 {
     osg::ref_ptr<GrassField> f = new GrassField;
     f->setCount(10000);
@@ -327,7 +327,7 @@ TEST_CASE("on a ground model the roots sit on its upward surface", "[GrassField]
     }
 }
 
-TEST_CASE("a still field does no per-frame work; each feature is a define", "[GrassField]")
+TEST_CASE("a still field does no per-frame work, each feature is a define", "[GrassField]")
 {
     osg::ref_ptr<GrassField> f = new GrassField;
     CHECK(f->getNumChildrenRequiringUpdateTraversal() == 1);

@@ -170,7 +170,7 @@ TEST_CASE("time-driven and sequence weights", "[MorphGeometry]")
     CHECK(w[1] == 0.0f);
 }
 
-TEST_CASE("a static morph does no per-frame work; a driven one asks for update traversal", "[MorphGeometry]")
+TEST_CASE("a static morph does no per-frame work, a driven one asks for update traversal", "[MorphGeometry]")
 {
     osg::ref_ptr<MorphGeometry> m = sphereMorph();
     m->addTarget(scaled(vertices(*m), 2.0f).get(), nullptr, MorphGeometry::ABSOLUTE, 0.3f);
