@@ -3,11 +3,11 @@
  * GrassField at 1k, 10k, 100k and 1M objects (about 15 per square metre, the
  * whole field in view, seen from 30 degrees above and edge-on) at 512x512,
  * in one run: ms per frame, build time (warm, and in a fresh process), bytes
- * per object and resident memory
- * growth, interleaved round by round with the same quads and blade texture
- * drawn static in one geometry (the floor) and, up to 100k, the thesis's
- * design (one Geode per object, sorted transparent bin, depth test off);
- * then the sine methods' error against their frame time.
+ * per object and resident memory growth, interleaved frame by frame with the
+ * same quads and blade texture drawn static in one geometry (the floor) and,
+ * up to 100k, the thesis's design (one Geode per object, sorted transparent
+ * bin, depth test off); then the sine methods' error against their frame
+ * time, interleaved the same way.
  *
  *   osgshaderfx_benchmark_grass [--quick] [--images DIR]   (DIR: each scene's last frame, from above)
  */
@@ -18,6 +18,7 @@
 #include <osg/BlendFunc>
 #include <osg/Depth>
 #include <osg/Geode>
+#include <osg/Switch>
 #include <osg/Texture2D>
 #include <osg/TextureBuffer>
 #include <osg/Timer>
@@ -61,25 +62,74 @@ offscreen::CameraView fieldView(const osg::BoundingSphere& bound, double elevati
     return v;
 }
 
+// Shows child (frame number mod children) of a switch, and notes which each frame showed.
+class ShowInTurn : public osg::NodeCallback
+{
+public:
+    std::vector<unsigned int> shown;
+
+    void operator()(osg::Node* node, osg::NodeVisitor* nv) override
+    {
+        osg::Switch* s = static_cast<osg::Switch*>(node);
+        const unsigned int child = nv->getFrameStamp()->getFrameNumber() % s->getNumChildren();
+        s->setSingleChildOn(child);
+        shown.push_back(child);
+        traverse(node, nv);
+    }
+};
+
+// ms of `cycles` frames of each scene, drawn in turn one frame each in one context ([scene][cycle]).
+// These machines are noisy (+-5-10 % between runs of a few seconds): drawn in turn, a drift falls on
+// every scene alike, and each cycle's ratio compares frames drawn within a second of each other.
+// The first two cycles (compiling, uploading) are left out.
+std::vector<std::vector<double>> framesInTurn(const std::vector<osg::Node*>& scenes, unsigned int cycles,
+                                              const offscreen::CameraView& view)
+{
+    osg::ref_ptr<osg::Switch> inTurn = new osg::Switch;
+    for (osg::Node* n : scenes) inTurn->addChild(n, false);
+    osg::ref_ptr<ShowInTurn> turns = new ShowInTurn;
+    inTurn->setUpdateCallback(turns.get());
+    const unsigned int k = unsigned(scenes.size());
+    offscreen::RenderSettings s;
+    s.width = s.height = 512;
+    s.warmupFrames = k * (cycles + 3);
+    s.time = 3.0;
+    s.frameFromBound = false;
+    s.view = view;
+    offscreen::OffscreenRenderer renderer;
+    if (!renderer.render(inTurn.get(), s)) std::exit(1);
+    const std::vector<double>& t = renderer.frameSeconds();
+    std::vector<std::vector<double>> ms(k);
+    for (std::size_t i = 0; i < t.size() && i < turns->shown.size(); ++i)
+        if (i >= 2 * k && ms[turns->shown[i]].size() < cycles) ms[turns->shown[i]].push_back(t[i] * 1000.0);
+    for (const std::vector<double>& m : ms)
+        if (m.size() < cycles) std::exit(1);
+    return ms;
+}
+
+// Median over the cycles of scene a's frame over scene b's.
+double medianRatio(const std::vector<double>& a, const std::vector<double>& b)
+{
+    std::vector<double> r;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) r.push_back(a[i] / b[i]);
+    return median(r);
+}
+
 // Where --images writes each scene's last frame, for checking that floor and field draw alike.
 std::string imageDirectory;
 
-double msPerFrame(osg::Node* scene, unsigned int frames, const offscreen::CameraView& view,
-                  const std::string& imageName = std::string())
+void writeImage(osg::Node* scene, const offscreen::CameraView& view, const std::string& name)
 {
+    if (imageDirectory.empty()) return;
     offscreen::RenderSettings s;
     s.width = s.height = 512;
-    s.warmupFrames = frames + 2;
+    s.warmupFrames = 2;
     s.time = 3.0;
     s.frameFromBound = false;
     s.view = view;
     offscreen::OffscreenRenderer renderer;
     osg::ref_ptr<osg::Image> image = renderer.render(scene, s);
-    if (!image) std::exit(1);
-    if (!imageDirectory.empty() && !imageName.empty())
-        offscreen::writeOpaqueImage(*image, imageDirectory + "/" + imageName + ".png");
-    const std::vector<double>& t = renderer.frameSeconds();
-    return median(std::vector<double>(t.begin() + 3, t.end())) * 1000.0;
+    if (image) offscreen::writeOpaqueImage(*image, imageDirectory + "/" + name + ".png");
 }
 
 // The blade texture both the field and the floor use, so they shade the same
@@ -251,12 +301,12 @@ int main(int argc, char** argv)
         }
     }
     offscreen::keepMesaBuffersInHeap();
-    const unsigned int frames = quick ? 4 : 10, rounds = quick ? 2 : 3;
+    const unsigned int cycles = quick ? 5 : 15;
 
-    std::printf("GrassField at 512x512, ~15 objects per square metre, the whole field in view; ms/frame: median of "
-                "%u frames, median of %u interleaved rounds;\nratio: median of the rounds' ratios. Build: in this "
-                "process (warm) and in a fresh one.\n",
-                frames, rounds);
+    std::printf("GrassField at 512x512, ~15 objects per square metre, the whole field in view. The scenes of a row are "
+                "drawn in turn,\none frame each, %u times; ms/frame: the median, ratio: the median of the turns' "
+                "ratios. Build: in this process\n(warm) and in a fresh one.\n",
+                cycles);
     std::printf("\nSeen from 30 degrees above (the example's view; fragment work as in use):\n");
     std::printf("%9s | %22s | %8s %6s %15s %8s %6s | %22s\n", "objects", "floor: static geometry", "GrassField",
                 "ratio", "build ms", "B/object", "RSS", "thesis: Geode/object");
@@ -284,27 +334,23 @@ int main(int argc, char** argv)
 
         const offscreen::CameraView above = fieldView(field->getBound(), 30.0),
                                     edgeOn = fieldView(field->getBound(), 0.0);
-        std::vector<double> ours, floors, thesis, ratios, oursEdge, floorsEdge, ratiosEdge;
-        for (unsigned int r = 0; r < rounds; ++r)
-        {
-            const std::string n = std::to_string(count);
-            floors.push_back(msPerFrame(floor.get(), frames, above, "floor_" + n));
-            ours.push_back(msPerFrame(field.get(), frames, above, "field_" + n));
-            ratios.push_back(ours.back() / floors.back());
-            if (perObject.valid()) thesis.push_back(msPerFrame(perObject.get(), frames, above));
-            floorsEdge.push_back(msPerFrame(floor.get(), frames, edgeOn));
-            oursEdge.push_back(msPerFrame(field.get(), frames, edgeOn));
-            ratiosEdge.push_back(oursEdge.back() / floorsEdge.back());
-        }
+        std::vector<osg::Node*> scenes = {floor.get(), field.get()};
+        if (perObject.valid()) scenes.push_back(perObject.get());
+        const std::vector<std::vector<double>> seen = framesInTurn(scenes, cycles, above);
+        const std::vector<std::vector<double>> seenEdgeOn = framesInTurn({floor.get(), field.get()}, cycles, edgeOn);
+        const std::string n = std::to_string(count);
+        writeImage(floor.get(), above, "floor_" + n);
+        writeImage(field.get(), above, "field_" + n);
+        const std::vector<double>&floors = seen[0], &ours = seen[1];
         char thesisColumns[64] = "         -           -";
         if (perObject.valid())
-            std::snprintf(thesisColumns, sizeof(thesisColumns), "%10.2f %11.1f", median(thesis), thesisBuild);
+            std::snprintf(thesisColumns, sizeof(thesisColumns), "%10.2f %11.1f", median(seen[2]), thesisBuild);
         std::printf("%9u | %10.2f %11.1f | %10.2f %5.2fx %7.1f %7.1f %8.2f %+6.1f | %s\n", count, median(floors),
-                    floorBuild, median(ours), median(ratios), buildMs, fresh.buildMs, bytesPerObject(*field),
+                    floorBuild, median(ours), medianRatio(ours, floors), buildMs, fresh.buildMs, bytesPerObject(*field),
                     fresh.residentMiB, thesisColumns);
         char row[160];
-        std::snprintf(row, sizeof(row), "%9u | %10.2f | %10.2f %5.2fx", count, median(floorsEdge), median(oursEdge),
-                      median(ratiosEdge));
+        std::snprintf(row, sizeof(row), "%9u | %10.2f | %10.2f %5.2fx", count, median(seenEdgeOn[0]),
+                      median(seenEdgeOn[1]), medianRatio(seenEdgeOn[1], seenEdgeOn[0]));
         edgeOnRows.push_back(row);
     }
     std::printf("\nSeen edge-on (the field a strip a few pixels high: almost all vertex work):\n");
@@ -313,7 +359,6 @@ int main(int argc, char** argv)
 
     std::printf("\nSine methods at 100k objects: error on [-pi, pi] against frame time\n");
     std::printf("%-24s %12s %12s\n", "method", "max error", "ms/frame");
-    osg::ref_ptr<GrassField> field = makeField(100000);
     const struct
     {
         const char* name;
@@ -324,12 +369,18 @@ int main(int argc, char** argv)
                    {"Taylor, order 7 (thesis)", GrassField::TAYLOR, 7},
                    {"Taylor, order 9", GrassField::TAYLOR, 9},
                    {"polynomial, zero at +-pi", GrassField::POLYNOMIAL, 7}};
+    std::vector<osg::ref_ptr<GrassField>> fields;
+    std::vector<osg::Node*> scenes;
     for (const auto& m : methods)
     {
-        field->setSineMethod(m.method);
-        field->setTaylorOrder(m.order);
-        std::printf("%-24s %12.2e %12.2f\n", m.name, GrassField::sineMethodError(m.method, m.order),
-                    msPerFrame(field.get(), frames, fieldView(field->getBound(), 30.0)));
+        fields.push_back(makeField(100000));
+        fields.back()->setSineMethod(m.method);
+        fields.back()->setTaylorOrder(m.order);
+        scenes.push_back(fields.back().get());
     }
+    const std::vector<std::vector<double>> ms = framesInTurn(scenes, cycles, fieldView(fields[0]->getBound(), 30.0));
+    for (std::size_t i = 0; i < scenes.size(); ++i)
+        std::printf("%-24s %12.2e %12.2f\n", methods[i].name,
+                    GrassField::sineMethodError(methods[i].method, methods[i].order), median(ms[i]));
     return 0;
 }
