@@ -1,15 +1,13 @@
 // Stage: fragment, osgShaderFX::GrassField: the alpha-textured blade, yellower as it bends.
-// Inputs: sfx_texCoord, sfx_sway (the bend's sine, 0 at the root), sfx_brightness, sfx_fade (fading without
-// thinning). Uniforms: sfx_grassTexture, sfx_grassColorShift, sfx_grassAlphaCutoff. Outputs: gl_FragColor
-// (alpha tested or blended).
+// Inputs: sfx_blade (texture coordinate xy; z the bend's sine at this height, 0 at the root; w brightness),
+// sfx_fade (fading without thinning). Uniforms: sfx_grassTexture, sfx_grassColorShift, sfx_grassAlphaCutoff.
+// Outputs: gl_FragColor (alpha tested or blended).
 #pragma import_defines(SFX_GRASS_COLOR_SHIFT, SFX_GRASS_ALPHA_TEST, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_PROBE)
 uniform sampler2D sfx_grassTexture;
 uniform float sfx_grassColorShift;
 uniform float sfx_grassAlphaCutoff;
 
-in vec2 sfx_texCoord;
-in float sfx_sway;
-flat in float sfx_brightness;
+in vec4 sfx_blade;
 #if defined(SFX_GRASS_FADE) && !defined(SFX_GRASS_THINNING)
 flat in float sfx_fade;
 #endif
@@ -22,17 +20,17 @@ void main()
 #ifdef SFX_GRASS_PROBE
     gl_FragColor = sfx_probe;
 #else
-    vec4 color = texture(sfx_grassTexture, sfx_texCoord);
+    vec4 color = texture(sfx_grassTexture, sfx_blade.xy);
 #if defined(SFX_GRASS_FADE) && !defined(SFX_GRASS_THINNING)
     color.a *= sfx_fade;
 #endif
 #ifdef SFX_GRASS_ALPHA_TEST
     if (color.a < sfx_grassAlphaCutoff) discard;
 #endif
-    color.rgb *= sfx_brightness;
+    color.rgb *= sfx_blade.w;
 #ifdef SFX_GRASS_COLOR_SHIFT
     // The thesis took the mean offset off the green; here the bend turns green to straw.
-    float shift = sfx_grassColorShift * sfx_sway;
+    float shift = sfx_grassColorShift * sfx_blade.z;
     color.rgb = mix(color.rgb, vec3(color.g * 0.95, color.g * 0.85, color.b * 0.4), shift);
 #endif
     gl_FragColor = color;

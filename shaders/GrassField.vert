@@ -1,9 +1,10 @@
 // Stage: vertex, osgShaderFX::GrassField: a tile's grass objects, 8 vertices each.
 // Inputs: sfx_Vertex = (offset across the quad -0.5..0.5, quad 0 or 1, height fraction 0 or 1) of the
-// template, gl_VertexID (8 per object). Uniforms: sfx_grassObjects (RGB texel 2 i: root; 2 i + 1:
-// cos(rotation), width, height), sfx_grassFirstObject (per tile), sfx_grassWind (direction xy,
-// strength), sfx_grassWaves[] (amplitude, 2 pi / wavelength, phase wrapped on the CPU), sfx_grassFade
-// (start, end). Outputs: texture coordinate, sway, brightness, fade (fading without thinning).
+// template, gl_VertexID (8 per object). Uniforms: sfx_grassObjects (RGBA32UI texel i: the root's float
+// bits; the shape word), sfx_grassShape (width min, width step, height min, height step: decodes the
+// word), sfx_grassFirstObject (per tile), sfx_grassWind (direction xy, strength), sfx_grassWaves[]
+// (amplitude, 2 pi / wavelength, phase wrapped on the CPU), sfx_grassFade (start, end). Outputs:
+// sfx_blade (texture coordinate, sway at this height, brightness), fade (fading without thinning).
 #pragma import_defines(SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_PROBE)
 
 #ifndef SFX_GRASS_WAVES
@@ -16,7 +17,8 @@
 #define SFX_GRASS_TAYLOR_ORDER 7
 #endif
 
-uniform samplerBuffer sfx_grassObjects;
+uniform usamplerBuffer sfx_grassObjects;
+uniform vec4 sfx_grassShape;
 uniform int sfx_grassFirstObject;
 #ifdef SFX_GRASS_WIND
 uniform vec3 sfx_grassWind;
@@ -31,9 +33,10 @@ uniform int sfx_probeHeight;
 out vec4 sfx_probe;
 #endif
 
-out vec2 sfx_texCoord;
-out float sfx_sway;
-flat out float sfx_brightness;
+// One vector for all the blade's varyings: in llvmpipe each output vector costs the vertex and setup
+// stages more than its components do (measured at 1M objects, frames in turn with the static floor's:
+// three outputs 1.20x its frame, one 1.09x).
+out vec4 sfx_blade;
 #if defined(SFX_GRASS_FADE) && !defined(SFX_GRASS_THINNING)
 flat out float sfx_fade;
 #endif
@@ -44,7 +47,7 @@ const float sfx_TWO_PI = 6.28318530717959;
 // x wrapped to [-pi, pi).
 float sfx_grassWrap(float x)
 {
-    return x - sfx_TWO_PI * floor((x + sfx_PI) / sfx_TWO_PI);
+    return x - sfx_TWO_PI * floor(x * (1.0 / sfx_TWO_PI) + 0.5);
 }
 
 // sin(x) for x in [-pi, pi), by the chosen method.
@@ -78,13 +81,18 @@ float sfx_grassTint(int id)
 void main()
 {
 #ifdef SFX_GRASS_PROBE
-    int id = sfx_grassFirstObject + gl_VertexID / 2; // two vertices per object: its root and its top
+    int id = sfx_grassFirstObject + (gl_VertexID >> 1); // two vertices per object: its root and its top
 #else
-    int id = sfx_grassFirstObject + gl_VertexID / 8;
+    int id = sfx_grassFirstObject + (gl_VertexID >> 3);
 #endif
-    vec3 root = texelFetch(sfx_grassObjects, 2 * id).xyz;
-    vec3 shape = texelFetch(sfx_grassObjects, 2 * id + 1).xyz; // cos(rotation), width, height
-    float height = shape.z;
+    // The root's three floats and the shape word: the rotation's cosine in 1022 steps of [-1, 1] (bits
+    // 0-9), width and height in 2047 steps of their ranges (bits 10-20, 21-31); GrassField.cpp's
+    // decodeShape. Converted from int: cheaper than from uint.
+    uvec4 object = texelFetch(sfx_grassObjects, id);
+    vec3 root = uintBitsToFloat(object.xyz);
+    float cosine = float(int(object.w & 1023u)) * (2.0 / 1022.0) - 1.0;
+    float width = sfx_grassShape.x + float(int((object.w >> 10) & 2047u)) * sfx_grassShape.y;
+    float height = sfx_grassShape.z + float(int(object.w >> 21)) * sfx_grassShape.w;
 
     float sway = 0.0;
     vec3 top = vec3(0.0, 0.0, height);
@@ -104,15 +112,13 @@ void main()
 #endif
     // The rotation is in [0, pi): its sine is the cosine's complement. The second quad is the first
     // turned by 90 degrees: (c, s) -> (-s, c). No trigonometry per vertex.
-    vec2 facing = vec2(shape.x, sqrt(max(0.0, 1.0 - shape.x * shape.x)));
+    vec2 facing = vec2(cosine, sqrt(max(0.0, 1.0 - cosine * cosine)));
     vec2 axis = sfx_Vertex.y > 0.5 ? vec2(-facing.y, facing.x) : facing;
-    vec3 across = vec3(axis, 0.0) * (sfx_Vertex.x * shape.y);
+    vec3 across = vec3(axis, 0.0) * (sfx_Vertex.x * width);
     vec3 position = root + across + sfx_Vertex.z * top;
 
-    sfx_texCoord = vec2(sfx_Vertex.x + 0.5, sfx_Vertex.z);
-    sfx_sway = sfx_Vertex.z * abs(sway);
     float tint = sfx_grassTint(id);
-    sfx_brightness = 0.85 + 0.3 * tint;
+    sfx_blade = vec4(sfx_Vertex.x + 0.5, sfx_Vertex.z, sfx_Vertex.z * abs(sway), 0.85 + 0.3 * tint);
 #ifdef SFX_GRASS_FADE
     float distance = length((sfx_ModelViewMatrix * vec4(root, 1.0)).xyz);
     float fade = 1.0 - smoothstep(sfx_grassFade.x, sfx_grassFade.y, distance);

@@ -28,8 +28,9 @@ namespace osgShaderFX {
  * Unlike the thesis (one osg::Geode per object, sorted blending with the
  * depth test off, an unseeded rand()), the field is one draw per tile (per
  * 4096 objects of a denser one) from a template the tiles share: each object
- * is 24 bytes in one texture buffer (root, the rotation's cosine, width,
- * height; the tint is a hash of its index), tiles are culled with bounds
+ * is 16 bytes, one texel of one texture buffer (its root; the rotation's
+ * cosine, width and height quantised in one word; the tint is a hash of its
+ * index), tiles are culled with bounds
  * grown by the blade height and the largest sway, and nothing per object is
  * an OSG object. Placement comes
  * from the seed through its own generator, the same on every machine.
@@ -74,8 +75,8 @@ public:
         float phase = 0.0f;
     };
 
-    /// Objects at most (24 bytes each: 384 MiB; two texels each, so the context's
-    /// GL_MAX_TEXTURE_BUFFER_SIZE must reach 2 x count: 2^27 in llvmpipe and current desktop drivers).
+    /// Objects at most (16 bytes each: 256 MiB; one texel each, so the context's
+    /// GL_MAX_TEXTURE_BUFFER_SIZE must reach the count: 2^27 in llvmpipe and current desktop drivers).
     static unsigned int getMaxCount() { return 16u * 1024u * 1024u; }
 
     GrassField();
@@ -169,8 +170,9 @@ public:
     /// Builds the field now if a setter changed something (otherwise on the first cull).
     void build();
     unsigned int getNumObjects();
-    /// Object i: root (x, y, z) and cos(rotation); width, height, tint, sin(rotation). Stored are
-    /// the root, the cosine, width and height (24 bytes); tint and sine are derived as the shader does.
+    /// Object i: root (x, y, z) and cos(rotation); width, height, tint, sin(rotation), as the shader
+    /// reads them. Stored are the root (three floats) and one word (16 bytes): the cosine in 1022 steps
+    /// of [-1, 1], width and height in 2047 steps of their ranges; tint and sine are derived.
     void getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& size);
     unsigned int getNumTiles();
     /// Drawable i, a tile or (where a tile holds more than 4096 objects) part of one: the shared template
@@ -213,8 +215,9 @@ protected:
 
     void dirty();
     void rebuild();
-    /// Calls `emit(root and rotation, size)` for every object, in the seed's order.
+    /// Calls `emit((root, rotation angle), (width, height, 0, 0))` for every object, in the seed's order.
     void place(const std::function<void(const osg::Vec4&, const osg::Vec4&)>& emit);
+    osg::Vec3 objectRoot(unsigned int i) const;
     void updateWind(double simulationTime);
     void updateTraversalNeed();
 
@@ -249,7 +252,8 @@ protected:
     unsigned int _numObjects = 0;
     osg::ref_ptr<osg::Group> _content; ///< tiles and the ground quad, traversed but not a child
     std::vector<osg::ref_ptr<osg::Geometry>> _tiles;
-    osg::ref_ptr<osg::Vec3Array> _objects; ///< 2 RGB texels per object, sorted by tile
+    osg::ref_ptr<osg::Vec4uiArray> _objects; ///< one RGBA32UI texel per object, sorted by tile
+    osg::Vec4 _shapeScale;                   ///< decodes the objects' shape word: sfx_grassShape
     osg::ref_ptr<osg::Uniform> _phases;
 };
 

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace osgShaderFX {
 
@@ -32,6 +33,7 @@ const double kPi = 3.14159265358979323846;
 const double kMaxSway = 0.985; // the shader's clamp of the sway (the bend's sine), short of horizontal
 const unsigned int kMaxWaves = 8;
 const unsigned int kObjectUnit = 1; // the objects' texture buffer; the blade texture is unit 0
+const double kObjectBytes = 16.0;   // one RGBA32UI texel per object
 // Objects per drawable at most: a denser tile is drawn in several, so the
 // shared template (8 vertices per object of the largest) stays under 400 KiB.
 const unsigned int kMaxDrawObjects = 4096;
@@ -39,7 +41,7 @@ const unsigned int kMaxDrawObjects = 4096;
 // An object's tint from its index, as the shader computes it: Fibonacci
 // hashing (the top 24 bits of index * 2^32 / golden ratio; uint arithmetic
 // wraps the same in both), uniform over [0, 1). Not stored, so an object is
-// 24 bytes. Objects within a tile are in placement order, so neighbours in
+// 16 bytes. Objects within a tile are in placement order, so neighbours in
 // index are not neighbours on the ground.
 float objectTint(unsigned int index)
 {
@@ -50,6 +52,56 @@ float objectTint(unsigned int index)
 float rotationSine(float cosine)
 {
     return std::sqrt(std::max(0.0f, 1.0f - cosine * cosine));
+}
+
+// An object's shape in one 32-bit word, beside its root's three floats (one
+// RGBA32UI texel, 16 bytes): the rotation's cosine in 1022 steps of [-1, 1]
+// (bits 0-9, so -1, 0 and 1 are exact), width and height each in 2047 steps
+// of their range (bits 10-20 and 21-31; the ends exact). `scale` is the
+// shader's sfx_grassShape: (width min, width step, height min, height step).
+const std::uint32_t kCosineSteps = 1022, kSizeSteps = 2047;
+
+osg::Vec4 shapeScale(const osg::Vec2& widthRange, const osg::Vec2& heightRange)
+{
+    return osg::Vec4(widthRange.x(), (widthRange.y() - widthRange.x()) / float(kSizeSteps), heightRange.x(),
+                     (heightRange.y() - heightRange.x()) / float(kSizeSteps));
+}
+
+// The nearest of steps + 1 values lo + k / perStep, k = 0..steps (0 for NaN).
+std::uint32_t quantize(float value, float lo, float perStep, std::uint32_t steps)
+{
+    const float k = (value - lo) * perStep + 0.5f;
+    return k > 0.0f ? std::min(std::uint32_t(k), steps) : 0u;
+}
+
+// `perStep`: steps per unit of cosine, width and height (0 for an empty range).
+std::uint32_t encodeShape(float cosine, float width, float height, const osg::Vec4& scale, const osg::Vec3& perStep)
+{
+    return quantize(cosine, -1.0f, perStep.x(), kCosineSteps) |
+           quantize(width, scale.x(), perStep.y(), kSizeSteps) << 10 |
+           quantize(height, scale.z(), perStep.z(), kSizeSteps) << 21;
+}
+
+// As GrassField.vert decodes it.
+void decodeShape(std::uint32_t word, const osg::Vec4& scale, float& cosine, float& width, float& height)
+{
+    cosine = float(word & 1023u) * (2.0f / float(kCosineSteps)) - 1.0f;
+    width = scale.x() + float((word >> 10) & 2047u) * scale.y();
+    height = scale.z() + float(word >> 21) * scale.w();
+}
+
+std::uint32_t floatBits(float f)
+{
+    std::uint32_t u;
+    std::memcpy(&u, &f, sizeof(u));
+    return u;
+}
+
+float bitsFloat(std::uint32_t u)
+{
+    float f;
+    std::memcpy(&f, &u, sizeof(f));
+    return f;
 }
 
 // splitmix64: the same sequence on every machine and compiler, unlike the
@@ -142,14 +194,14 @@ osg::ref_ptr<osg::Image> createGroundImage()
 // can (MADV_POPULATE_WRITE, 5.14+): first touching them one by one costs a
 // fault per 4 KiB page, measured here at 14 ms for 4 MiB against 1.4 ms
 // populated, more than placing 100k objects takes.
-void reservePopulated(osg::Vec3Array& array, std::size_t size)
+template <typename A> void reservePopulated(A& array, std::size_t size)
 {
     array.reserve(size);
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
     const std::uintptr_t page = std::uintptr_t(sysconf(_SC_PAGESIZE));
     const std::uintptr_t data = reinterpret_cast<std::uintptr_t>(array.asVector().data());
     const std::uintptr_t begin = (data + page - 1) & ~(page - 1);
-    const std::uintptr_t end = (data + size * sizeof(osg::Vec3)) & ~(page - 1);
+    const std::uintptr_t end = (data + size * sizeof(typename A::ElementDataType)) & ~(page - 1);
     if (end > begin)
         madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE); // a hint: failure is fine
 #endif
@@ -245,7 +297,7 @@ void GrassField::setCount(unsigned int count)
     if (count > getMaxCount())
     {
         OSG_WARN << "osgShaderFX::GrassField: Count " << count << " refused: the limit is " << getMaxCount()
-                 << " objects, and " << count << " would need " << (double(count) * 24.0 / (1024.0 * 1024.0))
+                 << " objects, and " << count << " would need " << (double(count) * kObjectBytes / (1024.0 * 1024.0))
                  << " MiB for their data alone; keeping " << _count << std::endl;
         return;
     }
@@ -532,8 +584,8 @@ void GrassField::place(const std::function<void(const osg::Vec4&, const osg::Vec
     if (wanted > getMaxCount())
     {
         OSG_WARN << "osgShaderFX::GrassField: Density " << _density << " over the area asks for " << wanted
-                 << " objects, beyond the limit of " << getMaxCount() << " (" << wanted * 24.0 / (1024.0 * 1024.0)
-                 << " MiB); using " << getMaxCount() << std::endl;
+                 << " objects, beyond the limit of " << getMaxCount() << " ("
+                 << wanted * kObjectBytes / (1024.0 * 1024.0) << " MiB); using " << getMaxCount() << std::endl;
         wanted = getMaxCount();
     }
     const unsigned int count = static_cast<unsigned int>(wanted);
@@ -543,9 +595,9 @@ void GrassField::place(const std::function<void(const osg::Vec4&, const osg::Vec
         const float rotation = _randomRotation ? random.between(0.0f, float(kPi)) : 0.0f;
         const float width = random.between(_widthRange.x(), _widthRange.y());
         const float height = random.between(_heightRange.x(), _heightRange.y());
-        const float tint = random.unit();
-        // The shader wants the rotation's cosine and sine, not the angle.
-        emit(osg::Vec4(root, std::cos(rotation)), osg::Vec4(width, height, tint, std::sin(rotation)));
+        random.next(); // once the tint; still drawn, so that placement stays as it was
+        // The angle, not its cosine: the pass that only bins the roots needs no trigonometry.
+        emit(osg::Vec4(root, rotation), osg::Vec4(width, height, 0.0f, 0.0f));
         ++placed;
     };
 
@@ -611,7 +663,7 @@ void GrassField::rebuild()
     _dirty = false;
     // Placement is deterministic, so it runs twice instead of buffering: once
     // to count objects per tile, once to write each straight into its slot
-    // (one 32-byte record per object is all that is ever allocated for it).
+    // (one 16-byte record per object is all that is ever allocated for it).
     // Rays cast onto a ground model are not repeated: those objects are kept.
     std::vector<osg::Vec4> grounded;
     auto forEachObject = [&](const std::function<void(const osg::Vec4&, const osg::Vec4&)>& f) {
@@ -643,9 +695,10 @@ void GrassField::rebuild()
     }
     const int tilesX = std::max(1, int(std::ceil((maxX - minX) / _tileSize + 1e-6f)));
     const int tilesY = std::max(1, int(std::ceil((maxY - minY) / _tileSize + 1e-6f)));
+    const float perTile = 1.0f / _tileSize;
     auto tileOf = [&](const osg::Vec4& r) {
-        const int tx = std::clamp(int((r.x() - minX) / _tileSize), 0, tilesX - 1);
-        const int ty = std::clamp(int((r.y() - minY) / _tileSize), 0, tilesY - 1);
+        const int tx = std::clamp(int((r.x() - minX) * perTile), 0, tilesX - 1);
+        const int ty = std::clamp(int((r.y() - minY) * perTile), 0, tilesY - 1);
         return ty * tilesX + tx;
     };
     std::vector<unsigned int> tileStart(std::size_t(tilesX) * tilesY + 1, 0);
@@ -656,23 +709,28 @@ void GrassField::rebuild()
     });
     _numObjects = n;
     for (std::size_t t = 1; t < tileStart.size(); ++t) tileStart[t] += tileStart[t - 1];
-    // All objects in one array sorted by tile, two RGB texels each (root;
-    // cosine of the rotation, width, height): 24 bytes per object, read by the
-    // vertex stage from a texture buffer. The rotation is in [0, pi), so its
-    // sine is the cosine's complement; the tint is a hash of the index.
-    _objects = new osg::Vec3Array;
-    reservePopulated(*_objects, 2 * std::size_t(n));
-    _objects->resize(2 * std::size_t(n));
+    // All objects in one array sorted by tile, one RGBA32UI texel each (the
+    // root's three floats; the rotation's cosine, width and height quantised
+    // in one word): 16 bytes per object, read by the vertex stage from a
+    // texture buffer in one fetch. The rotation is in [0, pi), so its sine is
+    // the cosine's complement; the tint is a hash of the index.
+    const osg::Vec4 scale = shapeScale(_widthRange, _heightRange);
+    _shapeScale = scale;
+    _objects = new osg::Vec4uiArray;
+    reservePopulated(*_objects, n);
+    _objects->resize(n);
     unsigned int largestDraw = 0;
     for (std::size_t t = 0; t + 1 < tileStart.size(); ++t)
         largestDraw = std::max(largestDraw, std::min(kMaxDrawObjects, tileStart[t + 1] - tileStart[t]));
     {
         std::vector<unsigned int> cursor(tileStart.begin(), tileStart.end() - 1);
-        osg::Vec3Array& objects = *_objects;
+        osg::Vec4uiArray& objects = *_objects;
+        const osg::Vec3 perStep(0.5f * float(kCosineSteps), scale.y() > 0.0f ? 1.0f / scale.y() : 0.0f,
+                                scale.w() > 0.0f ? 1.0f / scale.w() : 0.0f);
         forEachObject([&](const osg::Vec4& r, const osg::Vec4& size) {
-            const std::size_t slot = cursor[tileOf(r)]++;
-            objects[2 * slot] = osg::Vec3(r.x(), r.y(), r.z());
-            objects[2 * slot + 1] = osg::Vec3(r.w(), size.x(), size.y());
+            objects[cursor[tileOf(r)]++] =
+                osg::Vec4ui(floatBits(r.x()), floatBits(r.y()), floatBits(r.z()),
+                            encodeShape(std::cos(r.w()), size.x(), size.y(), scale, perStep));
         });
     }
 
@@ -726,7 +784,7 @@ void GrassField::rebuild()
             {
                 const unsigned int count = std::min(kMaxDrawObjects, tileStart[t + 1] - first);
                 osg::BoundingBox box;
-                for (unsigned int i = first; i < first + count; ++i) box.expandBy((*_objects)[2 * std::size_t(i)]);
+                for (unsigned int i = first; i < first + count; ++i) box.expandBy(objectRoot(i));
                 // Grown by what a blade can reach: its height up, its sway and half width sideways.
                 box.expandBy(osg::Vec3(box.xMin() - reach, box.yMin() - reach, box.zMin()));
                 box.expandBy(osg::Vec3(box.xMax() + reach, box.yMax() + reach, box.zMax() + _heightRange.y()));
@@ -751,9 +809,10 @@ void GrassField::rebuild()
     program->addShader(loadShader(osg::Shader::FRAGMENT, "GrassField.frag").get());
     ss->setAttributeAndModes(program.get());
     osg::ref_ptr<osg::TextureBuffer> objectBuffer = new osg::TextureBuffer(_objects.get());
-    objectBuffer->setInternalFormat(GL_RGB32F_ARB);
+    objectBuffer->setInternalFormat(GL_RGBA32UI_EXT);
     ss->setTextureAttribute(kObjectUnit, objectBuffer.get());
     ss->addUniform(new osg::Uniform("sfx_grassObjects", int(kObjectUnit)));
+    ss->addUniform(new osg::Uniform("sfx_grassShape", scale));
     // Alpha tested, the blades keep their coverage in the far mipmap levels (plain box-filtered
     // levels average the alpha below the cut-off and distant grass vanishes).
     osg::ref_ptr<osg::Image> blades = _grassImage.valid() ? _grassImage.get() : createGrassImage().get();
@@ -871,10 +930,17 @@ void GrassField::getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& s
 {
     build();
     if (i >= _numObjects || !_objects) return;
-    const osg::Vec3& root = (*_objects)[2 * std::size_t(i)];
-    const osg::Vec3& shape = (*_objects)[2 * std::size_t(i) + 1];
-    rootRotation.set(root.x(), root.y(), root.z(), shape.x());
-    size.set(shape.y(), shape.z(), objectTint(i), rotationSine(shape.x()));
+    float cosine, width, height;
+    decodeShape((*_objects)[i].w(), _shapeScale, cosine, width, height);
+    const osg::Vec3 root = objectRoot(i);
+    rootRotation.set(root.x(), root.y(), root.z(), cosine);
+    size.set(width, height, objectTint(i), rotationSine(cosine));
+}
+
+osg::Vec3 GrassField::objectRoot(unsigned int i) const
+{
+    const osg::Vec4ui& o = (*_objects)[i];
+    return osg::Vec3(bitsFloat(o.x()), bitsFloat(o.y()), bitsFloat(o.z()));
 }
 
 osg::ref_ptr<osg::Image> GrassField::createCoverageMipmaps(const osg::Image& source, float cutoff)

@@ -93,7 +93,55 @@ TEST_CASE("placement is deterministic for a seed and stays inside the area", "[G
         found = first.x() == 2.0f + 10.0f * ux && first.y() == -3.0f + 7.0f * uy;
     }
     INFO("expected the first object at " << 2.0f + 10.0f * ux << ", " << -3.0f + 7.0f * uy);
-    CHECK(found);
+    REQUIRE(found);
+    // Its next draws are its rotation, width and height. The shader reads them quantised: the
+    // cosine in 1022 steps of [-1, 1], width and height in 2047 steps of their ranges.
+    const float rotation = 3.14159265f * (float(next() >> 40) / 16777216.0f);
+    const float width = 0.3f + 0.2f * (float(next() >> 40) / 16777216.0f);
+    const float height = 0.4f + 0.3f * (float(next() >> 40) / 16777216.0f);
+    CHECK(first.w() == Approx(std::cos(rotation)).margin(1.0 / 1022.0 + 1e-6));
+    CHECK(firstSize.x() == Approx(width).margin(0.5 * 0.2 / 2047.0 + 1e-6));
+    CHECK(firstSize.y() == Approx(height).margin(0.5 * 0.3 / 2047.0 + 1e-6));
+}
+
+TEST_CASE("an object's shape is quantised within its ranges, their ends and a still rotation exact", "[GrassField]")
+{
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setCount(2000);
+    f->setWidthRange(osg::Vec2(0.25f, 0.25f)); // one width: every object's exactly
+    f->setHeightRange(osg::Vec2(0.0f, 1.5f));
+    f->setRandomRotation(false);
+    float lowest = 10.0f, highest = -10.0f;
+    for (unsigned int i = 0; i < f->getNumObjects(); ++i)
+    {
+        osg::Vec4 r, s;
+        f->getObject(i, r, s);
+        CHECK(r.w() == 1.0f); // no rotation: cos 1, sin 0, exactly
+        CHECK(s.w() == 0.0f);
+        CHECK(s.x() == 0.25f);
+        CHECK(s.y() >= 0.0f);
+        CHECK(s.y() <= 1.5f);
+        // On the grid of 2047 steps of the range.
+        const float steps = s.y() / (1.5f / 2047.0f);
+        CHECK(steps == Approx(std::round(steps)).margin(1e-3));
+        lowest = std::min(lowest, s.y()), highest = std::max(highest, s.y());
+    }
+    CHECK(lowest < 0.01f); // 2000 draws span the range
+    CHECK(highest > 1.49f);
+    // A rotation of a quarter turn is exact too: cos 0 is step 511 of 1022 (about 12 of 20000
+    // random rotations round to it).
+    f->setRandomRotation(true);
+    f->setCount(20000);
+    unsigned int quarter = 0;
+    for (unsigned int i = 0; i < f->getNumObjects(); ++i)
+    {
+        osg::Vec4 r, s;
+        f->getObject(i, r, s);
+        if (r.w() != 0.0f) continue;
+        ++quarter;
+        CHECK(s.w() == 1.0f);
+    }
+    CHECK(quarter > 0);
 }
 
 TEST_CASE("objects are binned into tiles, the tiles' bounds hold their objects' reach", "[GrassField]")
@@ -125,12 +173,12 @@ TEST_CASE("objects are binned into tiles, the tiles' bounds hold their objects' 
         CHECK(box.zMax() >= 0.7f); // the tallest blade
     }
     CHECK(total == 3000);
-    // The objects' buffer, shared by the tiles: two RGB32F texels (24 bytes) per object, nothing else.
+    // The objects' buffer, shared by the tiles: one RGBA32UI texel (16 bytes) per object, nothing else.
     const osg::TextureBuffer* buffer = dynamic_cast<const osg::TextureBuffer*>(
         f->getTileGeometry(0)->getParent(0)->getStateSet()->getTextureAttribute(1, osg::StateAttribute::TEXTURE));
     REQUIRE(buffer != nullptr);
-    CHECK(buffer->getInternalFormat() == GLint(GL_RGB32F_ARB));
-    CHECK(buffer->getBufferData()->getTotalDataSize() == 24u * 3000u);
+    CHECK(buffer->getInternalFormat() == GLint(GL_RGBA32UI_EXT));
+    CHECK(buffer->getBufferData()->getTotalDataSize() == 16u * 3000u);
     // The template holds the largest tile: 8 vertices of 12 bytes per object of it, shared.
     unsigned int largest = 0;
     for (unsigned int t = 0; t < f->getNumTiles(); ++t)
