@@ -301,7 +301,7 @@ int main(int argc, char** argv)
         }
     }
     offscreen::keepMesaBuffersInHeap();
-    const unsigned int cycles = quick ? 5 : 15;
+    const unsigned int cycles = quick ? 5 : 25;
 
     std::printf("GrassField at 512x512, ~15 objects per square metre, the whole field in view. The scenes of a row are "
                 "drawn in turn,\none frame each, %u times; ms/frame: the median, ratio: the median of the turns' "
