@@ -10,6 +10,9 @@
  * time, interleaved the same way.
  *
  *   osgshaderfx_benchmark_grass [--quick] [--images DIR]   (DIR: each scene's last frame, from above)
+ *
+ * "covered": the fraction of the image floor and field draw from above; they
+ * must agree, or the frame times compare different work.
  */
 #include <offscreen/OffscreenRenderer.h>
 #include <osgShaderFX/GrassField.h>
@@ -118,9 +121,10 @@ double medianRatio(const std::vector<double>& a, const std::vector<double>& b)
 // Where --images writes each scene's last frame, for checking that floor and field draw alike.
 std::string imageDirectory;
 
-void writeImage(osg::Node* scene, const offscreen::CameraView& view, const std::string& name)
+// The fraction of pixels a scene draws over the black background (written to --images DIR as
+// `name`.png): floor and field must cover the same, or their frame times compare different work.
+double coverage(osg::Node* scene, const offscreen::CameraView& view, const std::string& name)
 {
-    if (imageDirectory.empty()) return;
     offscreen::RenderSettings s;
     s.width = s.height = 512;
     s.warmupFrames = 2;
@@ -129,7 +133,16 @@ void writeImage(osg::Node* scene, const offscreen::CameraView& view, const std::
     s.view = view;
     offscreen::OffscreenRenderer renderer;
     osg::ref_ptr<osg::Image> image = renderer.render(scene, s);
-    if (image) offscreen::writeOpaqueImage(*image, imageDirectory + "/" + name + ".png");
+    if (!image) std::exit(1);
+    if (!imageDirectory.empty()) offscreen::writeOpaqueImage(*image, imageDirectory + "/" + name + ".png");
+    std::size_t drawn = 0;
+    for (unsigned int y = 0; y < s.height; ++y)
+        for (unsigned int x = 0; x < s.width; ++x)
+        {
+            const unsigned char* p = image->data(x, y);
+            drawn += (p[0] | p[1] | p[2]) != 0;
+        }
+    return double(drawn) / (s.width * s.height);
 }
 
 // The blade texture both the field and the floor use, so they shade the same
@@ -230,7 +243,10 @@ osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject)
         ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
     }
     else
-        ss->setAttributeAndModes(new osg::AlphaFunc(osg::AlphaFunc::GREATER, 0.5f));
+        // Kept where alpha >= the cut-off, as the field keeps it. GREATER would not do: llvmpipe
+        // compares with the reference at 8 bits (128/255), and the coverage mipmaps hold many blade
+        // texels at 128/255: from 50k objects on, the floor drew nothing (fragments shaded, none kept).
+        ss->setAttributeAndModes(new osg::AlphaFunc(osg::AlphaFunc::GEQUAL, 0.5f));
     return root;
 }
 
@@ -308,10 +324,10 @@ int main(int argc, char** argv)
                 "ratios. Build: in this process\n(warm) and in a fresh one.\n",
                 cycles);
     std::printf("\nSeen from 30 degrees above (the example's view; fragment work as in use):\n");
-    std::printf("%9s | %22s | %8s %6s %15s %8s %6s | %22s\n", "objects", "floor: static geometry", "GrassField",
-                "ratio", "build ms", "B/object", "RSS", "thesis: Geode/object");
-    std::printf("%9s | %10s %11s | %10s %6s %7s %7s %8s %6s | %10s %11s\n", "", "ms/frame", "build ms", "ms/frame", "",
-                "warm", "fresh", "", "MiB", "ms/frame", "build ms");
+    std::printf("%9s | %22s | %8s %6s %15s %8s %6s | %22s | %13s\n", "objects", "floor: static geometry", "GrassField",
+                "ratio", "build ms", "B/object", "RSS", "thesis: Geode/object", "covered");
+    std::printf("%9s | %10s %11s | %10s %6s %7s %7s %8s %6s | %10s %11s | %6s %6s\n", "", "ms/frame", "build ms",
+                "ms/frame", "", "warm", "fresh", "", "MiB", "ms/frame", "build ms", "floor", "field");
     std::vector<std::string> edgeOnRows;
     for (unsigned int count : {1000u, 10000u, 100000u, 1000000u})
     {
@@ -339,15 +355,15 @@ int main(int argc, char** argv)
         const std::vector<std::vector<double>> seen = framesInTurn(scenes, cycles, above);
         const std::vector<std::vector<double>> seenEdgeOn = framesInTurn({floor.get(), field.get()}, cycles, edgeOn);
         const std::string n = std::to_string(count);
-        writeImage(floor.get(), above, "floor_" + n);
-        writeImage(field.get(), above, "field_" + n);
+        const double floorCovers = coverage(floor.get(), above, "floor_" + n),
+                     fieldCovers = coverage(field.get(), above, "field_" + n);
         const std::vector<double>&floors = seen[0], &ours = seen[1];
         char thesisColumns[64] = "         -           -";
         if (perObject.valid())
             std::snprintf(thesisColumns, sizeof(thesisColumns), "%10.2f %11.1f", median(seen[2]), thesisBuild);
-        std::printf("%9u | %10.2f %11.1f | %10.2f %5.2fx %7.1f %7.1f %8.2f %+6.1f | %s\n", count, median(floors),
-                    floorBuild, median(ours), medianRatio(ours, floors), buildMs, fresh.buildMs, bytesPerObject(*field),
-                    fresh.residentMiB, thesisColumns);
+        std::printf("%9u | %10.2f %11.1f | %10.2f %5.2fx %7.1f %7.1f %8.2f %+6.1f | %s | %6.3f %6.3f\n", count,
+                    median(floors), floorBuild, median(ours), medianRatio(ours, floors), buildMs, fresh.buildMs,
+                    bytesPerObject(*field), fresh.residentMiB, thesisColumns, floorCovers, fieldCovers);
         char row[160];
         std::snprintf(row, sizeof(row), "%9u | %10.2f | %10.2f %5.2fx", count, median(seenEdgeOn[0]),
                       median(seenEdgeOn[1]), medianRatio(seenEdgeOn[1], seenEdgeOn[0]));
