@@ -324,9 +324,9 @@ int main(int argc, char** argv)
                 "ratios. Build: in this process\n(warm) and in a fresh one.\n",
                 cycles);
     std::printf("\nSeen from 30 degrees above (the example's view; fragment work as in use):\n");
-    std::printf("%9s | %22s | %8s %6s %15s %8s %6s | %22s | %13s\n", "objects", "floor: static geometry", "GrassField",
+    std::printf("%9s | %22s | %8s %7s %15s %8s %6s | %22s | %13s\n", "objects", "floor: static geometry", "GrassField",
                 "ratio", "build ms", "B/object", "RSS", "thesis: Geode/object", "covered");
-    std::printf("%9s | %10s %11s | %10s %6s %7s %7s %8s %6s | %10s %11s | %6s %6s\n", "", "ms/frame", "build ms",
+    std::printf("%9s | %10s %11s | %10s %7s %7s %7s %8s %6s | %10s %11s | %6s %6s\n", "", "ms/frame", "build ms",
                 "ms/frame", "", "warm", "fresh", "", "MiB", "ms/frame", "build ms", "floor", "field");
     std::vector<std::string> edgeOnRows;
     for (unsigned int count : {1000u, 10000u, 100000u, 1000000u})
@@ -361,16 +361,16 @@ int main(int argc, char** argv)
         char thesisColumns[64] = "         -           -";
         if (perObject.valid())
             std::snprintf(thesisColumns, sizeof(thesisColumns), "%10.2f %11.1f", median(seen[2]), thesisBuild);
-        std::printf("%9u | %10.2f %11.1f | %10.2f %5.2fx %7.1f %7.1f %8.2f %+6.1f | %s | %6.3f %6.3f\n", count,
+        std::printf("%9u | %10.2f %11.1f | %10.2f %6.3fx %7.1f %7.1f %8.2f %+6.1f | %s | %6.3f %6.3f\n", count,
                     median(floors), floorBuild, median(ours), medianRatio(ours, floors), buildMs, fresh.buildMs,
                     bytesPerObject(*field), fresh.residentMiB, thesisColumns, floorCovers, fieldCovers);
         char row[160];
-        std::snprintf(row, sizeof(row), "%9u | %10.2f | %10.2f %5.2fx", count, median(seenEdgeOn[0]),
+        std::snprintf(row, sizeof(row), "%9u | %10.2f | %10.2f %6.3fx", count, median(seenEdgeOn[0]),
                       median(seenEdgeOn[1]), medianRatio(seenEdgeOn[1], seenEdgeOn[0]));
         edgeOnRows.push_back(row);
     }
     std::printf("\nSeen edge-on (the field a strip a few pixels high: almost all vertex work):\n");
-    std::printf("%9s | %10s | %10s %6s\n", "objects", "floor", "GrassField", "ratio");
+    std::printf("%9s | %10s | %10s %7s\n", "objects", "floor", "GrassField", "ratio");
     for (const std::string& row : edgeOnRows) std::printf("%s\n", row.c_str());
 
     std::printf("\nSine methods at 100k objects: error on [-pi, pi] against frame time\n");
