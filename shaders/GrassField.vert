@@ -34,8 +34,8 @@ out vec4 sfx_probe;
 #endif
 
 // One vector for all the blade's varyings: in llvmpipe each output vector costs the vertex and setup
-// stages more than its components do (measured at 1M objects, frames in turn with the static floor's:
-// three outputs 1.20x its frame, one 1.09x).
+// stages more than its components do (at 1M objects three outputs cost about a tenth of a static
+// mesh's frame more than one).
 out vec4 sfx_blade;
 #if defined(SFX_GRASS_FADE) && !defined(SFX_GRASS_THINNING)
 flat out float sfx_fade;
