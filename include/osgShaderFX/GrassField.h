@@ -253,7 +253,6 @@ protected:
     osg::ref_ptr<osg::Group> _content; ///< tiles and the ground quad, traversed but not a child
     std::vector<osg::ref_ptr<osg::Geometry>> _tiles;
     osg::ref_ptr<osg::Vec4uiArray> _objects; ///< one RGBA32UI texel per object, sorted by tile
-    osg::Vec4 _shapeScale;                   ///< decodes the objects' shape word: sfx_grassShape
     osg::ref_ptr<osg::Uniform> _phases;
 };
 

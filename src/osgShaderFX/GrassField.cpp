@@ -715,7 +715,6 @@ void GrassField::rebuild()
     // texture buffer in one fetch. The rotation is in [0, pi), so its sine is
     // the cosine's complement; the tint is a hash of the index.
     const osg::Vec4 scale = shapeScale(_widthRange, _heightRange);
-    _shapeScale = scale;
     _objects = new osg::Vec4uiArray;
     reservePopulated(*_objects, n);
     _objects->resize(n);
@@ -931,7 +930,8 @@ void GrassField::getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& s
     build();
     if (i >= _numObjects || !_objects) return;
     float cosine, width, height;
-    decodeShape((*_objects)[i].w(), _shapeScale, cosine, width, height);
+    // Built from the current ranges: build() has just run.
+    decodeShape((*_objects)[i].w(), shapeScale(_widthRange, _heightRange), cosine, width, height);
     const osg::Vec3 root = objectRoot(i);
     rootRotation.set(root.x(), root.y(), root.z(), cosine);
     size.set(width, height, objectTint(i), rotationSine(cosine));
