@@ -7,6 +7,7 @@
  */
 #include "GrassScene.h"
 #include "ImageCompare.h"
+#include "RenderHelpers.h"
 
 #include <offscreen/OffscreenRenderer.h>
 #include <osgShaderFX/GrassField.h>
@@ -47,10 +48,7 @@ Probe probeField(GrassField& field, double time, GLMode mode = GLMode::Compatibi
     settings.time = time;
     settings.glMode = mode;
     settings.clearColor = osg::Vec4(std::nanf(""), 0, 0, 0); // an object not drawn shows
-    offscreen::OffscreenRenderer renderer;
-    osg::ref_ptr<osg::Image> image = renderer.render(&field, settings);
-    INFO(renderer.error());
-    REQUIRE(image.valid());
+    osg::ref_ptr<osg::Image> image = test::renderOrFail(&field, settings);
     Probe p;
     for (unsigned int i = 0; i < n; ++i)
     {
@@ -167,14 +165,13 @@ TEST_CASE("a camera that sees one corner draws only the tiles it sees", "[render
     // Straight down onto the corner tile (x, y in [5, 10]) from 3 m up with a 30 degree view:
     // the view's footprint is 1.6 m across, well inside that tile and its grown bound.
     settings.view = {osg::Vec3d(7.5, 7.5, 3.0), osg::Vec3d(7.5, 7.5, 0.0), osg::Vec3d(0, 1, 0)};
-    offscreen::OffscreenRenderer renderer;
-    REQUIRE(renderer.render(field.get(), settings).valid());
+    test::renderOrFail(field.get(), settings);
     INFO("tiles drawn in one frame: " << draws.load());
     CHECK(draws.load() == 1);
 
     draws = 0;
     settings.frameFromBound = true; // the whole field
-    REQUIRE(renderer.render(field.get(), settings).valid());
+    test::renderOrFail(field.get(), settings);
     CHECK(draws.load() == 16);
 }
 
@@ -210,9 +207,7 @@ TEST_CASE("a blended object is drawn once", "[render][GrassField]")
     settings.headlight = false;
     settings.view = {osg::Vec3d(root.x(), root.y() - 4.0, 0.5), osg::Vec3d(root.x(), root.y(), 0.5),
                      osg::Vec3d(0, 0, 1)};
-    offscreen::OffscreenRenderer renderer;
-    osg::ref_ptr<osg::Image> image = renderer.render(field.get(), settings);
-    REQUIRE(image.valid());
+    osg::ref_ptr<osg::Image> image = test::renderOrFail(field.get(), settings);
     const float expected = (128.0f / 255.0f) * (0.85f + 0.3f * size.z());
     int covered = 0, wrong = 0;
     float brightest = 0.0f;
@@ -246,9 +241,7 @@ TEST_CASE("a far field keeps its grass: coverage-preserving mipmaps", "[render][
     settings.frameFromBound = false;
     const double e = osg::DegreesToRadians(30.0);
     settings.view = {osg::Vec3d(0, -250 * std::cos(e), 250 * std::sin(e)), osg::Vec3d(0, 0, 0), osg::Vec3d(0, 0, 1)};
-    offscreen::OffscreenRenderer renderer;
-    osg::ref_ptr<osg::Image> image = renderer.render(field.get(), settings);
-    REQUIRE(image.valid());
+    osg::ref_ptr<osg::Image> image = test::renderOrFail(field.get(), settings);
     // The area's footprint on screen, from the camera alone (shoelace over its projected corners).
     const osg::Matrixd toWindow = osg::Matrixd::lookAt(settings.view.eye, settings.view.center, settings.view.up) *
                                   osg::Matrixd::perspective(settings.fovy, 1.0, 1.0, 1000.0) *
@@ -289,9 +282,7 @@ TEST_CASE("grass and ground depth-test correctly against an opaque object", "[re
     settings.frameFromBound = false;
     settings.fovy = 20.0;
     settings.view = {osg::Vec3d(0, -6, 1.4), osg::Vec3d(0, 0, 1.0), osg::Vec3d(0, 0, 1)};
-    offscreen::OffscreenRenderer renderer;
-    osg::ref_ptr<osg::Image> image = renderer.render(root.get(), settings);
-    REQUIRE(image.valid());
+    osg::ref_ptr<osg::Image> image = test::renderOrFail(root.get(), settings);
     auto isRed = [](const osg::Vec4& c) { return c.r() > 0.3f && c.g() < 0.15f && c.b() < 0.15f; };
     auto isGreen = [](const osg::Vec4& c) { return c.g() > c.r() && c.g() > 0.2f; };
 
@@ -317,22 +308,18 @@ TEST_CASE("the grass example matches its golden, its .osgt renders the same", "[
     settings.time = 2.0;
     settings.frameFromBound = false;
     settings.view = {osg::Vec3d(0, -14, 5), osg::Vec3d(0, 0, 0.4), osg::Vec3d(0, 0, 1)};
-    offscreen::OffscreenRenderer renderer;
-    osg::ref_ptr<osg::Image> built = renderer.render(examples::createGrassScene().get(), settings);
-    REQUIRE(built.valid());
+    osg::ref_ptr<osg::Image> built = test::renderOrFail(examples::createGrassScene().get(), settings);
     std::string report;
     const bool matched = test::matchesGolden(*built, "GrassField/field", test::Tolerance(), report);
     INFO(report);
     CHECK(matched);
     osg::ref_ptr<osg::Node> loaded = osgDB::readRefNodeFile(std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/grass.osgt");
     REQUIRE(loaded.valid());
-    osg::ref_ptr<osg::Image> fromFile = renderer.render(loaded.get(), settings);
-    REQUIRE(fromFile.valid());
+    osg::ref_ptr<osg::Image> fromFile = test::renderOrFail(loaded.get(), settings);
     const test::Tolerance none = test::Tolerance::identical();
     CHECK(test::compareImages(*fromFile, *built, none).passed);
     settings.glMode = GLMode::Aliasing;
-    osg::ref_ptr<osg::Image> aliasing = renderer.render(examples::createGrassScene().get(), settings);
-    REQUIRE(aliasing.valid());
+    osg::ref_ptr<osg::Image> aliasing = test::renderOrFail(examples::createGrassScene().get(), settings);
     test::Tolerance tight;
     tight.maxDelta = 2.0;
     tight.meanDelta = 0.05;
@@ -341,7 +328,7 @@ TEST_CASE("the grass example matches its golden, its .osgt renders the same", "[
 
 TEST_CASE("far grass fades or thins out", "[render][GrassField]")
 {
-    auto covered = [](GrassField& field) {
+    auto render = [](GrassField& field) {
         offscreen::RenderSettings settings;
         settings.width = 128;
         settings.height = 64;
@@ -349,15 +336,15 @@ TEST_CASE("far grass fades or thins out", "[render][GrassField]")
         settings.fovy = 40.0;
         settings.headlight = false;
         settings.view = {osg::Vec3d(0, -12, 5), osg::Vec3d(0, 3, 0), osg::Vec3d(0, 0, 1)};
-        offscreen::OffscreenRenderer renderer;
-        osg::ref_ptr<osg::Image> image = renderer.render(&field, settings);
-        REQUIRE(image.valid());
-        // The camera looks down the field: grass beyond 14 m is gone when faded.
+        return test::renderOrFail(&field, settings);
+    };
+    // The camera looks down the field: grass beyond 14 m is gone when faded.
+    auto covered = [](const osg::Image& image) {
         int count = 0;
-        for (int y = 0; y < image->t(); ++y)
-            for (int x = 0; x < image->s(); ++x)
+        for (int y = 0; y < image.t(); ++y)
+            for (int x = 0; x < image.s(); ++x)
             {
-                const osg::Vec4 c = test::pixelAt(*image, x, y);
+                const osg::Vec4 c = test::pixelAt(image, x, y);
                 count += c.g() > c.r() && c.g() > 0.1f;
             }
         return count;
@@ -365,13 +352,17 @@ TEST_CASE("far grass fades or thins out", "[render][GrassField]")
     osg::ref_ptr<GrassField> field = examples::createGrassScene(8000);
     field->setGroundMode(GrassField::GROUND_OFF);
     field->setWindStrength(0.0f);
-    const int all = covered(*field);
+    const int all = covered(*render(*field));
     field->setFadeRange(osg::Vec2(6.0f, 14.0f));
-    const int faded = covered(*field);
+    osg::ref_ptr<osg::Image> fadedImage = render(*field);
+    const int faded = covered(*fadedImage);
     field->setThinning(true);
-    const int thinned = covered(*field);
+    osg::ref_ptr<osg::Image> thinnedImage = render(*field);
+    const int thinned = covered(*thinnedImage);
     INFO("grass pixels: all " << all << ", faded " << faded << ", thinned " << thinned);
     CHECK(faded < all * 3 / 4);
     CHECK(thinned < all * 3 / 4);
     CHECK(thinned > all / 5); // the near grass stays
+    // Thinning drops whole objects instead of fading them: not the faded frame again.
+    CHECK_FALSE(test::compareImages(*thinnedImage, *fadedImage, test::Tolerance::identical()).passed);
 }
