@@ -30,36 +30,13 @@ using offscreen::PixelFormat;
 
 namespace {
 
-const int kProbeWidth = 64;
-
-struct Probe
+test::GrassProbe probeField(GrassField& field, double time, GLMode mode = GLMode::Compatibility)
 {
-    std::vector<osg::Vec3> root, top; // offsets from the stored root, per object
-};
-
-Probe probeField(GrassField& field, double time, GLMode mode = GLMode::Compatibility)
-{
-    field.setProbeWidth(kProbeWidth);
-    const unsigned int n = field.getNumObjects();
-    offscreen::RenderSettings settings;
-    settings.width = kProbeWidth;
-    settings.height = (2 * n + kProbeWidth - 1) / kProbeWidth;
-    settings.pixelFormat = PixelFormat::RGBA32F;
-    settings.time = time;
-    settings.glMode = mode;
-    settings.clearColor = osg::Vec4(std::nanf(""), 0, 0, 0); // an object not drawn shows
-    osg::ref_ptr<osg::Image> image = test::renderOrFail(&field, settings);
-    Probe p;
-    for (unsigned int i = 0; i < n; ++i)
-    {
-        for (int k = 0; k < 2; ++k)
-        {
-            const unsigned int index = 2 * i + k;
-            const osg::Vec4 c = test::pixelAt(*image, int(index % kProbeWidth), int(index / kProbeWidth));
-            (k == 0 ? p.root : p.top).push_back(osg::Vec3(c.r(), c.g(), c.b()));
-        }
-    }
-    field.setProbeWidth(0);
+    test::GrassProbe p;
+    std::string error;
+    const bool rendered = test::probeGrass(field, time, mode, p, error);
+    INFO("probe render: " << error);
+    REQUIRE(rendered);
     return p;
 }
 
@@ -92,18 +69,15 @@ TEST_CASE("roots never move, tops follow the CPU wind within each sine method's 
     const double bendError = swayError / std::sqrt(1.0 - maxSway * maxSway) + 2e-5;
     for (double t : {0.0, 0.8, 3.3})
     {
-        const Probe p = probeField(*field, t, mode);
-        double worstRoot = 0.0, worstTop = 0.0, worstLength = 0.0;
+        const test::GrassProbe p = probeField(*field, t, mode);
+        const double worstTop = test::worstTopError(*field, p, t);
+        double worstRoot = 0.0, worstLength = 0.0;
         for (unsigned int i = 0; i < p.root.size(); ++i)
         {
             osg::Vec4 root, size;
             field->getObject(i, root, size);
             const double rootMoved = p.root[i].length();
             worstRoot = std::max(worstRoot, std::isfinite(rootMoved) ? rootMoved : 1e30);
-            const osg::Vec3d expected = field->topOffset(size.y(), field->bendAngle(root.x(), root.y(), t));
-            const double d = (osg::Vec3d(p.top[i]) - expected).length();
-
-            worstTop = std::max(worstTop, std::isfinite(d) ? d / size.y() : 1e30);
             const double length = std::fabs(p.top[i].length() - size.y());
             worstLength = std::max(worstLength, std::isfinite(length) ? length : 1e30);
         }
@@ -120,7 +94,7 @@ TEST_CASE("the field at t and at t + 1e7 s is the same within 1e-5", "[render][G
     osg::ref_ptr<GrassField> field = smallField();
     for (double t : {0.5, 2.25})
     {
-        const Probe now = probeField(*field, t), later = probeField(*field, t + 1e7);
+        const test::GrassProbe now = probeField(*field, t), later = probeField(*field, t + 1e7);
         double worst = 0.0;
         for (std::size_t i = 0; i < now.top.size(); ++i)
             worst = std::max(worst, double((now.top[i] - later.top[i]).length()));
