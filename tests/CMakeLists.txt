@@ -44,6 +44,8 @@ set(OSGSHADERFX_TEST_ENVIRONMENT
 add_library(osgShaderFXRenderSupport STATIC
     support/AnisotropicTestScene.cpp
     support/AnisotropicTestScene.h
+    support/GrassFieldProbe.cpp
+    support/GrassFieldProbe.h
     support/RenderHelpers.cpp
     support/RenderHelpers.h)
 target_link_libraries(osgShaderFXRenderSupport PUBLIC osgShaderFXExamples osgShaderFXTestSupport)

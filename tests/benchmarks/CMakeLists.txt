@@ -14,4 +14,5 @@ target_link_libraries(osgshaderfx_benchmark_morph PRIVATE osgShaderFXExamples os
     "${OSGANIMATION_LIBRARY}")
 
 add_executable(osgshaderfx_benchmark_grass GrassFieldBenchmark.cpp)
-target_link_libraries(osgshaderfx_benchmark_grass PRIVATE osgShaderFXOffscreen osgShaderFX::osgShaderFX)
+# The render support's GrassField probe measures each sine method's error on the GPU.
+target_link_libraries(osgshaderfx_benchmark_grass PRIVATE osgShaderFXRenderSupport)

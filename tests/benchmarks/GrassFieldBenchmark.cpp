@@ -7,13 +7,16 @@
  * same quads and blade texture drawn static in one geometry (the floor) and,
  * up to 100k, the thesis's design (one Geode per object, sorted transparent
  * bin, depth test off); then the sine methods' error against their frame
- * time, interleaved the same way.
+ * time, interleaved the same way, with each method's top error measured on
+ * the GPU (the probe mode against the CPU wind in double).
  *
  *   osgshaderfx_benchmark_grass [--quick] [--images DIR]   (DIR: each scene's last frame, from above)
  *
  * "covered": the fraction of the image floor and field draw from above; they
  * must agree, or the frame times compare different work.
  */
+#include "GrassFieldProbe.h"
+
 #include <offscreen/OffscreenRenderer.h>
 #include <osgShaderFX/GrassField.h>
 
@@ -373,8 +376,11 @@ int main(int argc, char** argv)
     std::printf("%9s | %10s | %10s %7s\n", "objects", "floor", "GrassField", "ratio");
     for (const std::string& row : edgeOnRows) std::printf("%s\n", row.c_str());
 
-    std::printf("\nSine methods at 100k objects: error on [-pi, pi] against frame time\n");
-    std::printf("%-24s %12s %12s\n", "method", "max error", "ms/frame");
+    std::printf(
+        "\nSine methods at 100k objects: error against frame time. Sine: the largest error on [-pi, pi] of\n"
+        "the method's CPU mirror (GLSL sin: the stated bound). Top: measured on the GPU, the largest distance of\n"
+        "a top from the exact wind in double, of the blade's height, at t = 0.5 and 3 s.\n");
+    std::printf("%-24s %12s %12s %12s\n", "method", "sine error", "top error", "ms/frame");
     const struct
     {
         const char* name;
@@ -396,7 +402,21 @@ int main(int argc, char** argv)
     }
     const std::vector<std::vector<double>> ms = framesInTurn(scenes, cycles, fieldView(fields[0]->getBound(), 30.0));
     for (std::size_t i = 0; i < scenes.size(); ++i)
-        std::printf("%-24s %12.2e %12.2f\n", methods[i].name,
-                    GrassField::sineMethodError(methods[i].method, methods[i].order), median(ms[i]));
+    {
+        double topError = 0.0;
+        for (double t : {0.5, 3.0})
+        {
+            test::GrassProbe probe;
+            std::string error;
+            if (!test::probeGrass(*fields[i], t, offscreen::GLMode::Compatibility, probe, error))
+            {
+                std::fprintf(stderr, "probe render failed: %s\n", error.c_str());
+                return 1;
+            }
+            topError = std::max(topError, test::worstTopError(*fields[i], probe, t));
+        }
+        std::printf("%-24s %12.2e %12.2e %12.2f\n", methods[i].name,
+                    GrassField::sineMethodError(methods[i].method, methods[i].order), topError, median(ms[i]));
+    }
     return 0;
 }

@@ -5,6 +5,7 @@
  * offset from the stored root: compared with the CPU reference in double
  * for each sine method, within that method's stated error.
  */
+#include "GrassFieldProbe.h"
 #include "GrassScene.h"
 #include "ImageCompare.h"
 #include "RenderHelpers.h"
