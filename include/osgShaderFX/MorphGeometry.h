@@ -79,8 +79,8 @@ public:
 
     /// Adds a target; returns its index, or -1 (with a message naming it) when
     /// it is rejected: wrong vertex count, non-finite values or values beyond
-    /// 1e18 (whose squares overflow float), no base vertices, too many targets. `normals` may be null; weight starts at
-    /// `weight`.
+    /// 1e18 (whose squares overflow float), no base vertices, too many targets.
+    /// `normals` may be null; weight starts at `weight`.
     int addTarget(const osg::Vec3Array* positions, const osg::Vec3Array* normals = nullptr, TargetType type = ABSOLUTE,
                   float weight = 0.0f, const std::string& name = std::string());
     void removeTargets();
