@@ -10,7 +10,9 @@
  * time, interleaved the same way, with each method's top error measured on
  * the GPU (the probe mode against the CPU wind in double).
  *
- *   osgshaderfx_benchmark_grass [--quick] [--images DIR]   (DIR: each scene's last frame, from above)
+ *   osgshaderfx_benchmark_grass [--quick] [--count N] [--images DIR]
+ *     --count N: only the row of N objects (1000, 10000, 100000 or 1000000), no sine methods
+ *     --images DIR: each scene's last frame, from above
  *
  * "covered": the fraction of the image floor and field draw from above; they
  * must agree, or the frame times compare different work.
@@ -113,12 +115,31 @@ std::vector<std::vector<double>> framesInTurn(const std::vector<osg::Node*>& sce
     return ms;
 }
 
-// Median over the cycles of scene a's frame over scene b's.
-double medianRatio(const std::vector<double>& a, const std::vector<double>& b)
+// Scene a's frame over scene b's in each cycle, sorted.
+std::vector<double> sortedRatios(const std::vector<double>& a, const std::vector<double>& b)
 {
     std::vector<double> r;
     for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) r.push_back(a[i] / b[i]);
-    return median(r);
+    std::sort(r.begin(), r.end());
+    return r;
+}
+
+// Median over the cycles of scene a's frame over scene b's.
+double medianRatio(const std::vector<double>& a, const std::vector<double>& b)
+{
+    return median(sortedRatios(a, b));
+}
+
+// "lowest  q1  median  q3  highest" of the cycles' ratios a / b (quartiles by nearest rank).
+std::string ratioSpread(const std::vector<double>& a, const std::vector<double>& b)
+{
+    const std::vector<double> r = sortedRatios(a, b);
+    if (r.empty()) return "-";
+    const std::size_t n = r.size();
+    char text[80];
+    std::snprintf(text, sizeof(text), "%6.3f %6.3f %6.3f %6.3f %6.3f", r.front(), r[n / 4], r[n / 2], r[(3 * n) / 4],
+                  r.back());
+    return text;
 }
 
 // Where --images writes each scene's last frame, for checking that floor and field draw alike.
@@ -307,17 +328,26 @@ int main(int argc, char** argv)
         return 0;
     }
     bool quick = false;
+    unsigned int only = 0;
     for (int i = 1; i < argc; ++i)
     {
         if (std::strcmp(argv[i], "--quick") == 0)
             quick = true;
+        else if (std::strcmp(argv[i], "--count") == 0 && i + 1 < argc)
+            only = static_cast<unsigned int>(std::strtoul(argv[++i], nullptr, 10));
         else if (std::strcmp(argv[i], "--images") == 0 && i + 1 < argc)
             imageDirectory = argv[++i];
         else
         {
-            std::fprintf(stderr, "usage: %s [--quick] [--images DIR]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--quick] [--count N] [--images DIR]\n", argv[0]);
             return 2;
         }
+    }
+    const std::vector<unsigned int> counts = {1000u, 10000u, 100000u, 1000000u};
+    if (only != 0 && std::find(counts.begin(), counts.end(), only) == counts.end())
+    {
+        std::fprintf(stderr, "--count: N is one of 1000, 10000, 100000 and 1000000\n");
+        return 2;
     }
     offscreen::keepMesaBuffersInHeap();
     const unsigned int cycles = quick ? 5 : 25;
@@ -331,9 +361,10 @@ int main(int argc, char** argv)
                 "ratio", "build ms", "B/object", "RSS", "thesis: Geode/object", "covered");
     std::printf("%9s | %10s %11s | %10s %7s %7s %7s %8s %6s | %10s %11s | %6s %6s\n", "", "ms/frame", "build ms",
                 "ms/frame", "", "warm", "fresh", "", "MiB", "ms/frame", "build ms", "floor", "field");
-    std::vector<std::string> edgeOnRows;
-    for (unsigned int count : {1000u, 10000u, 100000u, 1000000u})
+    std::vector<std::string> edgeOnRows, spreadRows;
+    for (unsigned int count : counts)
     {
+        if (only != 0 && count != only) continue;
         const FreshBuild fresh = freshBuild(argv[0], count);
         osg::ref_ptr<GrassField> field = makeField(count);
         osg::Timer_t start = osg::Timer::instance()->tick();
@@ -371,10 +402,17 @@ int main(int argc, char** argv)
         std::snprintf(row, sizeof(row), "%9u | %10.2f | %10.2f %6.3fx", count, median(seenEdgeOn[0]),
                       median(seenEdgeOn[1]), medianRatio(seenEdgeOn[1], seenEdgeOn[0]));
         edgeOnRows.push_back(row);
+        spreadRows.push_back(std::string(9 - std::min<std::size_t>(9, n.size()), ' ') + n + " | " +
+                             ratioSpread(ours, floors) + " | " + ratioSpread(seenEdgeOn[1], seenEdgeOn[0]));
     }
     std::printf("\nSeen edge-on (the field a strip a few pixels high: almost all vertex work):\n");
     std::printf("%9s | %10s | %10s %7s\n", "objects", "floor", "GrassField", "ratio");
     for (const std::string& row : edgeOnRows) std::printf("%s\n", row.c_str());
+
+    std::printf("\nSpread of the %u turns' ratios, GrassField / floor: lowest, quartiles, highest:\n", cycles);
+    std::printf("%9s | %-34s | %-34s\n", "objects", "from above", "edge-on");
+    for (const std::string& row : spreadRows) std::printf("%s\n", row.c_str());
+    if (only != 0) return 0;
 
     std::printf(
         "\nSine methods at 100k objects: error against frame time. Sine: the largest error on [-pi, pi] of\n"
