@@ -10,8 +10,13 @@
  * time, interleaved the same way, with each method's top error measured on
  * the GPU (the probe mode against the CPU wind in double).
  *
- *   osgshaderfx_benchmark_grass [--quick] [--count N] [--images DIR]
+ *   osgshaderfx_benchmark_grass [--quick] [--count N [--variant DIR]] [--images DIR]
  *     --count N: only the row of N objects (1000, 10000, 100000 or 1000000), no sine methods
+ *     --variant DIR: also a field whose shaders are DIR/shaders/osgShaderFX/GrassField.{vert,frag}
+ *       (an edited copy of the library's), drawn in turn with the floor and the library's field: a
+ *       shader change measured side by side. With LP_NUM_THREADS=0 llvmpipe rasterizes on the
+ *       drawing thread, and the ratios are of all the work, steadier than with threads competing
+ *       for the two cores.
  *     --images DIR: each scene's last frame, from above
  *
  * "covered": the fraction of the image floor and field draw from above; they
@@ -30,6 +35,8 @@
 #include <osg/Texture2D>
 #include <osg/TextureBuffer>
 #include <osg/Timer>
+#include <osgDB/FileUtils>
+#include <osgDB/Registry>
 
 #include <algorithm>
 #include <cmath>
@@ -329,17 +336,20 @@ int main(int argc, char** argv)
     }
     bool quick = false;
     unsigned int only = 0;
+    std::string variant;
     for (int i = 1; i < argc; ++i)
     {
         if (std::strcmp(argv[i], "--quick") == 0)
             quick = true;
         else if (std::strcmp(argv[i], "--count") == 0 && i + 1 < argc)
             only = static_cast<unsigned int>(std::strtoul(argv[++i], nullptr, 10));
+        else if (std::strcmp(argv[i], "--variant") == 0 && i + 1 < argc)
+            variant = argv[++i];
         else if (std::strcmp(argv[i], "--images") == 0 && i + 1 < argc)
             imageDirectory = argv[++i];
         else
         {
-            std::fprintf(stderr, "usage: %s [--quick] [--count N] [--images DIR]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--quick] [--count N [--variant DIR]] [--images DIR]\n", argv[0]);
             return 2;
         }
     }
@@ -347,6 +357,18 @@ int main(int argc, char** argv)
     if (only != 0 && std::find(counts.begin(), counts.end(), only) == counts.end())
     {
         std::fprintf(stderr, "--count: N is one of 1000, 10000, 100000 and 1000000\n");
+        return 2;
+    }
+    if (!variant.empty() && only == 0)
+    {
+        std::fprintf(stderr, "--variant needs --count N\n");
+        return 2;
+    }
+    const std::string variantShaders = variant + "/shaders/osgShaderFX/GrassField.";
+    if (!variant.empty() && !osgDB::fileExists(variantShaders + "vert") && !osgDB::fileExists(variantShaders + "frag"))
+    {
+        std::fprintf(stderr, "--variant: neither %svert nor %sfrag exists\n", variantShaders.c_str(),
+                     variantShaders.c_str());
         return 2;
     }
     offscreen::keepMesaBuffersInHeap();
@@ -361,7 +383,7 @@ int main(int argc, char** argv)
                 "ratio", "build ms", "B/object", "RSS", "thesis: Geode/object", "covered");
     std::printf("%9s | %10s %11s | %10s %7s %7s %7s %8s %6s | %10s %11s | %6s %6s\n", "", "ms/frame", "build ms",
                 "ms/frame", "", "warm", "fresh", "", "MiB", "ms/frame", "build ms", "floor", "field");
-    std::vector<std::string> edgeOnRows, spreadRows;
+    std::vector<std::string> edgeOnRows, spreadRows, variantRows;
     for (unsigned int count : counts)
     {
         if (only != 0 && count != only) continue;
@@ -404,6 +426,23 @@ int main(int argc, char** argv)
         edgeOnRows.push_back(row);
         spreadRows.push_back(std::string(9 - std::min<std::size_t>(9, n.size()), ' ') + n + " | " +
                              ratioSpread(ours, floors) + " | " + ratioSpread(seenEdgeOn[1], seenEdgeOn[0]));
+        if (!variant.empty())
+        {
+            // Built with DIR first on the data path, so the library's loader finds its shaders there.
+            osgDB::FilePathList& paths = osgDB::Registry::instance()->getDataFilePathList();
+            paths.push_front(variant);
+            osg::ref_ptr<GrassField> other = makeField(count);
+            other->build();
+            paths.pop_front();
+            const std::vector<std::vector<double>> three =
+                framesInTurn({floor.get(), field.get(), other.get()}, cycles, above);
+            char line[240];
+            std::snprintf(line, sizeof(line), "%9u | %10.2f %10.2f %10.2f | %6.3fx %6.3fx | %s | %6.3f", count,
+                          median(three[0]), median(three[1]), median(three[2]), medianRatio(three[2], three[0]),
+                          medianRatio(three[2], three[1]), ratioSpread(three[2], three[1]).c_str(),
+                          coverage(other.get(), above, "variant_" + n));
+            variantRows.push_back(line);
+        }
     }
     std::printf("\nSeen edge-on (the field a strip a few pixels high: almost all vertex work):\n");
     std::printf("%9s | %10s | %10s %7s\n", "objects", "floor", "GrassField", "ratio");
@@ -412,6 +451,14 @@ int main(int argc, char** argv)
     std::printf("\nSpread of the %u turns' ratios, GrassField / floor: lowest, quartiles, highest:\n", cycles);
     std::printf("%9s | %-34s | %-34s\n", "objects", "from above", "edge-on");
     for (const std::string& row : spreadRows) std::printf("%s\n", row.c_str());
+    if (!variant.empty())
+    {
+        std::printf("\nThe variant (shaders from %s), drawn in turn with the floor and GrassField, from above:\n",
+                    variant.c_str());
+        std::printf("%9s | %10s %10s %10s | %7s %7s | %-34s | %6s\n", "objects", "floor", "GrassField", "variant",
+                    "/floor", "/field", "variant / GrassField: spread", "covers");
+        for (const std::string& row : variantRows) std::printf("%s\n", row.c_str());
+    }
     if (only != 0) return 0;
 
     std::printf(
