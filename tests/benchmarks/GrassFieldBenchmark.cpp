@@ -424,8 +424,9 @@ int main(int argc, char** argv)
         std::snprintf(row, sizeof(row), "%9u | %10.2f | %10.2f %6.3fx", count, median(seenEdgeOn[0]),
                       median(seenEdgeOn[1]), medianRatio(seenEdgeOn[1], seenEdgeOn[0]));
         edgeOnRows.push_back(row);
-        spreadRows.push_back(std::string(9 - std::min<std::size_t>(9, n.size()), ' ') + n + " | " +
-                             ratioSpread(ours, floors) + " | " + ratioSpread(seenEdgeOn[1], seenEdgeOn[0]));
+        std::snprintf(row, sizeof(row), "%9u | %s | %s", count, ratioSpread(ours, floors).c_str(),
+                      ratioSpread(seenEdgeOn[1], seenEdgeOn[0]).c_str());
+        spreadRows.push_back(row);
         if (!variant.empty())
         {
             // Built with DIR first on the data path, so the library's loader finds its shaders there.
