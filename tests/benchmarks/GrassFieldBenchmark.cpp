@@ -4,23 +4,25 @@
  * whole field in view, seen from 30 degrees above and edge-on) at 512x512,
  * in one run: ms per frame, build time (warm, and in a fresh process), bytes
  * per object and resident memory growth, interleaved frame by frame with the
- * same quads and blade texture drawn static in one geometry (the floor) and,
- * up to 100k, the thesis's design (one Geode per object, sorted transparent
- * bin, depth test off); then the sine methods' error against their frame
- * time, interleaved the same way, with each method's top error measured on
- * the GPU (the probe mode against the CPU wind in double).
+ * same quads and blade texture drawn static in one geometry (the floor:
+ * upright, and bent as the field draws them at the last frame's time, the
+ * same triangles) and, up to 100k, the thesis's design (one Geode per
+ * object, sorted transparent bin, depth test off); then the sine methods'
+ * error against their frame time, interleaved the same way, with each
+ * method's top error measured on the GPU (the probe mode against the CPU
+ * wind in double).
  *
  *   osgshaderfx_benchmark_grass [--quick] [--count N [--variant DIR]] [--images DIR]
  *     --count N: only the row of N objects (1000, 10000, 100000 or 1000000), no sine methods
  *     --variant DIR: also a field whose shaders are DIR/shaders/osgShaderFX/GrassField.{vert,frag}
- *       (an edited copy of the library's), drawn in turn with the floor and the library's field: a
- *       shader change measured side by side. With LP_NUM_THREADS=0 llvmpipe rasterizes on the
+ *       (an edited copy of the library's), drawn in turn with the upright floor and the library's
+ *       field: a shader change measured side by side. With LP_NUM_THREADS=0 llvmpipe rasterizes on the
  *       drawing thread, and the ratios are of all the work, steadier than with threads competing
  *       for the two cores.
  *     --images DIR: each scene's last frame, from above
  *
- * "covered": the fraction of the image floor and field draw from above; they
- * must agree, or the frame times compare different work.
+ * "covered": the fraction of the image the floors and the field draw from
+ * above; they must agree, or the frame times compare different work.
  */
 #include "GrassFieldProbe.h"
 
@@ -211,8 +213,9 @@ osg::ref_ptr<GrassField> makeField(unsigned int count)
     return f;
 }
 
-// The quads of every object, static, in one geometry (vertices placed on the CPU).
-osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject)
+// The quads of every object, static, in one geometry (vertices placed on the CPU): upright, or with
+// each top where the field's wind puts it at simulation time `bentAt` (the CPU's wind, in double).
+osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject, double bentAt = -1.0)
 {
     // Sampled as the field samples it: its coverage-preserving mipmaps (plain ones let distant
     // blades fall under the cut-off) and clamped to the edge (OSG's default GL_CLAMP would blend the
@@ -254,7 +257,10 @@ osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject)
         {
             const osg::Vec2 axis = q == 0 ? osg::Vec2(r.w(), s.w()) : osg::Vec2(-s.w(), r.w());
             const osg::Vec3 across(axis.x() * 0.5f * s.x(), axis.y() * 0.5f * s.x(), 0.0f);
-            const osg::Vec3 root3(r.x(), r.y(), r.z()), up(0, 0, s.y());
+            const osg::Vec3 root3(r.x(), r.y(), r.z());
+            const osg::Vec3 up = bentAt < 0.0
+                                     ? osg::Vec3(0, 0, s.y())
+                                     : osg::Vec3(field.topOffset(s.y(), field.bendAngle(r.x(), r.y(), bentAt)));
             vertices->push_back(root3 - across), uvs->push_back(osg::Vec2(0, 0));
             vertices->push_back(root3 + across), uvs->push_back(osg::Vec2(1, 0));
             vertices->push_back(root3 + across + up), uvs->push_back(osg::Vec2(1, 1));
@@ -379,10 +385,11 @@ int main(int argc, char** argv)
                 "ratios. Build: in this process\n(warm) and in a fresh one.\n",
                 cycles);
     std::printf("\nSeen from 30 degrees above (the example's view; fragment work as in use):\n");
-    std::printf("%9s | %22s | %8s %7s %15s %8s %6s | %22s | %13s\n", "objects", "floor: static geometry", "GrassField",
-                "ratio", "build ms", "B/object", "RSS", "thesis: Geode/object", "covered");
-    std::printf("%9s | %10s %11s | %10s %7s %7s %7s %8s %6s | %10s %11s | %6s %6s\n", "", "ms/frame", "build ms",
-                "ms/frame", "", "warm", "fresh", "", "MiB", "ms/frame", "build ms", "floor", "field");
+    std::printf("%9s | %29s | %26s | %15s %8s %6s | %22s | %20s\n", "objects", "floor: static geometry",
+                "GrassField  ratio to floor", "build ms", "B/object", "RSS", "thesis: Geode/object", "covered");
+    std::printf("%9s | %8s %8s %11s | %10s %7s %7s | %7s %7s %8s %6s | %10s %11s | %6s %6s %6s\n", "", "upright",
+                "bent", "build ms", "ms/frame", "upright", "bent", "warm", "fresh", "", "MiB", "ms/frame", "build ms",
+                "floor", "bent", "field");
     std::vector<std::string> edgeOnRows, spreadRows, variantRows;
     for (unsigned int count : counts)
     {
@@ -395,6 +402,9 @@ int main(int argc, char** argv)
         start = osg::Timer::instance()->tick();
         osg::ref_ptr<osg::Node> floor = staticFloor(*field, false);
         const double floorBuild = msSince(start);
+        // The same quads bent as the field draws them at the last frame's time: what drawing the
+        // field's triangles costs without animating them.
+        osg::ref_ptr<osg::Node> bent = staticFloor(*field, false, 3.0);
         osg::ref_ptr<osg::Node> perObject;
         double thesisBuild = 0.0;
         if (count <= (quick ? 10000u : 100000u))
@@ -406,26 +416,31 @@ int main(int argc, char** argv)
 
         const offscreen::CameraView above = fieldView(field->getBound(), 30.0),
                                     edgeOn = fieldView(field->getBound(), 0.0);
-        std::vector<osg::Node*> scenes = {floor.get(), field.get()};
+        std::vector<osg::Node*> scenes = {floor.get(), bent.get(), field.get()};
         if (perObject.valid()) scenes.push_back(perObject.get());
         const std::vector<std::vector<double>> seen = framesInTurn(scenes, cycles, above);
-        const std::vector<std::vector<double>> seenEdgeOn = framesInTurn({floor.get(), field.get()}, cycles, edgeOn);
+        const std::vector<std::vector<double>> seenEdgeOn =
+            framesInTurn({floor.get(), bent.get(), field.get()}, cycles, edgeOn);
         const std::string n = std::to_string(count);
         const double floorCovers = coverage(floor.get(), above, "floor_" + n),
+                     bentCovers = coverage(bent.get(), above, "bent_" + n),
                      fieldCovers = coverage(field.get(), above, "field_" + n);
-        const std::vector<double>&floors = seen[0], &ours = seen[1];
+        const std::vector<double>&floors = seen[0], &bents = seen[1], &ours = seen[2];
         char thesisColumns[64] = "         -           -";
         if (perObject.valid())
-            std::snprintf(thesisColumns, sizeof(thesisColumns), "%10.2f %11.1f", median(seen[2]), thesisBuild);
-        std::printf("%9u | %10.2f %11.1f | %10.2f %6.3fx %7.1f %7.1f %8.2f %+6.1f | %s | %6.3f %6.3f\n", count,
-                    median(floors), floorBuild, median(ours), medianRatio(ours, floors), buildMs, fresh.buildMs,
-                    bytesPerObject(*field), fresh.residentMiB, thesisColumns, floorCovers, fieldCovers);
+            std::snprintf(thesisColumns, sizeof(thesisColumns), "%10.2f %11.1f", median(seen[3]), thesisBuild);
+        std::printf("%9u | %8.2f %8.2f %11.1f | %10.2f %6.3fx %6.3fx | %7.1f %7.1f %8.2f %+6.1f | %s | %6.3f %6.3f "
+                    "%6.3f\n",
+                    count, median(floors), median(bents), floorBuild, median(ours), medianRatio(ours, floors),
+                    medianRatio(ours, bents), buildMs, fresh.buildMs, bytesPerObject(*field), fresh.residentMiB,
+                    thesisColumns, floorCovers, bentCovers, fieldCovers);
         char row[160];
-        std::snprintf(row, sizeof(row), "%9u | %10.2f | %10.2f %6.3fx", count, median(seenEdgeOn[0]),
-                      median(seenEdgeOn[1]), medianRatio(seenEdgeOn[1], seenEdgeOn[0]));
+        std::snprintf(row, sizeof(row), "%9u | %8.2f %8.2f | %10.2f %6.3fx %6.3fx", count, median(seenEdgeOn[0]),
+                      median(seenEdgeOn[1]), median(seenEdgeOn[2]), medianRatio(seenEdgeOn[2], seenEdgeOn[0]),
+                      medianRatio(seenEdgeOn[2], seenEdgeOn[1]));
         edgeOnRows.push_back(row);
-        std::snprintf(row, sizeof(row), "%9u | %s | %s", count, ratioSpread(ours, floors).c_str(),
-                      ratioSpread(seenEdgeOn[1], seenEdgeOn[0]).c_str());
+        std::snprintf(row, sizeof(row), "%9u | %s | %s | %s", count, ratioSpread(ours, floors).c_str(),
+                      ratioSpread(ours, bents).c_str(), ratioSpread(seenEdgeOn[2], seenEdgeOn[0]).c_str());
         spreadRows.push_back(row);
         if (!variant.empty())
         {
@@ -446,11 +461,13 @@ int main(int argc, char** argv)
         }
     }
     std::printf("\nSeen edge-on (the field a strip a few pixels high: almost all vertex work):\n");
-    std::printf("%9s | %10s | %10s %7s\n", "objects", "floor", "GrassField", "ratio");
+    std::printf("%9s | %17s | %10s %15s\n", "objects", "floor", "GrassField", "ratio to floor");
+    std::printf("%9s | %8s %8s | %10s %7s %7s\n", "", "upright", "bent", "ms/frame", "upright", "bent");
     for (const std::string& row : edgeOnRows) std::printf("%s\n", row.c_str());
 
     std::printf("\nSpread of the %u turns' ratios, GrassField / floor: lowest, quartiles, highest:\n", cycles);
-    std::printf("%9s | %-34s | %-34s\n", "objects", "from above", "edge-on");
+    std::printf("%9s | %-34s | %-34s | %-34s\n", "objects", "from above, upright floor", "from above, bent floor",
+                "edge-on, upright floor");
     for (const std::string& row : spreadRows) std::printf("%s\n", row.c_str());
     if (!variant.empty())
     {
