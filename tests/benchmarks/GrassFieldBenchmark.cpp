@@ -253,14 +253,14 @@ osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject, d
         }
         osg::Vec4 r, s;
         field.getObject(i, r, s);
+        // Both quads share the root and the top's offset: the wind is evaluated once per object.
+        const osg::Vec3 root3(r.x(), r.y(), r.z());
+        const osg::Vec3 up = bentAt < 0.0 ? osg::Vec3(0, 0, s.y())
+                                          : osg::Vec3(field.topOffset(s.y(), field.bendAngle(r.x(), r.y(), bentAt)));
         for (int q = 0; q < 2; ++q)
         {
             const osg::Vec2 axis = q == 0 ? osg::Vec2(r.w(), s.w()) : osg::Vec2(-s.w(), r.w());
             const osg::Vec3 across(axis.x() * 0.5f * s.x(), axis.y() * 0.5f * s.x(), 0.0f);
-            const osg::Vec3 root3(r.x(), r.y(), r.z());
-            const osg::Vec3 up = bentAt < 0.0
-                                     ? osg::Vec3(0, 0, s.y())
-                                     : osg::Vec3(field.topOffset(s.y(), field.bendAngle(r.x(), r.y(), bentAt)));
             vertices->push_back(root3 - across), uvs->push_back(osg::Vec2(0, 0));
             vertices->push_back(root3 + across), uvs->push_back(osg::Vec2(1, 0));
             vertices->push_back(root3 + across + up), uvs->push_back(osg::Vec2(1, 1));
