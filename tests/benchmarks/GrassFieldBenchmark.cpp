@@ -471,8 +471,9 @@ int main(int argc, char** argv)
     for (const std::string& row : spreadRows) std::printf("%s\n", row.c_str());
     if (!variant.empty())
     {
-        std::printf("\nThe variant (shaders from %s), drawn in turn with the floor and GrassField, from above:\n",
-                    variant.c_str());
+        std::printf(
+            "\nThe variant (shaders from %s), drawn in turn with the upright floor and GrassField, from above:\n",
+            variant.c_str());
         std::printf("%9s | %10s %10s %10s | %7s %7s | %-34s | %6s\n", "objects", "floor", "GrassField", "variant",
                     "/floor", "/field", "variant / GrassField: spread", "covers");
         for (const std::string& row : variantRows) std::printf("%s\n", row.c_str());
