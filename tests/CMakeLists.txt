@@ -55,12 +55,15 @@ add_executable(osgShaderFXUnitTests
     unit/GrassFieldTest.cpp
     unit/MorphGeometryTest.cpp
     unit/ImageCompareTest.cpp
+    unit/MutantListTest.cpp
     unit/SerializerPluginTest.cpp
     unit/ShaderLoaderTest.cpp
     unit/VersionTest.cpp)
 # The example scenes give the unit tests their meshes (no GL context is made).
 target_link_libraries(osgShaderFXUnitTests PRIVATE osgShaderFXExamples osgShaderFXTestSupport)
-target_compile_definitions(osgShaderFXUnitTests PRIVATE OSGSHADERFX_TEST_PROJECT_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(osgShaderFXUnitTests PRIVATE
+    OSGSHADERFX_TEST_PROJECT_VERSION="${PROJECT_VERSION}"
+    OSGSHADERFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(osgShaderFXUnitTests osgdb_serializers_osgshaderfx)
 # -w NoTests: a test whose name does not reach Catch whole (CMake splits lists
 # at ';') matches nothing, and must fail rather than pass having run nothing.
@@ -70,6 +73,7 @@ catch_discover_tests(osgShaderFXUnitTests
     PROPERTIES LABELS unit ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
 
 add_executable(osgShaderFXRenderTests
+    render/AnisotropicEffectPathsRenderTest.cpp
     render/AnisotropicEffectRenderTest.cpp
     render/DiffuseSphereRenderTest.cpp
     render/GrassFieldRenderTest.cpp

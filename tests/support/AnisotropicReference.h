@@ -1,10 +1,10 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
  *
  * The CPU reference of AnisotropicEffect, in double precision with GLM
- * (which mirrors GLSL), for a unit sphere at the origin whose strand tangents
- * circle the z axis: what a pixel of a render should show. Written from the
- * model's formulas, not from the effect's code; shared by the render tests
- * and the error-against-run-time benchmark.
+ * (which mirrors GLSL): what a pixel of a render should show. Written from the
+ * model's formulas and the effect's public parameters, not from the effect's
+ * code (nor its table builder); shared by the render tests and the
+ * error-against-run-time benchmark.
  */
 #ifndef OSGSHADERFX_TESTS_ANISOTROPICREFERENCE_H
 #define OSGSHADERFX_TESTS_ANISOTROPICREFERENCE_H 1
@@ -12,6 +12,8 @@
 #include <osgShaderFX/AnisotropicEffect.h>
 
 #include <glm/glm.hpp>
+
+#include <vector>
 
 namespace osgShaderFX {
 namespace test {
@@ -31,6 +33,7 @@ struct SphereHit
     glm::dvec3 p, n, t, v;   ///< point, normal, tangent (around z), towards the eye
     double facing = 0.0;     ///< N.V
     double aroundAxis = 0.0; ///< |z x p|: small near the poles, where the tangent turns fast
+    double u = 0.0, w = 0.0; ///< the UV sphere's texture coordinates at p (examples::createSphereGeometry)
 };
 
 /// The unit sphere seen through the centre of pixel (x, y) (y counting up).
@@ -42,13 +45,49 @@ struct DirectionalLight
     glm::dvec3 diffuse, specular;
 };
 
-/// The colour the effect's model gives at `hit`: the strand formula for
-/// ANALYTIC; the same through a bilinear table of the effect's resolution and
-/// indexing for LOOKUP_TEXTURE (so table error is part of the reference only
-/// if `throughTable`); Blinn-Phong on the normal through the (L.N, N.H) table
-/// for PER_VERTEX (interpolated per pixel, not per vertex).
+/// A light as the reference sums it: directional (w = 0) or at a point (w = 1), world space.
+struct ReferenceLight
+{
+    glm::dvec4 position; ///< w = 0: the direction towards the light; w = 1: where it is
+    glm::dvec3 diffuse, specular;
+
+    static ReferenceLight from(const DirectionalLight& l)
+    {
+        return {glm::dvec4(l.direction, 0.0), l.diffuse, l.specular};
+    }
+    /// Unit vector from `p` towards the light.
+    glm::dvec3 towards(const glm::dvec3& p) const;
+};
+
+/// What the effect's model sees at a surface point (world space, unit vectors).
+struct SurfacePoint
+{
+    glm::dvec3 p, n, v;
+    glm::dvec3 tangent;                         ///< the strand direction before it is made perpendicular to n
+    glm::dvec4 diffuseFactor = glm::dvec4(1.0); ///< the diffuse map's texel there (RGBA), or 1
+    double specularFactor = 1.0;                ///< the specular map's alpha there, or 1
+};
+
+/// The strand tangent as the effect uses it: `tangent` without its part along `n`, unit length.
+glm::dvec3 strandTangent(const glm::dvec3& tangent, const glm::dvec3& n);
+
+/// The colour (RGB) and alpha the effect's model gives at `point`: ambient + sum over the lights of
+/// k_d I_d L.N' + k_s I_s max(V.R', 0)^n, alpha k_d's. ANALYTIC evaluates the strand formula.
+/// LOOKUP_TEXTURE does the same, or when `throughTable` samples a table of the effect's resolution
+/// (or its LookupImage's size), indexing and filter built here from the formula at the texel centres
+/// the shader addresses. PER_VERTEX: Blinn-Phong on the normal through the (L.N, N.H) table (when
+/// `throughTable`), interpolated per pixel, not per vertex.
+glm::dvec4 anisotropicReference(const AnisotropicEffect& effect, const SurfacePoint& point,
+                                const std::vector<ReferenceLight>& lights, bool throughTable);
+
+/// The same at a hit of the unit sphere with tangents around z, one directional light, no maps (RGB).
 glm::dvec3 anisotropicReference(const AnisotropicEffect& effect, const SphereHit& hit, const DirectionalLight& light,
                                 bool throughTable);
+
+/// Whether a table lookup at `point` lands within `margin` texels of the boundary between two
+/// nearest-filtered texels, where a rounding step on the GPU can pick the other one.
+bool nearTexelBoundary(const AnisotropicEffect& effect, const SurfacePoint& point,
+                       const std::vector<ReferenceLight>& lights, double margin);
 
 } // namespace test
 } // namespace osgShaderFX
