@@ -1,8 +1,8 @@
 // Stage: fragment, osgShaderFX::GrassField: the alpha-textured blade, yellower as it bends.
 // Inputs: sfx_blade (texture coordinate xy; z the bend's sine at this height, 0 at the root; w brightness),
 // sfx_fade (fading without thinning). Uniforms: sfx_grassTexture, sfx_grassColorShift, sfx_grassAlphaCutoff.
-// Outputs: gl_FragColor (alpha tested or blended).
-#pragma import_defines(SFX_GRASS_COLOR_SHIFT, SFX_GRASS_ALPHA_TEST, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_PROBE)
+// Outputs: gl_FragColor (alpha tested or blended); SFX_GRASS_DEBUG_PROBE (tests only): the probe's value.
+#pragma import_defines(SFX_GRASS_COLOR_SHIFT, SFX_GRASS_ALPHA_TEST, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_DEBUG_PROBE)
 uniform sampler2D sfx_grassTexture;
 uniform float sfx_grassColorShift;
 uniform float sfx_grassAlphaCutoff;
@@ -11,14 +11,14 @@ in vec4 sfx_blade;
 #if defined(SFX_GRASS_FADE) && !defined(SFX_GRASS_THINNING)
 flat in float sfx_fade;
 #endif
-#ifdef SFX_GRASS_PROBE
-in vec4 sfx_probe;
+#ifdef SFX_GRASS_DEBUG_PROBE
+in vec4 sfx_debugProbe;
 #endif
 
 void main()
 {
-#ifdef SFX_GRASS_PROBE
-    gl_FragColor = sfx_probe;
+#ifdef SFX_GRASS_DEBUG_PROBE
+    gl_FragColor = sfx_debugProbe;
 #else
     vec4 color = texture(sfx_grassTexture, sfx_blade.xy);
 #if defined(SFX_GRASS_FADE) && !defined(SFX_GRASS_THINNING)

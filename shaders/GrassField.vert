@@ -5,7 +5,8 @@
 // word), sfx_grassFirstObject (per tile), sfx_grassWind (direction xy, strength), sfx_grassWaves[]
 // (amplitude, 2 pi / wavelength, phase wrapped on the CPU), sfx_grassFade (start, end). Outputs:
 // sfx_blade (texture coordinate, sway at this height, brightness), fade (fading without thinning).
-#pragma import_defines(SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_PROBE)
+// SFX_GRASS_DEBUG_PROBE (tests only, never set by the library): N points per object drawn at pixels.
+#pragma import_defines(SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_DEBUG_PROBE)
 
 #ifndef SFX_GRASS_WAVES
 #define SFX_GRASS_WAVES 1
@@ -27,10 +28,9 @@ uniform vec4 sfx_grassWaves[SFX_GRASS_WAVES];
 #ifdef SFX_GRASS_FADE
 uniform vec2 sfx_grassFade;
 #endif
-#ifdef SFX_GRASS_PROBE
-uniform int sfx_probeWidth;
-uniform int sfx_probeHeight;
-out vec4 sfx_probe;
+#ifdef SFX_GRASS_DEBUG_PROBE
+uniform ivec2 sfx_debugSize;
+out vec4 sfx_debugProbe;
 #endif
 
 // One vector for all the blade's varyings: in llvmpipe each output vector costs the vertex and setup
@@ -80,8 +80,8 @@ float sfx_grassTint(int id)
 
 void main()
 {
-#ifdef SFX_GRASS_PROBE
-    int id = sfx_grassFirstObject + (gl_VertexID >> 1); // two vertices per object: its root and its top
+#ifdef SFX_GRASS_DEBUG_PROBE
+    int id = sfx_grassFirstObject + gl_VertexID / SFX_GRASS_DEBUG_PROBE; // the probe's points per object
 #else
     int id = sfx_grassFirstObject + (gl_VertexID >> 3);
 #endif
@@ -129,13 +129,12 @@ void main()
     sfx_fade = fade;
 #endif
 #endif
-#ifdef SFX_GRASS_PROBE
-    // Two points per object, its root vertex and its top vertex (the probe geometry's vertices
-    // 2 id and 2 id + 1), at those pixels, carrying their offset from the stored root.
-    sfx_probe = vec4(position - root, 1.0);
-    int index = gl_VertexID;
-    vec2 pixel = vec2(index % sfx_probeWidth, index / sfx_probeWidth) + 0.5;
-    gl_Position = vec4(pixel / vec2(sfx_probeWidth, sfx_probeHeight) * 2.0 - 1.0, 0.0, 1.0);
+#ifdef SFX_GRASS_DEBUG_PROBE
+    // Vertex i of the probe's geometry (template coordinates chosen by the test) at pixel i, carrying
+    // its offset from the stored root and the blade's brightness.
+    sfx_debugProbe = vec4(position - root, sfx_blade.w);
+    vec2 pixel = vec2(gl_VertexID % sfx_debugSize.x, gl_VertexID / sfx_debugSize.x) + 0.5;
+    gl_Position = vec4(pixel / vec2(sfx_debugSize) * 2.0 - 1.0, 0.0, 1.0);
     gl_PointSize = 1.0;
 #else
     gl_Position = sfx_ModelViewProjectionMatrix * vec4(position, 1.0);

@@ -8,12 +8,16 @@ set(OSGSHADERFX_TEST_OUTPUT_DIR "${PROJECT_BINARY_DIR}/tests/output")
 add_library(osgShaderFXTestSupport STATIC
     support/AnisotropicReference.cpp
     support/AnisotropicReference.h
+    support/GrassWindReference.cpp
+    support/GrassWindReference.h
     support/ImageCompare.cpp
     support/ImageCompare.h
     support/NotifyCapture.cpp
     support/NotifyCapture.h
     support/SerializerRoundTrip.cpp
     support/SerializerRoundTrip.h
+    support/Sha256.cpp
+    support/Sha256.h
     support/TestMain.cpp
     support/TestShaders.cpp
     support/TestShaders.h)
@@ -52,6 +56,7 @@ target_link_libraries(osgShaderFXRenderSupport PUBLIC osgShaderFXExamples osgSha
 
 add_executable(osgShaderFXUnitTests
     unit/AnisotropicEffectTest.cpp
+    unit/GoldenVersionsTest.cpp
     unit/GrassFieldTest.cpp
     unit/MorphGeometryTest.cpp
     unit/ImageCompareTest.cpp

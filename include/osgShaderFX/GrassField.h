@@ -66,7 +66,12 @@ public:
     /// One wave of the wind: amplitude (the top's sideways sway as a fraction
     /// of the blade height, i.e. the bend's sine, per unit strength; the sum
     /// is clamped to 0.985, short of horizontal), temporal frequency (Hz),
-    /// spatial wavelength (m) and phase (radians).
+    /// spatial wavelength (m) and phase (radians). An object rooted at p sways
+    ///
+    ///     s = clamp(strength * sum_k a_k sin(2 pi f_k t + phase_k - 2 pi / wavelength_k (d . p)), -0.985, 0.985)
+    ///
+    /// (d the normalised wind direction: the waves travel with the wind) and its
+    /// top, of height h, sits at (d s, sqrt(1 - s^2)) h from its root.
     struct Wave
     {
         float amplitude = 0.3f;
@@ -182,12 +187,6 @@ public:
     /// Seconds the last build took.
     double getBuildSeconds() const { return _buildSeconds; }
 
-    /// For tests: instead of the grass, draw two points per object, its root
-    /// and its top vertex, at pixels 2i and 2i+1 of a `width`-wide RGBA32F
-    /// target, each carrying its offset from the object's stored root. 0: off.
-    void setProbeWidth(int width);
-    int getProbeWidth() const { return _probeWidth; }
-
     /// The wave phases at `time`: 2 pi f t + phase, wrapped to [-pi, pi) in double.
     std::vector<double> wavePhases(double simulationTime) const;
     /// The bend angle of an object at (x, y) at `time`, in double (the exact sine): the
@@ -242,7 +241,6 @@ protected:
     osg::Vec2 _fadeRange;
     bool _thinning = false;
     float _tileSize;
-    int _probeWidth = 0;
 
     // Derived, rebuilt from the above; never serialized.
     OpenThreads::Mutex _mutex;

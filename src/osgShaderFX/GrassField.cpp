@@ -497,12 +497,6 @@ void GrassField::setTileSize(float size)
     dirty();
 }
 
-void GrassField::setProbeWidth(int width)
-{
-    _probeWidth = std::max(0, width);
-    dirty();
-}
-
 void GrassField::updateTraversalNeed()
 {
     const bool needs = _windStrength > 0.0f && !_waves.empty();
@@ -754,50 +748,26 @@ void GrassField::rebuild()
     osg::ref_ptr<osg::Group> content = new osg::Group;
     osg::ref_ptr<osg::Geode> tilesGeode = new osg::Geode;
     _tiles.clear();
-    if (_probeWidth > 0 && n > 0)
-    {
-        // The probe: points at each object's root and top vertex.
-        osg::ref_ptr<osg::Geometry> probe = new osg::Geometry;
-        probe->setUseDisplayList(false);
-        probe->setUseVertexBufferObjects(true);
-        osg::ref_ptr<osg::Vec3Array> two = new osg::Vec3Array;
-        for (unsigned int i = 0; i < n; ++i)
+    for (int t = 0; t + 1 < int(tileStart.size()); ++t)
+        for (unsigned int first = tileStart[t]; first < tileStart[t + 1]; first += kMaxDrawObjects)
         {
-            two->push_back(osg::Vec3(0, 0, 0));
-            two->push_back(osg::Vec3(0, 0, 1));
+            const unsigned int count = std::min(kMaxDrawObjects, tileStart[t + 1] - first);
+            osg::BoundingBox box;
+            for (unsigned int i = first; i < first + count; ++i) box.expandBy(objectRoot(i));
+            // Grown by what a blade can reach: its height up, its sway and half width sideways.
+            box.expandBy(osg::Vec3(box.xMin() - reach, box.yMin() - reach, box.zMin()));
+            box.expandBy(osg::Vec3(box.xMax() + reach, box.yMax() + reach, box.zMax() + _heightRange.y()));
+            osg::ref_ptr<osg::Geometry> tile = new osg::Geometry;
+            tile->setName("GrassField tile " + std::to_string(t));
+            tile->setUseDisplayList(false);
+            tile->setUseVertexBufferObjects(true);
+            tile->setVertexArray(corners.get());
+            tile->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, int(8 * count)));
+            tile->setComputeBoundingBoxCallback(new TileBound(box));
+            tile->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_grassFirstObject", int(first)));
+            tilesGeode->addDrawable(tile.get());
+            _tiles.push_back(tile);
         }
-        probe->setVertexArray(two.get());
-        probe->addPrimitiveSet(new osg::DrawArrays(GL_POINTS, 0, int(2 * n)));
-        probe->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_grassFirstObject", 0));
-        // The field's bound, so neither frustum nor small-feature culling drops the probe.
-        const osg::BoundingSphere fieldBound = computeBound();
-        osg::BoundingBox all;
-        all.expandBy(fieldBound);
-        probe->setComputeBoundingBoxCallback(new TileBound(all));
-        tilesGeode->addDrawable(probe.get());
-        _tiles.push_back(probe);
-    }
-    else
-        for (int t = 0; t + 1 < int(tileStart.size()); ++t)
-            for (unsigned int first = tileStart[t]; first < tileStart[t + 1]; first += kMaxDrawObjects)
-            {
-                const unsigned int count = std::min(kMaxDrawObjects, tileStart[t + 1] - first);
-                osg::BoundingBox box;
-                for (unsigned int i = first; i < first + count; ++i) box.expandBy(objectRoot(i));
-                // Grown by what a blade can reach: its height up, its sway and half width sideways.
-                box.expandBy(osg::Vec3(box.xMin() - reach, box.yMin() - reach, box.zMin()));
-                box.expandBy(osg::Vec3(box.xMax() + reach, box.yMax() + reach, box.zMax() + _heightRange.y()));
-                osg::ref_ptr<osg::Geometry> tile = new osg::Geometry;
-                tile->setName("GrassField tile " + std::to_string(t));
-                tile->setUseDisplayList(false);
-                tile->setUseVertexBufferObjects(true);
-                tile->setVertexArray(corners.get());
-                tile->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, int(8 * count)));
-                tile->setComputeBoundingBoxCallback(new TileBound(box));
-                tile->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_grassFirstObject", int(first)));
-                tilesGeode->addDrawable(tile.get());
-                _tiles.push_back(tile);
-            }
     content->addChild(tilesGeode.get());
 
     // Shared state: program, object buffer, texture, wind and look.
@@ -831,12 +801,6 @@ void GrassField::rebuild()
         if (_thinning) ss->setDefine("SFX_GRASS_THINNING");
         ss->addUniform(new osg::Uniform("sfx_grassFade", _fadeRange));
     }
-    if (_probeWidth > 0)
-    {
-        ss->setDefine("SFX_GRASS_PROBE");
-        ss->addUniform(new osg::Uniform("sfx_probeWidth", _probeWidth));
-        ss->addUniform(new osg::Uniform("sfx_probeHeight", int((2 * n + _probeWidth - 1) / _probeWidth)));
-    }
     if (_transparency == SORTED_BLEND)
     {
         // The thesis's look, but tiles (not objects) sorted, and depth tested against the scene.
@@ -865,7 +829,7 @@ void GrassField::rebuild()
     }
 
     // The ground quad.
-    const bool ground = _probeWidth == 0 && (_groundMode == GROUND_ON || (_groundMode == GROUND_AUTO && !_groundNode));
+    const bool ground = _groundMode == GROUND_ON || (_groundMode == GROUND_AUTO && !_groundNode);
     if (ground)
     {
         const osg::Vec2 lo(std::min(_areaMin.x(), _areaMax.x()), std::min(_areaMin.y(), _areaMax.y()));

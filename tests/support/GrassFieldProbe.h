@@ -1,5 +1,12 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
- * GrassField's probe mode read back, for the render tests and the benchmark (no Catch). */
+ *
+ * GrassField's vertex stage read back, for the render tests and the benchmark (no Catch). A geometry
+ * of points, N per object, each holding a point of the grass template (across -0.5..0.5, quad 0 or 1,
+ * height fraction 0 or 1, as GrassField.vert reads sfx_Vertex), is drawn with the field's own state
+ * and the SFX_GRASS_DEBUG_PROBE define: point i lands at pixel i of an RGBA32F target, carrying where
+ * the shader put that template point (its offset from the object's stored root) and the blade's
+ * brightness. The field itself is kept in the scene for its update traversal (the wind), not drawn.
+ */
 #ifndef OSGSHADERFX_TESTS_GRASSFIELDPROBE_H
 #define OSGSHADERFX_TESTS_GRASSFIELDPROBE_H 1
 
@@ -12,19 +19,29 @@
 namespace osgShaderFX {
 namespace test {
 
-/// What GrassField's probe mode draws for each object: its root and top vertex's offsets from the
-/// stored root, read back from an RGBA32F target (NaN where an object was not drawn).
 struct GrassProbe
 {
-    std::vector<osg::Vec3> root, top;
+    /// The template points probed, the same for every object.
+    std::vector<osg::Vec3> points;
+    /// offset[i][j]: where template point j of object i went, from the stored root (NaN: not drawn).
+    std::vector<std::vector<osg::Vec3>> offset;
+    /// The brightness the vertex stage gave object i (0.85 + 0.3 tint).
+    std::vector<float> brightness;
+
+    /// Template points: the root (0, 0, 0), the top (0, 0, 1), the first quad's lower left corner
+    /// (-0.5, 0, 0) and the second quad's upper right corner (0.5, 1, 1).
+    static std::vector<osg::Vec3> rootTopAndCorners();
+    const osg::Vec3& root(unsigned int i) const { return offset[i][0]; }
+    const osg::Vec3& top(unsigned int i) const { return offset[i][1]; }
 };
 
-/// Renders `field` at `time` in probe mode (restored afterwards). Returns false, with the renderer's
-/// error in `error`, when no image came back.
-bool probeGrass(GrassField& field, double time, offscreen::GLMode mode, GrassProbe& probe, std::string& error);
+/// Renders `field` at `time` with the probe (the field is built first, and not changed). Returns
+/// false, with the renderer's error in `error`, when no image came back.
+bool probeGrass(GrassField& field, double time, offscreen::GLMode mode, GrassProbe& probe, std::string& error,
+                const std::vector<osg::Vec3>& points = GrassProbe::rootTopAndCorners());
 
-/// The largest distance of a probed top from the CPU reference in double (GrassField::topOffset
-/// of bendAngle), as a fraction of each object's height; infinite where one is not finite.
+/// The largest distance of a probed top from the wind reference (GrassWindReference, in double), as a
+/// fraction of each object's height; infinite where one is not finite.
 double worstTopError(GrassField& field, const GrassProbe& probe, double time);
 
 } // namespace test

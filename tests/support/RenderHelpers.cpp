@@ -1,5 +1,7 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
 #include "RenderHelpers.h"
+#include "ImageCompare.h"
+#include "SerializerRoundTrip.h"
 
 #include <catch2/catch.hpp>
 
@@ -13,6 +15,28 @@ osg::ref_ptr<osg::Image> renderOrFail(osg::Node* scene, const offscreen::RenderS
     INFO(renderer.error());
     REQUIRE(image.valid());
     return image;
+}
+
+void checkRoundTripsDrawTheSame(osg::Node& scene, const offscreen::RenderSettings& settings)
+{
+    osg::ref_ptr<osg::Image> original = renderOrFail(&scene, settings);
+    // Two empty frames are identical too: the scene must be on screen.
+    int drawn = 0;
+    for (int y = 0; y < original->t(); ++y)
+        for (int x = 0; x < original->s(); ++x)
+            drawn += (pixelAt(*original, x, y) - settings.clearColor).length2() > 1e-4f;
+    INFO(drawn << " of " << original->s() * original->t() << " pixels differ from the clear colour");
+    CHECK(drawn > original->s() * original->t() / 20);
+    for (const char* fileType : {"Ascii", "Binary"})
+    {
+        INFO("read back from " << fileType);
+        osg::ref_ptr<osg::Node> back = roundTrip(scene, fileType);
+        REQUIRE(back.valid());
+        osg::ref_ptr<osg::Image> image = renderOrFail(back.get(), settings);
+        const Comparison c = compareImages(*image, *original, Tolerance::identical());
+        INFO(c.summary());
+        CHECK(c.passed);
+    }
 }
 
 } // namespace test

@@ -1,4 +1,5 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
+#include "GrassWindReference.h"
 #include "NotifyCapture.h"
 #include "SerializerRoundTrip.h"
 
@@ -13,10 +14,12 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <vector>
 
 using osgShaderFX::GrassField;
 using osgShaderFX::test::NotifyCapture;
+namespace test = osgShaderFX::test;
 
 namespace {
 
@@ -76,32 +79,51 @@ TEST_CASE("placement is deterministic for a seed and stays inside the area", "[G
     CHECK(anyDifferent);
 
     // Across machines too: placement is the documented splitmix64 stream (integer arithmetic only),
-    // re-implemented here from Vigna's reference. The first object of seed 1 sits at its first two draws.
+    // re-implemented here from Vigna's reference, drawn per object as x, y, rotation, width, height, tint.
+    // Every stored object must be one of these, once, its shape on the documented grid: the rotation's
+    // cosine within half a step of 1022 over [-1, 1], width and height within half of 2047 steps.
     std::uint64_t state = 1ull * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull;
-    auto next = [&state]() {
+    auto unit = [&state]() {
         std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
         z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
         z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
+        return float((z ^ (z >> 31)) >> 40) / 16777216.0f;
     };
-    const float ux = float(next() >> 40) / 16777216.0f, uy = float(next() >> 40) / 16777216.0f;
-    osg::Vec4 first, firstSize;
-    bool found = false;
-    for (unsigned int i = 0; i < 500 && !found; ++i)
+    struct Drawn
     {
-        a->getObject(i, first, firstSize); // objects are stored by tile: look for it
-        found = first.x() == 2.0f + 10.0f * ux && first.y() == -3.0f + 7.0f * uy;
+        float rotation, width, height;
+        bool found = false;
+    };
+    std::map<std::pair<float, float>, Drawn> drawn;
+    for (int i = 0; i < 500; ++i)
+    {
+        const float x = 2.0f + (12.0f - 2.0f) * unit(), y = -3.0f + (4.0f - -3.0f) * unit();
+        Drawn d;
+        d.rotation = 0.0f + (3.14159265358979f - 0.0f) * unit();
+        d.width = 0.3f + (0.5f - 0.3f) * unit();
+        d.height = 0.4f + (0.7f - 0.4f) * unit();
+        unit(); // the tint's draw, kept so that placement stays as it was
+        drawn[{x, y}] = d;
     }
-    INFO("expected the first object at " << 2.0f + 10.0f * ux << ", " << -3.0f + 7.0f * uy);
-    REQUIRE(found);
-    // Its next draws are its rotation, width and height. The shader reads them quantised: the
-    // cosine in 1022 steps of [-1, 1], width and height in 2047 steps of their ranges.
-    const float rotation = 3.14159265f * (float(next() >> 40) / 16777216.0f);
-    const float width = 0.3f + 0.2f * (float(next() >> 40) / 16777216.0f);
-    const float height = 0.4f + 0.3f * (float(next() >> 40) / 16777216.0f);
-    CHECK(first.w() == Approx(std::cos(rotation)).margin(1.0 / 1022.0 + 1e-6));
-    CHECK(firstSize.x() == Approx(width).margin(0.5 * 0.2 / 2047.0 + 1e-6));
-    CHECK(firstSize.y() == Approx(height).margin(0.5 * 0.3 / 2047.0 + 1e-6));
+    REQUIRE(drawn.size() == 500);
+    unsigned int matched = 0;
+    for (unsigned int i = 0; i < 500; ++i)
+    {
+        osg::Vec4 root, size;
+        a->getObject(i, root, size);
+        auto it = drawn.find({root.x(), root.y()});
+        INFO("object " << i << " at " << root.x() << ", " << root.y());
+        REQUIRE(it != drawn.end());
+        CHECK_FALSE(it->second.found);
+        it->second.found = true;
+        ++matched;
+        CHECK(root.w() == Approx(std::cos(it->second.rotation)).margin(1.0 / 1022.0 + 1e-6));
+        CHECK(size.x() == Approx(it->second.width).margin(0.5 * 0.2 / 2047.0 + 1e-6));
+        CHECK(size.y() == Approx(it->second.height).margin(0.5 * 0.3 / 2047.0 + 1e-6));
+        const double cosineStep = (root.w() + 1.0) * 511.0; // on the grid itself
+        CHECK(cosineStep == Approx(std::round(cosineStep)).margin(1e-3));
+    }
+    CHECK(matched == 500);
 }
 
 TEST_CASE("an object's shape is quantised within its ranges, their ends and a still rotation exact", "[GrassField]")
@@ -280,37 +302,104 @@ TEST_CASE("coverage mipmaps keep each level's fraction of texels past the cut-of
     CHECK_FALSE(GrassField::createCoverageMipmaps(*blades, std::nanf("")).valid());
 }
 
-TEST_CASE("wind phases are wrapped in double: the same after 1e7 s", "[GrassField]")
+TEST_CASE("wave phases are 2 pi f t + phase wrapped to -pi..pi in double, also at 1e7 + 0.3 s", "[GrassField]")
 {
     osg::ref_ptr<GrassField> f = new GrassField;
-    // Default frequencies 0.375 and 1.25 Hz, exact in float: 1e7 s is a whole number of cycles of each.
-    for (double t : {0.0, 0.3, 1.7, 5.0})
+    GrassField::Wave a, b;
+    a.amplitude = 0.3f, a.frequency = 0.7f, a.wavelength = 6.0f, a.phase = 2.5f; // 0.7 Hz: not exact in float
+    b.amplitude = 0.1f, b.frequency = 1.25f, b.wavelength = 2.0f, b.phase = -1.0f;
+    f->setWaves({a, b});
+    const test::GrassWindReference wind(*f);
+    for (double t : {0.0, 0.3, 1.7, 5.0, 123456.789, 1e7 + 0.3, 3e7 + 0.05})
     {
-        const std::vector<double> now = f->wavePhases(t), later = f->wavePhases(t + 1e7);
-        for (std::size_t k = 0; k < now.size(); ++k)
+        const std::vector<double> phases = f->wavePhases(t);
+        REQUIRE(phases.size() == 2);
+        for (std::size_t k = 0; k < 2; ++k)
         {
-            CHECK(now[k] >= -kPi);
-            CHECK(now[k] < kPi);
-            CHECK(std::fabs(now[k] - later[k]) < 1e-6);
+            INFO("t = " << t << ", wave " << k);
+            CHECK(phases[k] >= -kPi);
+            CHECK(phases[k] < kPi);
+            // The same angle as the whole phase written here: equal modulo 2 pi, to double's rounding of
+            // 2 pi f t (about 1e-16 of 2e8 at 3e7 s); float would be off by radians.
+            CHECK(std::fabs(std::remainder(phases[k] - wind.phase(k, t), 2.0 * kPi)) < 1e-7);
         }
-        CHECK(std::fabs(f->bendAngle(3.0, -2.0, t) - f->bendAngle(3.0, -2.0, t + 1e7)) < 1e-6);
     }
-    // The top moves on an arc: its distance to the root is the height.
-    for (double angle : {0.0, 0.3, -1.0, 1.4}) CHECK(f->topOffset(0.6, angle).length() == Approx(0.6));
-    CHECK(f->topOffset(0.6, 1.4).z() > 0.0); // never below the root
 }
 
-TEST_CASE("the sine methods' errors on [-pi, pi] and at the wrap", "[GrassField]")
+TEST_CASE("the CPU wind (bendAngle, topOffset) is the documented one", "[GrassField]")
 {
-    CHECK(GrassField::sineMethodError(GrassField::TAYLOR, 7) == Approx(0.0752).margin(5e-4));
-    CHECK(GrassField::sineMethodError(GrassField::POLYNOMIAL, 0) < 4.1e-4);
-    const double jumpTaylor = std::fabs(GrassField::methodSine(GrassField::TAYLOR, 7, kPi) -
-                                        GrassField::methodSine(GrassField::TAYLOR, 7, -kPi));
-    const double jumpPolynomial = std::fabs(GrassField::methodSine(GrassField::POLYNOMIAL, 0, kPi) -
-                                            GrassField::methodSine(GrassField::POLYNOMIAL, 0, -kPi));
-    CHECK(jumpTaylor == Approx(0.150).margin(1e-3));
-    CHECK(jumpPolynomial < 1e-12);
-    CHECK(GrassField::sineMethodError(GrassField::TAYLOR, 11) < 1e-3);
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setWindDirection(osg::Vec2(-0.6f, 2.0f)); // not unit length
+    for (float strength : {0.7f, 1.0f, 4.0f})    // 4: most objects at the clamp
+    {
+        f->setWindStrength(strength);
+        const test::GrassWindReference wind(*f);
+        unsigned int clamped = 0;
+        for (double t : {0.0, 0.45, 2.0, 1e7 + 0.3})
+        {
+            // The reference forms the whole phase 2 pi f t in double, rounded by up to 2^-53 of it (the
+            // field wraps the cycles first); four roundings per wave, times the waves' reach, and for the
+            // top times 1 / sqrt(1 - 0.985^2) near the clamp.
+            double fastest = 0.0;
+            for (const GrassField::Wave& w : f->getWaves()) fastest = std::max(fastest, double(w.frequency));
+            const double sway = 1e-12 + 4.0 * std::ldexp(2.0 * kPi * fastest * t, -53) * wind.reach();
+            const double top = sway / std::sqrt(1.0 - 0.985 * 0.985);
+            for (double x = -9.0; x <= 9.0; x += 2.25)
+                for (double y = -7.0; y <= 7.0; y += 3.5)
+                {
+                    const double s = wind.sway(x, y, t);
+                    clamped += std::fabs(s) == test::GrassWindReference::maxSway();
+                    const double angle = f->bendAngle(x, y, t);
+                    INFO("strength " << strength << ", (" << x << ", " << y << ") at t = " << t);
+                    CHECK(std::fabs(std::sin(angle) - s) <= sway);
+                    const osg::Vec3d offset = f->topOffset(0.6, angle), expected = wind.topOffset(0.6, x, y, t);
+                    CHECK((offset - expected).length() <= 0.6 * top);
+                    CHECK(offset.z() > 0.0); // never below the root
+                }
+        }
+        if (strength == 4.0f) CHECK(clamped > 50);
+    }
+    f->setWindStrength(0.0f);
+    CHECK(f->bendAngle(1.0, 2.0, 3.0) == 0.0);
+}
+
+TEST_CASE("the sine methods against their closed forms and bounds", "[GrassField]")
+{
+    // The thesis's Taylor polynomial, x - x^3/3! + ... up to x^n/n!, written here.
+    auto taylor = [](int order, double x) {
+        double sum = 0.0, term = x;
+        for (int n = 1; n <= order; n += 2)
+        {
+            sum += term;
+            term *= -x * x / double((n + 1) * (n + 2));
+        }
+        return sum;
+    };
+    double worstPolynomial = 0.0, worstTaylor7 = 0.0;
+    for (int i = 0; i <= 20000; ++i)
+    {
+        const double x = -kPi + 2.0 * kPi * i / 20000.0;
+        for (int order : {1, 5, 7, 11, 15})
+            CHECK(GrassField::methodSine(GrassField::TAYLOR, order, x) == Approx(taylor(order, x)).margin(1e-14));
+        CHECK(GrassField::methodSine(GrassField::NATIVE_SINE, 7, x) == std::sin(x));
+        worstPolynomial =
+            std::max(worstPolynomial, std::fabs(GrassField::methodSine(GrassField::POLYNOMIAL, 0, x) - std::sin(x)));
+        worstTaylor7 = std::max(worstTaylor7, std::fabs(taylor(7, x) - std::sin(x)));
+    }
+    // GrassField.h states 4.0e-4 for the polynomial; the Lagrange remainder bounds Taylor's order 7
+    // by pi^9 / 9! = 0.0822, reached at the ends: 0.0752.
+    INFO("polynomial " << worstPolynomial << ", Taylor 7 " << worstTaylor7);
+    CHECK(worstPolynomial <= 4.05e-4);
+    CHECK(worstPolynomial >= 3.95e-4);
+    CHECK(worstTaylor7 <= std::pow(kPi, 9) / 362880.0);
+    // The stated errors are the methods' maxima over [-pi, pi].
+    CHECK(GrassField::sineMethodError(GrassField::POLYNOMIAL, 0) == Approx(worstPolynomial).margin(1e-6));
+    CHECK(GrassField::sineMethodError(GrassField::TAYLOR, 7) == Approx(worstTaylor7).margin(1e-6));
+    // Zero at +-pi, so continuous across the wrap; Taylor jumps by twice its end error.
+    CHECK(std::fabs(GrassField::methodSine(GrassField::POLYNOMIAL, 0, kPi)) < 1e-12);
+    CHECK(std::fabs(GrassField::methodSine(GrassField::POLYNOMIAL, 0, -kPi)) < 1e-12);
+    CHECK(GrassField::methodSine(GrassField::TAYLOR, 7, kPi) - GrassField::methodSine(GrassField::TAYLOR, 7, -kPi) ==
+          Approx(2.0 * taylor(7, kPi)).margin(1e-12));
 }
 
 TEST_CASE("bad input: messages and safe values, never a crash", "[GrassField]")
@@ -405,9 +494,14 @@ TEST_CASE("every GrassField property survives .osgt and .osgb", "[GrassField][se
     f->setColorShift(0.25f);
     f->setWindDirection(osg::Vec2(0, 1));
     f->setWindStrength(2.0f);
-    GrassField::Wave w;
+    GrassField::Wave w, v;
     w.amplitude = 0.2f, w.frequency = 2.0f, w.wavelength = 3.0f, w.phase = 0.5f;
-    f->setWaves({w});
+    v.amplitude = -0.125f, v.frequency = 0.75f, v.wavelength = 11.5f, v.phase = -2.25f;
+    f->setWaves({w, v});
+    osg::ref_ptr<osg::Image> blades = new osg::Image;
+    blades->allocateImage(8, 16, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+    for (unsigned int i = 0; i < blades->getTotalSizeInBytes(); ++i) blades->data()[i] = (unsigned char)(31 * i + 7);
+    f->setGrassImage(blades.get());
     f->setSineMethod(GrassField::TAYLOR);
     f->setTaylorOrder(9);
     f->setTransparency(GrassField::SORTED_BLEND);
@@ -432,9 +526,20 @@ TEST_CASE("every GrassField property survives .osgt and .osgb", "[GrassField][se
     CHECK(b->getColorShift() == 0.25f);
     CHECK(b->getWindDirection() == osg::Vec2(0, 1));
     CHECK(b->getWindStrength() == 2.0f);
-    REQUIRE(b->getWaves().size() == 1);
-    CHECK(b->getWaves()[0].frequency == 2.0f);
-    CHECK(b->getWaves()[0].phase == 0.5f);
+    REQUIRE(b->getWaves().size() == 2);
+    for (std::size_t k = 0; k < 2; ++k)
+    {
+        INFO("wave " << k);
+        CHECK(b->getWaves()[k].amplitude == f->getWaves()[k].amplitude);
+        CHECK(b->getWaves()[k].frequency == f->getWaves()[k].frequency);
+        CHECK(b->getWaves()[k].wavelength == f->getWaves()[k].wavelength);
+        CHECK(b->getWaves()[k].phase == f->getWaves()[k].phase);
+    }
+    REQUIRE(b->getGrassImage() != nullptr);
+    CHECK(b->getGrassImage()->s() == 8);
+    CHECK(b->getGrassImage()->t() == 16);
+    REQUIRE(b->getGrassImage()->getTotalSizeInBytes() == blades->getTotalSizeInBytes());
+    CHECK(std::equal(blades->data(), blades->data() + blades->getTotalSizeInBytes(), b->getGrassImage()->data()));
     CHECK(b->getSineMethod() == GrassField::TAYLOR);
     CHECK(b->getTaylorOrder() == 9);
     CHECK(b->getTransparency() == GrassField::SORTED_BLEND);
