@@ -2,8 +2,9 @@
 // Inputs: sfx_Vertex, sfx_Normal, sfx_Color, gl_VertexID (the vertex's index in the arrays).
 // Uniforms: sfx_morphPositions / sfx_morphNormals (texture buffers: target i, vertex v at i * count + v),
 // sfx_morphWeights[SFX_MORPH_TARGETS], sfx_morphVertexCount.
-// Outputs: sfx_eyeNormal, sfx_color; SFX_MORPH_DEBUG_POSITIONS: vertex v as a point at pixel v, carrying p.
-#pragma import_defines(SFX_MORPH_TARGETS, SFX_MORPH_NORMALS, SFX_MORPH_VERTEX_COLORS, SFX_MORPH_DEBUG_POSITIONS)
+// Outputs: sfx_eyeNormal, sfx_color. Tests only, never set by the library: SFX_MORPH_DEBUG_POSITIONS
+// (or _NORMALS) draws vertex v as a point at pixel v carrying its morphed position (or object-space normal).
+#pragma import_defines(SFX_MORPH_TARGETS, SFX_MORPH_NORMALS, SFX_MORPH_VERTEX_COLORS, SFX_MORPH_DEBUG_POSITIONS, SFX_MORPH_DEBUG_NORMALS)
 
 #ifndef SFX_MORPH_TARGETS
 #define SFX_MORPH_TARGETS 1
@@ -15,9 +16,10 @@ uniform int sfx_morphVertexCount;
 #ifdef SFX_MORPH_NORMALS
 uniform samplerBuffer sfx_morphNormals;
 #endif
-#ifdef SFX_MORPH_DEBUG_POSITIONS
+#if defined(SFX_MORPH_DEBUG_POSITIONS) || defined(SFX_MORPH_DEBUG_NORMALS)
+#define SFX_MORPH_DEBUG
 uniform ivec2 sfx_debugSize;
-out vec3 sfx_debugPosition;
+out vec3 sfx_debugValue;
 #endif
 
 out vec3 sfx_eyeNormal;
@@ -48,8 +50,12 @@ void main()
 #else
     sfx_color = vec4(1.0);
 #endif
-#ifdef SFX_MORPH_DEBUG_POSITIONS
-    sfx_debugPosition = position;
+#ifdef SFX_MORPH_DEBUG
+#ifdef SFX_MORPH_DEBUG_NORMALS
+    sfx_debugValue = normal;
+#else
+    sfx_debugValue = position;
+#endif
     vec2 pixel = vec2(gl_VertexID % sfx_debugSize.x, gl_VertexID / sfx_debugSize.x) + 0.5;
     gl_Position = vec4(pixel / vec2(sfx_debugSize) * 2.0 - 1.0, 0.0, 1.0);
     gl_PointSize = 1.0;

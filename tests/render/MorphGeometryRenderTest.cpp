@@ -9,6 +9,7 @@
 #include "DiffuseSphere.h"
 #include "ImageCompare.h"
 #include "MorphScene.h"
+#include "RenderHelpers.h"
 
 #include <offscreen/OffscreenRenderer.h>
 #include <osgShaderFX/MorphGeometry.h>
@@ -61,18 +62,26 @@ osg::ref_ptr<MorphGeometry> makeMorph(const Fixture& f)
     return m;
 }
 
-// The morphed position of every vertex, as the GPU computed it.
-std::vector<osg::Vec3> renderPositions(MorphGeometry& morph, GLMode mode, double time)
+// `morph` drawn as one point per vertex: the same MorphGeometry object (arrays and targets shared), so
+// that weights set on it between renders reach the GPU through its own uniform.
+osg::ref_ptr<MorphGeometry> asPoints(const MorphGeometry& morph)
 {
-    const unsigned int n = morph.getVertexArray()->getNumElements();
-    const int height = int((n + kDebugWidth - 1) / kDebugWidth);
     osg::ref_ptr<MorphGeometry> points = new MorphGeometry(morph);
     points->removePrimitiveSet(0, points->getNumPrimitiveSets());
-    points->addPrimitiveSet(new osg::DrawArrays(GL_POINTS, 0, n));
+    points->addPrimitiveSet(new osg::DrawArrays(GL_POINTS, 0, int(morph.getVertexArray()->getNumElements())));
+    return points;
+}
+
+// What the vertex stage computed for every vertex of `points` (drawn with asPoints): its morphed
+// position, or with `normals` its blended object-space normal, read back from an RGBA32F target.
+std::vector<osg::Vec3> readBack(MorphGeometry& points, GLMode mode, double time, bool normals = false)
+{
+    const unsigned int n = points.getVertexArray()->getNumElements();
+    const int height = int((n + kDebugWidth - 1) / kDebugWidth);
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-    geode->addDrawable(points.get());
+    geode->addDrawable(&points);
     osg::StateSet* ss = geode->getOrCreateStateSet();
-    ss->setDefine("SFX_MORPH_DEBUG_POSITIONS");
+    ss->setDefine(normals ? "SFX_MORPH_DEBUG_NORMALS" : "SFX_MORPH_DEBUG_POSITIONS");
     ss->addUniform(new osg::Uniform("sfx_debugSize", kDebugWidth, height));
 
     offscreen::RenderSettings settings;
@@ -84,6 +93,7 @@ std::vector<osg::Vec3> renderPositions(MorphGeometry& morph, GLMode mode, double
     settings.clearColor = osg::Vec4(std::nanf(""), 0, 0, 0); // a vertex that is not drawn shows up
     offscreen::OffscreenRenderer renderer;
     osg::ref_ptr<osg::Image> image = renderer.render(geode.get(), settings);
+    geode->removeDrawables(0, 1);
     INFO(renderer.error());
     REQUIRE(image.valid());
     std::vector<osg::Vec3> out;
@@ -95,10 +105,55 @@ std::vector<osg::Vec3> renderPositions(MorphGeometry& morph, GLMode mode, double
     return out;
 }
 
+std::vector<osg::Vec3> renderPositions(MorphGeometry& points, GLMode mode, double time)
+{
+    return readBack(points, mode, time, false);
+}
+
 double smoothstep(double e0, double e1, double x)
 {
     const double t = std::min(std::max((x - e0) / (e1 - e0), 0.0), 1.0);
     return t * t * (3 - 2 * t);
+}
+
+// The weights MorphGeometry.h documents at time t, computed here from the morph's public parameters:
+// the curve of fract(t / period); set weights times the curve when time-driven; in a sequence the
+// curve walks base, target 0, target 1, ... : u = curve * n, target floor(u) at fract(u), the one
+// before it at 1 - fract(u).
+std::vector<double> documentedWeights(const MorphGeometry& m, double t)
+{
+    const std::size_t n = m.getNumTargets();
+    std::vector<double> w(n, 0.0);
+    const double x = t / m.getPeriod() - std::floor(t / m.getPeriod());
+    double curve = 0.0;
+    switch (m.getCurve())
+    {
+    case MorphGeometry::SMOOTH_THERE_AND_BACK:
+        curve = smoothstep(0, 0.5, x) - smoothstep(0.5, 1, x);
+        break;
+    case MorphGeometry::LINEAR_THERE_AND_BACK:
+        curve = 1 - std::fabs(2 * x - 1);
+        break;
+    case MorphGeometry::SMOOTH_ONE_WAY:
+        curve = smoothstep(0, 1, x);
+        break;
+    case MorphGeometry::LINEAR_ONE_WAY:
+        curve = x;
+        break;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (m.getWeightMode() == MorphGeometry::STATIC) w[i] = m.getWeight(unsigned(i));
+        if (m.getWeightMode() == MorphGeometry::TIME_DRIVEN) w[i] = curve * m.getWeight(unsigned(i));
+    }
+    if (m.getWeightMode() == MorphGeometry::SEQUENCE && n > 0)
+    {
+        const double u = curve * n;
+        const std::size_t k = std::min(std::size_t(u), n - 1);
+        w[k] = u - k;
+        if (k > 0) w[k - 1] = 1 - (u - k);
+    }
+    return w;
 }
 
 // p0 + w0 (big - p0) + w1 up, in double.
@@ -122,15 +177,18 @@ TEST_CASE("morphed positions match the CPU blend at set weights", "[render][Morp
 {
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
     const Fixture f = makeArrays();
-    osg::ref_ptr<MorphGeometry> m = makeMorph(f);
-    const std::pair<double, double> weights[] = {{0, 0}, {1, 0}, {0, 1}, {0.5, 0.25}, {0.125, 0.875}, {1, 1}};
+    osg::ref_ptr<MorphGeometry> m = asPoints(*makeMorph(f));
+    // Weights changed on the one object between renders, negative and past 1 allowed.
+    m->setAllowWeightsOutsideUnitRange(true);
+    const std::pair<double, double> weights[] = {{0, 0},         {1, 0}, {0, 1},      {0.5, 0.25},
+                                                 {0.125, 0.875}, {1, 1}, {-0.5, 1.5}, {0.75, -0.25}};
     for (const auto& w : weights)
     {
         m->setWeight(0, float(w.first));
         m->setWeight(1, float(w.second));
         const double worst = worstError(f, renderPositions(*m, mode, 0.0), w.first, w.second);
         INFO("weights " << w.first << ", " << w.second << ": worst " << worst);
-        CHECK(worst < 2e-6);
+        CHECK(worst < 4e-6);
     }
 }
 
@@ -138,12 +196,13 @@ TEST_CASE("time-driven morphs follow the curve at its knees, also after 1e7 s", 
 {
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
     const Fixture f = makeArrays();
-    osg::ref_ptr<MorphGeometry> m = makeMorph(f);
+    osg::ref_ptr<MorphGeometry> m = asPoints(*makeMorph(f));
     m->setWeight(0, 1.0f);
     m->setWeight(1, 0.5f);
     m->setWeightMode(MorphGeometry::TIME_DRIVEN);
     m->setPeriod(4.0);
-    for (double t : {0.0, 0.5, 1.0, 2.0, 3.0, 3.75, 1e5 + 1.0, 1e7 + 1.0, 1e7 + 2.0})
+    // Times that are not exact in float among them: a phase wrapped in float is off at 1e7 + 0.3 s.
+    for (double t : {0.0, 0.5, 1.0, 2.0, 3.0, 3.75, 1e5 + 0.7, 123456.789, 1e7 + 0.3, 1e7 + 2.0})
     {
         const double phase = std::fmod(t, 4.0) / 4.0;
         const double curve = smoothstep(0, 0.5, phase) - smoothstep(0.5, 1, phase);
@@ -153,10 +212,71 @@ TEST_CASE("time-driven morphs follow the curve at its knees, also after 1e7 s", 
     }
 }
 
+TEST_CASE("morphed normals match the blend n0 + sum w dn in double, cancelling ones keep the base normal",
+          "[render][MorphGeometry]")
+{
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    osg::ref_ptr<osg::Geometry> sphere = examples::createSphereGeometry(osg::Vec3(), 1.0f, 24, 12);
+    const osg::Vec3Array& base = *static_cast<const osg::Vec3Array*>(sphere->getVertexArray());
+    const osg::Vec3Array& n0 = *static_cast<const osg::Vec3Array*>(sphere->getNormalArray());
+    // Target 0: an ellipsoid's positions with its own normals (absolute); target 1: a relative tilt.
+    osg::ref_ptr<osg::Vec3Array> ellipsoid = new osg::Vec3Array, ellipsoidNormals = new osg::Vec3Array;
+    osg::ref_ptr<osg::Vec3Array> tilt = new osg::Vec3Array, tiltNormals = new osg::Vec3Array;
+    for (std::size_t v = 0; v < base.size(); ++v)
+    {
+        const osg::Vec3& p = base[v];
+        ellipsoid->push_back(osg::Vec3(2.0f * p.x(), p.y(), p.z()));
+        osg::Vec3 n(p.x() / 2.0f, p.y(), p.z());
+        n.normalize();
+        ellipsoidNormals->push_back(n);
+        tilt->push_back(osg::Vec3());
+        tiltNormals->push_back(osg::Vec3(0.25f, -0.5f * p.z(), 0.125f));
+    }
+    osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*sphere, osg::CopyOp::DEEP_COPY_ARRAYS);
+    REQUIRE(m->addTarget(ellipsoid.get(), ellipsoidNormals.get(), MorphGeometry::ABSOLUTE) == 0);
+    REQUIRE(m->addTarget(tilt.get(), tiltNormals.get(), MorphGeometry::RELATIVE) == 1);
+    m->setAllowWeightsOutsideUnitRange(true);
+    osg::ref_ptr<MorphGeometry> points = asPoints(*m);
+    const std::pair<double, double> weights[] = {{0, 0}, {1, 0}, {0, 1}, {0.5, 0.25}, {-0.5, 1.5}};
+    for (const auto& w : weights)
+    {
+        points->setWeight(0, float(w.first));
+        points->setWeight(1, float(w.second));
+        const std::vector<osg::Vec3> got = readBack(*points, mode, 0.0, true);
+        double worst = 0.0;
+        for (std::size_t v = 0; v < got.size(); ++v)
+        {
+            const osg::Vec3d expected = osg::Vec3d(n0[v]) +
+                                        (osg::Vec3d((*ellipsoidNormals)[v]) - osg::Vec3d(n0[v])) * w.first +
+                                        osg::Vec3d((*tiltNormals)[v]) * w.second;
+            const double d = (osg::Vec3d(got[v]) - expected).length();
+            worst = std::max(worst, std::isfinite(d) ? d : 1e30);
+        }
+        INFO("weights " << w.first << ", " << w.second << ": worst " << worst);
+        CHECK(worst < 4e-6);
+    }
+
+    // n and -n at weight 0.5 sum to zero: the base normal is kept, not a zero vector (a black pixel).
+    osg::ref_ptr<osg::Vec3Array> flipped = new osg::Vec3Array;
+    for (const osg::Vec3& n : n0) flipped->push_back(-n);
+    osg::ref_ptr<MorphGeometry> cancel = new MorphGeometry(*sphere, osg::CopyOp::DEEP_COPY_ARRAYS);
+    REQUIRE(cancel->addTarget(new osg::Vec3Array(base), flipped.get(), MorphGeometry::ABSOLUTE, 0.5f) == 0);
+    osg::ref_ptr<MorphGeometry> cancelPoints = asPoints(*cancel);
+    const std::vector<osg::Vec3> kept = readBack(*cancelPoints, mode, 0.0, true);
+    double worst = 0.0;
+    for (std::size_t v = 0; v < kept.size(); ++v)
+    {
+        const double d = (kept[v] - n0[v]).length();
+        worst = std::max(worst, std::isfinite(d) ? d : 1e30);
+    }
+    INFO("cancelling normals: worst distance from the base normal " << worst);
+    CHECK(worst < 1e-6);
+}
+
 TEST_CASE("a sequence walks the key shapes in order", "[render][MorphGeometry]")
 {
     const Fixture f = makeArrays();
-    osg::ref_ptr<MorphGeometry> m = makeMorph(f);
+    osg::ref_ptr<MorphGeometry> m = asPoints(*makeMorph(f));
     m->setWeightMode(MorphGeometry::SEQUENCE);
     m->setCurve(MorphGeometry::LINEAR_ONE_WAY);
     m->setPeriod(2.0);
@@ -201,22 +321,27 @@ TEST_CASE("the bound reaches the target: a camera framing only the target shape 
     CHECK(m->getBoundingBox().xMax() >= 4.0f - 1e-4f);
 }
 
-TEST_CASE("the morph example matches its golden in both GL modes", "[render][MorphGeometry][golden]")
+TEST_CASE("the morph example matches its golden", "[render][MorphGeometry][golden]")
 {
     offscreen::RenderSettings settings;
     settings.width = settings.height = 128;
     settings.time = 1.0; // a quarter period: halfway between sphere and box
-    osg::ref_ptr<osg::Node> scene = examples::createMorphScene();
-    offscreen::OffscreenRenderer renderer;
-    osg::ref_ptr<osg::Image> compat = renderer.render(scene.get(), settings);
-    REQUIRE(compat.valid());
+    osg::ref_ptr<osg::Image> compat = test::renderOrFail(examples::createMorphScene().get(), settings);
     std::string report;
     const bool matched = test::matchesGolden(*compat, "MorphGeometry/sphere_to_box", test::Tolerance(), report);
     INFO(report);
     CHECK(matched);
+}
+
+TEST_CASE("the morph example renders alike in both GL modes and from its .osgt", "[render][MorphGeometry]")
+{
+    offscreen::RenderSettings settings;
+    settings.width = settings.height = 128;
+    settings.time = 1.0;
+    osg::ref_ptr<osg::Node> scene = examples::createMorphScene();
+    osg::ref_ptr<osg::Image> compat = test::renderOrFail(scene.get(), settings);
     settings.glMode = GLMode::Aliasing;
-    osg::ref_ptr<osg::Image> aliasing = renderer.render(scene.get(), settings);
-    REQUIRE(aliasing.valid());
+    osg::ref_ptr<osg::Image> aliasing = test::renderOrFail(scene.get(), settings);
     test::Tolerance tight;
     tight.maxDelta = 1.0;
     tight.meanDelta = 0.05;
@@ -225,8 +350,7 @@ TEST_CASE("the morph example matches its golden in both GL modes", "[render][Mor
     osg::ref_ptr<osg::Node> loaded = osgDB::readRefNodeFile(std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/morph.osgt");
     REQUIRE(loaded.valid());
     settings.glMode = GLMode::Compatibility;
-    osg::ref_ptr<osg::Image> fromFile = renderer.render(loaded.get(), settings);
-    REQUIRE(fromFile.valid());
+    osg::ref_ptr<osg::Image> fromFile = test::renderOrFail(loaded.get(), settings);
     // The file stores floats with 7 digits: a rounding step at most.
     CHECK(test::compareImages(*fromFile, *compat, tight).passed);
 }
@@ -305,8 +429,8 @@ std::vector<StabilityCase> stabilityCases()
         return m;
     });
     add("time 0", timeDriven, 0.0);
-    add("time 1e5 s", timeDriven, 1e5 + 1.0);
-    add("time 1e7 s", timeDriven, 1e7 + 1.0);
+    add("time 1e5 s", timeDriven, 1e5 + 0.7);
+    add("time 1e7 s", timeDriven, 1e7 + 0.3);
     add(
         "time-driven weight 2 allowed",
         [] {
@@ -405,16 +529,21 @@ TEST_CASE("MorphGeometry stays finite on stiff and extreme inputs", "[render][Mo
         CHECK(scan.clean());
         CHECK(std::isfinite(m->getBoundingBox().radius()));
 
-        // And every vertex's position as the GPU computed it, against the CPU blend.
-        const std::vector<osg::Vec3> positions = renderPositions(*m, GLMode::Compatibility, c.time);
-        const std::vector<float> weights = m->effectiveWeights(c.time);
+        // And every vertex's position as the GPU computed it, against p0 + sum w_i d_i in double with
+        // the stored displacements and the documented weights.
+        osg::ref_ptr<MorphGeometry> points = asPoints(*m);
+        const std::vector<osg::Vec3> positions = renderPositions(*points, GLMode::Compatibility, c.time);
+        const std::vector<double> weights = documentedWeights(*m, c.time);
+        const osg::Vec3Array& base = *static_cast<const osg::Vec3Array*>(m->getVertexArray());
         double worst = 0.0;
         for (std::size_t v = 0; v < positions.size(); ++v)
         {
-            const osg::Vec3 expected = m->blendedPosition(unsigned(v), weights);
+            osg::Vec3d expected = base[v];
+            for (unsigned int i = 0; i < m->getNumTargets(); ++i)
+                expected += osg::Vec3d((*m->getTargetDisplacements(i))[v]) * weights[i];
             CHECK(std::isfinite(positions[v].x() + positions[v].y() + positions[v].z()));
-            const double scale = std::max(1.0, double(expected.length()));
-            worst = std::max(worst, double((positions[v] - expected).length()) / scale);
+            const double scale = std::max(1.0, expected.length());
+            worst = std::max(worst, (osg::Vec3d(positions[v]) - expected).length() / scale);
         }
         INFO("worst relative position difference " << worst);
         CHECK(worst < 1e-6);
@@ -448,4 +577,105 @@ TEST_CASE("relative storage keeps small displacements at a 1e6 offset, absolute 
     INFO("stored displacement error: relative " << relativeError << ", absolute " << absoluteError);
     CHECK(relativeError < 1e-9); // float rounding of a 1e-3 value
     CHECK(absoluteError > 1e-4); // 1e6 + 1e-3 rounds to the float grid of 1e6 (steps of 0.0625)
+}
+
+TEST_CASE("a morphed face is shaded from its blended normal, on both sides", "[render][MorphGeometry]")
+{
+    // A flat quad in the xz plane facing the camera (-y), per-vertex colours, normals morphed to a tilt
+    // and to facing away. MorphGeometry.frag: colour (0.85, 0.75, 0.55) times the vertex colour times
+    // 0.2 + 0.8 |n_eye . z|, the eye-space normal's z being -n.y for this camera.
+    osg::ref_ptr<osg::Geometry> quad = new osg::Geometry;
+    osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;
+    for (const osg::Vec2& c : {osg::Vec2(-1, -1), osg::Vec2(1, -1), osg::Vec2(1, 1), osg::Vec2(-1, 1)})
+        corners->push_back(osg::Vec3(c.x(), 0.0f, c.y()));
+    quad->setVertexArray(corners.get());
+    auto four = [](const osg::Vec3& v) {
+        osg::ref_ptr<osg::Vec3Array> a = new osg::Vec3Array(4);
+        std::fill(a->begin(), a->end(), v);
+        return a;
+    };
+    quad->setNormalArray(four(osg::Vec3(0, -1, 0)).get(), osg::Array::BIND_PER_VERTEX);
+    const osg::Vec4 colour(0.5f, 1.0f, 0.25f, 1.0f);
+    osg::ref_ptr<osg::Vec4Array> colours = new osg::Vec4Array(4);
+    std::fill(colours->begin(), colours->end(), colour);
+    quad->setColorArray(colours.get(), osg::Array::BIND_PER_VERTEX);
+    quad->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, 4));
+    struct Case
+    {
+        const char* name;
+        osg::Vec3 targetNormal;
+        float weight;
+    };
+    const Case cases[] = {{"unmorphed, facing the camera", osg::Vec3(0.6f, -0.8f, 0.0f), 0.0f},
+                          {"halfway to a tilt of 37 degrees", osg::Vec3(0.6f, -0.8f, 0.0f), 0.5f},
+                          {"all the way to the tilt", osg::Vec3(0.6f, -0.8f, 0.0f), 1.0f},
+                          {"turned to face away: lit as its front", osg::Vec3(0.0f, 1.0f, 0.0f), 1.0f},
+                          {"a quarter of the way to facing away", osg::Vec3(0.0f, 1.0f, 0.0f), 0.25f}};
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    for (const Case& c : cases)
+    {
+        osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*quad, osg::CopyOp::DEEP_COPY_ARRAYS);
+        REQUIRE(m->addTarget(new osg::Vec3Array(*corners), four(c.targetNormal).get(), MorphGeometry::ABSOLUTE,
+                             c.weight) == 0);
+        osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+        geode->addDrawable(m.get());
+        offscreen::RenderSettings settings;
+        settings.width = settings.height = 48;
+        settings.glMode = mode;
+        settings.frameFromBound = false;
+        settings.view = {osg::Vec3d(0, -5, 0), osg::Vec3d(0, 0, 0), osg::Vec3d(0, 0, 1)};
+        offscreen::OffscreenRenderer renderer;
+        osg::ref_ptr<osg::Image> image = renderer.render(geode.get(), settings);
+        REQUIRE(image.valid());
+        osg::Vec3d n = osg::Vec3d(0, -1, 0) + (osg::Vec3d(c.targetNormal) - osg::Vec3d(0, -1, 0)) * c.weight;
+        n.normalize();
+        const double shade = 0.2 + 0.8 * std::fabs(n.y());
+        const osg::Vec4 expected(float(0.85 * colour.r() * shade), float(0.75 * colour.g() * shade),
+                                 float(0.55 * colour.b() * shade), 1.0f);
+        // The quad covers the middle of the view: probe a 9 x 9 block at its centre.
+        const test::Probe p = test::probe(*image, 24, 24, expected, 3.0 / 255.0, 4);
+        INFO(c.name << ": expected shade " << shade << ", " << p.summary());
+        CHECK(p.passed);
+    }
+}
+
+TEST_CASE("a morph with every property changed draws the same frame after .osgt and .osgb",
+          "[render][MorphGeometry][serializer]")
+{
+    // A box (coordinates exact in six decimal digits, what .osgt writes) with two targets with normals.
+    osg::ref_ptr<osg::Geometry> box = examples::createBoxGeometry(1.0f);
+    const osg::Vec3Array& base = *static_cast<const osg::Vec3Array*>(box->getVertexArray());
+    osg::ref_ptr<osg::Vec3Array> wide = new osg::Vec3Array, wideNormals = new osg::Vec3Array;
+    osg::ref_ptr<osg::Vec3Array> lift = new osg::Vec3Array, liftNormals = new osg::Vec3Array;
+    for (const osg::Vec3& p : base)
+    {
+        wide->push_back(osg::Vec3(1.5f * p.x() + 0.25f, 0.75f * p.y(), p.z()));
+        wideNormals->push_back(osg::Vec3(0.5f, 0.25f, 0.75f));
+        lift->push_back(osg::Vec3(0.0f, 0.0f, 0.5f + 0.25f * p.x()));
+        liftNormals->push_back(osg::Vec3(-0.25f, 0.0f, 0.5f));
+    }
+    osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*box, osg::CopyOp::DEEP_COPY_ARRAYS);
+    m->setAllowWeightsOutsideUnitRange(true);
+    REQUIRE(m->addTarget(wide.get(), wideNormals.get(), MorphGeometry::ABSOLUTE, 1.25f, "wide") == 0);
+    REQUIRE(m->addTarget(lift.get(), liftNormals.get(), MorphGeometry::RELATIVE, -0.5f, "lift \"up\"") == 1);
+    m->setWeightMode(MorphGeometry::SEQUENCE);
+    m->setCurve(MorphGeometry::LINEAR_THERE_AND_BACK);
+    m->setPeriod(7.25);
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(m.get());
+    offscreen::RenderSettings settings;
+    settings.width = settings.height = 64;
+    settings.glMode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    settings.frameFromBound = false;
+    settings.view = {osg::Vec3d(3, -5, 2.5), osg::Vec3d(0, 0, 0), osg::Vec3d(0, 0, 1)};
+    for (double t : {1.5, 2.75})
+    {
+        settings.time = t;
+        INFO("t = " << t);
+        test::checkRoundTripsDrawTheSame(*geode, settings);
+    }
+    // Static weights, normals not morphed: the other branch of each property.
+    m->setWeightMode(MorphGeometry::STATIC);
+    m->setMorphNormals(false);
+    test::checkRoundTripsDrawTheSame(*geode, settings);
 }

@@ -138,8 +138,14 @@ TEST_CASE("the time curves, wrapped in double", "[MorphGeometry]")
     m->setCurve(MorphGeometry::SMOOTH_THERE_AND_BACK);
     CHECK(m->curveValue(2.0) == Approx(1.0)); // the peak at half the period
     CHECK(m->curveValue(1.0) == Approx(0.5)); // the knee
-    for (double late : {1e5, 1e7})
-        for (double t : {0.3, 1.0, 2.7}) CHECK(std::fabs(m->curveValue(late + t) - m->curveValue(t)) < 1e-8);
+    // Late, at times not exact in float: against the curve of fmod(t, period) / period (fmod is exact
+    // in double), not against the morph's own value at an early time.
+    for (double t : {1e5 + 0.3, 1e7 + 0.3, 1e7 + 2.7, 3.3e7 + 0.05, 123456.789})
+    {
+        const double phase = std::fmod(t, 4.0) / 4.0;
+        INFO("t = " << t);
+        CHECK(m->curveValue(t) == Approx(smoothstep(0, 0.5, phase) - smoothstep(0.5, 1, phase)).margin(1e-9));
+    }
 
     NotifyCapture capture;
     m->setPeriod(0.0);
@@ -284,6 +290,42 @@ TEST_CASE("the builder projects a unit sphere onto a cube of side 2 at known poi
     }
 }
 
+TEST_CASE("the builder's normals on a rotated and stretched target are its faces' normals", "[MorphGeometry][builder]")
+{
+    // A cube turned by 30 degrees about z, then stretched 2x along x: its faces are no longer at right
+    // angles, and a normal carried like a direction (not by the inverse transpose) leaves its face.
+    const osg::Matrix m = osg::Matrix::rotate(osg::DegreesToRadians(30.0), osg::Z_AXIS) * osg::Matrix::scale(2, 1, 1);
+    osg::ref_ptr<osg::MatrixTransform> target = new osg::MatrixTransform(m);
+    osg::ref_ptr<osg::Geode> box = new osg::Geode;
+    box->addDrawable(osgShaderFX::examples::createBoxGeometry(1.0f).get());
+    target->addChild(box.get());
+    // Each face's normal, from the cross product of two of its edges carried through the matrix.
+    std::vector<osg::Vec3> faces;
+    for (int axis = 0; axis < 3; ++axis)
+        for (float side : {-1.0f, 1.0f})
+        {
+            osg::Vec3 u, v, n;
+            u[(axis + 1) % 3] = 1.0f;
+            v[(axis + 2) % 3] = 1.0f;
+            n[axis] = side;
+            osg::Vec3 normal = osg::Matrix::transform3x3(u, m) ^ osg::Matrix::transform3x3(v, m);
+            normal.normalize();
+            if (normal * osg::Matrix::transform3x3(n, m) < 0.0f) normal = -normal; // outwards
+            faces.push_back(normal);
+        }
+    osg::ref_ptr<osg::Geometry> sphere = osgShaderFX::examples::createSphereGeometry(osg::Vec3(), 0.5f, 16, 8);
+    osg::ref_ptr<osg::Vec3Array> positions = new osg::Vec3Array, normals = new osg::Vec3Array;
+    REQUIRE(osgShaderFX::projectOntoTarget(*sphere, *target, osg::Vec3(), *positions, *normals));
+    for (std::size_t i = 0; i < normals->size(); ++i)
+    {
+        float nearest = 10.0f;
+        for (const osg::Vec3& f : faces) nearest = std::min(nearest, ((*normals)[i] - f).length());
+        INFO("vertex " << i << ": normal " << (*normals)[i].x() << " " << (*normals)[i].y() << " "
+                       << (*normals)[i].z());
+        CHECK(nearest < 1e-4f);
+    }
+}
+
 TEST_CASE("the builder reports misses and multiple hits, and refuses empty targets", "[MorphGeometry][builder]")
 {
     osg::ref_ptr<osg::Geometry> sphere = osgShaderFX::examples::createSphereGeometry(osg::Vec3(), 1.0f, 16, 8);
@@ -361,8 +403,13 @@ TEST_CASE("every MorphGeometry property and target survives .osgt and .osgb", "[
     float worst = 0.0f;
     for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, (a[i] - b[i]).length());
     CHECK(worst <= (fileType == "Binary" ? 0.0f : 1e-5f));
-    CHECK(back->getTargetNormalDisplacements(0) != nullptr);
+    REQUIRE(back->getTargetNormalDisplacements(0) != nullptr);
     CHECK(back->getTargetNormalDisplacements(1) == nullptr);
+    const osg::Vec3Array &an = *back->getTargetNormalDisplacements(0), &bn = *m->getTargetNormalDisplacements(0);
+    REQUIRE(an.size() == bn.size());
+    float worstNormal = 0.0f;
+    for (std::size_t i = 0; i < an.size(); ++i) worstNormal = std::max(worstNormal, (an[i] - bn[i]).length());
+    CHECK(worstNormal <= (fileType == "Binary" ? 0.0f : 1e-5f));
     CHECK(vertices(*back).size() == base.size());
 }
 
