@@ -57,7 +57,8 @@ enum class Lights
     Grazing,     ///< light 0 almost in the visible surface's tangent plane
     Point,       ///< light 0 at (2, -2.5, 2.5)
     EyeSpace,    ///< light 0 given in eye coordinates (ABSOLUTE_RF, or eye space for aliasing)
-    Two          ///< light 0 and a dimmer light 3 from below
+    Two,         ///< light 0 and a dimmer light 3 from below
+    Headlight    ///< none given: osgViewer's headlight, light 0 at the eye (as under osgviewer)
 };
 
 struct PathCase
@@ -212,6 +213,11 @@ LightSetup addLights(Lights lights, osg::Group& root, Effect& effect)
         add(0, glm::dvec4(world, 0.0), glm::dvec4(eyeDirection, 0.0), true, diffuse, specular);
         break;
     }
+    case Lights::Headlight:
+        // osgViewer's headlight (osg::View::setLightingMode): eye-space (0, 0, 1, 0), diffuse 0.8,
+        // specular 1; towards the eye in world space. The effect gets no light of its own.
+        setup.reference.push_back({glm::dvec4(glm::normalize(kEye), 0.0), glm::dvec3(0.8), glm::dvec3(1.0)});
+        break;
     case Lights::Two:
     {
         const glm::dvec4 a(glm::normalize(glm::dvec3(-0.5, -0.7, 0.5)), 0.0);
@@ -377,6 +383,11 @@ std::vector<PathCase> pathCases()
     add("point light", [](PathCase& c) { c.lights = Lights::Point; });
     add("point light, PER_VERTEX", [](PathCase& c) { c.lights = Lights::Point, c.evaluation = Effect::PER_VERTEX; });
     add("light given in eye space", [](PathCase& c) { c.lights = Lights::EyeSpace; });
+    add("no light given: the headlight, PER_VERTEX",
+        [](PathCase& c) { c.lights = Lights::Headlight, c.evaluation = Effect::PER_VERTEX; });
+    add("no light given: the headlight, generated tangents, LOOKUP_TEXTURE", [](PathCase& c) {
+        c.lights = Lights::Headlight, c.tangents = Tangents::Automatic, c.evaluation = Effect::LOOKUP_TEXTURE;
+    });
     add("two lights, LOOKUP_TEXTURE DOT_PRODUCT 8", [](PathCase& c) {
         c.lights = Lights::Two, c.evaluation = Effect::LOOKUP_TEXTURE, c.indexing = Effect::DOT_PRODUCT;
         c.resolution = 8;
@@ -384,12 +395,12 @@ std::vector<PathCase> pathCases()
     return cases;
 }
 
-offscreen::RenderSettings probeSettings(GLMode mode)
+offscreen::RenderSettings probeSettings(GLMode mode, bool headlight)
 {
     offscreen::RenderSettings settings;
     settings.width = settings.height = kSize;
     settings.glMode = mode;
-    settings.headlight = false;
+    settings.headlight = headlight;
     settings.frameFromBound = false;
     settings.view = {osg::Vec3d(kEye.x, kEye.y, kEye.z), osg::Vec3d(0, 0, 0), osg::Vec3d(0, 0, 1)};
     settings.fovy = kFovy;
@@ -409,7 +420,8 @@ TEST_CASE("every evaluation path matches the CPU reference: tables, tangent sour
         INFO(c.name << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing") << " mode, tolerance "
                     << tolerance << "/255");
         PathScene scene = buildScene(c);
-        osg::ref_ptr<osg::Image> image = test::renderOrFail(scene.root.get(), probeSettings(mode));
+        osg::ref_ptr<osg::Image> image =
+            test::renderOrFail(scene.root.get(), probeSettings(mode, c.lights == Lights::Headlight));
         int probes = 0;
         double worst = 0.0, low = 1.0, high = 0.0;
         for (int y = 4; y < kSize; y += 6)

@@ -23,6 +23,7 @@
 #include <osg/Geode>
 #include <osg/LightSource>
 #include <osg/MatrixTransform>
+#include <osg/ShapeDrawable>
 #include <osgDB/ReadFile>
 
 #include <algorithm>
@@ -182,7 +183,7 @@ TEST_CASE("the ornaments render the same in compatibility and aliasing modes", "
     CHECK(c.passed);
 }
 
-TEST_CASE("the ornament scene and its .osgt match the reviewed golden", "[render][AnisotropicEffect][golden]")
+TEST_CASE("the ornament scene matches the reviewed golden", "[render][AnisotropicEffect][golden]")
 {
     offscreen::RenderSettings settings;
     settings.width = 300;
@@ -192,14 +193,20 @@ TEST_CASE("the ornament scene and its .osgt match the reviewed golden", "[render
     const bool matched = test::matchesGolden(*built, "AnisotropicEffect/ornaments", test::Tolerance(), report);
     INFO(report);
     CHECK(matched);
+}
 
+TEST_CASE("the ornaments' .osgt renders as the scene built in code", "[render][AnisotropicEffect]")
+{
+    offscreen::RenderSettings settings;
+    settings.width = 300;
+    settings.height = 120;
+    osg::ref_ptr<osg::Image> built = renderOrFail(examples::createAnisotropicScene().get(), settings);
     // The artist's file: loaded through osgDB and the plugin like osgviewer does.
     osg::ref_ptr<osg::Node> loaded =
         osgDB::readRefNodeFile(std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/anisotropic.osgt");
     REQUIRE(loaded.valid());
     osg::ref_ptr<osg::Image> fromFile = renderOrFail(loaded.get(), settings);
-    const test::Tolerance none = test::Tolerance::identical();
-    const test::Comparison c = test::compareImages(*fromFile, *built, none);
+    const test::Comparison c = test::compareImages(*fromFile, *built, test::Tolerance::identical());
     INFO(c.summary());
     CHECK(c.passed);
 }
@@ -404,5 +411,54 @@ TEST_CASE("AnisotropicEffect stays finite and in range on stiff and extreme inpu
                                << "), covered " << covered);
         CHECK(inRange);
         CHECK(covered > 48 * 48 / 10); // the object was drawn
+    }
+}
+
+TEST_CASE("an effect with every property changed draws the same frame after .osgt and .osgb",
+          "[render][AnisotropicEffect][serializer]")
+{
+    // Values exact in six decimal digits (what .osgt writes), images inline.
+    auto image = [](int w, int h, unsigned char seed) {
+        osg::ref_ptr<osg::Image> i = new osg::Image;
+        i->allocateImage(w, h, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+        for (unsigned int k = 0; k < i->getTotalSizeInBytes(); ++k) i->data()[k] = (unsigned char)(seed + 37 * k);
+        return i;
+    };
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    for (int variant = 0; variant < 2; ++variant)
+    {
+        osg::ref_ptr<osg::Group> root = new osg::Group;
+        osg::ref_ptr<Effect> e = new Effect;
+        e->setEvaluation(variant == 0 ? Effect::LOOKUP_TEXTURE : Effect::PER_VERTEX);
+        e->setTableIndexing(Effect::DOT_PRODUCT);
+        e->setTableResolution(64);
+        e->setTableFilter(Effect::NEAREST);
+        if (variant == 1) e->setLookupImage(image(16, 16, 5).get());
+        e->setTangentSource(variant == 0 ? Effect::TANGENT_MAP : Effect::PROCEDURAL);
+        e->setTangentAttributeIndex(7);
+        e->setTangentMap(image(8, 8, 2).get());
+        e->setProceduralAxis(osg::Vec3(1, 2, 3));
+        e->setProceduralCenter(osg::Vec3(-0.25f, 0.5f, 0.125f));
+        e->setAmbientColor(osg::Vec4(0.125f, 0.25f, 0.0625f, 1));
+        e->setDiffuseColor(osg::Vec4(0.5f, 0.625f, 0.75f, 0.875f));
+        e->setSpecularColor(osg::Vec4(0.875f, 0.75f, 0.5f, 1));
+        e->setExponent(12.5f);
+        e->setDiffuseMap(image(4, 4, 3).get());
+        e->setSpecularMap(image(4, 4, 4).get());
+        e->setFirstTextureUnit(9);
+        const test::DirectionalLight second{glm::normalize(glm::dvec3(0.8, -0.5, 0.25)), glm::dvec3(0.25, 0.5, 0.75),
+                                            glm::dvec3(0.5)};
+        e->addLight(test::addDirectionalLight(*root, 2, kLight), false);
+        e->addLight(test::addDirectionalLight(*root, 5, second), true);
+        // A shape, which files keep as a shape: tessellated alike on reading (a mesh of sines and
+        // cosines would come back from .osgt rounded to six digits).
+        osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+        geode->addDrawable(new osg::ShapeDrawable(new osg::Sphere(osg::Vec3(), 1.0f)));
+        e->addChild(geode.get());
+        root->addChild(e.get());
+        INFO("variant " << variant);
+        offscreen::RenderSettings settings = probeSettings(mode);
+        settings.width = settings.height = 64;
+        test::checkRoundTripsDrawTheSame(*root, settings);
     }
 }

@@ -92,8 +92,10 @@ osg::ref_ptr<AnisotropicEffect> everythingChanged()
     osg::ref_ptr<osg::Light> a = new osg::Light(2);
     a->setPosition(osg::Vec4(1, 2, 3, 0));
     a->setDiffuse(osg::Vec4(0.3f, 0.2f, 0.1f, 1));
+    a->setSpecular(osg::Vec4(0.5f, 0.25f, 0.75f, 1));
     osg::ref_ptr<osg::Light> b = new osg::Light(5);
     b->setPosition(osg::Vec4(0, 0, 4, 1));
+    b->setAmbient(osg::Vec4(0.125f, 0, 0, 1));
     e->addLight(a.get(), false);
     e->addLight(b.get(), true);
     return e;
@@ -124,6 +126,8 @@ void checkSameProperties(const AnisotropicEffect& a, const AnisotropicEffect& b)
         CHECK(a.getLight(i)->getLightNum() == b.getLight(i)->getLightNum());
         CHECK(a.getLight(i)->getPosition() == b.getLight(i)->getPosition());
         CHECK(a.getLight(i)->getDiffuse() == b.getLight(i)->getDiffuse());
+        CHECK(a.getLight(i)->getSpecular() == b.getLight(i)->getSpecular());
+        CHECK(a.getLight(i)->getAmbient() == b.getLight(i)->getAmbient());
         CHECK(a.isLightInEyeSpace(i) == b.isLightInEyeSpace(i));
     }
 }
