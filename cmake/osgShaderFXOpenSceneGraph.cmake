@@ -1,24 +1,18 @@
-# OSG 3.6.5 ships no CMake package: wrap FindOpenSceneGraph once in INTERFACE
-# targets. Used both by this build and by the installed osgShaderFXConfig.cmake,
-# so the two cannot disagree.
+# OSG 3.6.5 ships no CMake package: wrap FindOpenSceneGraph once in an INTERFACE target. Used both by
+# this build and by the installed osgShaderFXConfig.cmake, so the two cannot disagree; it asks for what
+# libosgShaderFX links and nothing more:
 #
-#   osgShaderFX::OpenSceneGraph        osg, osgDB, osgUtil, OpenThreads (the library's needs)
-#   osgShaderFX::OpenSceneGraphViewer  the above plus osgGA and osgViewer (tools, examples)
+#   osgShaderFX::OpenSceneGraph        osg, osgDB, osgUtil, OpenThreads
 #
-# Sets OSGSHADERFX_OSG_VERSION (3.6.5) and OSGSHADERFX_OSG_PLUGIN_DIR_NAME
-# (osgPlugins-3.6.5).
+# Sets OSGSHADERFX_OSG_VERSION (3.6.5) and OSGSHADERFX_OSG_PLUGIN_DIR_NAME (osgPlugins-3.6.5).
 
 if(NOT TARGET osgShaderFX::OpenSceneGraph)
-    find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgUtil osgGA osgViewer)
+    find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgUtil)
 
     add_library(osgShaderFX::OpenSceneGraph INTERFACE IMPORTED)
     set_target_properties(osgShaderFX::OpenSceneGraph PROPERTIES
         INTERFACE_INCLUDE_DIRECTORIES "${OPENSCENEGRAPH_INCLUDE_DIRS}"
         INTERFACE_LINK_LIBRARIES "${OSGUTIL_LIBRARY};${OSGDB_LIBRARY};${OSG_LIBRARY};${OPENTHREADS_LIBRARY}")
-
-    add_library(osgShaderFX::OpenSceneGraphViewer INTERFACE IMPORTED)
-    set_target_properties(osgShaderFX::OpenSceneGraphViewer PROPERTIES
-        INTERFACE_LINK_LIBRARIES "${OSGVIEWER_LIBRARY};${OSGGA_LIBRARY};osgShaderFX::OpenSceneGraph")
 endif()
 set(OSGSHADERFX_OSG_VERSION "${OPENSCENEGRAPH_VERSION}")
 set(OSGSHADERFX_OSG_PLUGIN_DIR_NAME "osgPlugins-${OPENSCENEGRAPH_VERSION}")

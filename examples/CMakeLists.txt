@@ -1,24 +1,16 @@
-# Example scenes (shared with the render tests, which probe and golden-test
-# exactly what the examples show) and the example programs.
-add_library(osgShaderFXExamples STATIC
-    common/AnisotropicScene.cpp
-    common/AnisotropicScene.h
-    common/DiffuseSphere.cpp
-    common/DiffuseSphere.h
+# The example programs: each builds its scene from src/scenes (shared with the tests, which probe and
+# golden-test exactly what the examples show) and runs it through ExampleMain: a viewer window, or with
+# the offscreen part built, --offscreen OUT.png.
+add_library(osgShaderFXExampleMain STATIC
     common/ExampleMain.cpp
-    common/ExampleMain.h
-    common/GrassScene.cpp
-    common/GrassScene.h
-    common/MorphScene.cpp
-    common/MorphScene.h)
-osgshaderfx_embed_shaders(osgShaderFXExamples
-    FUNCTION osgShaderFX::examples::findExampleShader
-    FILES
-        "${PROJECT_SOURCE_DIR}/shaders/examples/DiffuseSphere.vert"
-        "${PROJECT_SOURCE_DIR}/shaders/examples/DiffuseSphere.frag")
-target_include_directories(osgShaderFXExamples PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common")
-target_link_libraries(osgShaderFXExamples PUBLIC osgShaderFXOffscreen osgShaderFX::osgShaderFX)
-target_compile_options(osgShaderFXExamples PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+    common/ExampleMain.h)
+target_include_directories(osgShaderFXExampleMain PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common")
+target_link_libraries(osgShaderFXExampleMain PUBLIC osgShaderFXScenes osgShaderFX::OpenSceneGraphViewer)
+if(OSGSHADERFX_BUILD_OFFSCREEN)
+    target_link_libraries(osgShaderFXExampleMain PUBLIC osgShaderFXOffscreen)
+    target_compile_definitions(osgShaderFXExampleMain PRIVATE OSGSHADERFX_HAVE_OFFSCREEN)
+endif()
+target_compile_options(osgShaderFXExampleMain PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
 # osgshaderfx_add_example(name [RENDER_ARGS args...]): RENDER_ARGS are passed
 # when render-examples renders it offscreen.
@@ -26,7 +18,7 @@ function(osgshaderfx_add_example name)
     cmake_parse_arguments(ARG "" "" "RENDER_ARGS" ${ARGN})
     add_executable(${name} ${name}/main.cpp)
     set_property(GLOBAL PROPERTY OSGSHADERFX_RENDER_ARGS_${name} ${ARG_RENDER_ARGS})
-    target_link_libraries(${name} PRIVATE osgShaderFXExamples)
+    target_link_libraries(${name} PRIVATE osgShaderFXExampleMain)
     target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
     set_property(GLOBAL APPEND PROPERTY OSGSHADERFX_EXAMPLES ${name})
 endfunction()
@@ -37,6 +29,10 @@ osgshaderfx_add_example(osgshaderfx_morph RENDER_ARGS --time 1)
 osgshaderfx_add_example(osgshaderfx_sphere)
 
 # The main job: every example rendered offscreen to <build>/renders/<name>.png.
+if(NOT OSGSHADERFX_BUILD_OFFSCREEN)
+    message(STATUS "osgShaderFX: OSGSHADERFX_BUILD_OFFSCREEN is OFF: no render-examples target")
+    return()
+endif()
 set(OSGSHADERFX_RENDER_DIR "${PROJECT_BINARY_DIR}/renders")
 get_property(examples GLOBAL PROPERTY OSGSHADERFX_EXAMPLES)
 set(renderCommands)

@@ -1,10 +1,13 @@
-# Unit tests (label `unit`, no GL context) and render tests (label `render`,
-# OSMesa), both Catch2 v2, plus the install-and-consume package test.
+# Unit tests (label `unit`, no GL context, no OSMesa) and render tests (label `render`, OSMesa), both
+# Catch2 v2, plus the install-and-consume package test. The tests depend on the library, the plugin,
+# the scenes and (render tests) the offscreen part; nothing depends on them.
 find_package(Catch2 2 REQUIRED)
+find_package(glm CONFIG REQUIRED)
 include(Catch)
 
 set(OSGSHADERFX_TEST_OUTPUT_DIR "${PROJECT_BINARY_DIR}/tests/output")
 
+# Test support without a GL context: references, the image comparator, round trips, the Catch main.
 add_library(osgShaderFXTestSupport STATIC
     support/AnisotropicReference.cpp
     support/AnisotropicReference.h
@@ -30,7 +33,8 @@ osgshaderfx_embed_shaders(osgShaderFXTestSupport
         "${PROJECT_SOURCE_DIR}/shaders/tests/NonFinite.frag"
         "${PROJECT_SOURCE_DIR}/shaders/tests/SimulationTime.frag")
 target_include_directories(osgShaderFXTestSupport PUBLIC support)
-target_link_libraries(osgShaderFXTestSupport PUBLIC Catch2::Catch2 osgShaderFX::osgShaderFX osgShaderFX::OpenSceneGraph)
+target_link_libraries(osgShaderFXTestSupport PUBLIC Catch2::Catch2 glm::glm osgShaderFXScenes osgShaderFX::osgShaderFX
+    osgShaderFX::OpenSceneGraph)
 target_compile_definitions(osgShaderFXTestSupport PUBLIC
     OSGSHADERFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     OSGSHADERFX_TEST_OUTPUT_DIR="${OSGSHADERFX_TEST_OUTPUT_DIR}")
@@ -44,16 +48,6 @@ set(OSGSHADERFX_TEST_ENVIRONMENT
     "OSG_FILE_PATH="
     "OSG_NOTIFY_LEVEL=WARN")
 
-# Scenes shared by the render tests and the benchmarks (they need the examples' geometry).
-add_library(osgShaderFXRenderSupport STATIC
-    support/AnisotropicTestScene.cpp
-    support/AnisotropicTestScene.h
-    support/GrassFieldProbe.cpp
-    support/GrassFieldProbe.h
-    support/RenderHelpers.cpp
-    support/RenderHelpers.h)
-target_link_libraries(osgShaderFXRenderSupport PUBLIC osgShaderFXExamples osgShaderFXTestSupport)
-
 add_executable(osgShaderFXUnitTests
     unit/AnisotropicEffectTest.cpp
     unit/GoldenVersionsTest.cpp
@@ -64,18 +58,36 @@ add_executable(osgShaderFXUnitTests
     unit/SerializerPluginTest.cpp
     unit/ShaderLoaderTest.cpp
     unit/VersionTest.cpp)
-# The example scenes give the unit tests their meshes (no GL context is made).
-target_link_libraries(osgShaderFXUnitTests PRIVATE osgShaderFXExamples osgShaderFXTestSupport)
+target_link_libraries(osgShaderFXUnitTests PRIVATE osgShaderFXTestSupport)
 target_compile_definitions(osgShaderFXUnitTests PRIVATE
     OSGSHADERFX_TEST_PROJECT_VERSION="${PROJECT_VERSION}"
     OSGSHADERFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(osgShaderFXUnitTests osgdb_serializers_osgshaderfx)
 # -w NoTests: a test whose name does not reach Catch whole (CMake splits lists
-# at ';') matches nothing, and must fail rather than pass having run nothing.
+# at ';' and keeps an open '[' with what follows) matches nothing, and must fail
+# rather than pass having run nothing.
 catch_discover_tests(osgShaderFXUnitTests
     TEST_PREFIX "unit/"
     EXTRA_ARGS -w NoTests
     PROPERTIES LABELS unit ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
+
+add_subdirectory(package)
+
+if(NOT OSGSHADERFX_BUILD_OFFSCREEN)
+    message(STATUS "osgShaderFX: OSGSHADERFX_BUILD_OFFSCREEN is OFF: the render tests (label render) and the "
+                   "benchmarks are left out; the unit and package tests are built")
+    return()
+endif()
+
+# Test support that renders (OSMesa): the anisotropic reference scene, the grass probe, render helpers.
+add_library(osgShaderFXRenderSupport STATIC
+    support/AnisotropicTestScene.cpp
+    support/AnisotropicTestScene.h
+    support/GrassFieldProbe.cpp
+    support/GrassFieldProbe.h
+    support/RenderHelpers.cpp
+    support/RenderHelpers.h)
+target_link_libraries(osgShaderFXRenderSupport PUBLIC osgShaderFXOffscreen osgShaderFXTestSupport)
 
 add_executable(osgShaderFXRenderTests
     render/AnisotropicEffectPathsRenderTest.cpp
@@ -85,7 +97,6 @@ add_executable(osgShaderFXRenderTests
     render/MorphGeometryRenderTest.cpp
     render/OffscreenRendererTest.cpp
     render/RenderToolTest.cpp)
-# osgShaderFXExamples brings the offscreen library, with OSMesa first on the link line.
 target_link_libraries(osgShaderFXRenderTests PRIVATE osgShaderFXRenderSupport)
 target_compile_definitions(osgShaderFXRenderTests PRIVATE
     OSGSHADERFX_RENDER_TOOL="$<TARGET_FILE:osgshaderfx_render>"
@@ -98,5 +109,4 @@ catch_discover_tests(osgShaderFXRenderTests
     EXTRA_ARGS -w NoTests
     PROPERTIES LABELS render ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
 
-add_subdirectory(package)
 add_subdirectory(benchmarks)

@@ -1,19 +1,46 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
 #include "ExampleMain.h"
 
-#include <offscreen/OffscreenRenderer.h>
+#ifdef OSGSHADERFX_HAVE_OFFSCREEN
+#    include <offscreen/OffscreenRenderer.h>
+#    include <offscreen/RenderOptions.h>
+#endif
 
 #include <osgGA/TrackballManipulator>
 #include <osgViewer/Viewer>
 #include <osgViewer/ViewerEventHandlers>
 
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
 namespace osgShaderFX {
 namespace examples {
+
+namespace {
+
+#ifdef OSGSHADERFX_HAVE_OFFSCREEN
+int renderOffscreen(const std::string& name, osg::Node& scene, const offscreen::RenderSettings& settings,
+                    const std::string& output)
+{
+    offscreen::OffscreenRenderer renderer;
+    osg::ref_ptr<osg::Image> image = renderer.render(&scene, settings);
+    if (!image)
+    {
+        std::cerr << name << ": " << renderer.error() << std::endl;
+        return 1;
+    }
+    if (!offscreen::writeOpaqueImage(*image, output))
+    {
+        std::cerr << name << ": could not write " << output << std::endl;
+        return 1;
+    }
+    std::cout << name << ": wrote " << output << std::endl;
+    return 0;
+}
+#endif
+
+} // namespace
 
 int runExample(int argc, char** argv, const std::string& description, const SceneFactory& createScene)
 {
@@ -22,56 +49,55 @@ int runExample(int argc, char** argv, const std::string& description, const Scen
     osg::ApplicationUsage* usage = arguments.getApplicationUsage();
     usage->setApplicationName(name);
     usage->setDescription(description);
+#ifdef OSGSHADERFX_HAVE_OFFSCREEN
     usage->addCommandLineOption("--offscreen <file>",
                                 "Render offscreen (OSMesa) to <file> instead of opening a window");
-    usage->addCommandLineOption("--size <W>x<H>", "Offscreen image size (default 512x512)");
-    usage->addCommandLineOption("--time <seconds>", "Simulation time of the offscreen frame (default 0)");
-    usage->addCommandLineOption("--eye <x,y,z> --center <x,y,z> --up <x,y,z>", "Offscreen camera (default: framed)");
+    offscreen::describeRenderOptions(*usage);
+#else
+    usage->addCommandLineOption("--size <W>x<H>", "Window size (default 512x512)");
     usage->addCommandLineOption("--aliasing", "Vertex attribute aliasing and osg_ matrix uniforms on (GL3 style)");
+#endif
     if (arguments.read("-h") || arguments.read("--help"))
     {
         usage->write(std::cout, osg::ApplicationUsage::COMMAND_LINE_OPTION);
         return 0;
     }
 
-    offscreen::RenderSettings settings;
-    settings.width = settings.height = 512;
+    // The window takes the image's size and GL mode.
+    int width = 512, height = 512;
+    bool aliasing = false;
+#ifdef OSGSHADERFX_HAVE_OFFSCREEN
     std::string output;
     const bool toFile = arguments.read("--offscreen", output);
+    offscreen::RenderSettings settings;
+    settings.width = settings.height = 512;
+    std::string error;
+    if (!offscreen::readRenderOptions(arguments, settings, error))
+    {
+        std::cerr << name << ": " << error << std::endl;
+        return 2;
+    }
+    width = int(settings.width), height = int(settings.height);
+    aliasing = settings.glMode == offscreen::GLMode::Aliasing;
+#else
+    if (arguments.find("--offscreen") >= 0)
+    {
+        std::cerr << name << ": built without the offscreen renderer (OSGSHADERFX_BUILD_OFFSCREEN=OFF)" << std::endl;
+        return 2;
+    }
     std::string size;
     if (arguments.read("--size", size))
     {
-        int w = 0, h = 0;
         char x = 0, rest = 0;
-        if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x' || w < 1 || h < 1 || w > 8192 ||
-            h > 8192)
+        if (std::sscanf(size.c_str(), "%d%c%d%c", &width, &x, &height, &rest) != 3 || x != 'x' || width < 1 ||
+            height < 1 || width > 8192 || height > 8192)
         {
             std::cerr << name << ": --size expects WxH within 1..8192, not '" << size << "'" << std::endl;
             return 2;
         }
-        settings.width = static_cast<unsigned int>(w);
-        settings.height = static_cast<unsigned int>(h);
     }
-    double time = 0.0;
-    if (arguments.read("--time", time)) settings.time = std::max(0.0, time);
-    std::string eye, center, up;
-    const bool hasEye = arguments.read("--eye", eye), hasCenter = arguments.read("--center", center),
-               hasUp = arguments.read("--up", up);
-    if (hasEye || hasCenter || hasUp)
-    {
-        auto vec = [](const std::string& text, osg::Vec3d& v) {
-            return std::sscanf(text.c_str(), "%lf,%lf,%lf", &v.x(), &v.y(), &v.z()) == 3;
-        };
-        if (!(hasEye && hasCenter && hasUp) || !vec(eye, settings.view.eye) || !vec(center, settings.view.center) ||
-            !vec(up, settings.view.up))
-        {
-            std::cerr << name << ": --eye, --center and --up go together, each x,y,z" << std::endl;
-            return 2;
-        }
-        settings.frameFromBound = false;
-    }
-    const bool aliasing = arguments.read("--aliasing");
-    if (aliasing) settings.glMode = offscreen::GLMode::Aliasing;
+    while (arguments.read("--aliasing")) aliasing = true;
+#endif
 
     osg::ref_ptr<osg::Node> scene = createScene(arguments);
     if (!scene) return 1;
@@ -82,25 +108,9 @@ int runExample(int argc, char** argv, const std::string& description, const Scen
         return 2;
     }
 
-    if (toFile)
-    {
-        offscreen::keepMesaBuffersInHeap();
-        offscreen::OffscreenRenderer renderer;
-        osg::ref_ptr<osg::Image> image = renderer.render(scene.get(), settings);
-        if (!image)
-        {
-            std::cerr << name << ": " << renderer.error() << std::endl;
-            return 1;
-        }
-        if (!offscreen::writeOpaqueImage(*image, output))
-        {
-            std::cerr << name << ": could not write " << output << std::endl;
-            return 1;
-        }
-        std::cout << name << ": wrote " << output << std::endl;
-        return 0;
-    }
-
+#ifdef OSGSHADERFX_HAVE_OFFSCREEN
+    if (toFile) return renderOffscreen(name, *scene, settings, output);
+#endif
     if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
     {
         std::cerr << name << ": no display; use --offscreen OUT.png to render to a file" << std::endl;
@@ -110,7 +120,7 @@ int runExample(int argc, char** argv, const std::string& description, const Scen
     viewer.setSceneData(scene.get());
     viewer.setCameraManipulator(new osgGA::TrackballManipulator);
     viewer.addEventHandler(new osgViewer::StatsHandler);
-    viewer.setUpViewInWindow(64, 64, static_cast<int>(settings.width), static_cast<int>(settings.height));
+    viewer.setUpViewInWindow(64, 64, width, height);
     viewer.realize();
     if (!viewer.isRealized())
     {

@@ -2,11 +2,12 @@
  *
  * The command line every example shares:
  *
- *   EXAMPLE [--offscreen OUT.png] [--size WxH] [--time SECONDS] [--aliasing] [example options]
+ *   EXAMPLE [--offscreen OUT.png] [render options] [example options]
  *
- * Without --offscreen the scene opens in an osgViewer window with the
- * trackball (left button rotates, middle pans, right zooms); with it the scene
- * is rendered by OSMesa to OUT.png, no display needed.
+ * Without --offscreen the scene opens in an osgViewer window with the trackball (left button rotates,
+ * middle pans, right zooms). With it the scene is rendered by OSMesa to OUT.png, no display needed,
+ * taking osgshaderfx_render's options (--size, --time, --frames, --aliasing, --eye/--center/--up);
+ * a build without the offscreen part (OSGSHADERFX_BUILD_OFFSCREEN=OFF) has the window alone.
  */
 #ifndef OSGSHADERFX_EXAMPLES_EXAMPLEMAIN_H
 #define OSGSHADERFX_EXAMPLES_EXAMPLEMAIN_H 1

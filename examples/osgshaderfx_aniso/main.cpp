@@ -18,7 +18,7 @@ int main(int argc, char** argv)
     return examples::runExample(argc, argv,
                                 "Anisotropic ornaments: per vertex, per pixel from a table, per pixel exact.",
                                 [](osg::ArgumentParser& arguments) -> osg::ref_ptr<osg::Node> {
-                                    osg::ref_ptr<osg::Group> scene = examples::createAnisotropicScene();
+                                    osg::ref_ptr<osg::Group> scene = scenes::createAnisotropicScene();
                                     float exponent = 0.0f;
                                     if (arguments.read("--exponent", exponent))
                                     {

@@ -31,7 +31,7 @@ int main(int argc, char** argv)
                                             return nullptr;
                                         }
                                     }
-                                    osg::ref_ptr<GrassField> field = examples::createGrassScene(count, ground.get());
+                                    osg::ref_ptr<GrassField> field = scenes::createGrassScene(count, ground.get());
                                     osg::ref_ptr<osg::Group> root = new osg::Group;
                                     if (ground) root->addChild(ground.get());
                                     root->addChild(field.get());

@@ -56,11 +56,11 @@ int main(int argc, char** argv)
                                         }
                                         for (const std::string& f : files) arguments.remove(arguments.find(f));
                                         osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-                                        geode->addDrawable(examples::createProjectedMorph(*first.found, *b).get());
+                                        geode->addDrawable(scenes::createProjectedMorph(*first.found, *b).get());
                                         scene = geode;
                                     }
                                     else if (files.empty())
-                                        scene = examples::createMorphScene();
+                                        scene = scenes::createMorphScene();
                                     else
                                     {
                                         std::cerr << "osgshaderfx_morph: give two models (source and target) or none"

@@ -9,7 +9,8 @@
 
 int main(int argc, char** argv)
 {
-    using namespace osgShaderFX::examples;
-    return runExample(argc, argv, "A sphere lit by a per-fragment diffuse program (the harness's reference scene).",
-                      [](osg::ArgumentParser&) { return createDiffuseSphere(); });
+    using namespace osgShaderFX;
+    return examples::runExample(argc, argv,
+                                "A sphere lit by a per-fragment diffuse program (the harness's reference scene).",
+                                [](osg::ArgumentParser&) { return scenes::createDiffuseSphere(); });
 }

@@ -10,8 +10,6 @@
 #include <osgDB/WriteFile>
 #include <osgViewer/Viewer>
 
-#include <malloc.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -218,22 +216,6 @@ bool writeOpaqueImage(const osg::Image& rgba8, const std::string& fileName)
 {
     osg::ref_ptr<osg::Image> rgb = toOpaqueRGB(rgba8);
     return rgb && osgDB::writeImageFile(*rgb, fileName);
-}
-
-bool keepMesaBuffersInHeap()
-{
-    // The largest mmap threshold glibc accepts on 64-bit is 32 MiB; trimming
-    // only above 1 GiB keeps freed draw buffers for the next frame.
-    const bool mmapSet = mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024) == 1;
-    const bool trimSet = mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024) == 1;
-    return mmapSet && trimSet;
-}
-
-bool restoreDefaultMallocThresholds()
-{
-    const bool mmapSet = mallopt(M_MMAP_THRESHOLD, 128 * 1024) == 1;
-    const bool trimSet = mallopt(M_TRIM_THRESHOLD, 128 * 1024) == 1;
-    return mmapSet && trimSet;
 }
 
 } // namespace offscreen

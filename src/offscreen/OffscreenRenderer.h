@@ -119,16 +119,6 @@ osg::ref_ptr<osg::Image> toOpaqueRGB(const osg::Image& rgba8);
 /// Writes toOpaqueRGB(image) through osgDB (the format follows the extension).
 bool writeOpaqueImage(const osg::Image& rgba8, const std::string& fileName);
 
-/// Raises glibc's malloc trim and mmap thresholds so that Mesa's per-draw
-/// buffers stay in the heap instead of being returned to the kernel and
-/// faulted in again every frame (see tests/benchmarks). Call once at start-up
-/// of a tool that renders; returns false where the C library refuses.
-bool keepMesaBuffersInHeap();
-
-/// Undoes keepMesaBuffersInHeap(): glibc's initial thresholds (128 KiB), for
-/// the benchmark's side-by-side comparison.
-bool restoreDefaultMallocThresholds();
-
 } // namespace offscreen
 } // namespace osgShaderFX
 

@@ -17,6 +17,7 @@
 #include "AnisotropicTestScene.h"
 #include "DiffuseSphere.h"
 #include "ImageCompare.h"
+#include "MallocThresholds.h"
 #include "TestShaders.h"
 
 #include <offscreen/OffscreenRenderer.h>
@@ -148,7 +149,7 @@ Error tableError(const Effect& e)
 osg::ref_ptr<osg::Geode> sphere(unsigned int segments)
 {
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-    geode->addDrawable(examples::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2).get());
+    geode->addDrawable(scenes::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2).get());
     return geode;
 }
 
@@ -164,7 +165,7 @@ int main(int argc, char** argv)
         if (std::strcmp(argv[i], "--times") == 0) timesOnly = true;
         if (std::strcmp(argv[i], "--size") == 0 && i + 1 < argc) kSize = std::max(16, std::atoi(argv[++i]));
     }
-    offscreen::keepMesaBuffersInHeap();
+    benchmarks::keepMesaBuffersInHeap();
     const unsigned int frames = quick ? 5 : 15;
 
     // Part 1 on a ~100k-triangle sphere (316 x 158 quads, 99856 triangles).
@@ -177,8 +178,7 @@ int main(int argc, char** argv)
                     "table RMS");
     auto row = [&](const char* name, Effect::Evaluation evaluation, const std::function<void(Effect&)>& setup) {
         if (timesOnly) return;
-        osg::ref_ptr<osg::Geometry> geometry =
-            examples::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2);
+        osg::ref_ptr<osg::Geometry> geometry = scenes::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2);
         test::ReferenceScene scene = test::createReferenceScene(evaluation, geometry.get());
         setup(*scene.effect);
         const Error e = measureError(scene);

@@ -25,6 +25,7 @@
  * above; they must agree, or the frame times compare different work.
  */
 #include "GrassFieldProbe.h"
+#include "MallocThresholds.h"
 
 #include <offscreen/OffscreenRenderer.h>
 #include <osgShaderFX/GrassField.h>
@@ -377,7 +378,7 @@ int main(int argc, char** argv)
                      variantShaders.c_str());
         return 2;
     }
-    offscreen::keepMesaBuffersInHeap();
+    benchmarks::keepMesaBuffersInHeap();
     const unsigned int cycles = quick ? 5 : 25;
 
     std::printf("GrassField at 512x512, ~15 objects per square metre, the whole field in view. The scenes of a row are "

@@ -14,6 +14,7 @@
  *   osgshaderfx_benchmark_morph [--quick]
  */
 #include "DiffuseSphere.h"
+#include "MallocThresholds.h"
 #include "MorphScene.h"
 #include "TestShaders.h"
 
@@ -129,7 +130,7 @@ int main(int argc, char** argv)
 {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-    offscreen::keepMesaBuffersInHeap();
+    benchmarks::keepMesaBuffersInHeap();
     const unsigned int frames = quick ? 5 : 15;
     const int rounds = quick ? 1 : 3;
 
@@ -195,7 +196,7 @@ int main(int argc, char** argv)
     unsigned int vertexCounts[2];
     for (int i = 0; i < 2; ++i)
     {
-        spheres[i] = examples::createSphereGeometry(osg::Vec3(), 1.0f, segments[i], segments[i] / 2);
+        spheres[i] = scenes::createSphereGeometry(osg::Vec3(), 1.0f, segments[i], segments[i] / 2);
         vertexCounts[i] = spheres[i]->getVertexArray()->getNumElements();
     }
     std::vector<std::vector<double>> ms(variants.size() * 2);
@@ -223,7 +224,7 @@ int main(int argc, char** argv)
 
     // 3. Builder rate.
     osg::ref_ptr<osg::Geode> target = new osg::Geode;
-    target->addDrawable(examples::createSphereGeometry(osg::Vec3(), 1.3f, 316, 158).get()); // 99856 triangles
+    target->addDrawable(scenes::createSphereGeometry(osg::Vec3(), 1.3f, 316, 158).get()); // 99856 triangles
     osg::ref_ptr<osg::Vec3Array> positions = new osg::Vec3Array, normals = new osg::Vec3Array;
     MorphTargetReport report;
     projectOntoTarget(*spheres[0], *target, osg::Vec3(0.05f, 0.02f, 0.01f), *positions, *normals, &report);
@@ -231,7 +232,7 @@ int main(int argc, char** argv)
                 "multiple hits)\n",
                 report.vertices, report.seconds, report.vertices / report.seconds, report.misses, report.multipleHits);
     osg::ref_ptr<osg::Geode> box = new osg::Geode;
-    box->addDrawable(examples::createBoxGeometry(1.0f).get());
+    box->addDrawable(scenes::createBoxGeometry(1.0f).get());
     projectOntoTarget(*spheres[0], *box, osg::Vec3(), *positions, *normals, &report);
     std::printf("   onto a 12-triangle box: %.0f vertices/s\n", report.vertices / report.seconds);
 
@@ -240,7 +241,7 @@ int main(int argc, char** argv)
     std::printf("%12s %16s %16s\n", "offset", "relative", "absolute");
     for (double offset : {1e2, 1e3, 1e4, 1e5, 1e6, 1e7})
     {
-        osg::ref_ptr<osg::Geometry> g = examples::createSphereGeometry(osg::Vec3(float(offset), 0, 0), 1.0f, 32, 16);
+        osg::ref_ptr<osg::Geometry> g = scenes::createSphereGeometry(osg::Vec3(float(offset), 0, 0), 1.0f, 32, 16);
         const osg::Vec3Array& base = *static_cast<osg::Vec3Array*>(g->getVertexArray());
         osg::ref_ptr<osg::Vec3Array> rel = new osg::Vec3Array, abs = new osg::Vec3Array;
         std::vector<double> exact;

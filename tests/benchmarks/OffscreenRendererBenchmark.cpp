@@ -1,6 +1,6 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
  *
- * Measures what offscreen::keepMesaBuffersInHeap() buys: frame time of one
+ * Measures what benchmarks::keepMesaBuffersInHeap() buys: frame time of one
  * large draw (by default a 526k-vertex, 1M-triangle sphere at 512x512) under
  * llvmpipe with glibc's malloc thresholds as a process starts, fixed at
  * glibc's initial 128 KiB, and raised; the three alternate in one run so all
@@ -10,6 +10,7 @@
  *   osgshaderfx_benchmark_offscreen [segments] [rounds]
  */
 #include "DiffuseSphere.h"
+#include "MallocThresholds.h"
 
 #include <offscreen/OffscreenRenderer.h>
 
@@ -53,7 +54,7 @@ enum class Mode
 {
     Untouched, ///< glibc as a process starts: dynamic mmap threshold
     Fixed,     ///< mallopt to glibc's initial 128 KiB (dynamic adjustment off)
-    Raised     ///< offscreen::keepMesaBuffersInHeap()
+    Raised     ///< benchmarks::keepMesaBuffersInHeap()
 };
 
 const char* modeName(Mode mode)
@@ -72,8 +73,8 @@ double measureInChild(osg::Node* scene, Mode mode)
     if (pid == 0)
     {
         close(fds[0]);
-        if (mode == Mode::Fixed) offscreen::restoreDefaultMallocThresholds();
-        if (mode == Mode::Raised) offscreen::keepMesaBuffersInHeap();
+        if (mode == Mode::Fixed) benchmarks::restoreDefaultMallocThresholds();
+        if (mode == Mode::Raised) benchmarks::keepMesaBuffersInHeap();
         const double ms = msPerFrame(scene);
         const ssize_t written = write(fds[1], &ms, sizeof(ms));
         _exit(written == sizeof(ms) ? 0 : 1);
@@ -95,10 +96,10 @@ int main(int argc, char** argv)
     const unsigned int segments = argc > 1 ? static_cast<unsigned int>(std::max(3, std::atoi(argv[1]))) : 1024;
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     const int rounds = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
-    examples::DiffuseSphereParameters parameters;
+    scenes::DiffuseSphereParameters parameters;
     parameters.segments = segments;
     parameters.rings = segments / 2;
-    osg::ref_ptr<osg::Node> scene = examples::createDiffuseSphere(parameters);
+    osg::ref_ptr<osg::Node> scene = scenes::createDiffuseSphere(parameters);
     std::printf("one draw of %u vertices, %u triangles, 512x512, %d rounds\n", (segments + 1) * (segments / 2 + 1),
                 segments * (segments / 2) * 2, rounds);
 

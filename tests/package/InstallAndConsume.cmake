@@ -44,6 +44,23 @@ if(RUN_OUTPUT MATCHES "OSMesa")
 endif()
 message(STATUS "ldd libosgShaderFX.so: no OSMesa")
 
+# The package asks for what the library links (osg, osgDB, osgUtil, OpenThreads), not the viewer's parts.
+run(ldd "${lib}/libosgShaderFX.so")
+foreach(extra osgViewer osgGA osgText osgFX)
+    if(RUN_OUTPUT MATCHES "lib${extra}\\.")
+        message(FATAL_ERROR "libosgShaderFX.so links ${extra}:\n${RUN_OUTPUT}")
+    endif()
+endforeach()
+file(READ "${lib}/cmake/osgShaderFX/osgShaderFXConfig.cmake" config)
+file(READ "${lib}/cmake/osgShaderFX/osgShaderFXOpenSceneGraph.cmake" wrapper)
+file(READ "${lib}/pkgconfig/osgShaderFX.pc" pc)
+foreach(extra osgViewer osgGA)
+    if(config MATCHES "${extra}" OR wrapper MATCHES "${extra}" OR pc MATCHES "${extra}")
+        message(FATAL_ERROR "the installed package asks for ${extra}, which the library does not link")
+    endif()
+endforeach()
+message(STATUS "the package asks for osg, osgDB, osgUtil and OpenThreads only")
+
 # find_package() consumer.
 set(consumerBuild "${WORK_DIR}/consumer-build")
 run("${CMAKE_COMMAND}" -S "${CONSUMER_DIR}" -B "${consumerBuild}" "-DCMAKE_PREFIX_PATH=${prefix}")

@@ -254,7 +254,7 @@ PathScene buildScene(const PathCase& c)
     if (c.diffuseMap) e.setDiffuseMap(diffuseMap().get());
     if (c.specularMap) e.setSpecularMap(specularMap().get());
 
-    osg::ref_ptr<osg::Geometry> sphere = examples::createSphereGeometry(osg::Vec3(), 1.0f, 128, 64);
+    osg::ref_ptr<osg::Geometry> sphere = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 128, 64);
     switch (c.tangents)
     {
     case Tangents::Procedural:

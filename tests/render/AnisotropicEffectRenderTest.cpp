@@ -168,7 +168,7 @@ TEST_CASE("several lights sum as in the formula in both GL modes", "[render][Ani
 
 TEST_CASE("the ornaments render the same in compatibility and aliasing modes", "[render][AnisotropicEffect]")
 {
-    osg::ref_ptr<osg::Group> scene = examples::createAnisotropicScene();
+    osg::ref_ptr<osg::Group> scene = scenes::createAnisotropicScene();
     offscreen::RenderSettings settings;
     settings.width = 240;
     settings.height = 96;
@@ -189,7 +189,7 @@ TEST_CASE("the ornament scene matches the reviewed golden", "[render][Anisotropi
     settings.width = 300;
     settings.height = 120;
     std::string report;
-    osg::ref_ptr<osg::Image> built = renderOrFail(examples::createAnisotropicScene().get(), settings);
+    osg::ref_ptr<osg::Image> built = renderOrFail(scenes::createAnisotropicScene().get(), settings);
     const bool matched = test::matchesGolden(*built, "AnisotropicEffect/ornaments", test::Tolerance(), report);
     INFO(report);
     CHECK(matched);
@@ -200,7 +200,7 @@ TEST_CASE("the ornaments' .osgt renders as the scene built in code", "[render][A
     offscreen::RenderSettings settings;
     settings.width = 300;
     settings.height = 120;
-    osg::ref_ptr<osg::Image> built = renderOrFail(examples::createAnisotropicScene().get(), settings);
+    osg::ref_ptr<osg::Image> built = renderOrFail(scenes::createAnisotropicScene().get(), settings);
     // The artist's file: loaded through osgDB and the plugin like osgviewer does.
     osg::ref_ptr<osg::Node> loaded =
         osgDB::readRefNodeFile(std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/anisotropic.osgt");
@@ -248,7 +248,7 @@ namespace {
 // A sphere geometry whose tangent attribute (slot 6) is given per vertex.
 osg::ref_ptr<osg::Geometry> sphereWithTangents(const std::function<osg::Vec3(const osg::Vec3& normal)>& tangent)
 {
-    osg::ref_ptr<osg::Geometry> g = examples::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24);
+    osg::ref_ptr<osg::Geometry> g = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24);
     const osg::Vec3Array* normals = static_cast<const osg::Vec3Array*>(g->getNormalArray());
     osg::ref_ptr<osg::Vec3Array> tangents = new osg::Vec3Array;
     for (const osg::Vec3& n : *normals) tangents->push_back(tangent(n));

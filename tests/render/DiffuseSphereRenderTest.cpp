@@ -28,7 +28,7 @@ using offscreen::PixelFormat;
 
 namespace {
 
-const examples::DiffuseSphereParameters kSphere;
+const scenes::DiffuseSphereParameters kSphere;
 // From the side, so the probes see both the lit face and the terminator.
 const glm::dvec3 kEye(4.0, -3.5, 1.5);
 const glm::dvec3 kCenter(0.0, 0.0, 0.0);
@@ -119,7 +119,7 @@ TEST_CASE("the diffuse sphere matches the CPU Lambert reference in both GL modes
 {
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
     INFO("GL mode " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing"));
-    osg::ref_ptr<osg::Node> scene = examples::createDiffuseSphere(kSphere);
+    osg::ref_ptr<osg::Node> scene = scenes::createDiffuseSphere(kSphere);
     osg::ref_ptr<osg::Image> image = renderOrFail(scene.get(), probeSettings(mode));
 
     const std::vector<ProbePoint> points = probePoints();
@@ -148,7 +148,7 @@ TEST_CASE("the diffuse sphere matches the CPU Lambert reference in both GL modes
 
 TEST_CASE("compatibility and aliasing modes render the same sphere", "[render][DiffuseSphere]")
 {
-    osg::ref_ptr<osg::Node> scene = examples::createDiffuseSphere(kSphere);
+    osg::ref_ptr<osg::Node> scene = scenes::createDiffuseSphere(kSphere);
     osg::ref_ptr<osg::Image> compat = renderOrFail(scene.get(), probeSettings(GLMode::Compatibility));
     osg::ref_ptr<osg::Image> aliasing = renderOrFail(scene.get(), probeSettings(GLMode::Aliasing));
     test::Tolerance exact;
@@ -165,7 +165,7 @@ TEST_CASE("the diffuse sphere matches its reviewed golden image", "[render][Diff
     // Default framing (the bound, as osgviewer's home), 128x128, compatibility mode.
     offscreen::RenderSettings settings;
     settings.width = settings.height = 128;
-    osg::ref_ptr<osg::Image> image = renderOrFail(examples::createDiffuseSphere(kSphere).get(), settings);
+    osg::ref_ptr<osg::Image> image = renderOrFail(scenes::createDiffuseSphere(kSphere).get(), settings);
     std::string report;
     const bool matched = test::matchesGolden(*image, "DiffuseSphere/sphere", test::Tolerance(), report);
     INFO(report);
@@ -176,7 +176,7 @@ TEST_CASE("a float render of the sphere is finite and unquantised", "[render][Di
 {
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
     osg::ref_ptr<osg::Image> image =
-        renderOrFail(examples::createDiffuseSphere(kSphere).get(), probeSettings(mode, PixelFormat::RGBA32F));
+        renderOrFail(scenes::createDiffuseSphere(kSphere).get(), probeSettings(mode, PixelFormat::RGBA32F));
     REQUIRE(image->getDataType() == GLenum(GL_FLOAT));
     const test::NonFiniteScan scan = test::scanNonFinite(*image);
     CHECK(scan.clean());
@@ -195,7 +195,7 @@ TEST_CASE("the non-finite scan catches NaN and Inf written by a shader", "[rende
 {
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-    geode->addDrawable(examples::createSphereGeometry(osg::Vec3(), 1.0f, 32, 16).get());
+    geode->addDrawable(scenes::createSphereGeometry(osg::Vec3(), 1.0f, 32, 16).get());
     osg::StateSet* stateSet = geode->getOrCreateStateSet();
     stateSet->setAttributeAndModes(test::createTestProgram("Passthrough.vert", "NonFinite.frag").get());
     stateSet->addUniform(new osg::Uniform("sfx_zero", 0.0f));

@@ -324,7 +324,7 @@ TEST_CASE("a far field keeps its grass: coverage-preserving mipmaps", "[render][
 
 TEST_CASE("grass and ground depth-test correctly against an opaque object", "[render][GrassField]")
 {
-    osg::ref_ptr<GrassField> field = examples::createGrassScene(20000);
+    osg::ref_ptr<GrassField> field = scenes::createGrassScene(20000);
     field->setWindStrength(0.0f);
     osg::ref_ptr<osg::Geode> post = new osg::Geode;
     // A red post, 0.4 m square and 2 m tall, standing in the grass.
@@ -377,7 +377,7 @@ offscreen::RenderSettings exampleView()
 
 TEST_CASE("the grass example matches its golden", "[render][GrassField][golden]")
 {
-    osg::ref_ptr<osg::Image> built = test::renderOrFail(examples::createGrassScene().get(), exampleView());
+    osg::ref_ptr<osg::Image> built = test::renderOrFail(scenes::createGrassScene().get(), exampleView());
     std::string report;
     const bool matched = test::matchesGolden(*built, "GrassField/field", test::Tolerance(), report);
     INFO(report);
@@ -387,13 +387,13 @@ TEST_CASE("the grass example matches its golden", "[render][GrassField][golden]"
 TEST_CASE("the grass example renders alike from its .osgt and in both GL modes", "[render][GrassField]")
 {
     offscreen::RenderSettings settings = exampleView();
-    osg::ref_ptr<osg::Image> built = test::renderOrFail(examples::createGrassScene().get(), settings);
+    osg::ref_ptr<osg::Image> built = test::renderOrFail(scenes::createGrassScene().get(), settings);
     osg::ref_ptr<osg::Node> loaded = osgDB::readRefNodeFile(std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/grass.osgt");
     REQUIRE(loaded.valid());
     osg::ref_ptr<osg::Image> fromFile = test::renderOrFail(loaded.get(), settings);
     CHECK(test::compareImages(*fromFile, *built, test::Tolerance::identical()).passed);
     settings.glMode = GLMode::Aliasing;
-    osg::ref_ptr<osg::Image> aliasing = test::renderOrFail(examples::createGrassScene().get(), settings);
+    osg::ref_ptr<osg::Image> aliasing = test::renderOrFail(scenes::createGrassScene().get(), settings);
     test::Tolerance tight;
     tight.maxDelta = 2.0;
     tight.meanDelta = 0.05;
@@ -423,7 +423,7 @@ TEST_CASE("far grass fades or thins out", "[render][GrassField]")
             }
         return count;
     };
-    osg::ref_ptr<GrassField> field = examples::createGrassScene(8000);
+    osg::ref_ptr<GrassField> field = scenes::createGrassScene(8000);
     field->setGroundMode(GrassField::GROUND_OFF);
     field->setWindStrength(0.0f);
     const int all = covered(*render(*field));

@@ -40,7 +40,7 @@ struct Fixture
 Fixture makeArrays(unsigned int segments = 24)
 {
     Fixture f;
-    osg::ref_ptr<osg::Geometry> sphere = examples::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2);
+    osg::ref_ptr<osg::Geometry> sphere = scenes::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2);
     f.base = static_cast<osg::Vec3Array*>(sphere->getVertexArray());
     f.big = new osg::Vec3Array;
     f.up = new osg::Vec3Array;
@@ -54,7 +54,7 @@ Fixture makeArrays(unsigned int segments = 24)
 
 osg::ref_ptr<MorphGeometry> makeMorph(const Fixture& f)
 {
-    osg::ref_ptr<osg::Geometry> sphere = examples::createSphereGeometry(osg::Vec3(), 1.0f, 24, 12);
+    osg::ref_ptr<osg::Geometry> sphere = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 24, 12);
     osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*sphere, osg::CopyOp::DEEP_COPY_ARRAYS);
     m->setVertexArray(new osg::Vec3Array(*f.base));
     REQUIRE(m->addTarget(f.big.get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f, "big") == 0);
@@ -216,7 +216,7 @@ TEST_CASE("morphed normals match the blend n0 + sum w dn in double, cancelling o
           "[render][MorphGeometry]")
 {
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
-    osg::ref_ptr<osg::Geometry> sphere = examples::createSphereGeometry(osg::Vec3(), 1.0f, 24, 12);
+    osg::ref_ptr<osg::Geometry> sphere = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 24, 12);
     const osg::Vec3Array& base = *static_cast<const osg::Vec3Array*>(sphere->getVertexArray());
     const osg::Vec3Array& n0 = *static_cast<const osg::Vec3Array*>(sphere->getNormalArray());
     // Target 0: an ellipsoid's positions with its own normals (absolute); target 1: a relative tilt.
@@ -288,7 +288,7 @@ TEST_CASE("a sequence walks the key shapes in order", "[render][MorphGeometry]")
 TEST_CASE("the bound reaches the target: a camera framing only the target shape sees it", "[render][MorphGeometry]")
 {
     const Fixture f = makeArrays();
-    osg::ref_ptr<osg::Geometry> sphere = examples::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24);
+    osg::ref_ptr<osg::Geometry> sphere = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24);
     osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*sphere, osg::CopyOp::DEEP_COPY_ARRAYS);
     // A long bar along x: its tips at x = +-4, far outside the base sphere's bound.
     osg::ref_ptr<osg::Vec3Array> bar = new osg::Vec3Array;
@@ -326,7 +326,7 @@ TEST_CASE("the morph example matches its golden", "[render][MorphGeometry][golde
     offscreen::RenderSettings settings;
     settings.width = settings.height = 128;
     settings.time = 1.0; // a quarter period: halfway between sphere and box
-    osg::ref_ptr<osg::Image> compat = test::renderOrFail(examples::createMorphScene().get(), settings);
+    osg::ref_ptr<osg::Image> compat = test::renderOrFail(scenes::createMorphScene().get(), settings);
     std::string report;
     const bool matched = test::matchesGolden(*compat, "MorphGeometry/sphere_to_box", test::Tolerance(), report);
     INFO(report);
@@ -338,7 +338,7 @@ TEST_CASE("the morph example renders alike in both GL modes and from its .osgt",
     offscreen::RenderSettings settings;
     settings.width = settings.height = 128;
     settings.time = 1.0;
-    osg::ref_ptr<osg::Node> scene = examples::createMorphScene();
+    osg::ref_ptr<osg::Node> scene = scenes::createMorphScene();
     osg::ref_ptr<osg::Image> compat = test::renderOrFail(scene.get(), settings);
     settings.glMode = GLMode::Aliasing;
     osg::ref_ptr<osg::Image> aliasing = test::renderOrFail(scene.get(), settings);
@@ -373,7 +373,7 @@ osg::ref_ptr<osg::Vec3Array> transformed(const osg::Vec3Array& a, const std::fun
 
 osg::ref_ptr<MorphGeometry> sphereMorph(unsigned int segments = 16)
 {
-    return new MorphGeometry(*examples::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2),
+    return new MorphGeometry(*scenes::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2),
                              osg::CopyOp::DEEP_COPY_ARRAYS);
 }
 
@@ -463,7 +463,7 @@ std::vector<StabilityCase> stabilityCases()
         },
         1.5);
     add("no normals", [] {
-        osg::ref_ptr<osg::Geometry> g = examples::createSphereGeometry(osg::Vec3(), 1.0f, 16, 8);
+        osg::ref_ptr<osg::Geometry> g = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 16, 8);
         g->setNormalArray(nullptr);
         osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*g, osg::CopyOp::DEEP_COPY_ARRAYS);
         m->addTarget(transformed(baseOf(*m), [](const osg::Vec3& p) { return p * 1.5f; }).get(),
@@ -492,7 +492,7 @@ std::vector<StabilityCase> stabilityCases()
     for (bool relative : {true, false})
         add(relative ? "offset 1e6, relative small displacements" : "offset 1e6, absolute small displacements",
             [relative] {
-                osg::ref_ptr<osg::Geometry> g = examples::createSphereGeometry(osg::Vec3(1e6f, 0, 0), 1.0f, 16, 8);
+                osg::ref_ptr<osg::Geometry> g = scenes::createSphereGeometry(osg::Vec3(1e6f, 0, 0), 1.0f, 16, 8);
                 osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*g, osg::CopyOp::DEEP_COPY_ARRAYS);
                 auto d = [](const osg::Vec3& p) { return osg::Vec3(0.001f * float(p.y()), 0, 0); };
                 m->addTarget(relative ? transformed(baseOf(*m), d).get()
@@ -553,7 +553,7 @@ TEST_CASE("MorphGeometry stays finite on stiff and extreme inputs", "[render][Mo
 TEST_CASE("relative storage keeps small displacements at a 1e6 offset, absolute loses them", "[MorphGeometry]")
 {
     // The same 1e-3-scale displacements given both ways, measured against double.
-    osg::ref_ptr<osg::Geometry> g = examples::createSphereGeometry(osg::Vec3(1e6f, 0, 0), 1.0f, 16, 8);
+    osg::ref_ptr<osg::Geometry> g = scenes::createSphereGeometry(osg::Vec3(1e6f, 0, 0), 1.0f, 16, 8);
     const osg::Vec3Array& base = *static_cast<const osg::Vec3Array*>(g->getVertexArray());
     osg::ref_ptr<osg::Vec3Array> relative = new osg::Vec3Array, absolute = new osg::Vec3Array;
     std::vector<double> exact;
@@ -643,7 +643,7 @@ TEST_CASE("a morph with every property changed draws the same frame after .osgt 
           "[render][MorphGeometry][serializer]")
 {
     // A box (coordinates exact in six decimal digits, what .osgt writes) with two targets with normals.
-    osg::ref_ptr<osg::Geometry> box = examples::createBoxGeometry(1.0f);
+    osg::ref_ptr<osg::Geometry> box = scenes::createBoxGeometry(1.0f);
     const osg::Vec3Array& base = *static_cast<const osg::Vec3Array*>(box->getVertexArray());
     osg::ref_ptr<osg::Vec3Array> wide = new osg::Vec3Array, wideNormals = new osg::Vec3Array;
     osg::ref_ptr<osg::Vec3Array> lift = new osg::Vec3Array, liftNormals = new osg::Vec3Array;

@@ -31,7 +31,7 @@ offscreen::RenderSettings small()
 
 TEST_CASE("renders are independent of each other and of the mode used before", "[render][OffscreenRenderer]")
 {
-    osg::ref_ptr<osg::Node> scene = examples::createDiffuseSphere();
+    osg::ref_ptr<osg::Node> scene = scenes::createDiffuseSphere();
     offscreen::RenderSettings compat = small(), aliasing = small();
     aliasing.glMode = GLMode::Aliasing;
 
@@ -48,7 +48,7 @@ TEST_CASE("renders are independent of each other and of the mode used before", "
 TEST_CASE("each frame's simulation time reaches the shaders", "[render][OffscreenRenderer]")
 {
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-    geode->addDrawable(examples::createSphereGeometry(osg::Vec3(), 1.0f, 32, 16).get());
+    geode->addDrawable(scenes::createSphereGeometry(osg::Vec3(), 1.0f, 32, 16).get());
     geode->getOrCreateStateSet()->setAttributeAndModes(
         test::createTestProgram("Passthrough.vert", "SimulationTime.frag").get());
 
@@ -65,7 +65,7 @@ TEST_CASE("each frame's simulation time reaches the shaders", "[render][Offscree
 
 TEST_CASE("default framing fits the scene's bound in the field of view", "[render][OffscreenRenderer]")
 {
-    osg::ref_ptr<osg::Node> scene = examples::createDiffuseSphere();
+    osg::ref_ptr<osg::Node> scene = scenes::createDiffuseSphere();
     offscreen::RenderSettings settings;
     settings.width = settings.height = 200;
     osg::ref_ptr<osg::Image> image = renderOrFail(scene.get(), settings);
@@ -95,9 +95,9 @@ TEST_CASE("bad render requests give an error, not an image", "[render][Offscreen
     CHECK(renderer.error() == "no scene to render");
 
     settings.width = 0;
-    CHECK_FALSE(renderer.render(examples::createDiffuseSphere().get(), settings).valid());
+    CHECK_FALSE(renderer.render(scenes::createDiffuseSphere().get(), settings).valid());
     CHECK(renderer.error().find("image size 0x64") != std::string::npos);
 
     settings.width = 100000;
-    CHECK_FALSE(renderer.render(examples::createDiffuseSphere().get(), settings).valid());
+    CHECK_FALSE(renderer.render(scenes::createDiffuseSphere().get(), settings).valid());
 }

@@ -33,7 +33,7 @@ struct SphereHit
     glm::dvec3 p, n, t, v;   ///< point, normal, tangent (around z), towards the eye
     double facing = 0.0;     ///< N.V
     double aroundAxis = 0.0; ///< |z x p|: small near the poles, where the tangent turns fast
-    double u = 0.0, w = 0.0; ///< the UV sphere's texture coordinates at p (examples::createSphereGeometry)
+    double u = 0.0, w = 0.0; ///< the UV sphere's texture coordinates at p (scenes::createSphereGeometry)
 };
 
 /// The unit sphere seen through the centre of pixel (x, y) (y counting up).

@@ -39,7 +39,7 @@ ReferenceScene createReferenceScene(AnisotropicEffect::Evaluation evaluation, os
     s.effect->setTangentSource(AnisotropicEffect::PROCEDURAL);
     s.effect->addLight(light);
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-    geode->addDrawable(geometry ? geometry : examples::createSphereGeometry(osg::Vec3(), 1.0f, 128, 64).get());
+    geode->addDrawable(geometry ? geometry : scenes::createSphereGeometry(osg::Vec3(), 1.0f, 128, 64).get());
     s.effect->addChild(geode.get());
     s.root->addChild(s.effect.get());
     return s;

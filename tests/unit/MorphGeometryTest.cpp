@@ -29,7 +29,7 @@ osg::ref_ptr<osg::Vec3Array> scaled(const osg::Vec3Array& a, float s, const osg:
 
 osg::ref_ptr<MorphGeometry> sphereMorph(unsigned int segments = 16)
 {
-    return new MorphGeometry(*osgShaderFX::examples::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2),
+    return new MorphGeometry(*osgShaderFX::scenes::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2),
                              osg::CopyOp::DEEP_COPY_ARRAYS);
 }
 
@@ -256,9 +256,9 @@ TEST_CASE("meshes as they come: strips, fans, no normals, colours and texcoords 
 
 TEST_CASE("the builder projects a unit sphere onto a cube of side 2 at known points", "[MorphGeometry][builder]")
 {
-    osg::ref_ptr<osg::Geometry> sphere = osgShaderFX::examples::createSphereGeometry(osg::Vec3(), 1.0f, 24, 12);
+    osg::ref_ptr<osg::Geometry> sphere = osgShaderFX::scenes::createSphereGeometry(osg::Vec3(), 1.0f, 24, 12);
     osg::ref_ptr<osg::Geode> cube = new osg::Geode;
-    cube->addDrawable(osgShaderFX::examples::createBoxGeometry(1.0f).get());
+    cube->addDrawable(osgShaderFX::scenes::createBoxGeometry(1.0f).get());
     osg::ref_ptr<osg::Vec3Array> positions = new osg::Vec3Array, normals = new osg::Vec3Array;
     MorphTargetReport report;
     unsigned int calls = 0;
@@ -297,7 +297,7 @@ TEST_CASE("the builder's normals on a rotated and stretched target are its faces
     const osg::Matrix m = osg::Matrix::rotate(osg::DegreesToRadians(30.0), osg::Z_AXIS) * osg::Matrix::scale(2, 1, 1);
     osg::ref_ptr<osg::MatrixTransform> target = new osg::MatrixTransform(m);
     osg::ref_ptr<osg::Geode> box = new osg::Geode;
-    box->addDrawable(osgShaderFX::examples::createBoxGeometry(1.0f).get());
+    box->addDrawable(osgShaderFX::scenes::createBoxGeometry(1.0f).get());
     target->addChild(box.get());
     // Each face's normal, from the cross product of two of its edges carried through the matrix.
     std::vector<osg::Vec3> faces;
@@ -313,7 +313,7 @@ TEST_CASE("the builder's normals on a rotated and stretched target are its faces
             if (normal * osg::Matrix::transform3x3(n, m) < 0.0f) normal = -normal; // outwards
             faces.push_back(normal);
         }
-    osg::ref_ptr<osg::Geometry> sphere = osgShaderFX::examples::createSphereGeometry(osg::Vec3(), 0.5f, 16, 8);
+    osg::ref_ptr<osg::Geometry> sphere = osgShaderFX::scenes::createSphereGeometry(osg::Vec3(), 0.5f, 16, 8);
     osg::ref_ptr<osg::Vec3Array> positions = new osg::Vec3Array, normals = new osg::Vec3Array;
     REQUIRE(osgShaderFX::projectOntoTarget(*sphere, *target, osg::Vec3(), *positions, *normals));
     for (std::size_t i = 0; i < normals->size(); ++i)
@@ -328,7 +328,7 @@ TEST_CASE("the builder's normals on a rotated and stretched target are its faces
 
 TEST_CASE("the builder reports misses and multiple hits, and refuses empty targets", "[MorphGeometry][builder]")
 {
-    osg::ref_ptr<osg::Geometry> sphere = osgShaderFX::examples::createSphereGeometry(osg::Vec3(), 1.0f, 16, 8);
+    osg::ref_ptr<osg::Geometry> sphere = osgShaderFX::scenes::createSphereGeometry(osg::Vec3(), 1.0f, 16, 8);
     osg::ref_ptr<osg::Vec3Array> positions = new osg::Vec3Array, normals = new osg::Vec3Array;
     MorphTargetReport report;
 
@@ -336,7 +336,7 @@ TEST_CASE("the builder reports misses and multiple hits, and refuses empty targe
     {
         osg::ref_ptr<osg::MatrixTransform> away = new osg::MatrixTransform(osg::Matrix::translate(5, 5, 5));
         osg::ref_ptr<osg::Geode> box = new osg::Geode;
-        box->addDrawable(osgShaderFX::examples::createBoxGeometry(0.5f).get());
+        box->addDrawable(osgShaderFX::scenes::createBoxGeometry(0.5f).get());
         away->addChild(box.get());
         REQUIRE(osgShaderFX::projectOntoTarget(*sphere, *away, osg::Vec3(), *positions, *normals, &report));
         CHECK(report.misses > report.vertices / 2);
@@ -349,7 +349,7 @@ TEST_CASE("the builder reports misses and multiple hits, and refuses empty targe
     SECTION("a centre outside the cube: rays cross it twice; the nearest hit is kept")
     {
         osg::ref_ptr<osg::Geode> cube = new osg::Geode;
-        cube->addDrawable(osgShaderFX::examples::createBoxGeometry(2.0f).get());
+        cube->addDrawable(osgShaderFX::scenes::createBoxGeometry(2.0f).get());
         REQUIRE(osgShaderFX::projectOntoTarget(*sphere, *cube, osg::Vec3(-5, 0, 0), *positions, *normals, &report));
         CHECK(report.multipleHits > 0);
         // Every ray from (-5,0,0) through the unit sphere enters by the face x = -2 first.

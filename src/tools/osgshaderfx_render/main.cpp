@@ -6,70 +6,30 @@
  *                      [--aliasing] [--eye x,y,z --center x,y,z --up x,y,z]
  */
 #include <offscreen/OffscreenRenderer.h>
+#include <offscreen/RenderOptions.h>
 
+#include <osg/ApplicationUsage>
 #include <osg/ArgumentParser>
 #include <osg/Notify>
-#include <osgDB/FileNameUtils>
 #include <osgDB/FileUtils>
 #include <osgDB/ReadFile>
-#include <osgDB/WriteFile>
 
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <fstream>
 #include <iostream>
 #include <new>
-#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
 
 using osgShaderFX::offscreen::RenderSettings;
 
-const char* const kUsage =
-    "usage: osgshaderfx_render SCENE -o OUT.png [--size WxH] [--time SECONDS] [--frames N] [--aliasing]\n"
-    "                          [--eye x,y,z --center x,y,z --up x,y,z]";
-
 struct UsageError
 {
     std::string message;
 };
-
-double parseNumber(const std::string& option, const std::string& text)
-{
-    std::istringstream in(text);
-    double value = 0.0;
-    char rest = 0;
-    if (!(in >> value) || (in >> rest) || !std::isfinite(value))
-        throw UsageError{option + " expects a finite number, not '" + text + "'"};
-    return value;
-}
-
-osg::Vec3d parseVec3(const std::string& option, const std::string& text)
-{
-    std::vector<double> values;
-    std::string::size_type start = 0;
-    while (true)
-    {
-        const std::string::size_type comma = text.find(',', start);
-        values.push_back(parseNumber(option, text.substr(start, comma - start)));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    if (values.size() != 3) throw UsageError{option + " expects x,y,z, not '" + text + "'"};
-    return osg::Vec3d(values[0], values[1], values[2]);
-}
-
-unsigned int parseCount(const std::string& option, const std::string& text, unsigned int maximum)
-{
-    const double value = parseNumber(option, text);
-    if (value < 0.0 || value > maximum || std::floor(value) != value)
-        throw UsageError{option + " expects a whole number in 0.." + std::to_string(maximum) + ", not '" + text + "'"};
-    return static_cast<unsigned int>(value);
-}
 
 // Holds back what OSG's readers say while a scene loads: on failure the tool
 // prints one line carrying the first of it; on success it is passed on.
@@ -121,69 +81,46 @@ struct Arguments
     std::string scene;
     std::string output;
     RenderSettings settings;
+    bool help = false;
 };
+
+osg::ApplicationUsage* describe(osg::ArgumentParser& arguments)
+{
+    osg::ApplicationUsage* usage = arguments.getApplicationUsage();
+    usage->setApplicationName("osgshaderfx_render");
+    usage->setDescription("Renders a scene file offscreen (OSMesa) to an image, no display needed.");
+    usage->setCommandLineUsage("osgshaderfx_render SCENE -o OUT.png [options]");
+    usage->addCommandLineOption("-o <file>, --output <file>", "The image to write (the format follows the extension)");
+    osgShaderFX::offscreen::describeRenderOptions(*usage);
+    usage->addCommandLineOption("-h, --help", "This text");
+    return usage;
+}
 
 Arguments parseArguments(int argc, char** argv)
 {
     Arguments args;
-    bool eye = false, center = false, up = false;
-    for (int i = 1; i < argc; ++i)
+    osg::ArgumentParser arguments(&argc, argv);
+    describe(arguments);
+    if (arguments.read("-h") || arguments.read("--help"))
     {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw UsageError{arg + " needs a value"};
-            return argv[++i];
-        };
-        if (arg == "-o" || arg == "--output")
-            args.output = value();
-        else if (arg == "--size")
-        {
-            const std::string size = value();
-            const std::string::size_type x = size.find('x');
-            if (x == std::string::npos) throw UsageError{"--size expects WxH, not '" + size + "'"};
-            args.settings.width = parseCount("--size", size.substr(0, x), 8192);
-            args.settings.height = parseCount("--size", size.substr(x + 1), 8192);
-            if (args.settings.width == 0 || args.settings.height == 0)
-                throw UsageError{"--size must be at least 1x1, not '" + size + "'"};
-        }
-        else if (arg == "--time")
-        {
-            args.settings.time = parseNumber(arg, value());
-            if (args.settings.time < 0.0) throw UsageError{"--time must not be negative"};
-        }
-        else if (arg == "--frames")
-        {
-            const unsigned int frames = parseCount(arg, value(), 10000);
-            if (frames == 0) throw UsageError{"--frames must be at least 1"};
-            args.settings.warmupFrames = frames - 1;
-        }
-        else if (arg == "--aliasing")
-            args.settings.glMode = osgShaderFX::offscreen::GLMode::Aliasing;
-        else if (arg == "--eye")
-            args.settings.view.eye = parseVec3(arg, value()), eye = true;
-        else if (arg == "--center")
-            args.settings.view.center = parseVec3(arg, value()), center = true;
-        else if (arg == "--up")
-            args.settings.view.up = parseVec3(arg, value()), up = true;
-        else if (arg == "-h" || arg == "--help")
-            throw UsageError{""};
-        else if (!arg.empty() && arg[0] == '-')
-            throw UsageError{"unknown option " + arg};
-        else if (args.scene.empty())
-            args.scene = arg;
+        args.help = true;
+        return args;
+    }
+    std::string error;
+    for (const char* name : {"-o", "--output"})
+        if (osgShaderFX::offscreen::readOptionValue(arguments, name, args.output, error) < 0) throw UsageError{error};
+    if (!osgShaderFX::offscreen::readRenderOptions(arguments, args.settings, error)) throw UsageError{error};
+    const std::string unknown = osgShaderFX::offscreen::firstUnknownOption(arguments);
+    if (!unknown.empty()) throw UsageError{"unknown option " + unknown};
+    for (int i = 1; i < arguments.argc(); ++i)
+    {
+        if (args.scene.empty())
+            args.scene = arguments[i];
         else
-            throw UsageError{"more than one scene given ('" + args.scene + "', '" + arg + "')"};
+            throw UsageError{"more than one scene given ('" + args.scene + "', '" + arguments[i] + "')"};
     }
     if (args.scene.empty()) throw UsageError{"no scene given"};
     if (args.output.empty()) throw UsageError{"no output given (-o OUT.png)"};
-    if (eye || center || up)
-    {
-        if (!(eye && center && up)) throw UsageError{"--eye, --center and --up go together"};
-        if (args.settings.view.up.length2() == 0.0 ||
-            (args.settings.view.eye - args.settings.view.center).length2() == 0.0)
-            throw UsageError{"--eye must differ from --center and --up must not be zero"};
-        args.settings.frameFromBound = false;
-    }
     return args;
 }
 
@@ -196,13 +133,14 @@ int run(int argc, char** argv)
     }
     catch (const UsageError& e)
     {
-        if (e.message.empty())
-        {
-            std::cout << kUsage << std::endl;
-            return 0;
-        }
         std::cerr << "osgshaderfx_render: " << e.message << " (see --help)" << std::endl;
         return 2;
+    }
+    if (args.help)
+    {
+        osg::ArgumentParser arguments(&argc, argv);
+        describe(arguments)->write(std::cout, osg::ApplicationUsage::COMMAND_LINE_OPTION);
+        return 0;
     }
 
     if (osgDB::fileType(args.scene) != osgDB::REGULAR_FILE)
@@ -246,7 +184,6 @@ int run(int argc, char** argv)
     }
     buffer->replay();
 
-    osgShaderFX::offscreen::keepMesaBuffersInHeap();
     osgShaderFX::offscreen::OffscreenRenderer renderer;
     osg::ref_ptr<osg::Image> image = renderer.render(scene.get(), args.settings);
     if (!image)

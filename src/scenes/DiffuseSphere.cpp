@@ -11,9 +11,9 @@
 #include <cmath>
 
 namespace osgShaderFX {
-namespace examples {
-// Generated from shaders/examples/ by osgshaderfx_embed_shaders().
-const char* findExampleShader(const std::string& fileName);
+namespace scenes {
+// Generated from shaders/scenes/ by osgshaderfx_embed_shaders().
+const char* findSceneShader(const std::string& fileName);
 
 osg::ref_ptr<osg::Geometry> createSphereGeometry(const osg::Vec3& center, float radius, unsigned int segments,
                                                  unsigned int rings)
@@ -70,9 +70,9 @@ osg::ref_ptr<osg::Node> createDiffuseSphere(const DiffuseSphereParameters& param
     osg::ref_ptr<osg::Program> program = new osg::Program;
     program->setName("DiffuseSphere");
     program->addShader(
-        loadShader(osg::Shader::VERTEX, "DiffuseSphere.vert", findExampleShader("DiffuseSphere.vert")).get());
+        loadShader(osg::Shader::VERTEX, "DiffuseSphere.vert", findSceneShader("DiffuseSphere.vert")).get());
     program->addShader(
-        loadShader(osg::Shader::FRAGMENT, "DiffuseSphere.frag", findExampleShader("DiffuseSphere.frag")).get());
+        loadShader(osg::Shader::FRAGMENT, "DiffuseSphere.frag", findSceneShader("DiffuseSphere.frag")).get());
 
     osg::StateSet* stateSet = geode->getOrCreateStateSet();
     stateSet->setAttributeAndModes(program.get());
@@ -82,5 +82,5 @@ osg::ref_ptr<osg::Node> createDiffuseSphere(const DiffuseSphereParameters& param
     return geode;
 }
 
-} // namespace examples
+} // namespace scenes
 } // namespace osgShaderFX

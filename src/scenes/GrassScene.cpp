@@ -2,7 +2,7 @@
 #include "GrassScene.h"
 
 namespace osgShaderFX {
-namespace examples {
+namespace scenes {
 
 osg::ref_ptr<GrassField> createGrassScene(unsigned int count, osg::Node* ground)
 {
@@ -14,5 +14,5 @@ osg::ref_ptr<GrassField> createGrassScene(unsigned int count, osg::Node* ground)
     return field;
 }
 
-} // namespace examples
+} // namespace scenes
 } // namespace osgShaderFX

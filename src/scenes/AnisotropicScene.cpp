@@ -6,7 +6,7 @@
 #include <osg/ShapeDrawable>
 
 namespace osgShaderFX {
-namespace examples {
+namespace scenes {
 
 osg::ref_ptr<AnisotropicEffect> createOrnament(AnisotropicEffect::Evaluation evaluation, float radius,
                                                unsigned int segments)
@@ -42,5 +42,5 @@ osg::ref_ptr<osg::Group> createAnisotropicScene()
     return root;
 }
 
-} // namespace examples
+} // namespace scenes
 } // namespace osgShaderFX

@@ -5,8 +5,8 @@
  * pipeline (embedding, prelude, both GL modes, offscreen capture) before any
  * effect stands on it, and the render tests probe it against a CPU reference.
  */
-#ifndef OSGSHADERFX_EXAMPLES_DIFFUSESPHERE_H
-#define OSGSHADERFX_EXAMPLES_DIFFUSESPHERE_H 1
+#ifndef OSGSHADERFX_SCENES_DIFFUSESPHERE_H
+#define OSGSHADERFX_SCENES_DIFFUSESPHERE_H 1
 
 #include <osg/Geometry>
 #include <osg/Node>
@@ -15,7 +15,7 @@
 #include <osg/ref_ptr>
 
 namespace osgShaderFX {
-namespace examples {
+namespace scenes {
 
 struct DiffuseSphereParameters
 {
@@ -38,7 +38,7 @@ osg::ref_ptr<osg::Geometry> createSphereGeometry(const osg::Vec3& center, float 
 /// uniforms `sfx_lightDirection`, `sfx_ambient`, `sfx_diffuse`.
 osg::ref_ptr<osg::Node> createDiffuseSphere(const DiffuseSphereParameters& parameters = DiffuseSphereParameters());
 
-} // namespace examples
+} // namespace scenes
 } // namespace osgShaderFX
 
 #endif

@@ -7,7 +7,7 @@
 #include <osg/Notify>
 
 namespace osgShaderFX {
-namespace examples {
+namespace scenes {
 
 osg::ref_ptr<osg::Geometry> createBoxGeometry(float h)
 {
@@ -68,5 +68,5 @@ osg::ref_ptr<osg::Node> createMorphScene()
     return geode;
 }
 
-} // namespace examples
+} // namespace scenes
 } // namespace osgShaderFX

@@ -3,8 +3,8 @@
  * A sphere morphing into a box and back: the box target is built with
  * projectOntoTarget() from the sphere's centre, the thesis's method.
  */
-#ifndef OSGSHADERFX_EXAMPLES_MORPHSCENE_H
-#define OSGSHADERFX_EXAMPLES_MORPHSCENE_H 1
+#ifndef OSGSHADERFX_SCENES_MORPHSCENE_H
+#define OSGSHADERFX_SCENES_MORPHSCENE_H 1
 
 #include <osgShaderFX/MorphGeometry.h>
 
@@ -12,7 +12,7 @@
 #include <osg/ref_ptr>
 
 namespace osgShaderFX {
-namespace examples {
+namespace scenes {
 
 /// An axis-aligned box of the given half size as indexed triangles with per-face normals.
 osg::ref_ptr<osg::Geometry> createBoxGeometry(float halfSize);
@@ -24,7 +24,7 @@ osg::ref_ptr<MorphGeometry> createProjectedMorph(const osg::Geometry& source, os
 /// The example: a unit sphere (48 x 24) morphing into a box of side 2 and back, every 4 s.
 osg::ref_ptr<osg::Node> createMorphScene();
 
-} // namespace examples
+} // namespace scenes
 } // namespace osgShaderFX
 
 #endif

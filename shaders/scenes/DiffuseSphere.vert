@@ -1,4 +1,4 @@
-// Stage: vertex. The harness's reference program (examples/common/DiffuseSphere.cpp).
+// Stage: vertex. The harness's reference program (src/scenes/DiffuseSphere.cpp).
 // Inputs: sfx_Vertex, sfx_Normal. Uniforms: osg_ViewMatrix (per view, from osgUtil::SceneView),
 // sfx_lightDirection (world space, towards the light).
 // Outputs: sfx_eyeNormal, sfx_eyeLight (eye space, unnormalised).

@@ -4,8 +4,8 @@
  * lit per vertex (Blinn-Phong table), per pixel from the strand table, and
  * per pixel exactly, under osgviewer's headlight.
  */
-#ifndef OSGSHADERFX_EXAMPLES_ANISOTROPICSCENE_H
-#define OSGSHADERFX_EXAMPLES_ANISOTROPICSCENE_H 1
+#ifndef OSGSHADERFX_SCENES_ANISOTROPICSCENE_H
+#define OSGSHADERFX_SCENES_ANISOTROPICSCENE_H 1
 
 #include <osgShaderFX/AnisotropicEffect.h>
 
@@ -13,7 +13,7 @@
 #include <osg/ref_ptr>
 
 namespace osgShaderFX {
-namespace examples {
+namespace scenes {
 
 /// One ornament: an osg::ShapeDrawable sphere (tangents generated from its
 /// texture coordinates, so the strands run along the parallels) under an
@@ -24,7 +24,7 @@ osg::ref_ptr<AnisotropicEffect> createOrnament(AnisotropicEffect::Evaluation eva
 /// Per-vertex, lookup-table and analytic ornaments at x = -2.4, 0, 2.4.
 osg::ref_ptr<osg::Group> createAnisotropicScene();
 
-} // namespace examples
+} // namespace scenes
 } // namespace osgShaderFX
 
 #endif

@@ -1,0 +1,20 @@
+# Internal: the geometry and scenes the examples and the tests share (the sphere, the box, the
+# thesis's three scenes). Links the library alone: no OSMesa, no viewer.
+add_library(osgShaderFXScenes STATIC
+    AnisotropicScene.cpp
+    AnisotropicScene.h
+    DiffuseSphere.cpp
+    DiffuseSphere.h
+    GrassScene.cpp
+    GrassScene.h
+    MorphScene.cpp
+    MorphScene.h)
+osgshaderfx_embed_shaders(osgShaderFXScenes
+    FUNCTION osgShaderFX::scenes::findSceneShader
+    FILES
+        "${PROJECT_SOURCE_DIR}/shaders/scenes/DiffuseSphere.vert"
+        "${PROJECT_SOURCE_DIR}/shaders/scenes/DiffuseSphere.frag")
+target_include_directories(osgShaderFXScenes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(osgShaderFXScenes PUBLIC osgShaderFX::osgShaderFX)
+target_compile_options(osgShaderFXScenes PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+set_target_properties(osgShaderFXScenes PROPERTIES POSITION_INDEPENDENT_CODE ON)
