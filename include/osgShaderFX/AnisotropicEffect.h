@@ -91,7 +91,10 @@ public:
     void setTableIndexing(TableIndexing indexing);
     TableIndexing getTableIndexing() const { return _tableIndexing; }
 
-    /// Texels per side of the generated table, 1..4096; default 256.
+    /// The most texels per side of a generated table.
+    static int getMaxTableResolution() { return 4096; }
+
+    /// Texels per side of the generated table, 1..getMaxTableResolution(); default 256.
     void setTableResolution(int resolution);
     int getTableResolution() const { return _tableResolution; }
 

@@ -80,6 +80,9 @@ public:
         float phase = 0.0f;
     };
 
+    /// The clamp of the sway (the bend's sine): short of horizontal, so a top stays above its root.
+    static double getMaxSway() { return 0.985; }
+
     /// Objects at most (16 bytes each: 256 MiB; one texel each, so the context's
     /// GL_MAX_TEXTURE_BUFFER_SIZE must reach the count: 2^27 in llvmpipe and current desktop drivers).
     static unsigned int getMaxCount() { return 16u * 1024u * 1024u; }

@@ -1,13 +1,16 @@
-/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ * AnisotropicEffect: its properties, the render state it pushes for its children, its lights. */
 #include <osgShaderFX/AnisotropicEffect.h>
 #include <osgShaderFX/ShaderLoader.h>
+
+#include "TextureSetup.h"
+#include "Validation.h"
 
 #include <osg/Geometry>
 #include <osg/Math>
 #include <osg/NodeVisitor>
 #include <osg/Notify>
 #include <osgUtil/CullVisitor>
-#include <osgUtil/TangentSpaceGenerator>
 
 #include <OpenThreads/ScopedLock>
 
@@ -18,19 +21,9 @@ namespace osgShaderFX {
 
 namespace {
 
+const char* const kOwner = "AnisotropicEffect";
 const int kMaxLights = 8;
-const int kMaxTableResolution = 4096;
 const float kMaxExponent = 10000.0f;
-
-bool finite(const osg::Vec3& v)
-{
-    return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
-}
-
-bool finite(const osg::Vec4& v)
-{
-    return finite(osg::Vec3(v.x(), v.y(), v.z())) && std::isfinite(v.w());
-}
 
 // osgViewer's headlight: what compatibility mode reads as light 0 under osgviewer.
 osg::ref_ptr<osg::Light> createHeadlight()
@@ -43,93 +36,25 @@ osg::ref_ptr<osg::Light> createHeadlight()
     return light;
 }
 
+// The effect's textures: clamped, kept at their own size, linear (or nearest) without mipmaps.
 osg::ref_ptr<osg::Texture2D> createTexture(osg::Image* image, bool nearest)
 {
-    osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(image);
-    texture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
-    texture->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
     const osg::Texture::FilterMode filter = nearest ? osg::Texture::NEAREST : osg::Texture::LINEAR;
-    texture->setFilter(osg::Texture::MIN_FILTER, filter);
-    texture->setFilter(osg::Texture::MAG_FILTER, filter);
-    texture->setResizeNonPowerOfTwoHint(false);
-    return texture;
+    return detail::createTexture2D(image, osg::Texture::CLAMP_TO_EDGE, filter, filter, false);
 }
 
-// Finds or makes the tangent attribute of every geometry below a node, and
-// cleans what it finds: a wrong-sized array is dropped, non-finite entries zeroed.
-class TangentVisitor : public osg::NodeVisitor
+// The maps: repeated across the texture coordinates.
+osg::ref_ptr<osg::Texture2D> createMapTexture(osg::Image* image)
 {
-public:
-    TangentVisitor(unsigned int index, bool generate)
-        : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), _index(index), _generate(generate)
-    {}
+    return detail::createTexture2D(image, osg::Texture::REPEAT, osg::Texture::LINEAR, osg::Texture::LINEAR, false);
+}
 
-    void apply(osg::Geometry& geometry) override
-    {
-        ++geometries;
-        bool changed = false;
-        const osg::Array* vertices = geometry.getVertexArray();
-        const unsigned int count = vertices ? vertices->getNumElements() : 0;
-        osg::Array* tangents = geometry.getVertexAttribArray(_index);
-        if (tangents && tangents->getNumElements() != count)
-        {
-            OSG_WARN << "osgShaderFX::AnisotropicEffect: geometry '" << geometry.getName() << "' has "
-                     << tangents->getNumElements() << " tangents for " << count << " vertices; ignoring them"
-                     << std::endl;
-            geometry.setVertexAttribArray(_index, nullptr);
-            tangents = nullptr;
-            changed = true;
-        }
-        if (!tangents && _generate && count > 0 && geometry.getTexCoordArray(0) && geometry.getNormalArray())
-        {
-            osg::ref_ptr<osgUtil::TangentSpaceGenerator> generator = new osgUtil::TangentSpaceGenerator;
-            generator->generate(&geometry, 0);
-            osg::Vec4Array* generated = generator->getTangentArray();
-            if (generated && generated->size() == count)
-            {
-                geometry.setVertexAttribArray(_index, generated, osg::Array::BIND_PER_VERTEX);
-                tangents = generated;
-                ++generatedFor;
-                changed = true;
-            }
-        }
-        if (tangents)
-        {
-            ++withTangents;
-            changed = zeroNonFinite(geometry, *tangents) > 0 || changed;
-        }
-        else
-            ++without;
-        // Only a geometry whose arrays changed needs its GL objects rebuilt.
-        if (changed) geometry.dirtyGLObjects();
-    }
-
-    unsigned int geometries = 0, withTangents = 0, generatedFor = 0, without = 0;
-
-private:
-    template <class A> unsigned int zero(A& array)
-    {
-        unsigned int bad = 0;
-        for (auto& v : array)
-            if (!finite(v)) v = typename A::ElementDataType(), ++bad;
-        if (bad) array.dirty();
-        return bad;
-    }
-
-    unsigned int zeroNonFinite(osg::Geometry& geometry, osg::Array& tangents)
-    {
-        unsigned int bad = 0;
-        if (auto* v3 = dynamic_cast<osg::Vec3Array*>(&tangents)) bad = zero(*v3);
-        if (auto* v4 = dynamic_cast<osg::Vec4Array*>(&tangents)) bad = zero(*v4);
-        if (bad)
-            OSG_WARN << "osgShaderFX::AnisotropicEffect: geometry '" << geometry.getName() << "' has " << bad
-                     << " non-finite tangents; they fall back to the procedural direction" << std::endl;
-        return bad;
-    }
-
-    unsigned int _index;
-    bool _generate;
-};
+bool finiteColor(const char* property, const osg::Vec4& color)
+{
+    if (detail::finite(color)) return true;
+    detail::refuse(kOwner, property) << "has a non-finite component; keeping the previous colour" << std::endl;
+    return false;
+}
 
 } // namespace
 
@@ -160,8 +85,7 @@ void AnisotropicEffect::setEvaluation(Evaluation evaluation)
 {
     if (evaluation < ANALYTIC || evaluation > PER_VERTEX)
     {
-        OSG_WARN << "osgShaderFX::AnisotropicEffect: Evaluation " << int(evaluation) << " is not a mode; using ANALYTIC"
-                 << std::endl;
+        detail::refuse(kOwner, "Evaluation") << int(evaluation) << " is not a mode; using ANALYTIC" << std::endl;
         evaluation = ANALYTIC;
     }
     if (evaluation == _evaluation) return;
@@ -174,8 +98,7 @@ void AnisotropicEffect::setTableIndexing(TableIndexing indexing)
 {
     if (indexing != DOT_PRODUCT && indexing != ANGLE)
     {
-        OSG_WARN << "osgShaderFX::AnisotropicEffect: TableIndexing " << int(indexing) << " is unknown; using ANGLE"
-                 << std::endl;
+        detail::refuse(kOwner, "TableIndexing") << int(indexing) << " is unknown; using ANGLE" << std::endl;
         indexing = ANGLE;
     }
     if (indexing == _tableIndexing) return;
@@ -186,13 +109,7 @@ void AnisotropicEffect::setTableIndexing(TableIndexing indexing)
 
 void AnisotropicEffect::setTableResolution(int resolution)
 {
-    if (resolution < 1 || resolution > kMaxTableResolution)
-    {
-        const int safe = std::clamp(resolution, 1, kMaxTableResolution);
-        OSG_WARN << "osgShaderFX::AnisotropicEffect: TableResolution " << resolution << " is outside 1.."
-                 << kMaxTableResolution << "; using " << safe << std::endl;
-        resolution = safe;
-    }
+    resolution = detail::inRange(kOwner, "TableResolution", resolution, 1, getMaxTableResolution(), 256);
     if (resolution == _tableResolution) return;
     _tableResolution = resolution;
     dirtyTable();
@@ -210,8 +127,8 @@ void AnisotropicEffect::setLookupImage(osg::Image* image)
 {
     if (image && (image->s() < 1 || image->t() < 1 || !image->data()))
     {
-        OSG_WARN << "osgShaderFX::AnisotropicEffect: LookupImage '" << image->getFileName()
-                 << "' holds no pixels; generating the table instead" << std::endl;
+        detail::refuse(kOwner, "LookupImage")
+            << "'" << image->getFileName() << "' holds no pixels; generating the table instead" << std::endl;
         image = nullptr;
     }
     if (image == _lookupImage) return;
@@ -223,8 +140,7 @@ void AnisotropicEffect::setTangentSource(TangentSource source)
 {
     if (source < AUTOMATIC || source > PROCEDURAL)
     {
-        OSG_WARN << "osgShaderFX::AnisotropicEffect: TangentSource " << int(source) << " is unknown; using AUTOMATIC"
-                 << std::endl;
+        detail::refuse(kOwner, "TangentSource") << int(source) << " is unknown; using AUTOMATIC" << std::endl;
         source = AUTOMATIC;
     }
     if (source == _tangentSource) return;
@@ -238,8 +154,9 @@ void AnisotropicEffect::setTangentAttributeIndex(int index)
     // Slots free in both OSG modes; the others alias gl_Normal, gl_Color & co.
     if (index != 1 && index != 6 && index != 7)
     {
-        OSG_WARN << "osgShaderFX::AnisotropicEffect: TangentAttributeIndex " << index
-                 << " is not one of 1, 6, 7 (free in both OSG modes); keeping " << _tangentAttributeIndex << std::endl;
+        detail::refuse(kOwner, "TangentAttributeIndex")
+            << index << " is not one of 1, 6, 7 (free in both OSG modes); keeping " << _tangentAttributeIndex
+            << std::endl;
         return;
     }
     if (index == _tangentAttributeIndex) return;
@@ -258,10 +175,11 @@ void AnisotropicEffect::setTangentMap(osg::Image* image)
 
 void AnisotropicEffect::setProceduralAxis(const osg::Vec3& axis)
 {
-    if (!finite(axis) || axis.length2() == 0.0f)
+    if (!detail::finite(axis) || axis.length2() == 0.0f)
     {
-        OSG_WARN << "osgShaderFX::AnisotropicEffect: ProceduralAxis must be finite and non-zero; keeping "
-                 << _proceduralAxis.x() << " " << _proceduralAxis.y() << " " << _proceduralAxis.z() << std::endl;
+        detail::refuse(kOwner, "ProceduralAxis")
+            << "must be finite and non-zero; keeping " << _proceduralAxis.x() << " " << _proceduralAxis.y() << " "
+            << _proceduralAxis.z() << std::endl;
         return;
     }
     _proceduralAxis = axis;
@@ -270,43 +188,39 @@ void AnisotropicEffect::setProceduralAxis(const osg::Vec3& axis)
 
 void AnisotropicEffect::setProceduralCenter(const osg::Vec3& center)
 {
-    if (!finite(center))
+    if (!detail::finite(center))
     {
-        OSG_WARN << "osgShaderFX::AnisotropicEffect: ProceduralCenter must be finite; keeping the previous one"
-                 << std::endl;
+        detail::refuse(kOwner, "ProceduralCenter") << "must be finite; keeping the previous one" << std::endl;
         return;
     }
     _proceduralCenter = center;
     dirtyProgram();
 }
 
-#define OSGSHADERFX_COLOR_SETTER(Name, member)                                                                         \
-    void AnisotropicEffect::set##Name(const osg::Vec4& color)                                                          \
-    {                                                                                                                  \
-        if (!finite(color))                                                                                            \
-        {                                                                                                              \
-            OSG_WARN << "osgShaderFX::AnisotropicEffect: " #Name " has a non-finite component; keeping the previous "  \
-                        "colour"                                                                                       \
-                     << std::endl;                                                                                     \
-            return;                                                                                                    \
-        }                                                                                                              \
-        member = color;                                                                                                \
-        dirtyProgram();                                                                                                \
-    }
-OSGSHADERFX_COLOR_SETTER(AmbientColor, _ambientColor)
-OSGSHADERFX_COLOR_SETTER(DiffuseColor, _diffuseColor)
-OSGSHADERFX_COLOR_SETTER(SpecularColor, _specularColor)
-#undef OSGSHADERFX_COLOR_SETTER
+void AnisotropicEffect::setAmbientColor(const osg::Vec4& color)
+{
+    if (!finiteColor("AmbientColor", color)) return;
+    _ambientColor = color;
+    dirtyProgram();
+}
+
+void AnisotropicEffect::setDiffuseColor(const osg::Vec4& color)
+{
+    if (!finiteColor("DiffuseColor", color)) return;
+    _diffuseColor = color;
+    dirtyProgram();
+}
+
+void AnisotropicEffect::setSpecularColor(const osg::Vec4& color)
+{
+    if (!finiteColor("SpecularColor", color)) return;
+    _specularColor = color;
+    dirtyProgram();
+}
 
 void AnisotropicEffect::setExponent(float exponent)
 {
-    if (!std::isfinite(exponent) || exponent < 0.0f || exponent > kMaxExponent)
-    {
-        const float safe = std::isfinite(exponent) ? std::clamp(exponent, 0.0f, kMaxExponent) : 32.0f;
-        OSG_WARN << "osgShaderFX::AnisotropicEffect: Exponent " << exponent << " is outside 0.." << kMaxExponent
-                 << "; using " << safe << std::endl;
-        exponent = safe;
-    }
+    exponent = detail::inRange(kOwner, "Exponent", exponent, 0.0f, kMaxExponent, 32.0f);
     if (exponent == _exponent) return;
     _exponent = exponent;
     dirtyProgram();
@@ -331,8 +245,8 @@ void AnisotropicEffect::setFirstTextureUnit(int unit)
 {
     if (unit < 0 || unit > 28)
     {
-        OSG_WARN << "osgShaderFX::AnisotropicEffect: FirstTextureUnit " << unit << " is outside 0..28; keeping "
-                 << _firstTextureUnit << std::endl;
+        detail::refuse(kOwner, "FirstTextureUnit")
+            << unit << " is outside 0..28; keeping " << _firstTextureUnit << std::endl;
         return;
     }
     if (unit == _firstTextureUnit) return;
@@ -364,51 +278,6 @@ void AnisotropicEffect::removeLights()
     _lights.clear();
     setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() - 1);
     dirtyProgram();
-}
-
-void AnisotropicEffect::strandTerms(double lt, double vt, double& diffuse, double& specularBase)
-{
-    lt = std::clamp(lt, -1.0, 1.0);
-    vt = std::clamp(vt, -1.0, 1.0);
-    diffuse = std::sqrt(std::max(1.0 - lt * lt, 0.0));
-    specularBase = diffuse * std::sqrt(std::max(1.0 - vt * vt, 0.0)) - lt * vt;
-}
-
-osg::ref_ptr<osg::Image> AnisotropicEffect::createTable(Evaluation evaluation, TableIndexing indexing, int resolution,
-                                                        float exponent)
-{
-    resolution = std::clamp(resolution, 1, kMaxTableResolution);
-    osg::ref_ptr<osg::Image> image = new osg::Image;
-    image->allocateImage(resolution, resolution, 1, GL_RGBA, GL_FLOAT);
-    image->setInternalTextureFormat(GL_RGBA32F_ARB);
-    // Texel i holds the exact value at x = i / (resolution - 1): the shader
-    // addresses texel centres, so the first and last texels are the ends.
-    auto at = [resolution](int i) { return resolution > 1 ? double(i) / (resolution - 1) : 0.5; };
-    for (int j = 0; j < resolution; ++j)
-    {
-        float* row = reinterpret_cast<float*>(image->data(0, j));
-        for (int i = 0; i < resolution; ++i)
-        {
-            double diffuse = 0.0, specular = 0.0;
-            if (evaluation == PER_VERTEX)
-            {
-                diffuse = std::max(2.0 * at(i) - 1.0, 0.0);
-                specular = std::pow(std::max(2.0 * at(j) - 1.0, 0.0), double(exponent));
-            }
-            else
-            {
-                const double lt = indexing == ANGLE ? std::cos(at(i) * osg::PI) : 2.0 * at(i) - 1.0;
-                const double vt = indexing == ANGLE ? std::cos(at(j) * osg::PI) : 2.0 * at(j) - 1.0;
-                double base = 0.0;
-                strandTerms(lt, vt, diffuse, base);
-                specular = std::pow(std::max(base, 0.0), double(exponent));
-            }
-            row[4 * i + 0] = row[4 * i + 1] = row[4 * i + 2] = float(diffuse);
-            row[4 * i + 3] = float(specular);
-        }
-    }
-    image->setFileName("AnisotropicEffect table");
-    return image;
 }
 
 osg::Image* AnisotropicEffect::getTable()
@@ -443,65 +312,6 @@ void AnisotropicEffect::rebuildTable()
     }
     _tableTexture = createTexture(table, _tableFilter == NEAREST);
     _programDirty = true; // the texture and its size go into the StateSet
-}
-
-unsigned int AnisotropicEffect::prepareTangents()
-{
-    std::vector<osg::Node*> children;
-    for (unsigned int i = 0; i < getNumChildren(); ++i) children.push_back(getChild(i));
-    return prepareTangentsOf(children);
-}
-
-unsigned int AnisotropicEffect::prepareTangentsOf(const std::vector<osg::Node*>& nodes)
-{
-    const bool generate = _tangentSource == AUTOMATIC;
-    TangentVisitor visitor(static_cast<unsigned int>(_tangentAttributeIndex), generate);
-    for (osg::Node* node : nodes)
-        if (node) node->accept(visitor);
-    if (visitor.generatedFor > 0)
-        OSG_NOTICE << "osgShaderFX::AnisotropicEffect: generated tangents from texture coordinates for "
-                   << visitor.generatedFor << " geometr" << (visitor.generatedFor == 1 ? "y" : "ies") << std::endl;
-    if (visitor.without > 0 && (_tangentSource == AUTOMATIC || _tangentSource == TANGENT_ATTRIBUTE))
-        OSG_NOTICE << "osgShaderFX::AnisotropicEffect: " << visitor.without << " geometr"
-                   << (visitor.without == 1 ? "y has" : "ies have")
-                   << " neither tangents nor texture coordinates; they use procedural tangents around the axis ("
-                   << _proceduralAxis.x() << ", " << _proceduralAxis.y() << ", " << _proceduralAxis.z() << ")"
-                   << std::endl;
-    return visitor.geometries;
-}
-
-void AnisotropicEffect::prepareNewChild(osg::Node* child)
-{
-    // Only the new subgraph: the other children were prepared when they came.
-    if (child && (_tangentSource == AUTOMATIC || _tangentSource == TANGENT_ATTRIBUTE)) prepareTangentsOf({child});
-}
-
-bool AnisotropicEffect::addChild(osg::Node* child)
-{
-    if (!osg::Group::addChild(child)) return false;
-    prepareNewChild(child);
-    return true;
-}
-
-bool AnisotropicEffect::insertChild(unsigned int index, osg::Node* child)
-{
-    if (!osg::Group::insertChild(index, child)) return false;
-    prepareNewChild(child);
-    return true;
-}
-
-bool AnisotropicEffect::replaceChild(osg::Node* origChild, osg::Node* newChild)
-{
-    if (!osg::Group::replaceChild(origChild, newChild)) return false;
-    prepareNewChild(newChild);
-    return true;
-}
-
-bool AnisotropicEffect::setChild(unsigned int i, osg::Node* node)
-{
-    if (!osg::Group::setChild(i, node)) return false;
-    prepareNewChild(node);
-    return true;
 }
 
 void AnisotropicEffect::rebuild()
@@ -544,19 +354,13 @@ void AnisotropicEffect::rebuild()
     if (_diffuseMap.valid())
     {
         ss->setDefine("SFX_ANISO_DIFFUSE_MAP");
-        osg::ref_ptr<osg::Texture2D> texture = createTexture(_diffuseMap.get(), false);
-        texture->setWrap(osg::Texture::WRAP_S, osg::Texture::REPEAT);
-        texture->setWrap(osg::Texture::WRAP_T, osg::Texture::REPEAT);
-        ss->setTextureAttribute(unit + 1, texture.get());
+        ss->setTextureAttribute(unit + 1, createMapTexture(_diffuseMap.get()).get());
         ss->addUniform(new osg::Uniform("sfx_diffuseMap", unit + 1));
     }
     if (_specularMap.valid())
     {
         ss->setDefine("SFX_ANISO_SPECULAR_MAP");
-        osg::ref_ptr<osg::Texture2D> texture = createTexture(_specularMap.get(), false);
-        texture->setWrap(osg::Texture::WRAP_S, osg::Texture::REPEAT);
-        texture->setWrap(osg::Texture::WRAP_T, osg::Texture::REPEAT);
-        ss->setTextureAttribute(unit + 2, texture.get());
+        ss->setTextureAttribute(unit + 2, createMapTexture(_specularMap.get()).get());
         ss->addUniform(new osg::Uniform("sfx_specularMap", unit + 2));
     }
     if (_tangentSource == TANGENT_MAP && _tangentMap.valid())

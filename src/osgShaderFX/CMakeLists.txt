@@ -25,10 +25,23 @@ configure_file("${PROJECT_SOURCE_DIR}/include/osgShaderFX/Version.h.in"
 
 add_library(osgShaderFX SHARED
     AnisotropicEffect.cpp
+    AnisotropicEffectTable.cpp
+    AnisotropicEffectTangents.cpp
     GrassField.cpp
+    GrassFieldGround.cpp
+    GrassFieldGround.h
+    GrassFieldPlacement.cpp
+    GrassFieldRandom.h
+    GrassFieldRecord.h
+    GrassFieldTextures.cpp
+    GrassFieldTextures.h
+    GrassFieldWind.cpp
     MorphGeometry.cpp
     MorphGeometryBuilder.cpp
+    PopulatedArray.h
     ShaderLoader.cpp
+    TextureSetup.h
+    Validation.h
     Version.cpp
     ${OSGSHADERFX_PUBLIC_HEADERS})
 add_library(osgShaderFX::osgShaderFX ALIAS osgShaderFX)

@@ -2,6 +2,8 @@
 #include <osgShaderFX/MorphGeometry.h>
 #include <osgShaderFX/ShaderLoader.h>
 
+#include "Validation.h"
+
 #include <osg/Notify>
 #include <osgUtil/CullVisitor>
 
@@ -14,14 +16,10 @@ namespace osgShaderFX {
 
 namespace {
 
+const char* const kOwner = "MorphGeometry";
 const int kPositionUnit = 6;
 const int kNormalUnit = 7;
 const float kMaxCoordinate = 1e18f;
-
-bool finite(const osg::Vec3& v)
-{
-    return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
-}
 
 double smoothstep(double e0, double e1, double x)
 {
@@ -86,7 +84,7 @@ int MorphGeometry::addTarget(const osg::Vec3Array* positions, const osg::Vec3Arr
     }
     for (const osg::Vec3& p : *positions)
     {
-        if (!finite(p))
+        if (!detail::finite(p))
         {
             OSG_WARN << what << " ignored: it has NaN or infinite coordinates" << std::endl;
             return -1;
@@ -114,7 +112,7 @@ int MorphGeometry::addTarget(const osg::Vec3Array* positions, const osg::Vec3Arr
     }
     if (normals)
         for (const osg::Vec3& n : *normals)
-            if (!finite(n))
+            if (!detail::finite(n))
             {
                 OSG_WARN << what << ": NaN or infinite normals; the target's normals are not used" << std::endl;
                 normals = nullptr;
@@ -191,7 +189,7 @@ void MorphGeometry::setWeightMode(WeightMode mode)
 {
     if (mode != STATIC && mode != TIME_DRIVEN && mode != SEQUENCE)
     {
-        OSG_WARN << "osgShaderFX::MorphGeometry: WeightMode " << int(mode) << " is unknown; using STATIC" << std::endl;
+        detail::refuse(kOwner, "WeightMode") << int(mode) << " is unknown; using STATIC" << std::endl;
         mode = STATIC;
     }
     _weightMode = mode;
@@ -204,8 +202,7 @@ void MorphGeometry::setCurve(Curve curve)
 {
     if (curve < SMOOTH_THERE_AND_BACK || curve > LINEAR_ONE_WAY)
     {
-        OSG_WARN << "osgShaderFX::MorphGeometry: Curve " << int(curve) << " is unknown; using SMOOTH_THERE_AND_BACK"
-                 << std::endl;
+        detail::refuse(kOwner, "Curve") << int(curve) << " is unknown; using SMOOTH_THERE_AND_BACK" << std::endl;
         curve = SMOOTH_THERE_AND_BACK;
     }
     _curve = curve;
@@ -215,8 +212,8 @@ void MorphGeometry::setPeriod(double seconds)
 {
     if (!std::isfinite(seconds) || seconds <= 0.0)
     {
-        OSG_WARN << "osgShaderFX::MorphGeometry: Period " << seconds
-                 << " must be a positive number of seconds; keeping " << _period << std::endl;
+        detail::refuse(kOwner, "Period") << seconds << " must be a positive number of seconds; keeping " << _period
+                                         << std::endl;
         return;
     }
     _period = seconds;

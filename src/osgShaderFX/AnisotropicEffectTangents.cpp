@@ -1,0 +1,154 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ * AnisotropicEffect's tangents: found on the children's geometry, generated from texture coordinates,
+ * or reported; cleaned of wrong-sized arrays and non-finite entries. */
+#include <osgShaderFX/AnisotropicEffect.h>
+
+#include "Validation.h"
+
+#include <osg/Geometry>
+#include <osg/NodeVisitor>
+#include <osg/Notify>
+#include <osgUtil/TangentSpaceGenerator>
+
+namespace osgShaderFX {
+
+namespace {
+
+// Finds or makes the tangent attribute of every geometry below a node, and
+// cleans what it finds: a wrong-sized array is dropped, non-finite entries zeroed.
+class TangentVisitor : public osg::NodeVisitor
+{
+public:
+    TangentVisitor(unsigned int index, bool generate)
+        : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), _index(index), _generate(generate)
+    {}
+
+    void apply(osg::Geometry& geometry) override
+    {
+        ++geometries;
+        bool changed = false;
+        const osg::Array* vertices = geometry.getVertexArray();
+        const unsigned int count = vertices ? vertices->getNumElements() : 0;
+        osg::Array* tangents = geometry.getVertexAttribArray(_index);
+        if (tangents && tangents->getNumElements() != count)
+        {
+            OSG_WARN << "osgShaderFX::AnisotropicEffect: geometry '" << geometry.getName() << "' has "
+                     << tangents->getNumElements() << " tangents for " << count << " vertices; ignoring them"
+                     << std::endl;
+            geometry.setVertexAttribArray(_index, nullptr);
+            tangents = nullptr;
+            changed = true;
+        }
+        if (!tangents && _generate && count > 0 && geometry.getTexCoordArray(0) && geometry.getNormalArray())
+        {
+            osg::ref_ptr<osgUtil::TangentSpaceGenerator> generator = new osgUtil::TangentSpaceGenerator;
+            generator->generate(&geometry, 0);
+            osg::Vec4Array* generated = generator->getTangentArray();
+            if (generated && generated->size() == count)
+            {
+                geometry.setVertexAttribArray(_index, generated, osg::Array::BIND_PER_VERTEX);
+                tangents = generated;
+                ++generatedFor;
+                changed = true;
+            }
+        }
+        if (tangents)
+        {
+            ++withTangents;
+            changed = zeroNonFinite(geometry, *tangents) > 0 || changed;
+        }
+        else
+            ++without;
+        // Only a geometry whose arrays changed needs its GL objects rebuilt.
+        if (changed) geometry.dirtyGLObjects();
+    }
+
+    unsigned int geometries = 0, withTangents = 0, generatedFor = 0, without = 0;
+
+private:
+    template <class A> unsigned int zero(A& array)
+    {
+        unsigned int bad = 0;
+        for (auto& v : array)
+            if (!detail::finite(v)) v = typename A::ElementDataType(), ++bad;
+        if (bad) array.dirty();
+        return bad;
+    }
+
+    unsigned int zeroNonFinite(osg::Geometry& geometry, osg::Array& tangents)
+    {
+        unsigned int bad = 0;
+        if (auto* v3 = dynamic_cast<osg::Vec3Array*>(&tangents)) bad = zero(*v3);
+        if (auto* v4 = dynamic_cast<osg::Vec4Array*>(&tangents)) bad = zero(*v4);
+        if (bad)
+            OSG_WARN << "osgShaderFX::AnisotropicEffect: geometry '" << geometry.getName() << "' has " << bad
+                     << " non-finite tangents; they fall back to the procedural direction" << std::endl;
+        return bad;
+    }
+
+    unsigned int _index;
+    bool _generate;
+};
+
+} // namespace
+
+unsigned int AnisotropicEffect::prepareTangents()
+{
+    std::vector<osg::Node*> children;
+    for (unsigned int i = 0; i < getNumChildren(); ++i) children.push_back(getChild(i));
+    return prepareTangentsOf(children);
+}
+
+unsigned int AnisotropicEffect::prepareTangentsOf(const std::vector<osg::Node*>& nodes)
+{
+    const bool generate = _tangentSource == AUTOMATIC;
+    TangentVisitor visitor(static_cast<unsigned int>(_tangentAttributeIndex), generate);
+    for (osg::Node* node : nodes)
+        if (node) node->accept(visitor);
+    if (visitor.generatedFor > 0)
+        OSG_NOTICE << "osgShaderFX::AnisotropicEffect: generated tangents from texture coordinates for "
+                   << visitor.generatedFor << " geometr" << (visitor.generatedFor == 1 ? "y" : "ies") << std::endl;
+    if (visitor.without > 0 && (_tangentSource == AUTOMATIC || _tangentSource == TANGENT_ATTRIBUTE))
+        OSG_NOTICE << "osgShaderFX::AnisotropicEffect: " << visitor.without << " geometr"
+                   << (visitor.without == 1 ? "y has" : "ies have")
+                   << " neither tangents nor texture coordinates; they use procedural tangents around the axis ("
+                   << _proceduralAxis.x() << ", " << _proceduralAxis.y() << ", " << _proceduralAxis.z() << ")"
+                   << std::endl;
+    return visitor.geometries;
+}
+
+void AnisotropicEffect::prepareNewChild(osg::Node* child)
+{
+    // Only the new subgraph: the other children were prepared when they came.
+    if (child && (_tangentSource == AUTOMATIC || _tangentSource == TANGENT_ATTRIBUTE)) prepareTangentsOf({child});
+}
+
+bool AnisotropicEffect::addChild(osg::Node* child)
+{
+    if (!osg::Group::addChild(child)) return false;
+    prepareNewChild(child);
+    return true;
+}
+
+bool AnisotropicEffect::insertChild(unsigned int index, osg::Node* child)
+{
+    if (!osg::Group::insertChild(index, child)) return false;
+    prepareNewChild(child);
+    return true;
+}
+
+bool AnisotropicEffect::replaceChild(osg::Node* origChild, osg::Node* newChild)
+{
+    if (!osg::Group::replaceChild(origChild, newChild)) return false;
+    prepareNewChild(newChild);
+    return true;
+}
+
+bool AnisotropicEffect::setChild(unsigned int i, osg::Node* node)
+{
+    if (!osg::Group::setChild(i, node)) return false;
+    prepareNewChild(node);
+    return true;
+}
+
+} // namespace osgShaderFX
