@@ -52,4 +52,15 @@ if(OSGSHADERFX_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
 
+# The API reference (Doxygen, warnings as errors for undocumented public members).
+find_package(Doxygen)
+if(DOXYGEN_FOUND)
+    configure_file("${PROJECT_SOURCE_DIR}/cmake/Doxyfile.in" "${PROJECT_BINARY_DIR}/Doxyfile" @ONLY)
+    add_custom_target(docs
+        COMMAND Doxygen::doxygen "${PROJECT_BINARY_DIR}/Doxyfile"
+        WORKING_DIRECTORY "${PROJECT_BINARY_DIR}"
+        COMMENT "API reference in ${PROJECT_BINARY_DIR}/docs/html"
+        VERBATIM)
+endif()
+
 include(cmake/osgShaderFXPackage.cmake)

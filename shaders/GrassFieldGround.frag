@@ -1,4 +1,4 @@
-// Stage: fragment, osgShaderFX::GrassField's ground quad (with GrassField.vert's prelude-only sibling).
+// Stage: fragment, osgShaderFX::GrassField's ground quad (after GrassFieldGround.vert).
 // Inputs: sfx_groundTexCoord. Uniforms: sfx_groundTexture. Outputs: gl_FragColor, opaque.
 uniform sampler2D sfx_groundTexture;
 in vec2 sfx_groundTexCoord;

@@ -50,6 +50,7 @@ namespace osgShaderFX {
 class OSGSHADERFX_EXPORT AnisotropicEffect : public osg::Group
 {
 public:
+    /// How the strand model is evaluated.
     enum Evaluation
     {
         ANALYTIC = 0,       ///< the formula per fragment (reference, default)
@@ -64,6 +65,7 @@ public:
         ANGLE = 1        ///< u = acos(L.T) / pi, v = acos(V.T) / pi: error spread evenly (default)
     };
 
+    /// Filtering of the table, generated or the user's.
     enum TableFilter
     {
         LINEAR = 0, ///< bilinear (default)
@@ -80,15 +82,18 @@ public:
     };
 
     AnisotropicEffect();
+    /// A copy; derived state (program, table) is rebuilt for it on its first cull.
     AnisotropicEffect(const AnisotropicEffect& copy, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
     META_Node(osgShaderFX, AnisotropicEffect);
 
     /// Evaluation mode; default ANALYTIC.
     void setEvaluation(Evaluation evaluation);
+    /// The evaluation mode.
     Evaluation getEvaluation() const { return _evaluation; }
 
     /// Addressing of the LOOKUP_TEXTURE table; default ANGLE. PER_VERTEX tables are always dot-product indexed.
     void setTableIndexing(TableIndexing indexing);
+    /// The table's addressing.
     TableIndexing getTableIndexing() const { return _tableIndexing; }
 
     /// The most texels per side of a generated table.
@@ -96,59 +101,75 @@ public:
 
     /// Texels per side of the generated table, 1..getMaxTableResolution(); default 256.
     void setTableResolution(int resolution);
+    /// Texels per side of the generated table.
     int getTableResolution() const { return _tableResolution; }
 
     /// Filtering of the table; default LINEAR.
     void setTableFilter(TableFilter filter);
+    /// The table's filtering.
     TableFilter getTableFilter() const { return _tableFilter; }
 
     /// A user table replacing the generated one (osgFX compatibility): RGB
     /// diffuse term, A specular term, addressed as getTableIndexing() says
     /// (PER_VERTEX: u = L.N, v = N.H). Null (default) generates the table.
     void setLookupImage(osg::Image* image);
+    /// The user's table, or null.
     osg::Image* getLookupImage() const { return _lookupImage.get(); }
 
     /// Tangent source; default AUTOMATIC.
     void setTangentSource(TangentSource source);
+    /// Where the strand tangent comes from.
     TangentSource getTangentSource() const { return _tangentSource; }
 
     /// Generic vertex attribute holding tangents; default 6 (free in both OSG modes).
     void setTangentAttributeIndex(int index);
+    /// The generic vertex attribute read as the tangent.
     int getTangentAttributeIndex() const { return _tangentAttributeIndex; }
 
     /// The tangent map for TANGENT_MAP.
     void setTangentMap(osg::Image* image);
+    /// The tangent map, or null.
     osg::Image* getTangentMap() const { return _tangentMap.get(); }
 
     /// Axis and point of PROCEDURAL tangents, object space; default +z through the origin.
     void setProceduralAxis(const osg::Vec3& axis);
+    /// The axis procedural tangents circle.
     const osg::Vec3& getProceduralAxis() const { return _proceduralAxis; }
+    /// A point on that axis, object space; default the origin.
     void setProceduralCenter(const osg::Vec3& center);
+    /// The point the procedural axis passes through.
     const osg::Vec3& getProceduralCenter() const { return _proceduralCenter; }
 
     /// k_a I_a, added once; default (0.05, 0.05, 0.05, 1).
     void setAmbientColor(const osg::Vec4& color);
+    /// The ambient term.
     const osg::Vec4& getAmbientColor() const { return _ambientColor; }
     /// k_d; default (0.55, 0.1, 0.1, 1).
     void setDiffuseColor(const osg::Vec4& color);
+    /// The diffuse colour k_d (its alpha is the fragments').
     const osg::Vec4& getDiffuseColor() const { return _diffuseColor; }
     /// k_s; default (0.9, 0.85, 0.8, 1).
     void setSpecularColor(const osg::Vec4& color);
+    /// The specular colour k_s.
     const osg::Vec4& getSpecularColor() const { return _specularColor; }
     /// Specular exponent n, 0..10000; default 32.
     void setExponent(float exponent);
+    /// The specular exponent.
     float getExponent() const { return _exponent; }
 
     /// Optional texture multiplying the diffuse colour (texture coordinate 0); default none.
     void setDiffuseMap(osg::Image* image);
+    /// The diffuse map, or null.
     osg::Image* getDiffuseMap() const { return _diffuseMap.get(); }
     /// Optional specular map: its alpha (the thesis's layout) multiplies the specular colour; default none.
     void setSpecularMap(osg::Image* image);
+    /// The specular map, or null.
     osg::Image* getSpecularMap() const { return _specularMap.get(); }
 
     /// First of the four texture units the effect uses (table, diffuse map,
     /// specular map, tangent map, in that order); default 4, so children keep 0..3.
     void setFirstTextureUnit(int unit);
+    /// The first of the effect's four texture units.
     int getFirstTextureUnit() const { return _firstTextureUnit; }
 
     /// The lights summed, 1..8. In compatibility mode the effect reads
@@ -159,9 +180,13 @@ public:
     /// are world space, or eye space when `eyeSpace`). With none given the
     /// effect uses light 0 with osgViewer's headlight values.
     void addLight(osg::Light* light, bool eyeSpace = false);
+    /// Forgets the given lights: light 0 (osgViewer's headlight values in aliasing mode) again.
     void removeLights();
+    /// The number of lights given with addLight().
     unsigned int getNumLights() const { return static_cast<unsigned int>(_lights.size()); }
+    /// Light i as given, or null.
     osg::Light* getLight(unsigned int i) const { return i < _lights.size() ? _lights[i].light.get() : nullptr; }
+    /// Whether light i's position was given in eye space.
     bool isLightInEyeSpace(unsigned int i) const { return i < _lights.size() && _lights[i].eyeSpace; }
 
     /// Finds the tangents of every child geometry again (called on addChild;
@@ -187,15 +212,23 @@ public:
     static void strandTerms(double lt, double vt, double& diffuse, double& specularBase);
 
     // osg::Node
+    /// Cull: pushes the effect's state for the children (rebuilt first if a setter changed it).
     void traverse(osg::NodeVisitor& nv) override;
+    /// osg::Group's, and prepares the new child's tangents (see prepareTangents()).
     bool addChild(osg::Node* child) override;
+    /// osg::Group's, and prepares the new child's tangents.
     bool insertChild(unsigned int index, osg::Node* child) override;
+    /// osg::Group's, and prepares the new child's tangents.
     bool replaceChild(osg::Node* origChild, osg::Node* newChild) override;
+    /// osg::Group's, and prepares the new child's tangents.
     bool setChild(unsigned int i, osg::Node* node) override;
+    /// Forwarded to the children and the effect's own state.
     void resizeGLObjectBuffers(unsigned int maxSize) override;
+    /// Forwarded to the children and the effect's own state.
     void releaseGLObjects(osg::State* state = nullptr) const override;
 
 protected:
+    /// @cond INTERNAL
     ~AnisotropicEffect() override;
 
     struct LightEntry
@@ -242,6 +275,7 @@ protected:
     osg::ref_ptr<osg::Image> _generatedTable;
     osg::ref_ptr<osg::Texture2D> _tableTexture;
     osg::ref_ptr<osg::Uniform> _lightPosition, _lightDiffuse, _lightSpecular;
+    /// @endcond
 };
 
 } // namespace osgShaderFX

@@ -42,6 +42,7 @@ namespace osgShaderFX {
 class OSGSHADERFX_EXPORT GrassField : public osg::Node
 {
 public:
+    /// How the shader evaluates the waves' sines.
     enum SineMethod
     {
         NATIVE_SINE = 0, ///< GLSL sin()
@@ -49,6 +50,7 @@ public:
         POLYNOMIAL = 2   ///< x (pi^2 - x^2)(c0 + c1 x^2 + c2 x^4): zero at +-pi, error 4.0e-4 (default)
     };
 
+    /// How the blades' alpha is drawn.
     enum Transparency
     {
         ALPHA_TEST = 0,        ///< discard below getAlphaCutoff(), depth test and write on (default)
@@ -56,6 +58,7 @@ public:
         SORTED_BLEND = 2       ///< the thesis's blending in the transparent bin (tiles sorted, not objects)
     };
 
+    /// Whether the field draws its own textured ground quad.
     enum GroundMode
     {
         GROUND_AUTO = 0, ///< the textured ground quad when no ground node is given (default)
@@ -74,9 +77,12 @@ public:
     /// top, of height h, sits at (d s, sqrt(1 - s^2)) h from its root.
     struct Wave
     {
+        /// The top's sideways sway, as a fraction of the blade's height, per unit strength.
         float amplitude = 0.3f;
         float frequency = 0.5f; ///< dyadic values (0.375, 1.25) are exact in float
+        /// Metres between crests along the wind.
         float wavelength = 8.0f;
+        /// Radians at t = 0.
         float phase = 0.0f;
     };
 
@@ -88,100 +94,131 @@ public:
     static unsigned int getMaxCount() { return 16u * 1024u * 1024u; }
 
     GrassField();
+    /// A copy; the field is rebuilt from the parameters on its first cull.
     GrassField(const GrassField& copy, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
     META_Node(osgShaderFX, GrassField);
 
     /// The rectangle, in the xy plane at height getGroundHeight(); default (-10,-10)..(10,10).
     void setAreaMin(const osg::Vec2& v);
+    /// One corner of the rectangle.
     const osg::Vec2& getAreaMin() const { return _areaMin; }
+    /// The opposite corner; default (10, 10).
     void setAreaMax(const osg::Vec2& v);
+    /// The opposite corner of the rectangle.
     const osg::Vec2& getAreaMax() const { return _areaMax; }
     /// z of the flat field and its ground quad; default 0.
     void setGroundHeight(float z);
+    /// z of the flat field.
     float getGroundHeight() const { return _groundHeight; }
 
     /// A model to grow on: objects sit where rays cast down over the area
     /// meet its upward-facing surface (normal z > 0.5). Default none.
     void setGroundNode(osg::Node* node);
+    /// The ground model, or null.
     osg::Node* getGroundNode() const { return _groundNode.get(); }
 
     /// Number of objects; default 2000. Beyond getMaxCount() refused with a message.
     void setCount(unsigned int count);
+    /// The number of objects asked for.
     unsigned int getCount() const { return _count; }
     /// Objects per square metre; when > 0 it sets the count from the area. Default 0.
     void setDensity(float density);
+    /// Objects per square metre, or 0.
     float getDensity() const { return _density; }
     /// Placement seed; default 1. Objects come from the splitmix64 stream started
     /// at seed * 0x9E3779B97F4A7C15 + 0x632BE59BD9B4E019, 24-bit uniform floats,
     /// drawn per object as x, y, [rotation], width, height, tint: the same on every machine.
     void setSeed(unsigned int seed);
+    /// The placement seed.
     unsigned int getSeed() const { return _seed; }
 
     /// Object width and height ranges (m); defaults 0.3..0.5 and 0.4..0.7.
     void setWidthRange(const osg::Vec2& minMax);
+    /// The objects' width range (m).
     const osg::Vec2& getWidthRange() const { return _widthRange; }
+    /// The objects' height range (m); default 0.4..0.7.
     void setHeightRange(const osg::Vec2& minMax);
+    /// The objects' height range (m).
     const osg::Vec2& getHeightRange() const { return _heightRange; }
     /// Random rotation about z; default true.
     void setRandomRotation(bool on);
+    /// Whether objects are turned at random about z.
     bool getRandomRotation() const { return _randomRotation; }
 
+    /// Whether to draw the ground quad; default GROUND_AUTO.
     void setGroundMode(GroundMode mode);
+    /// Whether the ground quad is drawn.
     GroundMode getGroundMode() const { return _groundMode; }
 
     /// Grass texture (alpha = coverage); default null: a procedural one. Alpha tested, an RGBA8
     /// power-of-two image is drawn with createCoverageMipmaps(); others with GL's own mipmaps.
     void setGrassImage(osg::Image* image);
+    /// The user's grass texture, or null (the procedural one).
     osg::Image* getGrassImage() const { return _grassImage.get(); }
 
     /// How much the bend turns green to yellow, 0 (off) .. 1; default 0.6.
     void setColorShift(float strength);
+    /// How much the bend turns green to yellow.
     float getColorShift() const { return _colorShift; }
 
     /// Wind direction in the xy plane (normalised when used); default (1, 0.3).
     void setWindDirection(const osg::Vec2& direction);
+    /// The wind direction as given.
     const osg::Vec2& getWindDirection() const { return _windDirection; }
     /// Scale of every wave's bend, 0 (still: no per-frame work) .. 4; default 1.
     void setWindStrength(float strength);
+    /// The scale of every wave's bend.
     float getWindStrength() const { return _windStrength; }
     /// The waves summed (at most 8); defaults: two, a slow long one and a quick short one.
     void setWaves(const std::vector<Wave>& waves);
+    /// The waves summed.
     const std::vector<Wave>& getWaves() const { return _waves; }
 
+    /// How the shader evaluates sines; default POLYNOMIAL.
     void setSineMethod(SineMethod method);
+    /// How the shader evaluates sines.
     SineMethod getSineMethod() const { return _sineMethod; }
     /// Order of the TAYLOR polynomial, odd, 1..15; default 7.
     void setTaylorOrder(int order);
+    /// The order of the TAYLOR polynomial.
     int getTaylorOrder() const { return _taylorOrder; }
 
+    /// How the blades' alpha is drawn; default ALPHA_TEST.
     void setTransparency(Transparency t);
+    /// How the blades' alpha is drawn.
     Transparency getTransparency() const { return _transparency; }
     /// Alpha below which fragments are discarded; default 0.5.
     void setAlphaCutoff(float cutoff);
+    /// The alpha below which fragments are discarded.
     float getAlphaCutoff() const { return _alphaCutoff; }
 
     /// Distance (m) where objects start to fade and where they are gone; 0, 0 (default): no fade.
     void setFadeRange(const osg::Vec2& startEnd);
+    /// Where far objects start to fade and where they are gone.
     const osg::Vec2& getFadeRange() const { return _fadeRange; }
 
     /// Within the fade range, drop whole objects (each at its own random
     /// distance) instead of fading their alpha: far grass thins out and the
     /// vertex and fragment work of dropped objects is skipped. Default false.
     void setThinning(bool on);
+    /// Whether far objects are dropped whole instead of faded.
     bool getThinning() const { return _thinning; }
 
     /// Side of a square tile (m), 0.5..1000; default 8.
     void setTileSize(float size);
+    /// The side of a tile (m).
     float getTileSize() const { return _tileSize; }
 
     // --- derived, for inspection and tests ------------------------------
     /// Builds the field now if a setter changed something (otherwise on the first cull).
     void build();
+    /// The objects placed (builds first).
     unsigned int getNumObjects();
     /// Object i: root (x, y, z) and cos(rotation); width, height, tint, sin(rotation), as the shader
     /// reads them. Stored are the root (three floats) and one word (16 bytes): the cosine in 1022 steps
     /// of [-1, 1], width and height in 2047 steps of their ranges; tint and sine are derived.
     void getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& size);
+    /// The drawables: tiles, or parts of denser tiles (builds first).
     unsigned int getNumTiles();
     /// Drawable i, a tile or (where a tile holds more than 4096 objects) part of one: the shared template
     /// (8 vertices per object of the largest) and one DrawArrays(GL_QUADS) of 8 x its objects, which are a
@@ -207,12 +244,17 @@ public:
     /// The method's sine, as the shader evaluates it (for a wrapped argument).
     static double methodSine(SineMethod method, int taylorOrder, double x);
 
+    /// Update: the wind's phases for this frame; cull: builds if needed and draws the tiles it sees.
     void traverse(osg::NodeVisitor& nv) override;
+    /// From the parameters alone (no build): the area, or the ground model's bound, grown by what a blade reaches.
     osg::BoundingSphere computeBound() const override;
+    /// Forwarded to the built tiles and ground.
     void resizeGLObjectBuffers(unsigned int maxSize) override;
+    /// Forwarded to the built tiles and ground.
     void releaseGLObjects(osg::State* state = nullptr) const override;
 
 protected:
+    /// @cond INTERNAL
     ~GrassField() override;
 
     void dirty();
@@ -255,6 +297,7 @@ protected:
     std::vector<osg::ref_ptr<osg::Geometry>> _tiles;
     osg::ref_ptr<osg::Vec4uiArray> _objects; ///< one RGBA32UI texel per object, sorted by tile
     osg::ref_ptr<osg::Uniform> _phases;
+    /// @endcond
 };
 
 } // namespace osgShaderFX

@@ -40,12 +40,14 @@ namespace osgShaderFX {
 class OSGSHADERFX_EXPORT MorphGeometry : public osg::Geometry
 {
 public:
+    /// How a target's arrays are given to addTarget().
     enum TargetType
     {
         RELATIVE = 0, ///< the arrays are displacements from the base (precise at large offsets)
         ABSOLUTE = 1  ///< the arrays are positions (normals) of the target shape
     };
 
+    /// What sets the weights the GPU uses.
     enum WeightMode
     {
         STATIC = 0,      ///< the weights as set (default): no per-frame work
@@ -53,6 +55,7 @@ public:
         SEQUENCE = 2     ///< curve(t) walks base -> target 0 -> target 1 -> ... in order
     };
 
+    /// The weight over one period, t in [0, 1).
     enum Curve
     {
         SMOOTH_THERE_AND_BACK = 0, ///< smoothstep(0, .5, t) - smoothstep(.5, 1, t) (the thesis)
@@ -64,14 +67,21 @@ public:
     MorphGeometry();
     /// A morph of a copy of `geometry`'s arrays and primitive sets.
     explicit MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
+    /// A copy (targets shared as copyop says); the state is rebuilt for it on its first cull.
     MorphGeometry(const MorphGeometry& copy, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
 
     // META_Node without accept(), which this class provides itself.
+    /// A new MorphGeometry.
     osg::Object* cloneType() const override { return new MorphGeometry(); }
+    /// A copy.
     osg::Object* clone(const osg::CopyOp& copyop) const override { return new MorphGeometry(*this, copyop); }
+    /// Whether `obj` is a MorphGeometry.
     bool isSameKindAs(const osg::Object* obj) const override { return dynamic_cast<const MorphGeometry*>(obj) != 0; }
+    /// "osgShaderFX": the serializer plugin's namespace.
     const char* libraryName() const override { return "osgShaderFX"; }
+    /// "MorphGeometry".
     const char* className() const override { return "MorphGeometry"; }
+    /// Update: the driven weights for this frame; cull: pushes the morph's state (rebuilt first if needed).
     void accept(osg::NodeVisitor& nv) override;
 
     /// The most targets at once.
@@ -83,11 +93,15 @@ public:
     /// `normals` may be null; weight starts at `weight`.
     int addTarget(const osg::Vec3Array* positions, const osg::Vec3Array* normals = nullptr, TargetType type = ABSOLUTE,
                   float weight = 0.0f, const std::string& name = std::string());
+    /// Removes every target.
     void removeTargets();
+    /// The targets added.
     unsigned int getNumTargets() const { return static_cast<unsigned int>(_targets.size()); }
+    /// Target i's name.
     const std::string& getTargetName(unsigned int i) const { return _targets.at(i).name; }
     /// Displacements d_i (and normal displacements, or null) as stored.
     const osg::Vec3Array* getTargetDisplacements(unsigned int i) const { return _targets.at(i).displacements.get(); }
+    /// Target i's normal displacements as stored, or null.
     const osg::Vec3Array* getTargetNormalDisplacements(unsigned int i) const
     {
         return _targets.at(i).normalDisplacements.get();
@@ -96,24 +110,30 @@ public:
     /// Weight of target i; NaN is rejected with a message, values outside
     /// [0,1] are clamped unless setAllowWeightsOutsideUnitRange(true).
     void setWeight(unsigned int i, float weight);
+    /// Target i's weight (0 for no such target).
     float getWeight(unsigned int i) const { return i < _targets.size() ? _targets[i].weight : 0.0f; }
 
     /// Let weights leave [0,1] (extrapolation); default false.
     void setAllowWeightsOutsideUnitRange(bool allow);
+    /// Whether weights may leave [0, 1].
     bool getAllowWeightsOutsideUnitRange() const { return _allowOutside; }
 
     /// Default STATIC.
     void setWeightMode(WeightMode mode);
+    /// What sets the weights.
     WeightMode getWeightMode() const { return _weightMode; }
     /// Default SMOOTH_THERE_AND_BACK.
     void setCurve(Curve curve);
+    /// The curve of a driven morph.
     Curve getCurve() const { return _curve; }
     /// Seconds of one cycle of the curve, > 0; default 4.
     void setPeriod(double seconds);
+    /// Seconds of one cycle of the curve.
     double getPeriod() const { return _period; }
 
     /// Blend normals too when targets have them; default true.
     void setMorphNormals(bool morph);
+    /// Whether normals are blended where targets have them.
     bool getMorphNormals() const { return _morphNormals; }
 
     /// curve(fract(time / period)) in double, wrapped before anything is
@@ -128,7 +148,9 @@ public:
     /// The box every reachable shape stays inside (see the class doc).
     osg::BoundingBox computeBoundingBox() const override;
 
+    /// Forwarded to the geometry and the morph's own state.
     void resizeGLObjectBuffers(unsigned int maxSize) override;
+    /// Forwarded to the geometry and the morph's own state.
     void releaseGLObjects(osg::State* state = nullptr) const override;
 
     /// Sets the MorphGeometry program, uniforms and defines; rebuilt from the
@@ -136,6 +158,7 @@ public:
     const osg::StateSet* getMorphStateSet();
 
 protected:
+    /// @cond INTERNAL
     ~MorphGeometry() override;
 
     struct Target
@@ -165,14 +188,17 @@ protected:
     osg::ref_ptr<osg::StateSet> _state;
     osg::ref_ptr<osg::Uniform> _weights;
     osg::ref_ptr<osg::TextureBuffer> _positionBuffer, _normalBuffer;
+    /// @endcond
 };
 
 /// What MorphGeometry's target builder did.
 struct MorphTargetReport
 {
+    /// The source's vertices, one ray each.
     unsigned int vertices = 0;
     unsigned int misses = 0;       ///< rays that hit nothing: the closest surface point was taken
     unsigned int multipleHits = 0; ///< rays that crossed the surface more than once: the nearest was taken
+    /// The build's wall time.
     double seconds = 0.0;
 };
 

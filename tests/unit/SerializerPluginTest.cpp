@@ -26,4 +26,6 @@ TEST_CASE("OSG finds the serializer plugin by the name it tries for class osgSha
     auto version = reinterpret_cast<VersionFunction>(library->getProcAddress("osgdb_serializers_osgshaderfx_version"));
     REQUIRE(version != nullptr);
     CHECK(std::string(version()) == osgShaderFX::getVersion());
+    // What USE_SERIALIZER_WRAPPER_LIBRARY(osgshaderfx) references, as OSG's own wrapper libraries have it.
+    CHECK(library->getProcAddress("wrapper_serializer_library_osgshaderfx") != nullptr);
 }

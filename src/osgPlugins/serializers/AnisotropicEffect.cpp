@@ -21,10 +21,9 @@ using namespace osgShaderFX::serializers;
 
 const char* const kOwner = "AnisotropicEffect";
 
-// The constructor is the one place defaults are written down.
-osg::ref_ptr<Effect> defaults()
+const Effect& defaults()
 {
-    return new Effect;
+    return defaultObject<Effect>();
 }
 
 const std::vector<std::pair<const char*, Effect::Evaluation>> kEvaluations = {

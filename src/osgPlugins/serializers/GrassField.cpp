@@ -20,9 +20,9 @@ using namespace osgShaderFX::serializers;
 
 const char* const kOwner = "GrassField";
 
-osg::ref_ptr<Field> defaults()
+const Field& defaults()
 {
-    return new Field;
+    return defaultObject<Field>();
 }
 
 const std::vector<std::pair<const char*, bool>> kBools = {{"FALSE", false}, {"TRUE", true}};
@@ -86,8 +86,7 @@ bool writeGroundNode(osgDB::OutputStream& os, const Field& f)
 // Waves N { amplitude frequency wavelength phase ... }
 bool checkWaves(const Field& f)
 {
-    const osg::ref_ptr<Field> d = defaults();
-    const std::vector<Field::Wave>&a = f.getWaves(), &b = d->getWaves();
+    const std::vector<Field::Wave>&a = f.getWaves(), &b = defaults().getWaves();
     if (a.size() != b.size()) return true;
     for (std::size_t i = 0; i < a.size(); ++i)
         if (a[i].amplitude != b[i].amplitude || a[i].frequency != b[i].frequency ||

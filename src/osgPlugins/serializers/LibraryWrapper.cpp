@@ -15,18 +15,25 @@
  * version. Properties of the first release are unscoped; each later addition
  * goes under UPDATE_TO_VERSION_SCOPED(n).
  *
- * The wrappers call the classes' public setters only; a finished-read step of
- * each class validates the values read and rebuilds its internal state.
+ * The wrappers call the classes' public setters only, which validate each value
+ * as it is read; OSG has no finished-read step, so the classes rebuild what they
+ * derive from their properties lazily, at the first cull or an explicit build.
+ *
+ * As in OSG's own wrapper libraries, the list below and the library's symbol let
+ * an application that links these sources statically pull every wrapper in with
+ * USE_SERIALIZER_WRAPPER_LIBRARY(osgshaderfx); this build makes the module only.
  */
+#include <osgShaderFX/Export.h>
 #include <osgShaderFX/Version.h>
 
 #include <osgDB/ObjectWrapper>
 #include <osgDB/Registry>
 
-// For static builds: pull every wrapper in.
 USE_SERIALIZER_WRAPPER(osgShaderFX_AnisotropicEffect)
 USE_SERIALIZER_WRAPPER(osgShaderFX_GrassField)
 USE_SERIALIZER_WRAPPER(osgShaderFX_MorphGeometry)
+
+extern "C" OSGSHADERFX_EXPORT void wrapper_serializer_library_osgshaderfx(void) {}
 
 // Lets a test or tool confirm which build of the plugin OSG loaded.
 extern "C" OSGSHADERFX_EXPORT const char* osgdb_serializers_osgshaderfx_version()

@@ -21,9 +21,9 @@ using namespace osgShaderFX::serializers;
 
 const char* const kOwner = "MorphGeometry";
 
-osg::ref_ptr<Morph> defaults()
+const Morph& defaults()
 {
-    return new Morph;
+    return defaultObject<Morph>();
 }
 
 const std::vector<std::pair<const char*, Morph::WeightMode>> kModes = {

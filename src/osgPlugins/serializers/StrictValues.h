@@ -24,6 +24,19 @@
 namespace osgShaderFX {
 namespace serializers {
 
+/// An object of class T as its constructor made it (the one place its defaults are written down), made
+/// on first use and never destroyed: a static osg::ref_ptr would be released after OSG's own singletons
+/// at exit. One per class, not one per property and write.
+template <class T> const T& defaultObject()
+{
+    static const T* const instance = [] {
+        T* object = new T;
+        object->ref();
+        return object;
+    }();
+    return *instance;
+}
+
 inline void warnBadValue(const char* owner, const char* property, const std::string& token, const std::string& kept)
 {
     OSG_WARN << "osgShaderFX::" << owner << ": property " << property << ": '" << token << "' is not a valid value; "
@@ -141,13 +154,13 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
 }
 
 // Serializer functions for one property of class CLASS, for ADD_USER_SERIALIZER(PROP). The including
-// file provides `kOwner` (the class name for messages) and `defaults()` (a new CLASS: the constructor
-// is the one place a default is written). Values go through the class's validating setters.
-// Written only where it differs from the constructor's value.
+// file provides `kOwner` (the class name for messages) and `defaults()` (a CLASS as its constructor
+// made it, built once: the constructor is the one place a default is written). Values go through the
+// class's validating setters; a property is written only where it differs from the constructor's value.
 #define SFX_CHECK_AGAINST_DEFAULT(CLASS, PROP)                                                                         \
     bool check##PROP(const CLASS& o)                                                                                   \
     {                                                                                                                  \
-        return o.get##PROP() != defaults()->get##PROP();                                                               \
+        return o.get##PROP() != defaults().get##PROP();                                                                \
     }
 
 #define SFX_STRICT_ENUM(CLASS, PROP, NAMES)                                                                            \
