@@ -4,8 +4,8 @@
 
 For each mutant in tests/mutation/mutants.txt (an exact text replacement in one file) it applies the
 change in a scratch copy of the source tree, rebuilds incrementally, runs the suite without the golden
-image comparisons (unit, then render; the package test is left out), and, only when those all pass,
-the golden comparisons. It prints one row per mutant:
+image comparisons (unit, then render; the package test and the check of this list are left out), and,
+only when those all pass, the golden comparisons. It prints one row per mutant:
 
     killed          a test that is not a golden comparison failed (or the mutant crashed or hung a test)
     golden only     only a golden image comparison noticed
@@ -255,7 +255,9 @@ def main():
             if code != 0:
                 result, by = "not built", (output.strip().splitlines() or ["?"])[-1][:80]
             else:
-                by = run_suite(build_dir, "~[golden]", args.timeout, False)
+                # Without the goldens, and without the check of this list itself (which fails on any
+                # applied mutant, since the mutated file no longer holds the mutant's text).
+                by = run_suite(build_dir, "~[golden]~[mutation]", args.timeout, False)
                 if by:
                     result = "killed"
                 else:
