@@ -366,6 +366,8 @@ std::vector<PathCase> pathCases()
         cases.push_back(c);
     };
     add("ANALYTIC, procedural tangents around a tilted axis off the origin", [](PathCase&) {});
+    add("LOOKUP_TEXTURE ANGLE LINEAR 33: a size that is no power of two, kept as it is",
+        [](PathCase& c) { c.evaluation = Effect::LOOKUP_TEXTURE, c.resolution = 33; });
     add("LOOKUP_TEXTURE with a 16 x 16 user table (TableResolution 256)", [](PathCase& c) {
         c.evaluation = Effect::LOOKUP_TEXTURE, c.indexing = Effect::DOT_PRODUCT, c.userTable = true;
     });

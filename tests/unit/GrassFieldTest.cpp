@@ -9,6 +9,8 @@
 
 #include <osg/Geode>
 #include <osg/TextureBuffer>
+#include <osgUtil/IntersectionVisitor>
+#include <osgUtil/LineSegmentIntersector>
 
 #include <algorithm>
 #include <cmath>
@@ -461,6 +463,29 @@ TEST_CASE("on a ground model the roots sit on its upward surface", "[GrassField]
         osg::Vec4 root, size;
         f->getObject(i, root, size);
         CHECK(root.z() == Approx(0.2f * (root.y() + 10.0f)).margin(1e-4));
+    }
+}
+
+TEST_CASE("the ground quad lies at GroundHeight over the area", "[GrassField]")
+{
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setAreaMin(osg::Vec2(-4, -3));
+    f->setAreaMax(osg::Vec2(6, 5));
+    f->setGroundHeight(1.5f);
+    f->setCount(10);
+    f->build();
+    // Rays straight down, away from the blades' template at the origin: they meet the ground quad
+    // inside the area, at its height, and nothing outside it.
+    for (const osg::Vec2& at : {osg::Vec2(3, 4), osg::Vec2(-3.5f, -2.5f), osg::Vec2(5.5f, 4.5f), osg::Vec2(8, 0)})
+    {
+        osg::ref_ptr<osgUtil::LineSegmentIntersector> ray =
+            new osgUtil::LineSegmentIntersector(osg::Vec3(at, 10.0f), osg::Vec3(at, -10.0f));
+        osgUtil::IntersectionVisitor visitor(ray.get());
+        f->accept(visitor);
+        const bool inside = at.x() >= -4 && at.x() <= 6 && at.y() >= -3 && at.y() <= 5;
+        INFO("ray at " << at.x() << ", " << at.y());
+        REQUIRE(ray->containsIntersections() == inside);
+        if (inside) CHECK(ray->getFirstIntersection().getWorldIntersectPoint().z() == Approx(1.5f));
     }
 }
 
