@@ -73,6 +73,7 @@ struct PathCase
     bool diffuseMap = false, specularMap = false;
     Lights lights = Lights::Directional;
     float diffuseAlpha = 1.0f;
+    float exponent = 32.0f;
 };
 
 // The quadrant of texture space (s, t) a texel or a probe is in, and whether (s, t) is far enough
@@ -247,6 +248,7 @@ PathScene buildScene(const PathCase& c)
     e.setTableIndexing(c.indexing);
     e.setTableFilter(c.filter);
     e.setTableResolution(c.resolution);
+    e.setExponent(c.exponent);
     if (c.userTable) e.setLookupImage(userTable(e.getExponent()).get());
     // A light colour where a diffuse map multiplies it, so that its texels show.
     e.setDiffuseColor(c.diffuseMap ? osg::Vec4(0.9f, 0.8f, 0.7f, c.diffuseAlpha)
@@ -389,6 +391,10 @@ std::vector<PathCase> pathCases()
     add("point light", [](PathCase& c) { c.lights = Lights::Point; });
     add("point light, PER_VERTEX", [](PathCase& c) { c.lights = Lights::Point, c.evaluation = Effect::PER_VERTEX; });
     add("light given in eye space", [](PathCase& c) { c.lights = Lights::EyeSpace; });
+    // V.R' is negative where light and view both run near the strand; a low exponent shows what the
+    // specular term does with it (nothing: max(V.R', 0)).
+    add("no light given: the headlight, exponent 1.5",
+        [](PathCase& c) { c.lights = Lights::Headlight, c.exponent = 1.5f; });
     add("no light given: the headlight, PER_VERTEX",
         [](PathCase& c) { c.lights = Lights::Headlight, c.evaluation = Effect::PER_VERTEX; });
     add("no light given: the headlight, generated tangents, LOOKUP_TEXTURE", [](PathCase& c) {
