@@ -1,7 +1,8 @@
 // Stage: fragment, osgShaderFX::AnisotropicEffect (after AnisotropicEffect.glsl).
-// Inputs: eye-space position, normal and tangents, or per-vertex lookup coordinates; texture coordinate 0.
-// Uniforms: sfx_ambient, sfx_diffuse, sfx_specular (k_a I_a, k_d, k_s), sfx_exponent, sfx_table,
-// sfx_tableSize, sfx_diffuseMap, sfx_specularMap, sfx_tangentMap.
+// Inputs: the eye-space position and strand tangent (texture coordinate 0 in their fourth components), or
+// per-vertex lookup coordinates. Uniforms: sfx_ambient, sfx_diffuse, sfx_specular (k_a I_a, k_d, k_s, or
+// gl_FrontMaterial with SFX_ANISO_CHILD_MATERIAL), sfx_exponent, sfx_table, sfx_tableSize, sfx_diffuseMap,
+// sfx_specularMap, sfx_tangentMap, sfx_childTexture (unit 0: the children's texture, white where none).
 // Outputs: gl_FragColor = ambient + sum over lights (k_d I_d L.N' + k_s I_s max(V.R', 0)^n), alpha of k_d.
 uniform vec4 sfx_ambient;
 uniform vec4 sfx_diffuse;
@@ -17,22 +18,41 @@ uniform sampler2D sfx_diffuseMap;
 #ifdef SFX_ANISO_SPECULAR_MAP
 uniform sampler2D sfx_specularMap;
 #endif
-
-#ifdef SFX_ANISO_TEXCOORD
-in vec2 sfx_texCoord;
+#ifdef SFX_ANISO_CHILD_TEXTURE
+uniform sampler2D sfx_childTexture;
 #endif
+
 #ifdef SFX_ANISO_PER_VERTEX
-in vec2 sfx_lookup[SFX_ANISO_LIGHT_COUNT];
+in vec4 sfx_lookup[SFX_ANISO_PACKED];
+
+// Entry i of the packed lookup coordinates: light i's (L.N, N.H), or at SFX_ANISO_LIGHT_COUNT the
+// texture coordinate.
+vec2 sfx_lookupOf(int i)
+{
+    vec4 pair = sfx_lookup[i / 2];
+    return i % 2 == 0 ? pair.xy : pair.zw;
+}
 #else
-in vec3 sfx_eyePosition;
-in vec3 sfx_eyeNormal;
-in vec3 sfx_eyeTangent;
+in vec4 sfx_positionS;
+in vec4 sfx_tangentT;
 #ifdef SFX_ANISO_TANGENT_MAP
 uniform sampler2D sfx_tangentMap;
+in vec3 sfx_eyeNormal;
 in vec3 sfx_objectToEye0;
 in vec3 sfx_objectToEye1;
 in vec3 sfx_objectToEye2;
 #endif
+#endif
+
+#ifdef SFX_ANISO_TEXCOORD
+vec2 sfx_texCoordOf()
+{
+#ifdef SFX_ANISO_PER_VERTEX
+    return sfx_lookupOf(SFX_ANISO_LIGHT_COUNT);
+#else
+    return vec2(sfx_positionS.w, sfx_tangentT.w);
+#endif
+}
 #endif
 
 #if defined(SFX_ANISO_LOOKUP) || defined(SFX_ANISO_PER_VERTEX)
@@ -46,61 +66,58 @@ vec4 sfx_anisoTable(vec2 x)
 #endif
 
 #ifndef SFX_ANISO_PER_VERTEX
-// The part of t across n, unit length; zero when t is (nearly) along n or zero.
-vec3 sfx_anisoAcross(vec3 t, vec3 n)
+// The strand tangent: the vertex stage's (across the normal there), or a tangent map's texel made
+// perpendicular to the normal, falling back to the vertex stage's where the texel is unusable.
+vec3 sfx_anisoTangent()
 {
-    vec3 across = t - n * dot(n, t);
-    float len2 = dot(across, across);
-    return len2 > 1e-10 * max(dot(t, t), 1e-30) && len2 > 1e-30 ? across * inversesqrt(len2) : vec3(0.0);
-}
-
-// The strand tangent: the chosen source (the vertex stage already fell back from an
-// unusable attribute to the procedural direction) re-orthogonalised against N, then the
-// procedural direction for an unusable tangent map texel, then a stable basis vector.
-vec3 sfx_anisoTangent(vec3 n)
-{
+    vec3 t = sfx_tangentT.xyz;
 #ifdef SFX_ANISO_TANGENT_MAP
-    vec3 objectTangent = texture(sfx_tangentMap, sfx_texCoord).rgb * 2.0 - 1.0;
-    vec3 t = sfx_anisoAcross(mat3(sfx_objectToEye0, sfx_objectToEye1, sfx_objectToEye2) * objectTangent, n);
-    if (dot(t, t) < 0.5) t = sfx_anisoAcross(sfx_eyeTangent, n);
-#else
-    vec3 t = sfx_anisoAcross(sfx_eyeTangent, n);
+    vec3 n = sfx_safeNormalize(sfx_eyeNormal);
+    vec3 mapped = mat3(sfx_objectToEye0, sfx_objectToEye1, sfx_objectToEye2) *
+                  (texture(sfx_tangentMap, sfx_texCoordOf()).rgb * 2.0 - 1.0);
+    vec3 across = mapped - n * dot(n, mapped);
+    if (dot(across, across) > 1e-6 * max(dot(mapped, mapped), 1e-30)) t = across;
 #endif
-    if (dot(t, t) < 0.5)
-    {
-        vec3 axis = abs(n.x) < 0.57735 ? vec3(1.0, 0.0, 0.0) : (abs(n.y) < 0.57735 ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0));
-        t = sfx_safeNormalize(cross(n, axis));
-    }
-    return t;
+    // Where the vertices' tangents cancel, any direction will do.
+    return dot(t, t) > 1e-30 ? t * inversesqrt(dot(t, t)) : vec3(1.0, 0.0, 0.0);
 }
 #endif
 
 void main()
 {
+#ifdef SFX_ANISO_CHILD_MATERIAL
+    vec4 kd = gl_FrontMaterial.diffuse;
+    vec3 ks = gl_FrontMaterial.specular.rgb;
+    vec3 color = gl_FrontLightModelProduct.sceneColor.rgb;
+#else
     vec4 kd = sfx_diffuse;
     vec3 ks = sfx_specular.rgb;
+    vec3 color = sfx_ambient.rgb;
+#endif
+#ifdef SFX_ANISO_CHILD_TEXTURE
+    kd *= texture(sfx_childTexture, sfx_texCoordOf());
+#endif
 #ifdef SFX_ANISO_DIFFUSE_MAP
-    kd *= texture(sfx_diffuseMap, sfx_texCoord);
+    kd *= texture(sfx_diffuseMap, sfx_texCoordOf());
 #endif
 #ifdef SFX_ANISO_SPECULAR_MAP
-    ks *= texture(sfx_specularMap, sfx_texCoord).a;
+    ks *= texture(sfx_specularMap, sfx_texCoordOf()).a;
 #endif
 
-    vec3 color = sfx_ambient.rgb;
 #ifdef SFX_ANISO_PER_VERTEX
     for (int i = 0; i < SFX_ANISO_LIGHT_COUNT; ++i)
     {
-        vec4 terms = sfx_anisoTable(sfx_lookup[i] * 0.5 + 0.5);
+        vec4 terms = sfx_anisoTable(sfx_lookupOf(i) * 0.5 + 0.5);
         color += kd.rgb * sfx_anisoLightDiffuse(i) * terms.rgb + ks * sfx_anisoLightSpecular(i) * terms.a;
     }
 #else
-    vec3 n = sfx_safeNormalize(sfx_eyeNormal);
-    vec3 t = sfx_anisoTangent(n);
-    vec3 v = sfx_safeNormalize(-sfx_eyePosition);
+    vec3 position = sfx_positionS.xyz;
+    vec3 t = sfx_anisoTangent();
+    vec3 v = sfx_safeNormalize(-position);
     float vt = sfx_clampedDot(v, t);
     for (int i = 0; i < SFX_ANISO_LIGHT_COUNT; ++i)
     {
-        float lt = sfx_clampedDot(sfx_anisoLightVector(i, sfx_eyePosition), t);
+        float lt = sfx_clampedDot(sfx_anisoLightVector(i, position), t);
 #ifdef SFX_ANISO_LOOKUP
 #ifdef SFX_ANISO_ANGLE
         vec4 terms = sfx_anisoTable(vec2(acos(lt), acos(vt)) * 0.3183098861837907);

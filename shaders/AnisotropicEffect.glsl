@@ -1,10 +1,12 @@
 // osgShaderFX::AnisotropicEffect, shared by both stages (prepended to .vert and .frag).
 // Defines (set by the effect): SFX_ALIASING, SFX_ANISO_LOOKUP, SFX_ANISO_PER_VERTEX (else analytic),
 // SFX_ANISO_ANGLE, SFX_ANISO_TANGENT_MAP, SFX_ANISO_TANGENT_PROCEDURAL (else the attribute with a
-// procedural fallback), SFX_ANISO_DIFFUSE_MAP, SFX_ANISO_SPECULAR_MAP, SFX_ANISO_LIGHT_COUNT (1..8),
-// SFX_ANISO_LIGHT_NUMBERS (the OSG light numbers, "0" or "0, 3": constant indices into gl_LightSource).
+// procedural fallback), SFX_ANISO_DIFFUSE_MAP, SFX_ANISO_SPECULAR_MAP, SFX_ANISO_CHILD_TEXTURE (the
+// children's unit 0 modulates the diffuse colour), SFX_ANISO_CHILD_MATERIAL (k_a, k_d, k_s from
+// gl_FrontMaterial), SFX_ANISO_LIGHT_COUNT (1..8), SFX_ANISO_LIGHT_NUMBERS (the OSG light numbers,
+// "0" or "0, 3": constant indices into gl_LightSource).
 // Uniforms: the lights (gl_LightSource by number, or the effect's own in aliasing mode).
-#pragma import_defines(SFX_ALIASING, SFX_ANISO_LOOKUP, SFX_ANISO_PER_VERTEX, SFX_ANISO_ANGLE, SFX_ANISO_TANGENT_MAP, SFX_ANISO_TANGENT_PROCEDURAL, SFX_ANISO_DIFFUSE_MAP, SFX_ANISO_SPECULAR_MAP, SFX_ANISO_LIGHT_COUNT, SFX_ANISO_LIGHT_NUMBERS)
+#pragma import_defines(SFX_ALIASING, SFX_ANISO_LOOKUP, SFX_ANISO_PER_VERTEX, SFX_ANISO_ANGLE, SFX_ANISO_TANGENT_MAP, SFX_ANISO_TANGENT_PROCEDURAL, SFX_ANISO_DIFFUSE_MAP, SFX_ANISO_SPECULAR_MAP, SFX_ANISO_CHILD_TEXTURE, SFX_ANISO_CHILD_MATERIAL, SFX_ANISO_LIGHT_COUNT, SFX_ANISO_LIGHT_NUMBERS)
 
 #ifndef SFX_ANISO_LIGHT_COUNT
 #define SFX_ANISO_LIGHT_COUNT 1
@@ -12,8 +14,17 @@
 #ifndef SFX_ANISO_LIGHT_NUMBERS
 #define SFX_ANISO_LIGHT_NUMBERS 0
 #endif
-#if defined(SFX_ANISO_DIFFUSE_MAP) || defined(SFX_ANISO_SPECULAR_MAP) || defined(SFX_ANISO_TANGENT_MAP)
+#if defined(SFX_ANISO_DIFFUSE_MAP) || defined(SFX_ANISO_SPECULAR_MAP) || defined(SFX_ANISO_TANGENT_MAP) || defined(SFX_ANISO_CHILD_TEXTURE)
 #define SFX_ANISO_TEXCOORD
+#endif
+// Per vertex, the lights' lookup coordinates (and the texture coordinate after them) two to a vec4:
+// on llvmpipe each output vector costs more than its components.
+#ifdef SFX_ANISO_PER_VERTEX
+#ifdef SFX_ANISO_TEXCOORD
+#define SFX_ANISO_PACKED ((SFX_ANISO_LIGHT_COUNT + 2) / 2)
+#else
+#define SFX_ANISO_PACKED ((SFX_ANISO_LIGHT_COUNT + 1) / 2)
+#endif
 #endif
 
 #ifdef SFX_ALIASING

@@ -1,50 +1,65 @@
-// Stage: vertex, osgShaderFX::AnisotropicEffect (after AnisotropicEffect.glsl).
-// Inputs: sfx_Vertex, sfx_Normal, sfx_MultiTexCoord0, sfx_Tangent (generic attribute, object space).
-// Uniforms: sfx_proceduralAxis, sfx_proceduralCenter (object space), sfx_exponent (per-vertex).
-// Outputs: eye-space position, normal and tangents for the fragment stage, or per-vertex lookup coordinates.
+// Stage: vertex, osgShaderFX::AnisotropicEffect (after MorphGeometry.glsl and AnisotropicEffect.glsl).
+// Inputs: sfx_Vertex, sfx_Normal, sfx_MultiTexCoord0, sfx_Tangent (generic attribute, object space); a
+// MorphGeometry drawn under the effect morphs vertex and normal first (sfx_morph).
+// Uniforms: sfx_proceduralAxis, sfx_proceduralCenter (object space).
+// Outputs: the eye-space position and the strand tangent across the normal, texture coordinate 0 in their
+// fourth components (two vectors: on llvmpipe each output vector costs more than its components); with a
+// tangent map also the normal and the object-to-eye matrix; per vertex, the lookup coordinates.
 in vec3 sfx_Tangent;
 uniform vec3 sfx_proceduralAxis;
 uniform vec3 sfx_proceduralCenter;
 
-#ifdef SFX_ANISO_TEXCOORD
-out vec2 sfx_texCoord;
-#endif
 #ifdef SFX_ANISO_PER_VERTEX
-out vec2 sfx_lookup[SFX_ANISO_LIGHT_COUNT]; // (L.N, N.H) per light
+out vec4 sfx_lookup[SFX_ANISO_PACKED]; // (L.N, N.H) of lights 2k and 2k + 1; the texture coordinate last
 #else
-out vec3 sfx_eyePosition;
-out vec3 sfx_eyeNormal;
-out vec3 sfx_eyeTangent; // the attribute's, or the procedural one where it is zero or NaN
+out vec4 sfx_positionS; // eye-space position; texture coordinate s
+out vec4 sfx_tangentT;  // the strand tangent, eye space, across the normal; texture coordinate t
 #ifdef SFX_ANISO_TANGENT_MAP
+out vec3 sfx_eyeNormal;
 out vec3 sfx_objectToEye0;
 out vec3 sfx_objectToEye1;
 out vec3 sfx_objectToEye2;
 #endif
 #endif
 
+// The part of t across n, at t's own length, so a tangent field that is linear over a triangle (the
+// procedural one, an attribute) interpolates as it is; zero when t is (nearly) along n or zero.
+vec3 sfx_anisoAcross(vec3 t, vec3 n)
+{
+    vec3 across = t - n * dot(n, t);
+    float len2 = dot(across, across);
+    return len2 > 1e-10 * max(dot(t, t), 1e-30) && len2 > 1e-30 ? across : vec3(0.0);
+}
+
 void main()
 {
-    vec4 eye = sfx_ModelViewMatrix * sfx_Vertex;
+    vec4 vertex = sfx_Vertex;
+    vec3 normal = sfx_Normal;
+    sfx_morph(vertex, normal);
+
+    vec4 eye = sfx_ModelViewMatrix * vertex;
     vec3 eyePosition = eye.xyz / eye.w;
-    vec3 eyeNormal = sfx_NormalMatrix * sfx_Normal;
+    vec3 n = sfx_safeNormalize(sfx_NormalMatrix * normal);
 #ifdef SFX_ANISO_TEXCOORD
-    sfx_texCoord = sfx_MultiTexCoord0.xy;
+    vec2 texCoord = sfx_MultiTexCoord0.xy;
+#else
+    vec2 texCoord = vec2(0.0);
 #endif
 
 #ifdef SFX_ANISO_PER_VERTEX
-    vec3 n = sfx_safeNormalize(eyeNormal);
     vec3 v = sfx_safeNormalize(-eyePosition);
+    vec2 lookup[2 * SFX_ANISO_PACKED];
+    for (int i = 0; i < 2 * SFX_ANISO_PACKED; ++i) lookup[i] = texCoord; // after the lights: the texture coordinate
     for (int i = 0; i < SFX_ANISO_LIGHT_COUNT; ++i)
     {
         vec3 l = sfx_anisoLightVector(i, eyePosition);
         vec3 h = sfx_safeNormalize(l + v);
-        sfx_lookup[i] = vec2(sfx_clampedDot(l, n), sfx_clampedDot(n, h));
+        lookup[i] = vec2(sfx_clampedDot(l, n), sfx_clampedDot(n, h));
     }
+    for (int k = 0; k < SFX_ANISO_PACKED; ++k) sfx_lookup[k] = vec4(lookup[2 * k], lookup[2 * k + 1]);
 #else
     mat3 objectToEye = mat3(sfx_ModelViewMatrix);
-    sfx_eyePosition = eyePosition;
-    sfx_eyeNormal = eyeNormal;
-    vec3 radial = sfx_Vertex.xyz / sfx_Vertex.w - sfx_proceduralCenter;
+    vec3 radial = vertex.xyz / vertex.w - sfx_proceduralCenter;
     vec3 tangent = cross(sfx_proceduralAxis, radial);
 #if !defined(SFX_ANISO_TANGENT_PROCEDURAL) && !defined(SFX_ANISO_TANGENT_MAP)
     // The attribute where it is usable; a NaN fails every comparison. Zero
@@ -52,12 +67,22 @@ void main()
     float length2 = dot(sfx_Tangent, sfx_Tangent);
     if (length2 > 1e-20 && length2 < 1e30) tangent = sfx_Tangent;
 #endif
-    sfx_eyeTangent = objectToEye * tangent;
+    // Made perpendicular to the normal here, so the fragment stage needs no normal: the strand model
+    // reads only T, L and V. A tangent along the normal takes a stable basis vector across it.
+    vec3 t = sfx_anisoAcross(objectToEye * tangent, n);
+    if (dot(t, t) == 0.0)
+    {
+        vec3 axis = abs(n.x) < 0.57735 ? vec3(1.0, 0.0, 0.0) : (abs(n.y) < 0.57735 ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0));
+        t = sfx_safeNormalize(cross(n, axis));
+    }
+    sfx_positionS = vec4(eyePosition, texCoord.x);
+    sfx_tangentT = vec4(t, texCoord.y);
 #ifdef SFX_ANISO_TANGENT_MAP
+    sfx_eyeNormal = n;
     sfx_objectToEye0 = objectToEye[0];
     sfx_objectToEye1 = objectToEye[1];
     sfx_objectToEye2 = objectToEye[2];
 #endif
 #endif
-    gl_Position = sfx_ModelViewProjectionMatrix * sfx_Vertex;
+    gl_Position = sfx_ModelViewProjectionMatrix * vertex;
 }

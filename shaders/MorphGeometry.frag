@@ -1,11 +1,17 @@
-// Stage: fragment, osgShaderFX::MorphGeometry: Lambert shading under a headlight.
-// Inputs: sfx_eyeNormal, sfx_color. Uniforms: sfx_morphColor.
+// Stage: fragment, osgShaderFX::MorphGeometry's own look: the lit colour of the side facing the eye,
+// times the texture on unit 0 as TexEnv MODULATE has it.
+// Inputs: sfx_frontColor, sfx_backColor (two-sided), sfx_texCoord. Uniforms: sfx_morphTexture (unit 0).
 // Outputs: gl_FragColor; SFX_MORPH_DEBUG_POSITIONS or _NORMALS (tests only): the vertex stage's value, unclamped.
-#pragma import_defines(SFX_MORPH_DEBUG_POSITIONS, SFX_MORPH_DEBUG_NORMALS)
-uniform vec4 sfx_morphColor;
+#pragma import_defines(SFX_MORPH_TWO_SIDED, SFX_MORPH_TEXTURE, SFX_MORPH_DEBUG_POSITIONS, SFX_MORPH_DEBUG_NORMALS)
 
-in vec3 sfx_eyeNormal;
-in vec4 sfx_color;
+in vec4 sfx_frontColor;
+#ifdef SFX_MORPH_TWO_SIDED
+in vec4 sfx_backColor;
+#endif
+#ifdef SFX_MORPH_TEXTURE
+uniform sampler2D sfx_morphTexture;
+in vec2 sfx_texCoord;
+#endif
 #if defined(SFX_MORPH_DEBUG_POSITIONS) || defined(SFX_MORPH_DEBUG_NORMALS)
 #define SFX_MORPH_DEBUG
 in vec3 sfx_debugValue;
@@ -16,10 +22,13 @@ void main()
 #ifdef SFX_MORPH_DEBUG
     gl_FragColor = vec4(sfx_debugValue, 1.0);
 #else
-    vec3 n = sfx_safeNormalize(sfx_eyeNormal);
-    // Two-sided: a morph may turn faces away.
-    float lambert = abs(n.z);
-    vec4 base = sfx_morphColor * sfx_color;
-    gl_FragColor = vec4(base.rgb * (0.2 + 0.8 * lambert), base.a);
+    vec4 color = sfx_frontColor;
+#ifdef SFX_MORPH_TWO_SIDED
+    if (!gl_FrontFacing) color = sfx_backColor;
+#endif
+#ifdef SFX_MORPH_TEXTURE
+    color *= texture(sfx_morphTexture, sfx_texCoord);
+#endif
+    gl_FragColor = color;
 #endif
 }

@@ -1,65 +1,207 @@
-// Stage: vertex, osgShaderFX::MorphGeometry. p = p0 + sum_i w_i d_i; normals likewise, renormalised.
-// Inputs: sfx_Vertex, sfx_Normal, sfx_Color, gl_VertexID (the vertex's index in the arrays).
-// Uniforms: sfx_morphPositions / sfx_morphNormals (texture buffers: target i, vertex v at i * count + v),
-// sfx_morphWeights[SFX_MORPH_TARGETS], sfx_morphVertexCount.
-// Outputs: sfx_eyeNormal, sfx_color. Tests only, never set by the library: SFX_MORPH_DEBUG_POSITIONS
-// (or _NORMALS) draws vertex v as a point at pixel v carrying its morphed position (or object-space normal).
-#pragma import_defines(SFX_MORPH_TARGETS, SFX_MORPH_NORMALS, SFX_MORPH_VERTEX_COLORS, SFX_MORPH_DEBUG_POSITIONS, SFX_MORPH_DEBUG_NORMALS)
+// Stage: vertex, osgShaderFX::MorphGeometry's own look (after MorphGeometry.glsl), used where no program
+// above the geometry takes it over: the morph, then the lighting OSG's fixed function does per vertex, so
+// a morph looks like the model it was made from (its osg::Material, colours, texture and lights).
+// Inputs: sfx_Vertex, sfx_Normal, sfx_Color, sfx_MultiTexCoord0. Uniforms: compatibility mode reads
+// gl_FrontMaterial, gl_BackMaterial, gl_LightModel and gl_LightSource[n] (the state OSG applied);
+// SFX_ALIASING reads the material and the lights given to the geometry from sfx_ uniforms.
+// Defines (set by MorphGeometry from the state it is drawn in): SFX_MORPH_LIGHTING, SFX_MORPH_LIGHT_COUNT,
+// SFX_MORPH_LIGHT_NUMBERS, SFX_MORPH_COLOR_MATERIAL (1 ambient, 2 diffuse, 3 specular, 4 emission,
+// 5 ambient and diffuse), SFX_MORPH_TWO_SIDED, SFX_MORPH_TEXTURE, SFX_MORPH_VERTEX_COLORS.
+// Outputs: the lit colour of each side, the texture coordinate. Tests only, never set by the library:
+// SFX_MORPH_DEBUG_POSITIONS (or _NORMALS) draws vertex v as a point at pixel v carrying its morphed
+// position (or object-space normal).
+#pragma import_defines(SFX_ALIASING, SFX_MORPH_LIGHTING, SFX_MORPH_LIGHT_COUNT, SFX_MORPH_LIGHT_NUMBERS, SFX_MORPH_COLOR_MATERIAL, SFX_MORPH_TWO_SIDED, SFX_MORPH_TEXTURE, SFX_MORPH_VERTEX_COLORS, SFX_MORPH_DEBUG_POSITIONS, SFX_MORPH_DEBUG_NORMALS)
 
-#ifndef SFX_MORPH_TARGETS
-#define SFX_MORPH_TARGETS 1
+#ifndef SFX_MORPH_LIGHT_COUNT
+#define SFX_MORPH_LIGHT_COUNT 1
+#endif
+#ifndef SFX_MORPH_LIGHT_NUMBERS
+#define SFX_MORPH_LIGHT_NUMBERS 0
+#endif
+#ifndef SFX_MORPH_COLOR_MATERIAL
+#define SFX_MORPH_COLOR_MATERIAL 0
+#endif
+// Lighting on with no light on: the arrays keep one unused slot (GLSL has no empty arrays).
+#if SFX_MORPH_LIGHT_COUNT > 0
+#define SFX_MORPH_LIGHT_SLOTS SFX_MORPH_LIGHT_COUNT
+#else
+#define SFX_MORPH_LIGHT_SLOTS 1
 #endif
 
-uniform samplerBuffer sfx_morphPositions;
-uniform float sfx_morphWeights[SFX_MORPH_TARGETS];
-uniform int sfx_morphVertexCount;
-#ifdef SFX_MORPH_NORMALS
-uniform samplerBuffer sfx_morphNormals;
-#endif
 #if defined(SFX_MORPH_DEBUG_POSITIONS) || defined(SFX_MORPH_DEBUG_NORMALS)
 #define SFX_MORPH_DEBUG
 uniform ivec2 sfx_debugSize;
 out vec3 sfx_debugValue;
 #endif
 
-out vec3 sfx_eyeNormal;
-out vec4 sfx_color;
+out vec4 sfx_frontColor;
+#ifdef SFX_MORPH_TWO_SIDED
+out vec4 sfx_backColor;
+#endif
+#ifdef SFX_MORPH_TEXTURE
+out vec2 sfx_texCoord;
+#endif
+
+struct SfxMaterial
+{
+    vec4 emission, ambient, diffuse, specular;
+    float shininess;
+};
+
+#ifdef SFX_ALIASING
+// [0] front, [1] back: emission, ambient, diffuse, specular; shininess.
+uniform vec4 sfx_material[8];
+uniform float sfx_materialShininess[2];
+uniform vec4 sfx_sceneAmbient;
+uniform mat4 osg_ViewMatrix;
+uniform vec4 sfx_lightPosition[SFX_MORPH_LIGHT_SLOTS]; // w = 0: the direction towards the light
+uniform vec4 sfx_lightAmbient[SFX_MORPH_LIGHT_SLOTS];
+uniform vec4 sfx_lightDiffuse[SFX_MORPH_LIGHT_SLOTS];
+uniform vec4 sfx_lightSpecular[SFX_MORPH_LIGHT_SLOTS];
+uniform vec4 sfx_lightAttenuation[SFX_MORPH_LIGHT_SLOTS]; // constant, linear, quadratic
+uniform vec4 sfx_lightSpot[SFX_MORPH_LIGHT_SLOTS];        // direction (world or eye, as the position), cos(cutoff)
+uniform float sfx_lightSpotExponent[SFX_MORPH_LIGHT_SLOTS];
+uniform float sfx_lightEyeSpace[SFX_MORPH_LIGHT_SLOTS];   // 1: position and direction given in eye space
+
+SfxMaterial sfx_morphMaterial(int side)
+{
+    return SfxMaterial(sfx_material[4 * side], sfx_material[4 * side + 1], sfx_material[4 * side + 2],
+                       sfx_material[4 * side + 3], sfx_materialShininess[side]);
+}
+#else
+const int sfx_morphLightNumber[SFX_MORPH_LIGHT_SLOTS] = int[SFX_MORPH_LIGHT_SLOTS](SFX_MORPH_LIGHT_NUMBERS);
+
+SfxMaterial sfx_morphMaterial(int side)
+{
+    if (side == 0)
+        return SfxMaterial(gl_FrontMaterial.emission, gl_FrontMaterial.ambient, gl_FrontMaterial.diffuse,
+                           gl_FrontMaterial.specular, gl_FrontMaterial.shininess);
+    return SfxMaterial(gl_BackMaterial.emission, gl_BackMaterial.ambient, gl_BackMaterial.diffuse,
+                       gl_BackMaterial.specular, gl_BackMaterial.shininess);
+}
+#endif
+
+#ifdef SFX_MORPH_LIGHTING
+// One light's share at eye-space point p with unit normal n (OpenGL 2.1, section 2.14.1; the viewer at
+// infinity, as OSG's LightModel has it by default).
+vec4 sfx_morphLight(int i, SfxMaterial m, vec3 p, vec3 n)
+{
+#ifdef SFX_ALIASING
+    bool eye = sfx_lightEyeSpace[i] > 0.5;
+    vec4 position = eye ? sfx_lightPosition[i] : osg_ViewMatrix * sfx_lightPosition[i];
+    vec3 spotDirection = eye ? sfx_lightSpot[i].xyz : mat3(osg_ViewMatrix) * sfx_lightSpot[i].xyz;
+    float cosCutoff = sfx_lightSpot[i].w, spotExponent = sfx_lightSpotExponent[i];
+    vec3 attenuation = sfx_lightAttenuation[i].xyz;
+    vec4 la = sfx_lightAmbient[i], ld = sfx_lightDiffuse[i], ls = sfx_lightSpecular[i];
+#else
+    int k = sfx_morphLightNumber[i];
+    vec4 position = gl_LightSource[k].position;
+    vec3 spotDirection = gl_LightSource[k].spotDirection;
+    float cosCutoff = gl_LightSource[k].spotCosCutoff, spotExponent = gl_LightSource[k].spotExponent;
+    vec3 attenuation = vec3(gl_LightSource[k].constantAttenuation, gl_LightSource[k].linearAttenuation,
+                            gl_LightSource[k].quadraticAttenuation);
+    vec4 la = gl_LightSource[k].ambient, ld = gl_LightSource[k].diffuse, ls = gl_LightSource[k].specular;
+#endif
+    vec3 l;
+    float factor = 1.0;
+    if (position.w != 0.0)
+    {
+        vec3 towards = position.xyz / position.w - p;
+        float d = length(towards);
+        l = towards / max(d, 1e-30);
+        factor = 1.0 / max(attenuation.x + attenuation.y * d + attenuation.z * d * d, 1e-30);
+    }
+    else
+        l = sfx_safeNormalize(position.xyz);
+    // A spot light (cutoff short of 180 degrees): nothing outside its cone.
+    if (cosCutoff > -0.99999)
+    {
+        float cosAngle = dot(-l, sfx_safeNormalize(spotDirection));
+        factor *= cosAngle >= cosCutoff ? sfx_safePow(cosAngle, spotExponent) : 0.0;
+    }
+    float nl = dot(n, l);
+    vec4 c = m.ambient * la + max(nl, 0.0) * m.diffuse * ld;
+    if (nl > 0.0) c += sfx_safePow(max(dot(n, sfx_safeNormalize(l + vec3(0.0, 0.0, 1.0))), 0.0), m.shininess) * m.specular * ls;
+    return factor * c;
+}
+#endif
+
+// The colour of one side: emission, the scene's ambient and every light's share, clamped as fixed
+// function clamps vertex colours; alpha the diffuse material's. `color` is the vertex colour.
+vec4 sfx_morphShade(int side, vec3 p, vec3 n, vec4 color)
+{
+#ifdef SFX_MORPH_LIGHTING
+    SfxMaterial m = sfx_morphMaterial(side);
+    // glColorMaterial: the vertex colour stands in for the chosen components.
+#if SFX_MORPH_COLOR_MATERIAL == 1 || SFX_MORPH_COLOR_MATERIAL == 5
+    m.ambient = color;
+#endif
+#if SFX_MORPH_COLOR_MATERIAL == 2 || SFX_MORPH_COLOR_MATERIAL == 5
+    m.diffuse = color;
+#endif
+#if SFX_MORPH_COLOR_MATERIAL == 3
+    m.specular = color;
+#endif
+#if SFX_MORPH_COLOR_MATERIAL == 4
+    m.emission = color;
+#endif
+#ifdef SFX_ALIASING
+    vec4 c = m.emission + m.ambient * sfx_sceneAmbient;
+#else
+    vec4 c = m.emission + m.ambient * gl_LightModel.ambient;
+#endif
+    for (int i = 0; i < SFX_MORPH_LIGHT_COUNT; ++i) c += sfx_morphLight(i, m, p, n);
+    return vec4(clamp(c.rgb, 0.0, 1.0), clamp(m.diffuse.a, 0.0, 1.0));
+#else
+    return clamp(color, 0.0, 1.0);
+#endif
+}
 
 void main()
 {
-    vec3 position = sfx_Vertex.xyz;
+    vec4 vertex = sfx_Vertex;
     vec3 normal = sfx_Normal;
-    for (int i = 0; i < SFX_MORPH_TARGETS; ++i)
-    {
-        float w = sfx_morphWeights[i];
-        // Targets at weight 0 cost no fetch: a sequence touches two at a time.
-        if (w != 0.0)
-        {
-            int texel = i * sfx_morphVertexCount + gl_VertexID;
-            position += w * texelFetch(sfx_morphPositions, texel).xyz;
-#ifdef SFX_MORPH_NORMALS
-            normal += w * texelFetch(sfx_morphNormals, texel).xyz;
-#endif
-        }
-    }
-    // Normals that cancel (n and -n at weight 0.5) keep the base normal.
-    if (dot(normal, normal) < 1e-12) normal = sfx_Normal;
-    sfx_eyeNormal = sfx_NormalMatrix * normal;
+    sfx_morph(vertex, normal);
+
 #ifdef SFX_MORPH_VERTEX_COLORS
-    sfx_color = sfx_Color;
+    vec4 color = sfx_Color;
+#elif SFX_MORPH_COLOR_MATERIAL == 1
+    vec4 color = sfx_morphMaterial(0).ambient;
+#elif SFX_MORPH_COLOR_MATERIAL == 3
+    vec4 color = sfx_morphMaterial(0).specular;
+#elif SFX_MORPH_COLOR_MATERIAL == 4
+    vec4 color = sfx_morphMaterial(0).emission;
+#elif SFX_MORPH_COLOR_MATERIAL != 0
+    vec4 color = sfx_morphMaterial(0).diffuse; // what osg::Material makes the current colour
 #else
-    sfx_color = vec4(1.0);
+    vec4 color = vec4(1.0);
 #endif
+    vec4 eye = sfx_ModelViewMatrix * vertex;
+    vec3 p = eye.xyz / eye.w;
+    vec3 n = sfx_safeNormalize(sfx_NormalMatrix * normal);
+    sfx_frontColor = sfx_morphShade(0, p, n, color);
+#ifdef SFX_MORPH_TWO_SIDED
+    sfx_backColor = sfx_morphShade(1, p, -n, color);
+#endif
+#ifdef SFX_MORPH_TEXTURE
+#ifdef SFX_ALIASING
+    sfx_texCoord = sfx_MultiTexCoord0.xy;
+#else
+    vec4 texCoord = gl_TextureMatrix[0] * sfx_MultiTexCoord0;
+    sfx_texCoord = texCoord.xy / texCoord.w;
+#endif
+#endif
+
 #ifdef SFX_MORPH_DEBUG
 #ifdef SFX_MORPH_DEBUG_NORMALS
     sfx_debugValue = normal;
 #else
-    sfx_debugValue = position;
+    sfx_debugValue = vertex.xyz;
 #endif
     vec2 pixel = vec2(gl_VertexID % sfx_debugSize.x, gl_VertexID / sfx_debugSize.x) + 0.5;
     gl_Position = vec4(pixel / vec2(sfx_debugSize) * 2.0 - 1.0, 0.0, 1.0);
     gl_PointSize = 1.0;
 #else
-    gl_Position = sfx_ModelViewProjectionMatrix * vec4(position, 1.0);
+    gl_Position = sfx_ModelViewProjectionMatrix * vertex;
 #endif
 }

@@ -92,6 +92,7 @@ target_link_libraries(osgShaderFXRenderSupport PUBLIC osgShaderFXOffscreen osgSh
 add_executable(osgShaderFXRenderTests
     render/AnisotropicEffectPathsRenderTest.cpp
     render/AnisotropicEffectRenderTest.cpp
+    render/CompositionRenderTest.cpp
     render/DiffuseSphereRenderTest.cpp
     render/GrassFieldRenderTest.cpp
     render/MorphGeometryRenderTest.cpp

@@ -15,9 +15,14 @@
 
 #include <OpenThreads/Mutex>
 
+#include <memory>
 #include <vector>
 
 namespace osgShaderFX {
+
+namespace detail {
+class LightList;
+} // namespace detail
 
 /** Draws its children with strand-based anisotropic lighting (Banks;
  * Heidrich & Seidel): brushed metal, satin, hair, Christmas-tree ornaments.
@@ -46,6 +51,17 @@ namespace osgShaderFX {
  * Every optional feature is a shader define (SFX_ANISO_*), so a program
  * holds only what its scene uses. A static effect installs no per-frame
  * callback; only lights given for aliasing mode are mirrored each frame.
+ *
+ * Part of the user's scene: the effect sets its program on its own state,
+ * above the children, so a child's own osg::Program still wins where it has
+ * one (a GrassField under the effect keeps its shading). A MorphGeometry under
+ * the effect morphs and is lit by it: the effect's vertex stage calls the morph
+ * module (shaders/MorphGeometry.glsl), which the geometry switches on. The
+ * texture on the children's unit 0 multiplies the diffuse colour as fixed
+ * function's MODULATE would (setUseChildTexture()). The colours are the
+ * effect's own (AmbientColor, DiffuseColor, SpecularColor), not the children's
+ * osg::Material, unless setMaterialSource(CHILD_MATERIAL). setEnabled(false)
+ * draws the children as they are, as osgFX::Effect does.
  */
 class OSGSHADERFX_EXPORT AnisotropicEffect : public osg::Group
 {
@@ -63,6 +79,13 @@ public:
     {
         DOT_PRODUCT = 0, ///< u = (L.T + 1) / 2, v = (V.T + 1) / 2 (the thesis)
         ANGLE = 1        ///< u = acos(L.T) / pi, v = acos(V.T) / pi: error spread evenly (default)
+    };
+
+    /// Where k_a, k_d and k_s come from.
+    enum MaterialSource
+    {
+        EFFECT_MATERIAL = 0, ///< the effect's AmbientColor, DiffuseColor and SpecularColor (default)
+        CHILD_MATERIAL = 1   ///< the osg::Material the children are drawn with (gl_FrontMaterial)
     };
 
     /// Filtering of the table, generated or the user's.
@@ -85,6 +108,11 @@ public:
     /// A copy; derived state (program, table) is rebuilt for it on its first cull.
     AnisotropicEffect(const AnisotropicEffect& copy, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
     META_Node(osgShaderFX, AnisotropicEffect);
+
+    /// Draws the children with the effect (default true); false draws them as they are.
+    void setEnabled(bool enabled);
+    /// Whether the effect is on.
+    bool getEnabled() const { return _enabled; }
 
     /// Evaluation mode; default ANALYTIC.
     void setEvaluation(Evaluation evaluation);
@@ -166,6 +194,22 @@ public:
     /// The specular map, or null.
     osg::Image* getSpecularMap() const { return _specularMap.get(); }
 
+    /// Whether the texture on the children's unit 0 (at texture coordinate 0) multiplies k_d, as fixed
+    /// function's MODULATE would; default true. Children without one are unchanged (a white texel stands
+    /// in). DiffuseMap multiplies as well. Costs one texture fetch per fragment: switch it off where no
+    /// child has a texture.
+    void setUseChildTexture(bool use);
+    /// Whether the children's unit-0 texture multiplies k_d.
+    bool getUseChildTexture() const { return _useChildTexture; }
+
+    /// Where k_a, k_d and k_s come from; default EFFECT_MATERIAL. CHILD_MATERIAL reads what OSG applied
+    /// for the children's osg::Material through gl_FrontMaterial (diffuse, specular; emission plus
+    /// ambient times the scene's ambient for k_a), which needs the compatibility profile osgShaderFX
+    /// requires anyway; Exponent stays the effect's (the strand model's n is no Phong shininess).
+    void setMaterialSource(MaterialSource source);
+    /// Where the material comes from.
+    MaterialSource getMaterialSource() const { return _materialSource; }
+
     /// First of the four texture units the effect uses (table, diffuse map,
     /// specular map, tangent map, in that order); default 4, so children keep 0..3.
     void setFirstTextureUnit(int unit);
@@ -183,14 +227,20 @@ public:
     /// Forgets the given lights: light 0 (osgViewer's headlight values in aliasing mode) again.
     void removeLights();
     /// The number of lights given with addLight().
-    unsigned int getNumLights() const { return static_cast<unsigned int>(_lights.size()); }
+    unsigned int getNumLights() const;
     /// Light i as given, or null.
-    osg::Light* getLight(unsigned int i) const { return i < _lights.size() ? _lights[i].light.get() : nullptr; }
+    osg::Light* getLight(unsigned int i) const;
     /// Whether light i's position was given in eye space.
-    bool isLightInEyeSpace(unsigned int i) const { return i < _lights.size() && _lights[i].eyeSpace; }
+    bool isLightInEyeSpace(unsigned int i) const;
 
-    /// Finds the tangents of every child geometry again (called on addChild;
-    /// call it after changing a child's arrays). Returns the geometries seen.
+    /// Finds the tangents of every child geometry under the effect's TangentSource: with AUTOMATIC (or
+    /// TANGENT_ATTRIBUTE), a tangent array at TangentAttributeIndex that is usable is kept (a
+    /// wrong-sized one dropped, non-finite entries zeroed), and with AUTOMATIC one is generated from
+    /// texture coordinate 0 where a geometry has none, and added to that geometry (the user's geometry
+    /// then holds it, as osgUtil::TangentSpaceGenerator's users expect). Runs by itself once the effect
+    /// is complete, at the first cull after a child or a tangent property changed (never while a file
+    /// is still being read); call it after changing a child's arrays, or before intersecting. Returns
+    /// the geometries seen.
     unsigned int prepareTangents();
 
     /// The table the effect samples (generated or the user's), built lazily;
@@ -212,15 +262,16 @@ public:
     static void strandTerms(double lt, double vt, double& diffuse, double& specularBase);
 
     // osg::Node
-    /// Cull: pushes the effect's state for the children (rebuilt first if a setter changed it).
+    /// Cull: pushes the effect's state for the children (rebuilt first if a setter changed it, the
+    /// tangents prepared first if the children changed).
     void traverse(osg::NodeVisitor& nv) override;
-    /// osg::Group's, and prepares the new child's tangents (see prepareTangents()).
+    /// osg::Group's; the children's tangents are prepared at the next cull (see prepareTangents()).
     bool addChild(osg::Node* child) override;
-    /// osg::Group's, and prepares the new child's tangents.
+    /// osg::Group's; the children's tangents are prepared at the next cull.
     bool insertChild(unsigned int index, osg::Node* child) override;
-    /// osg::Group's, and prepares the new child's tangents.
+    /// osg::Group's; the children's tangents are prepared at the next cull.
     bool replaceChild(osg::Node* origChild, osg::Node* newChild) override;
-    /// osg::Group's, and prepares the new child's tangents.
+    /// osg::Group's; the children's tangents are prepared at the next cull.
     bool setChild(unsigned int i, osg::Node* node) override;
     /// Forwarded to the children and the effect's own state.
     void resizeGLObjectBuffers(unsigned int maxSize) override;
@@ -231,19 +282,11 @@ protected:
     /// @cond INTERNAL
     ~AnisotropicEffect() override;
 
-    struct LightEntry
-    {
-        osg::ref_ptr<osg::Light> light;
-        bool eyeSpace = false;
-    };
-
     void dirtyProgram() { _programDirty = true; }
     void dirtyTable() { _tableDirty = true; }
     void rebuild();
     void rebuildTable();
-    void updateLightUniforms();
-    unsigned int prepareTangentsOf(const std::vector<osg::Node*>& nodes);
-    void prepareNewChild(osg::Node* child);
+    unsigned int prepareTangentsLocked();
 
     Evaluation _evaluation;
     TableIndexing _tableIndexing;
@@ -262,19 +305,22 @@ protected:
     osg::ref_ptr<osg::Image> _diffuseMap;
     osg::ref_ptr<osg::Image> _specularMap;
     int _firstTextureUnit;
-    std::vector<LightEntry> _lights;
+    bool _enabled = true;
+    bool _useChildTexture = true;
+    MaterialSource _materialSource = EFFECT_MATERIAL;
+    std::unique_ptr<detail::LightList> _lights;
 
     // Derived state, rebuilt from the above; never serialized.
     OpenThreads::Mutex _rebuildMutex;
     bool _programDirty = true;
     bool _tableDirty = true;
-    bool _tangentsFound = false;                ///< some child geometry had or got a tangent attribute
-    osg::ref_ptr<osg::StateSet> _compatState;   ///< pushed in cull for contexts without aliasing
-    osg::ref_ptr<osg::StateSet> _aliasingState; ///< pushed in cull for contexts with aliasing
+    bool _tangentsDirty = true;                 ///< children or tangent properties changed since the last preparation
+    osg::ref_ptr<osg::StateSet> _compatState;   ///< pushed in cull for every context
+    osg::ref_ptr<osg::StateSet> _aliasingState; ///< pushed after it in contexts with aliasing
+    osg::ref_ptr<osg::StateSet> _childTextureState; ///< pushed after it with UseChildTexture
     osg::ref_ptr<osg::Program> _program;
     osg::ref_ptr<osg::Image> _generatedTable;
     osg::ref_ptr<osg::Texture2D> _tableTexture;
-    osg::ref_ptr<osg::Uniform> _lightPosition, _lightDiffuse, _lightSpecular;
     /// @endcond
 };
 

@@ -38,6 +38,16 @@ namespace osgShaderFX {
  * and write on); alpha-to-coverage and the thesis's sorted blending are
  * options. Wind phases are wrapped in double on the CPU, so the field sways
  * the same after 1e7 s as after 1 s.
+ *
+ * Intersection visitors (osgUtil::IntersectionVisitor, picking) see the
+ * blades at rest, where the wind leaves their roots and which the swaying
+ * tops pass through, and the ground quad; the field is built for them if no
+ * frame has been drawn yet. Each drawn tile has a pick tile bounded by its
+ * blades, so a ray tests the blades of the tiles it passes only; hits name
+ * the pick tile as their drawable and the field in their node path. The
+ * template the drawn tiles share is never intersected. The field has its own
+ * program: an effect above it (an AnisotropicEffect) leaves its look as it is.
+ * setEnabled(false) draws nothing and costs nothing: no build, no update.
  */
 class OSGSHADERFX_EXPORT GrassField : public osg::Node
 {
@@ -204,6 +214,11 @@ public:
     /// Whether far objects are dropped whole instead of faded.
     bool getThinning() const { return _thinning; }
 
+    /// Draws the field (default true); false draws and picks nothing, builds nothing and needs no update.
+    void setEnabled(bool enabled);
+    /// Whether the field is on.
+    bool getEnabled() const { return _enabled; }
+
     /// Side of a square tile (m), 0.5..1000; default 8.
     void setTileSize(float size);
     /// The side of a tile (m).
@@ -286,6 +301,7 @@ protected:
     osg::Vec2 _fadeRange;
     bool _thinning = false;
     float _tileSize;
+    bool _enabled = true;
 
     // Derived, rebuilt from the above; never serialized.
     OpenThreads::Mutex _mutex;
@@ -294,6 +310,7 @@ protected:
     double _buildSeconds = 0.0;
     unsigned int _numObjects = 0;
     osg::ref_ptr<osg::Group> _content; ///< tiles and the ground quad, traversed but not a child
+    osg::ref_ptr<osg::Group> _pick;    ///< pick tiles and the ground quad, for intersection visitors
     std::vector<osg::ref_ptr<osg::Geometry>> _tiles;
     osg::ref_ptr<osg::Vec4uiArray> _objects; ///< one RGBA32UI texel per object, sorted by tile
     osg::ref_ptr<osg::Uniform> _phases;

@@ -5,16 +5,25 @@
 #include <osgShaderFX/Export.h>
 
 #include <osg/Geometry>
+#include <osg/Light>
+#include <osg/Program>
 #include <osg/TextureBuffer>
 #include <osg/Uniform>
 
 #include <OpenThreads/Mutex>
 
 #include <functional>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace osgShaderFX {
+
+namespace detail {
+class LightList;
+struct DrawState;
+} // namespace detail
 
 /** An osg::Geometry whose vertices move on the GPU from their own positions
  * towards up to 32 target shapes: p = p0 + sum_i w_i d_i, normals likewise
@@ -36,6 +45,19 @@ namespace osgShaderFX {
  * frame (one weight uniform array changes), meshes without normals just skip
  * normal morphing, and the bounding box covers every shape the weights can
  * reach, so culling never pops and near/far never clips.
+ *
+ * Part of the user's scene. The morph itself is a module of the vertex stage
+ * (shaders/MorphGeometry.glsl: sfx_morph(vertex, normal)), switched on by the
+ * SFX_MORPH define the geometry sets. Where a program above the geometry is in
+ * effect (an AnisotropicEffect, or the user's own osg::Program composed with
+ * the module by createShader()), that program draws it and morphs it: no
+ * shader is written for the pair. Where none is, the geometry draws with its
+ * own program, which lights it as OSG's fixed function would (per vertex, from
+ * the osg::Material, colours, two-sided LightModel, lights and unit-0 texture
+ * it is drawn with; TexEnv taken as MODULATE, no fog), so a morph looks like
+ * the model it was made from. Intersection visitors see the shape at the
+ * current weights. setEnabled(false) draws the base shape with the user's
+ * shading, as a plain osg::Geometry.
  */
 class OSGSHADERFX_EXPORT MorphGeometry : public osg::Geometry
 {
@@ -83,6 +105,24 @@ public:
     const char* className() const override { return "MorphGeometry"; }
     /// Update: the driven weights for this frame; cull: pushes the morph's state (rebuilt first if needed).
     void accept(osg::NodeVisitor& nv) override;
+
+    /// Morphs (default true); false draws the base shape as a plain osg::Geometry would.
+    void setEnabled(bool enabled);
+    /// Whether the morph is on.
+    bool getEnabled() const { return _enabled; }
+
+    /// The lights the geometry's own look reads in aliasing mode, where there is no gl_LightSource (in
+    /// compatibility mode it reads every light OSG applies): 1..8, world space or eye space when
+    /// `eyeSpace`, refreshed each frame. With none given: osgViewer's headlight values.
+    void addLight(osg::Light* light, bool eyeSpace = false);
+    /// Forgets the given lights.
+    void removeLights();
+    /// The number of lights given with addLight().
+    unsigned int getNumLights() const;
+    /// Light i as given, or null.
+    osg::Light* getLight(unsigned int i) const;
+    /// Whether light i's position was given in eye space.
+    bool isLightInEyeSpace(unsigned int i) const;
 
     /// The most targets at once.
     static unsigned int getMaxNumTargets() { return 32; }
@@ -148,13 +188,23 @@ public:
     /// The box every reachable shape stays inside (see the class doc).
     osg::BoundingBox computeBoundingBox() const override;
 
+    /// The primitives over the shape at the current weights (the last update's, for a driven morph),
+    /// blended on the CPU when first asked after the weights changed: intersection visitors pick what is
+    /// drawn. The base shape when disabled or at zero weights. A KdTree built over the base shape would
+    /// be used instead, so a morph with targets drops one at its next weight change or traversal (cull,
+    /// update, intersection of its parent group); intersect a Geode just after building KdTrees only
+    /// once a frame or a weight change has passed.
+    void accept(osg::PrimitiveFunctor& functor) const override;
+    using osg::Geometry::accept;
+
     /// Forwarded to the geometry and the morph's own state.
     void resizeGLObjectBuffers(unsigned int maxSize) override;
     /// Forwarded to the geometry and the morph's own state.
     void releaseGLObjects(osg::State* state = nullptr) const override;
 
-    /// Sets the MorphGeometry program, uniforms and defines; rebuilt from the
-    /// properties first if they changed. For inspection.
+    /// The morph module's state the geometry pushes wherever it is drawn (SFX_MORPH* defines, the
+    /// displacement buffers, the weights); rebuilt from the properties first if they changed. For
+    /// inspection.
     const osg::StateSet* getMorphStateSet();
 
 protected:
@@ -173,6 +223,8 @@ protected:
     void rebuild();
     void updateWeightUniform(const std::vector<float>& weights);
     void updateTraversalNeed();
+    void dropBaseKdTree();
+    osg::StateSet* lookState(const detail::DrawState& state, bool aliasing);
 
     std::vector<Target> _targets;
     bool _allowOutside = false;
@@ -180,14 +232,23 @@ protected:
     Curve _curve = SMOOTH_THERE_AND_BACK;
     double _period = 4.0;
     bool _morphNormals = true;
+    bool _enabled = true;
+    std::unique_ptr<detail::LightList> _lights;
 
     // Derived, rebuilt from the above; never serialized.
     OpenThreads::Mutex _mutex;
     bool _dirty = true;
     bool _needsUpdate = false;
-    osg::ref_ptr<osg::StateSet> _state;
+    double _lastTime = 0.0;                                    ///< the simulation time of the last update
+    osg::ref_ptr<osg::StateSet> _state;                        ///< the module's: defines, buffers, weights
+    osg::ref_ptr<osg::StateSet> _aliasingState;                ///< SFX_ALIASING and the lights' uniforms
+    osg::ref_ptr<osg::Program> _program;                       ///< the geometry's own look
+    std::map<std::string, osg::ref_ptr<osg::StateSet>> _looks; ///< the look per state it is drawn in
     osg::ref_ptr<osg::Uniform> _weights;
     osg::ref_ptr<osg::TextureBuffer> _positionBuffer, _normalBuffer;
+    mutable OpenThreads::Mutex _pickMutex;
+    mutable osg::ref_ptr<osg::Vec3Array> _picked; ///< the shape at _pickedWeights, for intersection
+    mutable std::vector<float> _pickedWeights;
     /// @endcond
 };
 

@@ -59,6 +59,34 @@ OSGSHADERFX_EXPORT osg::ref_ptr<osg::Shader> loadShader(osg::Shader::Type type, 
 OSGSHADERFX_EXPORT osg::ref_ptr<osg::Shader> loadShaderFiles(osg::Shader::Type type,
                                                              const std::vector<std::string>& fileNames);
 
+/// A shader of the user's own that calls the library's GLSL modules: the #version line and prelude
+/// (composeShaderSource()), each of `modules` (files of the library such as "MorphGeometry.glsl",
+/// overridable as for loadShaderFiles()), then `body`, which may use the prelude's `sfx_` names and the
+/// modules' functions. Named `name`. Returns null, with a warning, when a module is unknown.
+///
+/// The morph module makes a user's program draw MorphGeometry morphed: call `sfx_morph(vertex, normal)`
+/// on the vertex before using it; the geometries set the module's defines and uniforms themselves, and
+/// under no MorphGeometry the call does nothing (tested in tests/render/CompositionRenderTest.cpp):
+/// @code
+/// const char* body =
+///     "out vec3 normal;\n"
+///     "void main()\n"
+///     "{\n"
+///     "    vec4 vertex = sfx_Vertex;\n"
+///     "    vec3 n = sfx_Normal;\n"
+///     "    sfx_morph(vertex, n);\n"
+///     "    normal = sfx_NormalMatrix * n;\n"
+///     "    gl_Position = sfx_ModelViewProjectionMatrix * vertex;\n"
+///     "}\n";
+/// osg::ref_ptr<osg::Program> program = new osg::Program;
+/// program->addShader(osgShaderFX::createShader(osg::Shader::VERTEX, "mine.vert", body, {"MorphGeometry.glsl"}));
+/// program->addShader(new osg::Shader(osg::Shader::FRAGMENT, myFragmentSource));
+/// parent->getOrCreateStateSet()->setAttributeAndModes(program.get()); // above the MorphGeometry
+/// @endcode
+OSGSHADERFX_EXPORT osg::ref_ptr<osg::Shader> createShader(osg::Shader::Type type, const std::string& name,
+                                                          const std::string& body,
+                                                          const std::vector<std::string>& modules);
+
 } // namespace osgShaderFX
 
 #endif

@@ -3,6 +3,7 @@
 #include <osgShaderFX/AnisotropicEffect.h>
 #include <osgShaderFX/ShaderLoader.h>
 
+#include "LightList.h"
 #include "TextureSetup.h"
 #include "Validation.h"
 
@@ -22,18 +23,17 @@ namespace osgShaderFX {
 namespace {
 
 const char* const kOwner = "AnisotropicEffect";
-const int kMaxLights = 8;
 const float kMaxExponent = 10000.0f;
 
-// osgViewer's headlight: what compatibility mode reads as light 0 under osgviewer.
-osg::ref_ptr<osg::Light> createHeadlight()
+// The stand-in for a child without a texture on unit 0: one white texel, so MODULATE changes nothing.
+osg::ref_ptr<osg::Texture2D> createWhiteTexture()
 {
-    osg::ref_ptr<osg::Light> light = new osg::Light(0);
-    light->setPosition(osg::Vec4(0.0f, 0.0f, 1.0f, 0.0f));
-    light->setAmbient(osg::Vec4(0.0f, 0.0f, 0.0f, 1.0f));
-    light->setDiffuse(osg::Vec4(0.8f, 0.8f, 0.8f, 1.0f));
-    light->setSpecular(osg::Vec4(1.0f, 1.0f, 1.0f, 1.0f));
-    return light;
+    osg::ref_ptr<osg::Image> white = new osg::Image;
+    white->allocateImage(1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+    std::fill(white->data(), white->data() + 4, 255);
+    white->setFileName("AnisotropicEffect white");
+    return detail::createTexture2D(white.get(), osg::Texture::REPEAT, osg::Texture::NEAREST, osg::Texture::NEAREST,
+                                   false);
 }
 
 // The effect's textures: clamped, kept at their own size, linear (or nearest) without mipmaps.
@@ -63,7 +63,7 @@ AnisotropicEffect::AnisotropicEffect()
       _tangentSource(AUTOMATIC), _tangentAttributeIndex(6), _proceduralAxis(0.0f, 0.0f, 1.0f),
       _proceduralCenter(0.0f, 0.0f, 0.0f), _ambientColor(0.05f, 0.05f, 0.05f, 1.0f),
       _diffuseColor(0.55f, 0.1f, 0.1f, 1.0f), _specularColor(0.9f, 0.85f, 0.8f, 1.0f), _exponent(32.0f),
-      _firstTextureUnit(4)
+      _firstTextureUnit(4), _lights(new detail::LightList)
 {}
 
 AnisotropicEffect::AnisotropicEffect(const AnisotropicEffect& copy, const osg::CopyOp& copyop)
@@ -73,13 +73,36 @@ AnisotropicEffect::AnisotropicEffect(const AnisotropicEffect& copy, const osg::C
       _tangentMap(copy._tangentMap), _proceduralAxis(copy._proceduralAxis), _proceduralCenter(copy._proceduralCenter),
       _ambientColor(copy._ambientColor), _diffuseColor(copy._diffuseColor), _specularColor(copy._specularColor),
       _exponent(copy._exponent), _diffuseMap(copy._diffuseMap), _specularMap(copy._specularMap),
-      _firstTextureUnit(copy._firstTextureUnit), _lights(copy._lights)
+      _firstTextureUnit(copy._firstTextureUnit), _enabled(copy._enabled), _useChildTexture(copy._useChildTexture),
+      _materialSource(copy._materialSource), _lights(new detail::LightList(*copy._lights))
 {
     // Derived state is rebuilt for the copy on its first cull.
-    if (!_lights.empty()) setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + 1);
+    if (!_lights->empty()) setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + 1);
 }
 
 AnisotropicEffect::~AnisotropicEffect() {}
+
+void AnisotropicEffect::setEnabled(bool enabled)
+{
+    _enabled = enabled;
+}
+
+void AnisotropicEffect::setUseChildTexture(bool use)
+{
+    _useChildTexture = use;
+}
+
+void AnisotropicEffect::setMaterialSource(MaterialSource source)
+{
+    if (source != EFFECT_MATERIAL && source != CHILD_MATERIAL)
+    {
+        detail::refuse(kOwner, "MaterialSource") << int(source) << " is unknown; using EFFECT_MATERIAL" << std::endl;
+        source = EFFECT_MATERIAL;
+    }
+    if (source == _materialSource) return;
+    _materialSource = source;
+    dirtyProgram();
+}
 
 void AnisotropicEffect::setEvaluation(Evaluation evaluation)
 {
@@ -146,7 +169,7 @@ void AnisotropicEffect::setTangentSource(TangentSource source)
     if (source == _tangentSource) return;
     _tangentSource = source;
     dirtyProgram();
-    if (source == AUTOMATIC) prepareTangents();
+    _tangentsDirty = true;
 }
 
 void AnisotropicEffect::setTangentAttributeIndex(int index)
@@ -163,7 +186,7 @@ void AnisotropicEffect::setTangentAttributeIndex(int index)
     _tangentAttributeIndex = index;
     _program = nullptr;
     dirtyProgram();
-    prepareTangents();
+    _tangentsDirty = true;
 }
 
 void AnisotropicEffect::setTangentMap(osg::Image* image)
@@ -256,28 +279,33 @@ void AnisotropicEffect::setFirstTextureUnit(int unit)
 
 void AnisotropicEffect::addLight(osg::Light* light, bool eyeSpace)
 {
-    if (!light)
-    {
-        OSG_WARN << "osgShaderFX::AnisotropicEffect: addLight(null) ignored" << std::endl;
-        return;
-    }
-    if (_lights.size() >= static_cast<std::size_t>(kMaxLights))
-    {
-        OSG_WARN << "osgShaderFX::AnisotropicEffect: at most " << kMaxLights << " lights; light "
-                 << light->getLightNum() << " ignored" << std::endl;
-        return;
-    }
-    if (_lights.empty()) setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + 1);
-    _lights.push_back({light, eyeSpace});
+    const bool first = _lights->empty();
+    if (!_lights->add(kOwner, light, eyeSpace)) return;
+    if (first) setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + 1);
     dirtyProgram();
 }
 
 void AnisotropicEffect::removeLights()
 {
-    if (_lights.empty()) return;
-    _lights.clear();
+    if (_lights->empty()) return;
+    _lights->clear();
     setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() - 1);
     dirtyProgram();
+}
+
+unsigned int AnisotropicEffect::getNumLights() const
+{
+    return _lights->size();
+}
+
+osg::Light* AnisotropicEffect::getLight(unsigned int i) const
+{
+    return _lights->light(i);
+}
+
+bool AnisotropicEffect::isLightInEyeSpace(unsigned int i) const
+{
+    return _lights->eyeSpace(i);
 }
 
 osg::Image* AnisotropicEffect::getTable()
@@ -323,8 +351,10 @@ void AnisotropicEffect::rebuild()
     {
         _program = new osg::Program;
         _program->setName("osgShaderFX::AnisotropicEffect");
-        _program->addShader(
-            loadShaderFiles(osg::Shader::VERTEX, {"AnisotropicEffect.glsl", "AnisotropicEffect.vert"}).get());
+        // The morph module first: a MorphGeometry under the effect morphs before it is lit.
+        _program->addShader(loadShaderFiles(osg::Shader::VERTEX,
+                                            {"MorphGeometry.glsl", "AnisotropicEffect.glsl", "AnisotropicEffect.vert"})
+                                .get());
         _program->addShader(
             loadShaderFiles(osg::Shader::FRAGMENT, {"AnisotropicEffect.glsl", "AnisotropicEffect.frag"}).get());
         _program->addBindAttribLocation("sfx_Tangent", static_cast<GLuint>(_tangentAttributeIndex));
@@ -378,60 +408,36 @@ void AnisotropicEffect::rebuild()
         ss->setDefine("SFX_ANISO_TANGENT_PROCEDURAL");
     }
 
-    const int lightCount = std::max(1, static_cast<int>(_lights.size()));
-    ss->setDefine("SFX_ANISO_LIGHT_COUNT", std::to_string(lightCount));
-    std::string numbers;
-    _lightPosition = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_lightPosition", lightCount);
-    _lightDiffuse = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_lightDiffuse", lightCount);
-    _lightSpecular = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_lightSpecular", lightCount);
-    osg::ref_ptr<osg::Uniform> eyeSpace = new osg::Uniform(osg::Uniform::FLOAT, "sfx_lightEyeSpace", lightCount);
-    for (int i = 0; i < lightCount; ++i)
-    {
-        const bool given = i < static_cast<int>(_lights.size());
-        numbers += (i ? ", " : "") + std::to_string(given ? _lights[i].light->getLightNum() : 0);
-        eyeSpace->setElement(i, given && !_lights[i].eyeSpace ? 0.0f : 1.0f);
-    }
-    ss->setDefine("SFX_ANISO_LIGHT_NUMBERS", numbers);
-    ss->addUniform(eyeSpace.get());
-    ss->addUniform(_lightPosition.get());
-    ss->addUniform(_lightDiffuse.get());
-    ss->addUniform(_lightSpecular.get());
-    updateLightUniforms();
-    if (!_lights.empty())
-    {
-        // Mirrored from the given lights every frame.
-        ss->setDataVariance(osg::Object::DYNAMIC);
-        _lightPosition->setDataVariance(osg::Object::DYNAMIC);
-        _lightDiffuse->setDataVariance(osg::Object::DYNAMIC);
-        _lightSpecular->setDataVariance(osg::Object::DYNAMIC);
-    }
+    if (_materialSource == CHILD_MATERIAL) ss->setDefine("SFX_ANISO_CHILD_MATERIAL");
+    ss->setDefine("SFX_ANISO_LIGHT_COUNT", std::to_string(_lights->count()));
+    ss->setDefine("SFX_ANISO_LIGHT_NUMBERS", _lights->numbers());
+    // Read in aliasing mode only; mirrored from the given lights every frame (DYNAMIC then).
+    _lights->addUniforms(*ss);
     _compatState = ss;
 
     osg::ref_ptr<osg::StateSet> aliasing = new osg::StateSet;
     aliasing->setDefine("SFX_ALIASING");
     _aliasingState = aliasing;
-}
 
-void AnisotropicEffect::updateLightUniforms()
-{
-    if (!_lightPosition) return;
-    osg::ref_ptr<osg::Light> headlight = _lights.empty() ? createHeadlight() : nullptr;
-    const unsigned int count = _lightPosition->getNumElements();
-    for (unsigned int i = 0; i < count; ++i)
-    {
-        const osg::Light* light = i < _lights.size() ? _lights[i].light.get() : headlight.get();
-        _lightPosition->setElement(i, light->getPosition());
-        _lightDiffuse->setElement(i, light->getDiffuse());
-        _lightSpecular->setElement(i, light->getSpecular());
-    }
+    // A white texel on unit 0 under the children's own texture, for those that have none.
+    osg::ref_ptr<osg::StateSet> childTexture = new osg::StateSet;
+    childTexture->setDefine("SFX_ANISO_CHILD_TEXTURE");
+    childTexture->setTextureAttribute(0, createWhiteTexture().get());
+    childTexture->addUniform(new osg::Uniform("sfx_childTexture", 0));
+    _childTextureState = childTexture;
 }
 
 void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
 {
-    if (nv.getVisitorType() == osg::NodeVisitor::UPDATE_VISITOR && !_lights.empty())
+    if (!_enabled)
+    {
+        osg::Group::traverse(nv); // the children as they are
+        return;
+    }
+    if (nv.getVisitorType() == osg::NodeVisitor::UPDATE_VISITOR && !_lights->empty())
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
-        updateLightUniforms();
+        _lights->update();
     }
 
     osgUtil::CullVisitor* cv = nv.asCullVisitor();
@@ -441,20 +447,29 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
         return;
     }
 
-    osg::ref_ptr<osg::StateSet> state, aliasing;
+    osg::ref_ptr<osg::StateSet> state, aliasing, childTexture;
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
+        // Complete now: a file's properties have all been read, every child added.
+        if (_tangentsDirty) prepareTangentsLocked();
         if (_programDirty || _tableDirty || !_compatState) rebuild();
         state = _compatState;
         aliasing = _aliasingState;
+        childTexture = _childTextureState;
     }
     // Decided per cull from the context's own State: one effect serves
     // contexts with and without attribute aliasing at once.
     const osg::State* glState = cv->getState();
     const bool useAliasing = glState && glState->getUseVertexAttributeAliasing();
+    // The texture on unit 0 the children are drawn with, theirs or one set above: a white texel
+    // stands in where there is none. Whether a child has one can change with any StateSet under the
+    // effect, unseen, so the fetch is left out only by setUseChildTexture(false).
+    const bool texture = _useChildTexture;
     cv->pushStateSet(state.get());
     if (useAliasing) cv->pushStateSet(aliasing.get());
+    if (texture) cv->pushStateSet(childTexture.get());
     osg::Group::traverse(nv);
+    if (texture) cv->popStateSet();
     if (useAliasing) cv->popStateSet();
     cv->popStateSet();
 }
@@ -463,7 +478,8 @@ void AnisotropicEffect::resizeGLObjectBuffers(unsigned int maxSize)
 {
     osg::Group::resizeGLObjectBuffers(maxSize);
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
-    if (_compatState.valid()) _compatState->resizeGLObjectBuffers(maxSize);
+    for (osg::StateSet* ss : {_compatState.get(), _aliasingState.get(), _childTextureState.get()})
+        if (ss) ss->resizeGLObjectBuffers(maxSize);
     if (_program.valid()) _program->resizeGLObjectBuffers(maxSize);
 }
 
@@ -471,7 +487,8 @@ void AnisotropicEffect::releaseGLObjects(osg::State* state) const
 {
     osg::Group::releaseGLObjects(state);
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(const_cast<OpenThreads::Mutex&>(_rebuildMutex));
-    if (_compatState.valid()) _compatState->releaseGLObjects(state);
+    for (const osg::StateSet* ss : {_compatState.get(), _aliasingState.get(), _childTextureState.get()})
+        if (ss) ss->releaseGLObjects(state);
     if (_program.valid()) _program->releaseGLObjects(state);
 }
 

@@ -1,6 +1,8 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
- * AnisotropicEffect's tangents: found on the children's geometry, generated from texture coordinates,
- * or reported; cleaned of wrong-sized arrays and non-finite entries. */
+ * AnisotropicEffect's preparation of its children, once the effect is complete (at the first cull after
+ * they or a tangent property changed, or when asked): their tangents found on the geometry, generated
+ * from texture coordinates, or reported, cleaned of wrong-sized arrays and non-finite entries; and
+ * whether any state under the effect has a texture on unit 0. */
 #include <osgShaderFX/AnisotropicEffect.h>
 
 #include "Validation.h"
@@ -9,6 +11,8 @@
 #include <osg/NodeVisitor>
 #include <osg/Notify>
 #include <osgUtil/TangentSpaceGenerator>
+
+#include <OpenThreads/ScopedLock>
 
 namespace osgShaderFX {
 
@@ -19,13 +23,14 @@ namespace {
 class TangentVisitor : public osg::NodeVisitor
 {
 public:
-    TangentVisitor(unsigned int index, bool generate)
-        : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), _index(index), _generate(generate)
+    TangentVisitor(unsigned int index, bool attributes, bool generate)
+        : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), _index(index), _attributes(attributes), _generate(generate)
     {}
 
     void apply(osg::Geometry& geometry) override
     {
         ++geometries;
+        if (!_attributes) return;
         bool changed = false;
         const osg::Array* vertices = geometry.getVertexArray();
         const unsigned int count = vertices ? vertices->getNumElements() : 0;
@@ -87,6 +92,7 @@ private:
     }
 
     unsigned int _index;
+    bool _attributes; ///< look at (and clean) tangent attributes: AUTOMATIC and TANGENT_ATTRIBUTE
     bool _generate;
 };
 
@@ -94,60 +100,56 @@ private:
 
 unsigned int AnisotropicEffect::prepareTangents()
 {
-    std::vector<osg::Node*> children;
-    for (unsigned int i = 0; i < getNumChildren(); ++i) children.push_back(getChild(i));
-    return prepareTangentsOf(children);
+    OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
+    return prepareTangentsLocked();
 }
 
-unsigned int AnisotropicEffect::prepareTangentsOf(const std::vector<osg::Node*>& nodes)
+unsigned int AnisotropicEffect::prepareTangentsLocked()
 {
-    const bool generate = _tangentSource == AUTOMATIC;
-    TangentVisitor visitor(static_cast<unsigned int>(_tangentAttributeIndex), generate);
-    for (osg::Node* node : nodes)
-        if (node) node->accept(visitor);
+    _tangentsDirty = false;
+    const bool attributes = _tangentSource == AUTOMATIC || _tangentSource == TANGENT_ATTRIBUTE;
+    TangentVisitor visitor(static_cast<unsigned int>(_tangentAttributeIndex), attributes, _tangentSource == AUTOMATIC);
+    for (unsigned int i = 0; i < getNumChildren(); ++i)
+        if (getChild(i)) getChild(i)->accept(visitor);
+    // Normal operation, not for the user to act on: information only.
     if (visitor.generatedFor > 0)
-        OSG_NOTICE << "osgShaderFX::AnisotropicEffect: generated tangents from texture coordinates for "
-                   << visitor.generatedFor << " geometr" << (visitor.generatedFor == 1 ? "y" : "ies") << std::endl;
-    if (visitor.without > 0 && (_tangentSource == AUTOMATIC || _tangentSource == TANGENT_ATTRIBUTE))
-        OSG_NOTICE << "osgShaderFX::AnisotropicEffect: " << visitor.without << " geometr"
-                   << (visitor.without == 1 ? "y has" : "ies have")
-                   << " neither tangents nor texture coordinates; they use procedural tangents around the axis ("
-                   << _proceduralAxis.x() << ", " << _proceduralAxis.y() << ", " << _proceduralAxis.z() << ")"
-                   << std::endl;
+        OSG_INFO << "osgShaderFX::AnisotropicEffect '" << getName()
+                 << "': generated tangents from texture coordinates for " << visitor.generatedFor << " geometr"
+                 << (visitor.generatedFor == 1 ? "y" : "ies") << std::endl;
+    if (visitor.without > 0 && attributes)
+        OSG_INFO << "osgShaderFX::AnisotropicEffect '" << getName() << "': " << visitor.without << " geometr"
+                 << (visitor.without == 1 ? "y has" : "ies have")
+                 << " neither tangents nor texture coordinates; they use procedural tangents around the axis ("
+                 << _proceduralAxis.x() << ", " << _proceduralAxis.y() << ", " << _proceduralAxis.z() << ")"
+                 << std::endl;
     return visitor.geometries;
-}
-
-void AnisotropicEffect::prepareNewChild(osg::Node* child)
-{
-    // Only the new subgraph: the other children were prepared when they came.
-    if (child && (_tangentSource == AUTOMATIC || _tangentSource == TANGENT_ATTRIBUTE)) prepareTangentsOf({child});
 }
 
 bool AnisotropicEffect::addChild(osg::Node* child)
 {
     if (!osg::Group::addChild(child)) return false;
-    prepareNewChild(child);
+    _tangentsDirty = true;
     return true;
 }
 
 bool AnisotropicEffect::insertChild(unsigned int index, osg::Node* child)
 {
     if (!osg::Group::insertChild(index, child)) return false;
-    prepareNewChild(child);
+    _tangentsDirty = true;
     return true;
 }
 
 bool AnisotropicEffect::replaceChild(osg::Node* origChild, osg::Node* newChild)
 {
     if (!osg::Group::replaceChild(origChild, newChild)) return false;
-    prepareNewChild(newChild);
+    _tangentsDirty = true;
     return true;
 }
 
 bool AnisotropicEffect::setChild(unsigned int i, osg::Node* node)
 {
     if (!osg::Group::setChild(i, node)) return false;
-    prepareNewChild(node);
+    _tangentsDirty = true;
     return true;
 }
 

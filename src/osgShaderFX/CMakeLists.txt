@@ -15,6 +15,7 @@ set(OSGSHADERFX_SHADERS
     "${PROJECT_SOURCE_DIR}/shaders/GrassField.frag"
     "${PROJECT_SOURCE_DIR}/shaders/GrassFieldGround.vert"
     "${PROJECT_SOURCE_DIR}/shaders/GrassFieldGround.frag"
+    "${PROJECT_SOURCE_DIR}/shaders/MorphGeometry.glsl"
     "${PROJECT_SOURCE_DIR}/shaders/MorphGeometry.vert"
     "${PROJECT_SOURCE_DIR}/shaders/MorphGeometry.frag"
     "${PROJECT_SOURCE_DIR}/shaders/ShaderLoader.glsl"
@@ -27,15 +28,21 @@ add_library(osgShaderFX SHARED
     AnisotropicEffect.cpp
     AnisotropicEffectTable.cpp
     AnisotropicEffectTangents.cpp
+    DrawState.cpp
+    DrawState.h
     GrassField.cpp
     GrassFieldGround.cpp
     GrassFieldGround.h
+    GrassFieldPick.cpp
+    GrassFieldPick.h
     GrassFieldPlacement.cpp
     GrassFieldRandom.h
     GrassFieldRecord.h
     GrassFieldTextures.cpp
     GrassFieldTextures.h
     GrassFieldWind.cpp
+    LightList.cpp
+    LightList.h
     MorphGeometry.cpp
     MorphGeometryBuilder.cpp
     PopulatedArray.h

@@ -5,6 +5,7 @@
 #include <osgShaderFX/ShaderLoader.h>
 
 #include "GrassFieldGround.h"
+#include "GrassFieldPick.h"
 #include "GrassFieldRecord.h"
 #include "GrassFieldTextures.h"
 #include "PopulatedArray.h"
@@ -75,7 +76,7 @@ GrassField::GrassField(const GrassField& c, const osg::CopyOp& copyop)
       _grassImage(c._grassImage), _colorShift(c._colorShift), _windDirection(c._windDirection),
       _windStrength(c._windStrength), _waves(c._waves), _sineMethod(c._sineMethod), _taylorOrder(c._taylorOrder),
       _transparency(c._transparency), _alphaCutoff(c._alphaCutoff), _fadeRange(c._fadeRange), _thinning(c._thinning),
-      _tileSize(c._tileSize)
+      _tileSize(c._tileSize), _enabled(c._enabled)
 {
     updateTraversalNeed();
 }
@@ -296,9 +297,15 @@ void GrassField::setTileSize(float size)
     dirty();
 }
 
+void GrassField::setEnabled(bool enabled)
+{
+    _enabled = enabled;
+    updateTraversalNeed();
+}
+
 void GrassField::updateTraversalNeed()
 {
-    const bool needs = _windStrength > 0.0f && !_waves.empty();
+    const bool needs = _enabled && _windStrength > 0.0f && !_waves.empty();
     if (needs == _needsUpdate) return;
     _needsUpdate = needs;
     setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + (needs ? 1 : -1));
@@ -400,6 +407,8 @@ void GrassField::rebuild()
 
     osg::ref_ptr<osg::Group> content = new osg::Group;
     osg::ref_ptr<osg::Geode> tilesGeode = new osg::Geode;
+    osg::ref_ptr<osg::Geode> pickGeode = new osg::Geode;
+    pickGeode->setName("GrassField pick tiles");
     _tiles.clear();
     for (int t = 0; t + 1 < int(tileStart.size()); ++t)
         for (unsigned int first = tileStart[t]; first < tileStart[t + 1]; first += kMaxDrawObjects)
@@ -420,6 +429,7 @@ void GrassField::rebuild()
             tile->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_grassFirstObject", int(first)));
             tilesGeode->addDrawable(tile.get());
             _tiles.push_back(tile);
+            pickGeode->addDrawable(new grass::PickTile(_objects.get(), first, count, scale));
         }
     content->addChild(tilesGeode.get());
 
@@ -483,8 +493,16 @@ void GrassField::rebuild()
 
     // The ground quad.
     const bool ground = _groundMode == GROUND_ON || (_groundMode == GROUND_AUTO && !_groundNode);
-    if (ground) content->insertChild(0, grass::createGround(_areaMin, _areaMax, _groundHeight).get());
+    osg::ref_ptr<osg::Group> pick = new osg::Group;
+    if (ground)
+    {
+        osg::ref_ptr<osg::Geode> groundQuad = grass::createGround(_areaMin, _areaMax, _groundHeight);
+        content->insertChild(0, groundQuad.get());
+        pick->addChild(groundQuad.get());
+    }
+    pick->addChild(pickGeode.get());
     _content = content;
+    _pick = pick;
     _buildSeconds = osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick());
     OSG_INFO << "osgShaderFX::GrassField: built " << n << " objects in " << _tiles.size() << " tiles in "
              << _buildSeconds * 1000.0 << " ms" << std::endl;
@@ -557,6 +575,19 @@ osg::BoundingSphere GrassField::computeBound() const
 
 void GrassField::traverse(osg::NodeVisitor& nv)
 {
+    if (!_enabled) return;
+    if (nv.getVisitorType() == osg::NodeVisitor::INTERSECTION_VISITOR)
+    {
+        // The blades where they stand, built now if no frame was drawn yet; never the template.
+        osg::ref_ptr<osg::Group> pick;
+        {
+            OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
+            if (_dirty || !_content) rebuild();
+            pick = _pick;
+        }
+        if (pick.valid()) pick->accept(nv);
+        return;
+    }
     if (nv.getVisitorType() == osg::NodeVisitor::UPDATE_VISITOR && _needsUpdate && nv.getFrameStamp())
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
@@ -583,6 +614,7 @@ void GrassField::resizeGLObjectBuffers(unsigned int maxSize)
     osg::Node::resizeGLObjectBuffers(maxSize);
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
     if (_content.valid()) _content->resizeGLObjectBuffers(maxSize);
+    if (_pick.valid()) _pick->resizeGLObjectBuffers(maxSize);
 }
 
 void GrassField::releaseGLObjects(osg::State* state) const

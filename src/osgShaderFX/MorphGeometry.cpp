@@ -2,15 +2,20 @@
 #include <osgShaderFX/MorphGeometry.h>
 #include <osgShaderFX/ShaderLoader.h>
 
+#include "DrawState.h"
+#include "LightList.h"
 #include "Validation.h"
 
+#include <osg/KdTree>
 #include <osg/Notify>
+#include <osg/io_utils>
 #include <osgUtil/CullVisitor>
 
 #include <OpenThreads/ScopedLock>
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace osgShaderFX {
 
@@ -34,13 +39,14 @@ std::string describe(unsigned int index, const std::string& name)
 
 } // namespace
 
-MorphGeometry::MorphGeometry()
+MorphGeometry::MorphGeometry() : _lights(new detail::LightList)
 {
     setUseDisplayList(false);
     setUseVertexBufferObjects(true);
 }
 
-MorphGeometry::MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& copyop) : osg::Geometry(geometry, copyop)
+MorphGeometry::MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& copyop)
+    : osg::Geometry(geometry, copyop), _lights(new detail::LightList)
 {
     setUseDisplayList(false);
     setUseVertexBufferObjects(true);
@@ -48,12 +54,47 @@ MorphGeometry::MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& c
 
 MorphGeometry::MorphGeometry(const MorphGeometry& copy, const osg::CopyOp& copyop)
     : osg::Geometry(copy, copyop), _targets(copy._targets), _allowOutside(copy._allowOutside),
-      _weightMode(copy._weightMode), _curve(copy._curve), _period(copy._period), _morphNormals(copy._morphNormals)
+      _weightMode(copy._weightMode), _curve(copy._curve), _period(copy._period), _morphNormals(copy._morphNormals),
+      _enabled(copy._enabled), _lights(new detail::LightList(*copy._lights))
 {
     updateTraversalNeed();
 }
 
 MorphGeometry::~MorphGeometry() {}
+
+void MorphGeometry::setEnabled(bool enabled)
+{
+    _enabled = enabled;
+}
+
+void MorphGeometry::addLight(osg::Light* light, bool eyeSpace)
+{
+    if (!_lights->add(kOwner, light, eyeSpace)) return;
+    _dirty = true;
+    updateTraversalNeed();
+}
+
+void MorphGeometry::removeLights()
+{
+    _lights->clear();
+    _dirty = true;
+    updateTraversalNeed();
+}
+
+unsigned int MorphGeometry::getNumLights() const
+{
+    return _lights->size();
+}
+
+osg::Light* MorphGeometry::getLight(unsigned int i) const
+{
+    return _lights->light(i);
+}
+
+bool MorphGeometry::isLightInEyeSpace(unsigned int i) const
+{
+    return _lights->eyeSpace(i);
+}
 
 int MorphGeometry::addTarget(const osg::Vec3Array* positions, const osg::Vec3Array* normals, TargetType type,
                              float weight, const std::string& name)
@@ -169,12 +210,22 @@ void MorphGeometry::setWeight(unsigned int i, float weight)
         return;
     }
     _targets[i].weight = acceptWeight(i, weight);
+    dropBaseKdTree();
     if (_allowOutside) dirtyBound(); // the reachable box follows the weights
     if (_weightMode == STATIC)
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
         if (!_dirty) updateWeightUniform(effectiveWeights(0.0));
     }
+}
+
+void MorphGeometry::dropBaseKdTree()
+{
+    // A KdTree built over the geometry (osg::KdTreeBuilder, osgDB's buildKdTrees) holds the base shape:
+    // intersectors would use it instead of accept(PrimitiveFunctor&), which gives the shape at the
+    // current weights. IntersectionVisitor reaches a Geode's drawables without accept(NodeVisitor&),
+    // so it goes at the next weight change or traversal of any kind.
+    if (!_targets.empty() && dynamic_cast<osg::KdTree*>(getShape())) setShape(nullptr);
 }
 
 void MorphGeometry::setAllowWeightsOutsideUnitRange(bool allow)
@@ -310,7 +361,8 @@ osg::BoundingBox MorphGeometry::computeBoundingBox() const
 
 void MorphGeometry::updateTraversalNeed()
 {
-    const bool needs = _weightMode != STATIC;
+    // A driven morph's weights and the given lights' uniforms change each frame.
+    const bool needs = _weightMode != STATIC || !_lights->empty();
     if (needs == _needsUpdate) return;
     _needsUpdate = needs;
     // Update traversal reaches accept() without an update callback (which
@@ -328,19 +380,15 @@ void MorphGeometry::updateWeightUniform(const std::vector<float>& weights)
 void MorphGeometry::rebuild()
 {
     _dirty = false;
+    _looks.clear();
     const unsigned int count = getVertexArray() ? getVertexArray()->getNumElements() : 0;
     const unsigned int targets = getNumTargets();
 
+    // The module's state: what any program composed with MorphGeometry.glsl reads.
     osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
     ss->setName("osgShaderFX::MorphGeometry");
-    osg::ref_ptr<osg::Program> program = new osg::Program;
-    program->setName("osgShaderFX::MorphGeometry");
-    program->addShader(loadShader(osg::Shader::VERTEX, "MorphGeometry.vert").get());
-    program->addShader(loadShader(osg::Shader::FRAGMENT, "MorphGeometry.frag").get());
-    ss->setAttributeAndModes(program.get());
-    ss->addUniform(new osg::Uniform("sfx_morphColor", osg::Vec4(0.85f, 0.75f, 0.55f, 1.0f)));
-    if (getColorArray() && getColorArray()->getBinding() == osg::Array::BIND_PER_VERTEX)
-        ss->setDefine("SFX_MORPH_VERTEX_COLORS");
+    ss->setDefine("SFX_MORPH");
+    if (getColorArray()) ss->setDefine("SFX_MORPH_VERTEX_COLORS");
 
     // All targets' displacements in one buffer: target i, vertex v at i * count + v.
     const unsigned int slots = std::max(1u, targets);
@@ -375,7 +423,7 @@ void MorphGeometry::rebuild()
     }
 
     _weights = new osg::Uniform(osg::Uniform::FLOAT, "sfx_morphWeights", int(slots));
-    updateWeightUniform(effectiveWeights(0.0));
+    updateWeightUniform(effectiveWeights(_lastTime));
     if (_weightMode != STATIC)
     {
         _weights->setDataVariance(osg::Object::DYNAMIC);
@@ -383,6 +431,103 @@ void MorphGeometry::rebuild()
     }
     ss->addUniform(_weights.get());
     _state = ss;
+
+    // The geometry's own look, where no program above takes it over.
+    if (!_program)
+    {
+        _program = new osg::Program;
+        _program->setName("osgShaderFX::MorphGeometry");
+        _program->addShader(loadShaderFiles(osg::Shader::VERTEX, {"MorphGeometry.glsl", "MorphGeometry.vert"}).get());
+        _program->addShader(loadShader(osg::Shader::FRAGMENT, "MorphGeometry.frag").get());
+    }
+    osg::ref_ptr<osg::StateSet> aliasing = new osg::StateSet;
+    aliasing->setDefine("SFX_ALIASING");
+    _lights->addUniforms(*aliasing);
+    _aliasingState = aliasing;
+}
+
+osg::StateSet* MorphGeometry::lookState(const detail::DrawState& d, bool aliasing)
+{
+    // Fixed function's defaults where the state has no Material or LightModel (OpenGL 2.1, table 6.8).
+    const osg::Material* m = d.material;
+    osg::ref_ptr<osg::Material> glDefault = m ? nullptr : new osg::Material;
+    if (!m) m = glDefault.get();
+    const osg::Vec4 sceneAmbient = d.lightModel ? d.lightModel->getAmbientIntensity() : osg::Vec4(0.2f, 0.2f, 0.2f, 1);
+    const bool twoSided = d.lighting && d.lightModel && d.lightModel->getTwoSided();
+    const int colorMode = d.lighting && d.material ? int(d.material->getColorMode()) : int(osg::Material::OFF);
+    const bool texture = d.texture0 && d.texture2D;
+    // Compatibility mode reads the lights OSG turned on through gl_LightSource; aliasing mode the given.
+    std::string numbers;
+    unsigned int lights = 0;
+    if (aliasing)
+        numbers = _lights->numbers(), lights = _lights->count();
+    else
+        for (int i = 0; i < 8; ++i)
+            if (d.lights & (1u << i)) numbers += (lights++ ? ", " : "") + std::to_string(i);
+
+    std::ostringstream key;
+    key << d.lighting << ' ' << numbers << ' ' << colorMode << ' ' << twoSided << ' ' << texture << ' ' << aliasing;
+    if (aliasing && d.lighting)
+        for (osg::Material::Face face : {osg::Material::FRONT, osg::Material::BACK})
+            key << ' ' << m->getEmission(face) << m->getAmbient(face) << m->getDiffuse(face) << m->getSpecular(face)
+                << m->getShininess(face) << sceneAmbient;
+    auto found = _looks.find(key.str());
+    if (found != _looks.end()) return found->second.get();
+    if (_looks.size() >= 64) _looks.clear(); // a material animated per frame: no unbounded growth
+
+    osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
+    ss->setName("osgShaderFX::MorphGeometry look");
+    ss->setAttributeAndModes(_program.get());
+    if (d.lighting)
+    {
+        ss->setDefine("SFX_MORPH_LIGHTING");
+        ss->setDefine("SFX_MORPH_LIGHT_COUNT", std::to_string(lights));
+        if (lights > 0) ss->setDefine("SFX_MORPH_LIGHT_NUMBERS", numbers);
+    }
+    switch (colorMode)
+    {
+    case osg::Material::AMBIENT:
+        ss->setDefine("SFX_MORPH_COLOR_MATERIAL", "1");
+        break;
+    case osg::Material::DIFFUSE:
+        ss->setDefine("SFX_MORPH_COLOR_MATERIAL", "2");
+        break;
+    case osg::Material::SPECULAR:
+        ss->setDefine("SFX_MORPH_COLOR_MATERIAL", "3");
+        break;
+    case osg::Material::EMISSION:
+        ss->setDefine("SFX_MORPH_COLOR_MATERIAL", "4");
+        break;
+    case osg::Material::AMBIENT_AND_DIFFUSE:
+        ss->setDefine("SFX_MORPH_COLOR_MATERIAL", "5");
+        break;
+    default:
+        break;
+    }
+    if (twoSided) ss->setDefine("SFX_MORPH_TWO_SIDED");
+    if (texture)
+    {
+        ss->setDefine("SFX_MORPH_TEXTURE");
+        ss->addUniform(new osg::Uniform("sfx_morphTexture", 0));
+    }
+    if (aliasing && d.lighting)
+    {
+        osg::ref_ptr<osg::Uniform> material = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_material", 8);
+        osg::ref_ptr<osg::Uniform> shininess = new osg::Uniform(osg::Uniform::FLOAT, "sfx_materialShininess", 2);
+        unsigned int k = 0;
+        for (osg::Material::Face face : {osg::Material::FRONT, osg::Material::BACK})
+        {
+            for (const osg::Vec4& c :
+                 {m->getEmission(face), m->getAmbient(face), m->getDiffuse(face), m->getSpecular(face)})
+                material->setElement(k++, c);
+            shininess->setElement(face == osg::Material::FRONT ? 0 : 1, m->getShininess(face));
+        }
+        ss->addUniform(material.get());
+        ss->addUniform(shininess.get());
+        ss->addUniform(new osg::Uniform("sfx_sceneAmbient", sceneAmbient));
+    }
+    _looks[key.str()] = ss;
+    return ss.get();
 }
 
 const osg::StateSet* MorphGeometry::getMorphStateSet()
@@ -396,24 +541,42 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
 {
     if (!nv.validNodeMask(*this)) return;
     nv.pushOntoNodePath(this);
-    if (nv.getVisitorType() == osg::NodeVisitor::UPDATE_VISITOR && _weightMode != STATIC && nv.getFrameStamp())
+    if (nv.getVisitorType() == osg::NodeVisitor::UPDATE_VISITOR && nv.getFrameStamp())
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
         if (_dirty || !_state) rebuild();
         // FrameStamp's simulation time is a double: the phase is wrapped before any float.
-        updateWeightUniform(effectiveWeights(nv.getFrameStamp()->getSimulationTime()));
+        _lastTime = nv.getFrameStamp()->getSimulationTime();
+        if (_weightMode != STATIC) updateWeightUniform(effectiveWeights(_lastTime));
+        _lights->update();
     }
+    dropBaseKdTree();
     osgUtil::CullVisitor* cv = nv.asCullVisitor();
-    if (cv)
+    if (cv && _enabled)
     {
-        osg::ref_ptr<osg::StateSet> state;
+        osg::ref_ptr<osg::StateSet> module, aliasing, look;
+        // What the geometry is drawn with: a program above it (an effect's, the user's) takes it over.
+        const detail::DrawState drawn = detail::currentDrawState(*cv, getStateSet());
+        const osg::State* glState = cv->getState();
+        const bool useAliasing = glState && glState->getUseVertexAttributeAliasing();
         {
             OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
             if (_dirty || !_state) rebuild();
-            state = _state;
+            module = _state;
+            // The look's lights and material: not pushed under a program above, whose own light
+            // uniforms (an AnisotropicEffect's, of the same names) they would hide.
+            if (!drawn.program)
+            {
+                if (useAliasing) aliasing = _aliasingState;
+                look = lookState(drawn, useAliasing);
+            }
         }
-        cv->pushStateSet(state.get());
+        cv->pushStateSet(module.get());
+        if (aliasing) cv->pushStateSet(aliasing.get());
+        if (look) cv->pushStateSet(look.get());
         nv.apply(*this);
+        if (look) cv->popStateSet();
+        if (aliasing) cv->popStateSet();
         cv->popStateSet();
     }
     else
@@ -423,11 +586,41 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
     nv.popFromNodePath();
 }
 
+void MorphGeometry::accept(osg::PrimitiveFunctor& functor) const
+{
+    const osg::Vec3Array* base = dynamic_cast<const osg::Vec3Array*>(getVertexArray());
+    std::vector<float> weights = effectiveWeights(_lastTime);
+    const bool morphed =
+        _enabled && base && std::any_of(weights.begin(), weights.end(), [](float w) { return w != 0.0f; });
+    if (!morphed)
+    {
+        osg::Geometry::accept(functor);
+        return;
+    }
+    osg::ref_ptr<osg::Vec3Array> picked;
+    {
+        OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_pickMutex);
+        if (!_picked || _pickedWeights != weights || _picked->size() != base->size())
+        {
+            osg::ref_ptr<osg::Vec3Array> blend = new osg::Vec3Array(base->size());
+            for (unsigned int v = 0; v < base->size(); ++v) (*blend)[v] = blendedPosition(v, weights);
+            _picked = blend;
+            _pickedWeights = weights;
+        }
+        picked = _picked;
+    }
+    functor.setVertexArray(picked->size(), static_cast<const osg::Vec3*>(picked->getDataPointer()));
+    for (unsigned int i = 0; i < getNumPrimitiveSets(); ++i) getPrimitiveSet(i)->accept(functor);
+}
+
 void MorphGeometry::resizeGLObjectBuffers(unsigned int maxSize)
 {
     osg::Geometry::resizeGLObjectBuffers(maxSize);
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
     if (_state.valid()) _state->resizeGLObjectBuffers(maxSize);
+    if (_aliasingState.valid()) _aliasingState->resizeGLObjectBuffers(maxSize);
+    if (_program.valid()) _program->resizeGLObjectBuffers(maxSize);
+    for (auto& look : _looks) look.second->resizeGLObjectBuffers(maxSize);
 }
 
 void MorphGeometry::releaseGLObjects(osg::State* state) const
@@ -435,6 +628,9 @@ void MorphGeometry::releaseGLObjects(osg::State* state) const
     osg::Geometry::releaseGLObjects(state);
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(const_cast<OpenThreads::Mutex&>(_mutex));
     if (_state.valid()) _state->releaseGLObjects(state);
+    if (_aliasingState.valid()) _aliasingState->releaseGLObjects(state);
+    if (_program.valid()) _program->releaseGLObjects(state);
+    for (const auto& look : _looks) look.second->releaseGLObjects(state);
 }
 
 } // namespace osgShaderFX

@@ -103,4 +103,23 @@ osg::ref_ptr<osg::Shader> loadShaderFiles(osg::Shader::Type type, const std::vec
     return shader;
 }
 
+osg::ref_ptr<osg::Shader> createShader(osg::Shader::Type type, const std::string& name, const std::string& body,
+                                       const std::vector<std::string>& modules)
+{
+    std::string source;
+    for (std::size_t i = 0; i < modules.size(); ++i)
+    {
+        std::string part;
+        if (!loadBody(type, modules[i], findEmbeddedShader(modules[i]), part)) return nullptr;
+        if (i > 0) source += "\n#line 1 " + std::to_string(i) + "\n";
+        source += part;
+    }
+    // The user's body last, as source-string number modules.size(), from its line 1.
+    if (!modules.empty()) source += "\n#line 1 " + std::to_string(modules.size()) + "\n";
+    source += body;
+    osg::ref_ptr<osg::Shader> shader = new osg::Shader(type, composeShaderSource(type, source));
+    shader->setName(name);
+    return shader;
+}
+
 } // namespace osgShaderFX

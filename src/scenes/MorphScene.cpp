@@ -4,6 +4,7 @@
 #include "DiffuseSphere.h"
 
 #include <osg/Geode>
+#include <osg/Material>
 #include <osg/Notify>
 
 namespace osgShaderFX {
@@ -65,6 +66,13 @@ osg::ref_ptr<osg::Node> createMorphScene()
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
     geode->setName("MorphScene");
     geode->addDrawable(createProjectedMorph(*sphere, *box).get());
+    // The model's own material: the morph draws with it, as fixed function would.
+    osg::ref_ptr<osg::Material> material = new osg::Material;
+    material->setAmbient(osg::Material::FRONT_AND_BACK, osg::Vec4(0.85f, 0.75f, 0.55f, 1.0f));
+    material->setDiffuse(osg::Material::FRONT_AND_BACK, osg::Vec4(0.85f, 0.75f, 0.55f, 1.0f));
+    material->setSpecular(osg::Material::FRONT_AND_BACK, osg::Vec4(0.25f, 0.25f, 0.25f, 1.0f));
+    material->setShininess(osg::Material::FRONT_AND_BACK, 24.0f);
+    geode->getOrCreateStateSet()->setAttributeAndModes(material.get());
     return geode;
 }
 

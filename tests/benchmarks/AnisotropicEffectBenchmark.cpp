@@ -9,7 +9,9 @@
  * median frame time of the same scene.
  * Part 2: frame time at 512x512 on spheres of about 100k and 1M triangles,
  * as ratios to the same geometry drawn by a pass-through shader (the floor),
- * with osgFX::AnisotropicLighting beside them.
+ * with osgFX::AnisotropicLighting beside them; the unit-0 texture fetch (UseChildTexture) on and off;
+ * and the composed program: a MorphGeometry of the sphere at weight 1 under the effect (the effect's
+ * vertex stage calling the morph module) beside the static target mesh under the same effect.
  *
  *   osgshaderfx_benchmark_aniso [--quick]
  */
@@ -21,6 +23,7 @@
 #include "TestShaders.h"
 
 #include <offscreen/OffscreenRenderer.h>
+#include <osgShaderFX/MorphGeometry.h>
 
 #include <osg/Geode>
 #include <osgFX/AnisotropicLighting>
@@ -153,6 +156,35 @@ osg::ref_ptr<osg::Geode> sphere(unsigned int segments)
     return geode;
 }
 
+// The sphere stretched to (1.2, 1, 0.9), normals by the inverse: the morph's target.
+void stretched(const osg::Geometry& sphere, osg::Vec3Array& positions, osg::Vec3Array& normals)
+{
+    for (const osg::Vec3& p : *static_cast<const osg::Vec3Array*>(sphere.getVertexArray()))
+    {
+        positions.push_back(osg::Vec3(1.2f * p.x(), p.y(), 0.9f * p.z()));
+        osg::Vec3 n(p.x() / 1.2f, p.y(), p.z() / 0.9f);
+        n.normalize();
+        normals.push_back(n);
+    }
+}
+
+// The stretched sphere as a plain mesh, or as a morph of the sphere at weight 1.
+osg::ref_ptr<osg::Geometry> target(unsigned int segments, bool morph)
+{
+    osg::ref_ptr<osg::Geometry> base = scenes::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2);
+    osg::ref_ptr<osg::Vec3Array> positions = new osg::Vec3Array, normals = new osg::Vec3Array;
+    stretched(*base, *positions, *normals);
+    if (morph)
+    {
+        osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*base, osg::CopyOp::DEEP_COPY_ARRAYS);
+        m->addTarget(positions.get(), normals.get(), MorphGeometry::ABSOLUTE, 1.0f);
+        return m;
+    }
+    base->setVertexArray(positions.get());
+    base->setNormalArray(normals.get(), osg::Array::BIND_PER_VERTEX);
+    return base;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -240,6 +272,28 @@ int main(int argc, char** argv)
          [](unsigned int s) -> osg::ref_ptr<osg::Node> {
              return test::createReferenceScene(Effect::PER_VERTEX, sphere(s)->getDrawable(0)->asGeometry()).root;
          }},
+        {"analytic, UseChildTexture off",
+         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
+             test::ReferenceScene r =
+                 test::createReferenceScene(Effect::ANALYTIC, sphere(s)->getDrawable(0)->asGeometry());
+             r.effect->setUseChildTexture(false);
+             return r.root;
+         }},
+        {"per vertex, UseChildTexture off",
+         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
+             test::ReferenceScene r =
+                 test::createReferenceScene(Effect::PER_VERTEX, sphere(s)->getDrawable(0)->asGeometry());
+             r.effect->setUseChildTexture(false);
+             return r.root;
+         }},
+        {"analytic, static stretched mesh",
+         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
+             return test::createReferenceScene(Effect::ANALYTIC, target(s, false).get()).root;
+         }},
+        {"analytic, morph to it at weight 1",
+         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
+             return test::createReferenceScene(Effect::ANALYTIC, target(s, true).get()).root;
+         }},
         {"osgFX::AnisotropicLighting",
          [](unsigned int s) -> osg::ref_ptr<osg::Node> {
              osg::ref_ptr<osgFX::AnisotropicLighting> fx = new osgFX::AnisotropicLighting;
@@ -265,5 +319,15 @@ int main(int argc, char** argv)
         const double a = median(ms[2 * v]), b = median(ms[2 * v + 1]);
         std::printf("%-34s %11.2f ms %7.2fx %11.2f ms %7.2fx\n", variants[v].name, a, a / floor100k, b, b / floor1M);
     }
+    // The composed program: the morph under the effect against the static mesh under it.
+    std::size_t staticRow = 0, morphRow = 0;
+    for (std::size_t v = 0; v < variants.size(); ++v)
+    {
+        if (std::strcmp(variants[v].name, "analytic, static stretched mesh") == 0) staticRow = v;
+        if (std::strcmp(variants[v].name, "analytic, morph to it at weight 1") == 0) morphRow = v;
+    }
+    std::printf("\nmorph under the effect / static mesh under it: %.2fx at ~100k, %.2fx at ~1M triangles\n",
+                median(ms[2 * morphRow]) / median(ms[2 * staticRow]),
+                median(ms[2 * morphRow + 1]) / median(ms[2 * staticRow + 1]));
     return 0;
 }

@@ -10,6 +10,7 @@
 #include "AnisotropicTestScene.h"
 #include "DiffuseSphere.h"
 #include "ImageCompare.h"
+#include "NotifyCapture.h"
 #include "RenderHelpers.h"
 
 #include <offscreen/OffscreenRenderer.h>
@@ -209,6 +210,53 @@ TEST_CASE("the ornaments' .osgt renders as the scene built in code", "[render][A
     const test::Comparison c = test::compareImages(*fromFile, *built, test::Tolerance::identical());
     INFO(c.summary());
     CHECK(c.passed);
+}
+
+TEST_CASE("loading and drawing the example files says nothing at OSG's default level", "[render][AnisotropicEffect]")
+{
+    // Normal operation is information (OSG_INFO): at NOTICE, OSG's default, nothing is printed.
+    for (const char* file : {"anisotropic.osgt", "morph.osgt", "grass.osgt"})
+    {
+        INFO(file);
+        test::NotifyCapture capture;
+        osg::setNotifyLevel(osg::NOTICE);
+        osg::ref_ptr<osg::Node> loaded = osgDB::readRefNodeFile(std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/" + file);
+        offscreen::RenderSettings settings;
+        settings.width = settings.height = 64;
+        osg::ref_ptr<osg::Image> image = loaded.valid() ? renderOrFail(loaded.get(), settings) : nullptr;
+        osg::setNotifyLevel(osg::WARN);
+        REQUIRE(loaded.valid());
+        INFO("printed: " << capture.text());
+        CHECK(capture.text().empty());
+    }
+}
+
+TEST_CASE("tangents are prepared at the first cull, under the effect's own TangentSource",
+          "[render][AnisotropicEffect]")
+{
+    // A textured child: AUTOMATIC would generate tangents from its texture coordinates and add them
+    // to it. Set after the child, as a file's properties are read after its children: no tangents.
+    osg::ref_ptr<osg::Geometry> sphere = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 16, 8);
+    osg::ref_ptr<osg::Vec2Array> uv = new osg::Vec2Array;
+    for (const osg::Vec3& p : *static_cast<const osg::Vec3Array*>(sphere->getVertexArray()))
+        uv->push_back(osg::Vec2(std::atan2(p.y(), p.x()), p.z()));
+    sphere->setTexCoordArray(0, uv.get(), osg::Array::BIND_PER_VERTEX);
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(sphere.get());
+    osg::ref_ptr<Effect> effect = new Effect;
+    effect->addChild(geode.get());
+    effect->setTangentSource(Effect::PROCEDURAL);
+    offscreen::RenderSettings settings;
+    settings.width = settings.height = 32;
+    renderOrFail(effect.get(), settings);
+    CHECK(sphere->getVertexAttribArray(6) == nullptr);
+
+    // Back to AUTOMATIC: the next cull generates them into the user's geometry, the documented choice.
+    effect->setTangentSource(Effect::AUTOMATIC);
+    CHECK(sphere->getVertexAttribArray(6) == nullptr); // not yet: at the next cull
+    renderOrFail(effect.get(), settings);
+    REQUIRE(sphere->getVertexAttribArray(6) != nullptr);
+    CHECK(sphere->getVertexAttribArray(6)->getNumElements() == sphere->getVertexArray()->getNumElements());
 }
 
 TEST_CASE("two views of one effect in one frame are each correct", "[render][AnisotropicEffect]")

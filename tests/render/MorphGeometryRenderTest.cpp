@@ -17,8 +17,13 @@
 #include <catch2/catch.hpp>
 
 #include <osg/Geode>
+#include <osg/LightModel>
+#include <osg/LightSource>
+#include <osg/Material>
+#include <osg/Texture2D>
 #include <osgDB/ReadFile>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -579,64 +584,229 @@ TEST_CASE("relative storage keeps small displacements at a 1e6 offset, absolute 
     CHECK(absoluteError > 1e-4); // 1e6 + 1e-3 rounds to the float grid of 1e6 (steps of 0.0625)
 }
 
-TEST_CASE("a morphed face is shaded from its blended normal, on both sides", "[render][MorphGeometry]")
+namespace {
+
+// A model as users bring them: a textured (checker on unit 0, modulated), coloured (per vertex), lit
+// (an osg::Material, front and back, colour mode as given; a light 1 of its own beside the headlight)
+// mesh. `twoSided` sets a two-sided osg::LightModel.
+struct LookScene
 {
-    // A flat quad in the xz plane facing the camera (-y), per-vertex colours, normals morphed to a tilt
-    // and to facing away. MorphGeometry.frag: colour (0.85, 0.75, 0.55) times the vertex colour times
-    // 0.2 + 0.8 |n_eye . z|, the eye-space normal's z being -n.y for this camera.
+    osg::ref_ptr<osg::Group> root;   ///< the light source and `holder`
+    osg::ref_ptr<osg::Geode> holder; ///< the geometry's parent, with the material and the texture
+    osg::ref_ptr<osg::Light> light;  ///< light 1, also given to morphs for aliasing mode
+};
+
+LookScene lookScene(osg::Material::ColorMode colorMode, bool twoSided)
+{
+    LookScene s;
+    s.root = new osg::Group;
+    osg::ref_ptr<osg::LightSource> source = new osg::LightSource;
+    s.light = source->getLight();
+    s.light->setLightNum(1);
+    s.light->setPosition(osg::Vec4(2.0f, -3.0f, 2.5f, 1.0f)); // at a point: attenuation and direction vary
+    s.light->setDiffuse(osg::Vec4(0.7f, 0.6f, 0.5f, 1.0f));
+    s.light->setSpecular(osg::Vec4(0.8f, 0.8f, 0.8f, 1.0f));
+    s.light->setAmbient(osg::Vec4(0.05f, 0.05f, 0.1f, 1.0f));
+    s.light->setLinearAttenuation(0.1f);
+    source->setStateSetModes(*s.root->getOrCreateStateSet(), osg::StateAttribute::ON);
+    s.root->addChild(source.get());
+    s.holder = new osg::Geode;
+    osg::StateSet* ss = s.holder->getOrCreateStateSet();
+    osg::ref_ptr<osg::Material> material = new osg::Material;
+    material->setColorMode(colorMode);
+    material->setAmbient(osg::Material::FRONT, osg::Vec4(0.3f, 0.2f, 0.2f, 1.0f));
+    material->setDiffuse(osg::Material::FRONT, osg::Vec4(0.8f, 0.7f, 0.5f, 1.0f));
+    material->setSpecular(osg::Material::FRONT, osg::Vec4(0.6f, 0.6f, 0.6f, 1.0f));
+    material->setShininess(osg::Material::FRONT, 24.0f);
+    material->setEmission(osg::Material::FRONT, osg::Vec4(0.05f, 0.0f, 0.0f, 1.0f));
+    material->setAmbient(osg::Material::BACK, osg::Vec4(0.1f, 0.2f, 0.3f, 1.0f));
+    material->setDiffuse(osg::Material::BACK, osg::Vec4(0.2f, 0.5f, 0.9f, 1.0f));
+    material->setSpecular(osg::Material::BACK, osg::Vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    ss->setAttributeAndModes(material.get());
+    if (twoSided)
+    {
+        osg::ref_ptr<osg::LightModel> model = new osg::LightModel;
+        model->setTwoSided(true);
+        ss->setAttributeAndModes(model.get());
+    }
+    osg::ref_ptr<osg::Image> checker = new osg::Image;
+    checker->allocateImage(8, 8, 1, GL_RGB, GL_UNSIGNED_BYTE);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+        {
+            unsigned char* p = checker->data(x, y);
+            const bool on = (x / 2 + y / 2) % 2 == 0;
+            p[0] = on ? 250 : 90, p[1] = on ? 240 : 120, p[2] = on ? 200 : 160;
+        }
+    osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(checker.get());
+    texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
+    texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
+    ss->setTextureAttributeAndModes(0, texture.get());
+    s.root->addChild(s.holder.get());
+    return s;
+}
+
+// Per-vertex colours and texture coordinates on `g` (a quad or a sphere from the scenes).
+void colourAndMap(osg::Geometry& g)
+{
+    const osg::Vec3Array& v = *static_cast<const osg::Vec3Array*>(g.getVertexArray());
+    osg::ref_ptr<osg::Vec4Array> colours = new osg::Vec4Array;
+    osg::ref_ptr<osg::Vec2Array> uv = new osg::Vec2Array;
+    for (const osg::Vec3& p : v)
+    {
+        colours->push_back(osg::Vec4(0.6f + 0.4f * std::fabs(p.x()), 0.9f, 0.5f + 0.5f * std::fabs(p.z()), 1.0f));
+        uv->push_back(osg::Vec2(0.5f + 0.5f * p.x(), 0.5f + 0.5f * p.z()));
+    }
+    g.setColorArray(colours.get(), osg::Array::BIND_PER_VERTEX);
+    g.setTexCoordArray(0, uv.get(), osg::Array::BIND_PER_VERTEX);
+}
+
+osg::ref_ptr<osg::Geometry> flatQuad(const osg::Vec3& normal)
+{
     osg::ref_ptr<osg::Geometry> quad = new osg::Geometry;
     osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;
     for (const osg::Vec2& c : {osg::Vec2(-1, -1), osg::Vec2(1, -1), osg::Vec2(1, 1), osg::Vec2(-1, 1)})
         corners->push_back(osg::Vec3(c.x(), 0.0f, c.y()));
     quad->setVertexArray(corners.get());
-    auto four = [](const osg::Vec3& v) {
-        osg::ref_ptr<osg::Vec3Array> a = new osg::Vec3Array(4);
-        std::fill(a->begin(), a->end(), v);
-        return a;
-    };
-    quad->setNormalArray(four(osg::Vec3(0, -1, 0)).get(), osg::Array::BIND_PER_VERTEX);
-    const osg::Vec4 colour(0.5f, 1.0f, 0.25f, 1.0f);
-    osg::ref_ptr<osg::Vec4Array> colours = new osg::Vec4Array(4);
-    std::fill(colours->begin(), colours->end(), colour);
-    quad->setColorArray(colours.get(), osg::Array::BIND_PER_VERTEX);
+    osg::ref_ptr<osg::Vec3Array> normals = new osg::Vec3Array(4);
+    std::fill(normals->begin(), normals->end(), normal);
+    quad->setNormalArray(normals.get(), osg::Array::BIND_PER_VERTEX);
     quad->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, 4));
+    colourAndMap(*quad);
+    return quad;
+}
+
+offscreen::RenderSettings lookView(GLMode mode, const osg::Vec3d& eye)
+{
+    offscreen::RenderSettings settings;
+    settings.width = settings.height = 80;
+    settings.glMode = mode;
+    settings.frameFromBound = false;
+    settings.view = {eye, osg::Vec3d(0, 0, 0), osg::Vec3d(0, 0, 1)};
+    return settings;
+}
+
+// `drawable` rendered in the look scene: by OSG's fixed function (compatibility mode), or a morph of it.
+osg::ref_ptr<osg::Image> renderInLook(LookScene& scene, osg::Drawable* drawable, const offscreen::RenderSettings& s)
+{
+    scene.holder->removeDrawables(0, scene.holder->getNumDrawables());
+    scene.holder->addDrawable(drawable);
+    osg::ref_ptr<osg::Image> image = test::renderOrFail(scene.root.get(), s);
+    scene.holder->removeDrawables(0, 1);
+    return image;
+}
+
+} // namespace
+
+TEST_CASE("at weight 0 a morph renders as OSG's fixed function renders the model", "[render][MorphGeometry]")
+{
+    // Both sides of a flat quad (one-sided and two-sided lighting), a curved mesh, each colour mode that
+    // matters; the morph at weight 0 of a target that would move it. Fixed function lights per vertex,
+    // and so does the morph's own look: the same interpolation, so the bound is 3/255 mean on the flat
+    // quad (the issue's) and on the curved mesh alike; measured below 1/255.
     struct Case
     {
         const char* name;
-        osg::Vec3 targetNormal;
-        float weight;
+        osg::Material::ColorMode colorMode;
+        bool twoSided;
+        bool curved;
+        osg::Vec3d eye;
+        bool overallLightsOff = false; ///< one overall colour; every light off (compatibility mode only)
     };
-    const Case cases[] = {{"unmorphed, facing the camera", osg::Vec3(0.6f, -0.8f, 0.0f), 0.0f},
-                          {"halfway to a tilt of 37 degrees", osg::Vec3(0.6f, -0.8f, 0.0f), 0.5f},
-                          {"all the way to the tilt", osg::Vec3(0.6f, -0.8f, 0.0f), 1.0f},
-                          {"turned to face away: lit as its front", osg::Vec3(0.0f, 1.0f, 0.0f), 1.0f},
-                          {"a quarter of the way to facing away", osg::Vec3(0.0f, 1.0f, 0.0f), 0.25f}};
+    const Case cases[] = {
+        {"flat quad, overall colour, every light off", osg::Material::DIFFUSE, false, false, {0.5, -4.5, 0.8}, true},
+        {"flat quad, front, AMBIENT_AND_DIFFUSE", osg::Material::AMBIENT_AND_DIFFUSE, false, false, {0.5, -4.5, 0.8}},
+        {"flat quad, front, colour material OFF", osg::Material::OFF, false, false, {0.5, -4.5, 0.8}},
+        {"flat quad, back, one-sided", osg::Material::DIFFUSE, false, false, {-0.5, 4.5, 0.8}},
+        {"flat quad, back, two-sided", osg::Material::OFF, true, false, {-0.5, 4.5, 0.8}},
+        {"sphere, EMISSION", osg::Material::EMISSION, false, true, {2.5, -3.5, 1.5}},
+        {"sphere, AMBIENT, two-sided", osg::Material::AMBIENT, true, true, {2.5, -3.5, 1.5}},
+    };
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
     for (const Case& c : cases)
     {
-        osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*quad, osg::CopyOp::DEEP_COPY_ARRAYS);
-        REQUIRE(m->addTarget(new osg::Vec3Array(*corners), four(c.targetNormal).get(), MorphGeometry::ABSOLUTE,
-                             c.weight) == 0);
-        osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-        geode->addDrawable(m.get());
-        offscreen::RenderSettings settings;
-        settings.width = settings.height = 48;
-        settings.glMode = mode;
-        settings.frameFromBound = false;
-        settings.view = {osg::Vec3d(0, -5, 0), osg::Vec3d(0, 0, 0), osg::Vec3d(0, 0, 1)};
-        offscreen::OffscreenRenderer renderer;
-        osg::ref_ptr<osg::Image> image = renderer.render(geode.get(), settings);
-        REQUIRE(image.valid());
-        osg::Vec3d n = osg::Vec3d(0, -1, 0) + (osg::Vec3d(c.targetNormal) - osg::Vec3d(0, -1, 0)) * c.weight;
-        n.normalize();
-        const double shade = 0.2 + 0.8 * std::fabs(n.y());
-        const osg::Vec4 expected(float(0.85 * colour.r() * shade), float(0.75 * colour.g() * shade),
-                                 float(0.55 * colour.b() * shade), 1.0f);
-        // The quad covers the middle of the view: probe a 9 x 9 block at its centre.
-        const test::Probe p = test::probe(*image, 24, 24, expected, 3.0 / 255.0, 4);
-        INFO(c.name << ": expected shade " << shade << ", " << p.summary());
-        CHECK(p.passed);
+        if (c.overallLightsOff && mode == GLMode::Aliasing) continue; // lights there are the ones given
+        INFO(c.name << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing") << " mode");
+        LookScene scene = lookScene(c.colorMode, c.twoSided);
+        osg::ref_ptr<osg::Geometry> model =
+            c.curved ? scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24) : flatQuad(osg::Vec3(0, -1, 0));
+        if (c.curved) colourAndMap(*model);
+        if (c.overallLightsOff)
+        {
+            osg::ref_ptr<osg::Vec4Array> overall = new osg::Vec4Array;
+            overall->push_back(osg::Vec4(0.3f, 0.9f, 0.6f, 1.0f));
+            model->setColorArray(overall.get(), osg::Array::BIND_OVERALL);
+            for (GLenum light : {GL_LIGHT0, GL_LIGHT1})
+                scene.holder->getOrCreateStateSet()->setMode(light,
+                                                             osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
+        }
+        // Fixed function can only draw in compatibility mode: the reference for both.
+        osg::ref_ptr<osg::Image> reference = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, c.eye));
+        osg::ref_ptr<MorphGeometry> morph = new MorphGeometry(*model, osg::CopyOp::DEEP_COPY_ARRAYS);
+        osg::ref_ptr<osg::Vec3Array> away = new osg::Vec3Array;
+        for (const osg::Vec3& p : *static_cast<const osg::Vec3Array*>(model->getVertexArray()))
+            away->push_back(p * 1.7f + osg::Vec3(0.3f, 0, 0));
+        REQUIRE(morph->addTarget(away.get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f) == 0);
+        // Aliasing mode has no gl_LightSource: the morph is given the scene's lights.
+        osg::ref_ptr<osg::Light> headlight = new osg::Light(0);
+        headlight->setPosition(osg::Vec4(0, 0, 1, 0));
+        headlight->setDiffuse(osg::Vec4(0.8f, 0.8f, 0.8f, 1));
+        headlight->setSpecular(osg::Vec4(1, 1, 1, 1));
+        headlight->setAmbient(osg::Vec4(0, 0, 0, 1));
+        morph->addLight(headlight.get(), true);
+        morph->addLight(scene.light.get(), false);
+        osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), lookView(mode, c.eye));
+        int covered = 0;
+        const double mean = test::coveredMeanDifference(*morphed, *reference, covered);
+        INFO("mean difference " << mean << "/255 over " << covered << " pixels");
+        CHECK(covered > 400);
+        CHECK(mean <= 3.0);
+        // And it is the morph's program that drew it (fixed function would also match, had it failed):
+        // at weight 1 the shape moves.
+        morph->setWeight(0, 1.0f);
+        osg::ref_ptr<osg::Image> moved = renderInLook(scene, morph.get(), lookView(mode, c.eye));
+        int changed = 0;
+        for (int y = 0; y < moved->t(); ++y)
+            for (int x = 0; x < moved->s(); ++x)
+            {
+                const osg::Vec4 d = test::pixelAt(*moved, x, y) - test::pixelAt(*reference, x, y);
+                if (std::max({std::fabs(d.r()), std::fabs(d.g()), std::fabs(d.b())}) > 8.0f / 255.0f) ++changed;
+            }
+        INFO("weight 1 changes " << changed << " pixels");
+        CHECK(changed > 400);
     }
+}
+
+TEST_CASE("at weight 1 a morph draws as the target shape drawn by fixed function", "[render][MorphGeometry]")
+{
+    // The quad's target turns it by 30 degrees about z, normals with it: the morph at weight 1 is lit
+    // from its blended normal exactly as the static target would be.
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    LookScene scene = lookScene(osg::Material::AMBIENT_AND_DIFFUSE, false);
+    osg::ref_ptr<osg::Geometry> base = flatQuad(osg::Vec3(0, -1, 0));
+    const osg::Matrix turn = osg::Matrix::rotate(osg::DegreesToRadians(30.0), osg::Z_AXIS);
+    osg::ref_ptr<osg::Geometry> target = new osg::Geometry(*base, osg::CopyOp::DEEP_COPY_ARRAYS);
+    for (osg::Vec3& p : *static_cast<osg::Vec3Array*>(target->getVertexArray())) p = p * turn;
+    for (osg::Vec3& n : *static_cast<osg::Vec3Array*>(target->getNormalArray())) n = osg::Matrix::transform3x3(n, turn);
+    const osg::Vec3d eye(0.8, -4.5, 1.0);
+    osg::ref_ptr<osg::Image> reference = renderInLook(scene, target.get(), lookView(GLMode::Compatibility, eye));
+    osg::ref_ptr<MorphGeometry> morph = new MorphGeometry(*base, osg::CopyOp::DEEP_COPY_ARRAYS);
+    REQUIRE(morph->addTarget(static_cast<osg::Vec3Array*>(target->getVertexArray()),
+                             static_cast<osg::Vec3Array*>(target->getNormalArray()), MorphGeometry::ABSOLUTE,
+                             1.0f) == 0);
+    osg::ref_ptr<osg::Light> headlight = new osg::Light(0);
+    headlight->setPosition(osg::Vec4(0, 0, 1, 0));
+    headlight->setDiffuse(osg::Vec4(0.8f, 0.8f, 0.8f, 1));
+    headlight->setSpecular(osg::Vec4(1, 1, 1, 1));
+    headlight->setAmbient(osg::Vec4(0, 0, 0, 1));
+    morph->addLight(headlight.get(), true);
+    morph->addLight(scene.light.get(), false);
+    osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), lookView(mode, eye));
+    int covered = 0;
+    const double mean = test::coveredMeanDifference(*morphed, *reference, covered);
+    INFO("mean difference " << mean << "/255 over " << covered << " pixels");
+    CHECK(covered > 400);
+    CHECK(mean <= 3.0);
 }
 
 TEST_CASE("a morph with every property changed draws the same frame after .osgt and .osgb",

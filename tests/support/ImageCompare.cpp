@@ -109,6 +109,21 @@ Comparison compareImages(const osg::Image& actual, const osg::Image& expected, c
     return result;
 }
 
+double coveredMeanDifference(const osg::Image& a, const osg::Image& b, int& covered)
+{
+    double sum = 0.0;
+    covered = 0;
+    for (int y = 0; y < std::min(a.t(), b.t()); ++y)
+        for (int x = 0; x < std::min(a.s(), b.s()); ++x)
+        {
+            const osg::Vec4 p = pixelAt(a, x, y), q = pixelAt(b, x, y);
+            if (p.r() + p.g() + p.b() + q.r() + q.g() + q.b() == 0.0f) continue;
+            ++covered;
+            for (int c = 0; c < 3; ++c) sum += std::fabs(double(p[c]) - double(q[c])) * 255.0;
+        }
+    return covered ? sum / (3.0 * covered) : 255.0;
+}
+
 osg::ref_ptr<osg::Image> differenceImage(const osg::Image& actual, const osg::Image& expected)
 {
     const int w = std::min(actual.s(), expected.s()), h = std::min(actual.t(), expected.t());

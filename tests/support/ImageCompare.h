@@ -46,6 +46,11 @@ struct Comparison
 
 Comparison compareImages(const osg::Image& actual, const osg::Image& expected, const Tolerance& tolerance);
 
+/// The mean per-channel RGB difference, in 8-bit steps, over the pixels that are not black in either
+/// image (the background left out, so a small model is not averaged away); `covered` is their number.
+/// 255 when there are none.
+double coveredMeanDifference(const osg::Image& a, const osg::Image& b, int& covered);
+
 /// |actual - expected| per channel, scaled up so small differences show.
 osg::ref_ptr<osg::Image> differenceImage(const osg::Image& actual, const osg::Image& expected);
 

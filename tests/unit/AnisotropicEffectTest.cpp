@@ -98,6 +98,9 @@ osg::ref_ptr<AnisotropicEffect> everythingChanged()
     b->setAmbient(osg::Vec4(0.125f, 0, 0, 1));
     e->addLight(a.get(), false);
     e->addLight(b.get(), true);
+    e->setEnabled(false);
+    e->setUseChildTexture(false);
+    e->setMaterialSource(AnisotropicEffect::CHILD_MATERIAL);
     return e;
 }
 
@@ -120,6 +123,9 @@ void checkSameProperties(const AnisotropicEffect& a, const AnisotropicEffect& b)
     CHECK(sameImage(a.getDiffuseMap(), b.getDiffuseMap()));
     CHECK(sameImage(a.getSpecularMap(), b.getSpecularMap()));
     CHECK(a.getFirstTextureUnit() == b.getFirstTextureUnit());
+    CHECK(a.getEnabled() == b.getEnabled());
+    CHECK(a.getUseChildTexture() == b.getUseChildTexture());
+    CHECK(a.getMaterialSource() == b.getMaterialSource());
     REQUIRE(a.getNumLights() == b.getNumLights());
     for (unsigned int i = 0; i < a.getNumLights(); ++i)
     {
@@ -383,10 +389,15 @@ TEST_CASE("tangents: found, generated from texture coordinates, or reported", "[
     geode->addDrawable(textured.get());
     geode->addDrawable(bare.get());
 
+    // Adding a child does nothing yet: the effect may still be being read from a file.
     NotifyCapture capture;
-    osg::setNotifyLevel(osg::NOTICE);
+    osg::setNotifyLevel(osg::INFO);
     osg::ref_ptr<AnisotropicEffect> e = new AnisotropicEffect;
     e->addChild(geode.get());
+    CHECK(textured->getVertexAttribArray(6) == nullptr);
+    CHECK_FALSE(capture.contains("generated tangents"));
+
+    CHECK(e->prepareTangents() == 2);
     osg::setNotifyLevel(osg::WARN);
     osg::Array* generated = textured->getVertexAttribArray(6);
     REQUIRE(generated != nullptr);
@@ -397,16 +408,26 @@ TEST_CASE("tangents: found, generated from texture coordinates, or reported", "[
     CHECK(capture.contains("generated tangents from texture coordinates for 1 geometry"));
     CHECK(capture.contains("1 geometry has neither tangents nor texture coordinates"));
 
-    // A second child is prepared alone: the first is not generated again.
+    // Normal operation is information, not a notice: nothing at OSG's default level.
     capture.clear();
+    osg::setNotifyLevel(osg::NOTICE);
     osg::ref_ptr<osg::Geode> second = new osg::Geode;
     second->addDrawable(quad(true).get());
-    osg::setNotifyLevel(osg::NOTICE);
     e->addChild(second.get());
+    e->prepareTangents();
     osg::setNotifyLevel(osg::WARN);
-    CHECK(capture.contains("generated tangents from texture coordinates for 1 geometry"));
-    CHECK_FALSE(capture.contains("neither tangents nor texture coordinates"));
+    CHECK(static_cast<osg::Geometry*>(second->getDrawable(0))->getVertexAttribArray(6) != nullptr);
+    CHECK_FALSE(capture.contains("tangents"));
 
+    SECTION("under TANGENT_ATTRIBUTE nothing is added to the user's geometry")
+    {
+        osg::ref_ptr<osg::Geometry> user = quad(true);
+        osg::ref_ptr<AnisotropicEffect> strict = new AnisotropicEffect;
+        strict->addChild(user.get());
+        strict->setTangentSource(AnisotropicEffect::TANGENT_ATTRIBUTE);
+        strict->prepareTangents();
+        CHECK(user->getVertexAttribArray(6) == nullptr);
+    }
     SECTION("a tangent array of the wrong size is dropped with a message")
     {
         bare->setVertexAttribArray(6, new osg::Vec3Array(3), osg::Array::BIND_PER_VERTEX);

@@ -489,6 +489,108 @@ TEST_CASE("the ground quad lies at GroundHeight over the area", "[GrassField]")
     }
 }
 
+namespace {
+
+// How many of the field's blade quads, at rest, a ray along +x at (y, z) crosses, from the objects'
+// records alone: object i's quads are the rectangles root + t (c, s, 0) w + u (0, 0, h) and the same
+// turned by 90 degrees, t in [-1/2, 1/2], u in [0, 1] (the class comment's two crossed quads).
+unsigned int expectedCrossings(GrassField& f, float y, float z, float xMin, float xMax)
+{
+    unsigned int n = 0;
+    for (unsigned int i = 0; i < f.getNumObjects(); ++i)
+    {
+        osg::Vec4 root, size;
+        f.getObject(i, root, size);
+        if (z < root.z() || z > root.z() + size.y()) continue;
+        const float c = root.w(), s = size.w(), w = size.x();
+        for (const osg::Vec2& axis : {osg::Vec2(c, s), osg::Vec2(-s, c)})
+        {
+            if (std::fabs(axis.y()) < 1e-6f) continue; // along the ray: seen edge on
+            const float t = (y - root.y()) / (axis.y() * w);
+            const float x = root.x() + t * axis.x() * w;
+            if (std::fabs(t) <= 0.5f && x >= xMin && x <= xMax) ++n;
+        }
+    }
+    return n;
+}
+
+struct Hits
+{
+    unsigned int count = 0;
+    float widest = 0.0f; ///< the largest side of a hit drawable's bounding box
+    bool outsideField = false;
+};
+
+Hits castAlongX(osg::Node& node, float y, float z, float xMin, float xMax)
+{
+    osg::ref_ptr<osgUtil::LineSegmentIntersector> ray =
+        new osgUtil::LineSegmentIntersector(osg::Vec3(xMin, y, z), osg::Vec3(xMax, y, z));
+    osgUtil::IntersectionVisitor visitor(ray.get());
+    node.accept(visitor);
+    Hits hits;
+    for (const auto& hit : ray->getIntersections())
+    {
+        ++hits.count;
+        const osg::BoundingBox& box = hit.drawable->getBoundingBox();
+        hits.widest = std::max({hits.widest, box.xMax() - box.xMin(), box.yMax() - box.yMin()});
+    }
+    return hits;
+}
+
+} // namespace
+
+TEST_CASE("picking sees the blades where they stand, never the shared template", "[GrassField]")
+{
+    // A field away from the origin, where the tiles' shared template lies: a ray through the
+    // template's place finds nothing, rays through the field find each blade quad they cross.
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setAreaMin(osg::Vec2(20, 20));
+    f->setAreaMax(osg::Vec2(36, 36));
+    f->setCount(3000);
+    f->setSeed(5);
+    f->setGroundMode(GrassField::GROUND_OFF);
+    f->setTileSize(8.0f);
+
+    // Before anything was built or drawn.
+    const Hits atOrigin = castAlongX(*f, 0.0f, 0.3f, -5.0f, 5.0f);
+    CHECK(atOrigin.count == 0);
+    unsigned int total = 0;
+    for (float y : {21.3f, 27.77f, 33.1f})
+        for (float z : {0.05f, 0.35f, 0.6f})
+        {
+            const Hits hits = castAlongX(*f, y, z, 10.0f, 46.0f);
+            const unsigned int expected = expectedCrossings(*f, y, z, 10.0f, 46.0f);
+            INFO("ray at y " << y << ", z " << z << ": " << hits.count << " hits, " << expected << " expected");
+            CHECK(hits.count == expected);
+            // Found through per-tile bounds: a hit drawable spans one tile (8 m) and a blade's width.
+            CHECK(hits.widest <= 8.0f + f->getWidthRange().y() + 1e-3f);
+            total += hits.count;
+        }
+    CHECK(total > 100);
+
+    SECTION("a disabled field is not picked and needs no update")
+    {
+        f->setEnabled(false);
+        CHECK(castAlongX(*f, 27.77f, 0.35f, 10.0f, 46.0f).count == 0);
+        CHECK(f->getNumChildrenRequiringUpdateTraversal() == 0);
+        f->setEnabled(true);
+        CHECK(castAlongX(*f, 27.77f, 0.35f, 10.0f, 46.0f).count == expectedCrossings(*f, 27.77f, 0.35f, 10.0f, 46.0f));
+        CHECK(f->getNumChildrenRequiringUpdateTraversal() == 1);
+    }
+}
+
+TEST_CASE("a disabled field builds nothing", "[GrassField]")
+{
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setEnabled(false);
+    osg::ref_ptr<osgUtil::LineSegmentIntersector> ray =
+        new osgUtil::LineSegmentIntersector(osg::Vec3(1, 1, 10), osg::Vec3(1, 1, -10));
+    osgUtil::IntersectionVisitor visitor(ray.get());
+    f->accept(visitor);
+    CHECK_FALSE(ray->containsIntersections()); // not even the ground quad
+    CHECK(f->getBuildSeconds() == 0.0);
+}
+
 TEST_CASE("a still field does no per-frame work, each feature is a define", "[GrassField]")
 {
     osg::ref_ptr<GrassField> f = new GrassField;
@@ -535,9 +637,11 @@ TEST_CASE("every GrassField property survives .osgt and .osgb", "[GrassField][se
     f->setThinning(true);
     f->setTileSize(4.0f);
     f->setGroundNode(quad(0, 1, true).get());
+    f->setEnabled(false);
     osg::ref_ptr<osg::Node> node = osgShaderFX::test::roundTrip(*f, fileType);
     auto* b = dynamic_cast<GrassField*>(node.get());
     REQUIRE(b != nullptr);
+    CHECK_FALSE(b->getEnabled());
     CHECK(b->getAreaMin() == f->getAreaMin());
     CHECK(b->getAreaMax() == f->getAreaMax());
     CHECK(b->getGroundHeight() == 0.25f);

@@ -9,7 +9,10 @@
 #include <catch2/catch.hpp>
 
 #include <osg/Geode>
+#include <osg/KdTree>
 #include <osg/MatrixTransform>
+#include <osgUtil/IntersectionVisitor>
+#include <osgUtil/LineSegmentIntersector>
 
 #include <cmath>
 #include <limits>
@@ -385,9 +388,20 @@ TEST_CASE("every MorphGeometry property and target survives .osgt and .osgb", "[
     m->setCurve(MorphGeometry::LINEAR_ONE_WAY);
     m->setPeriod(7.25);
     m->setMorphNormals(false);
+    m->setEnabled(false);
+    osg::ref_ptr<osg::Light> light = new osg::Light(3);
+    light->setPosition(osg::Vec4(1, -2, 3, 1));
+    light->setDiffuse(osg::Vec4(0.25f, 0.5f, 0.75f, 1));
+    m->addLight(light.get(), true);
     osg::ref_ptr<osg::Node> node = osgShaderFX::test::roundTrip(*m, fileType);
     auto* back = dynamic_cast<MorphGeometry*>(node.get());
     REQUIRE(back != nullptr);
+    CHECK_FALSE(back->getEnabled());
+    REQUIRE(back->getNumLights() == 1);
+    CHECK(back->getLight(0)->getLightNum() == 3);
+    CHECK(back->getLight(0)->getPosition() == osg::Vec4(1, -2, 3, 1));
+    CHECK(back->getLight(0)->getDiffuse() == osg::Vec4(0.25f, 0.5f, 0.75f, 1));
+    CHECK(back->isLightInEyeSpace(0));
     CHECK(back->getAllowWeightsOutsideUnitRange());
     CHECK(back->getWeightMode() == MorphGeometry::SEQUENCE);
     CHECK(back->getCurve() == MorphGeometry::LINEAR_ONE_WAY);
@@ -434,4 +448,66 @@ TEST_CASE("a target array of the wrong size in a file is dropped with a message"
     REQUIRE(back != nullptr);
     CHECK(back->getNumTargets() == 0);
     CHECK(capture.contains("'good' ignored"));
+}
+
+namespace {
+
+// Whether a ray along +y through (x, z) meets `node`; the y of the first hit in `y`.
+bool rayHits(osg::Node& node, float x, float z, float& y)
+{
+    osg::ref_ptr<osgUtil::LineSegmentIntersector> ray =
+        new osgUtil::LineSegmentIntersector(osg::Vec3(x, -10.0f, z), osg::Vec3(x, 10.0f, z));
+    osgUtil::IntersectionVisitor visitor(ray.get());
+    node.accept(visitor);
+    if (!ray->containsIntersections()) return false;
+    y = float(ray->getFirstIntersection().getWorldIntersectPoint().y());
+    return true;
+}
+
+} // namespace
+
+TEST_CASE("a morph is picked where it is drawn, at its current weights", "[MorphGeometry]")
+{
+    // A unit quad in the xz plane at y = 0; its target is the quad moved by (3, 2, 0). At weight w
+    // it stands at x in [3w, 1 + 3w], y = 2w.
+    // As 8 x 8 quads, enough triangles for a KdTree.
+    osg::ref_ptr<osg::Geometry> quad = new osg::Geometry;
+    osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;
+    for (int i = 0; i < 8; ++i)
+        for (int j = 0; j < 8; ++j)
+            for (const osg::Vec2& c : {osg::Vec2(0, 0), osg::Vec2(1, 0), osg::Vec2(1, 1), osg::Vec2(0, 1)})
+                corners->push_back(osg::Vec3((i + c.x()) / 8.0f, 0.0f, (j + c.y()) / 8.0f));
+    quad->setVertexArray(corners.get());
+    quad->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, int(corners->size())));
+    osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*quad, osg::CopyOp::DEEP_COPY_ARRAYS);
+    REQUIRE(m->addTarget(scaled(*corners, 1.0f, osg::Vec3(3, 2, 0)).get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f) ==
+            0);
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(m.get());
+    const bool kdTree = GENERATE(false, true);
+    INFO((kdTree ? "with" : "without") << " a KdTree built over the base shape");
+    if (kdTree)
+    {
+        osg::ref_ptr<osg::KdTreeBuilder> builder = new osg::KdTreeBuilder;
+        geode->accept(*builder);
+        REQUIRE(dynamic_cast<osg::KdTree*>(m->getShape()) != nullptr);
+    }
+
+    for (float w : {0.0f, 1.0f, 0.5f, 0.0f})
+    {
+        INFO("weight " << w);
+        m->setWeight(0, w);
+        float y = 0.0f;
+        CHECK(rayHits(*geode, 0.45f + 3.0f * w, 0.55f, y)); // inside the quad where it is drawn
+        CHECK(y == Approx(2.0f * w).margin(1e-5));
+        if (w > 0.4f) CHECK_FALSE(rayHits(*geode, 0.45f, 0.55f, y)); // where the base shape was
+    }
+    SECTION("a disabled morph is picked as its base shape, which is what it draws")
+    {
+        m->setWeight(0, 1.0f);
+        m->setEnabled(false);
+        float y = 1.0f;
+        CHECK(rayHits(*geode, 0.45f, 0.55f, y));
+        CHECK(y == Approx(0.0f).margin(1e-5));
+    }
 }

@@ -6,6 +6,7 @@
  * Nothing derived (table, program, state) is written: it is rebuilt from
  * these properties on the first cull.
  */
+#include "LightsSerializer.h"
 #include "StrictValues.h"
 
 #include <osgShaderFX/AnisotropicEffect.h>
@@ -56,54 +57,13 @@ SFX_STRICT_IMAGE(Effect, DiffuseMap, "the diffuse colour is used alone")
 SFX_STRICT_IMAGE(Effect, SpecularMap, "the specular colour is used alone")
 SFX_STRICT_NUMBER(Effect, FirstTextureUnit, int, true)
 
-// Lights { N  Light { osg::Light }  EyeSpace TRUE|FALSE ... }
-const unsigned int kMaxLightsInFile = 64;
+const std::vector<std::pair<const char*, Effect::MaterialSource>> kMaterialSources = {
+    {"EFFECT_MATERIAL", Effect::EFFECT_MATERIAL}, {"CHILD_MATERIAL", Effect::CHILD_MATERIAL}};
 
-bool checkLights(const Effect& e)
-{
-    return e.getNumLights() > 0;
-}
-
-bool readLights(osgDB::InputStream& is, Effect& e)
-{
-    unsigned int count = 0;
-    is >> count >> is.BEGIN_BRACKET;
-    if (count > kMaxLightsInFile)
-    {
-        OSG_WARN << "osgShaderFX::" << kOwner << ": property Lights: " << count << " lights is absurd (at most 8 are "
-                 << "used); skipping them" << std::endl;
-        is.advanceToCurrentEndBracket();
-        return true;
-    }
-    e.removeLights();
-    for (unsigned int i = 0; i < count; ++i)
-    {
-        bool eyeSpace = false;
-        is >> is.PROPERTY("Light");
-        osg::ref_ptr<osg::Light> light = is.readObjectOfType<osg::Light>();
-        is >> is.PROPERTY("EyeSpace") >> eyeSpace;
-        if (light.valid())
-            e.addLight(light.get(), eyeSpace);
-        else
-            OSG_WARN << "osgShaderFX::" << kOwner << ": property Lights: entry " << i
-                     << " is not an osg::Light; skipped" << std::endl;
-    }
-    is >> is.END_BRACKET;
-    return true;
-}
-
-bool writeLights(osgDB::OutputStream& os, const Effect& e)
-{
-    os << e.getNumLights() << os.BEGIN_BRACKET << std::endl;
-    for (unsigned int i = 0; i < e.getNumLights(); ++i)
-    {
-        os << os.PROPERTY("Light");
-        os.writeObject(e.getLight(i));
-        os << os.PROPERTY("EyeSpace") << e.isLightInEyeSpace(i) << std::endl;
-    }
-    os << os.END_BRACKET << std::endl;
-    return true;
-}
+SFX_STRICT_ENUM(Effect, Enabled, kBools)
+SFX_STRICT_ENUM(Effect, UseChildTexture, kBools)
+SFX_STRICT_ENUM(Effect, MaterialSource, kMaterialSources)
+SFX_LIGHTS(Effect, kOwner)
 
 } // namespace
 
@@ -130,4 +90,8 @@ REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_AnisotropicEffect, new o
     ADD_USER_SERIALIZER(SpecularMap);
     ADD_USER_SERIALIZER(FirstTextureUnit);
     ADD_USER_SERIALIZER(Lights);
+    // Added later, still version 0: unscoped, at the end (older files simply lack them).
+    ADD_USER_SERIALIZER(Enabled);
+    ADD_USER_SERIALIZER(UseChildTexture);
+    ADD_USER_SERIALIZER(MaterialSource);
 }

@@ -25,7 +25,6 @@ const Field& defaults()
     return defaultObject<Field>();
 }
 
-const std::vector<std::pair<const char*, bool>> kBools = {{"FALSE", false}, {"TRUE", true}};
 const std::vector<std::pair<const char*, Field::GroundMode>> kGroundModes = {
     {"GROUND_AUTO", Field::GROUND_AUTO}, {"GROUND_ON", Field::GROUND_ON}, {"GROUND_OFF", Field::GROUND_OFF}};
 const std::vector<std::pair<const char*, Field::SineMethod>> kSines = {
@@ -56,6 +55,7 @@ SFX_STRICT_NUMBER(Field, AlphaCutoff, float, false)
 SFX_STRICT_VEC(Field, FadeRange, osg::Vec2f, 2)
 SFX_STRICT_ENUM(Field, Thinning, kBools)
 SFX_STRICT_NUMBER(Field, TileSize, float, false)
+SFX_STRICT_ENUM(Field, Enabled, kBools)
 
 bool checkGroundNode(const Field& f)
 {
@@ -157,4 +157,6 @@ REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_GrassField, new osgShade
     ADD_USER_SERIALIZER(FadeRange);
     ADD_USER_SERIALIZER(Thinning);
     ADD_USER_SERIALIZER(TileSize);
+    // Added later, still version 0: unscoped, at the end (older files simply lack them).
+    ADD_USER_SERIALIZER(Enabled);
 }

@@ -6,6 +6,7 @@
  * and never rebuilt at load. Targets are re-added through addTarget(), which
  * drops one whose size or values are wrong with a message naming it.
  */
+#include "LightsSerializer.h"
 #include "StrictValues.h"
 
 #include <osgShaderFX/MorphGeometry.h>
@@ -33,12 +34,13 @@ const std::vector<std::pair<const char*, Morph::Curve>> kCurves = {
     {"LINEAR_THERE_AND_BACK", Morph::LINEAR_THERE_AND_BACK},
     {"SMOOTH_ONE_WAY", Morph::SMOOTH_ONE_WAY},
     {"LINEAR_ONE_WAY", Morph::LINEAR_ONE_WAY}};
-const std::vector<std::pair<const char*, bool>> kBools = {{"FALSE", false}, {"TRUE", true}};
 
 SFX_STRICT_ENUM(Morph, AllowWeightsOutsideUnitRange, kBools)
 SFX_STRICT_ENUM(Morph, WeightMode, kModes)
 SFX_STRICT_ENUM(Morph, Curve, kCurves)
 SFX_STRICT_ENUM(Morph, MorphNormals, kBools)
+SFX_STRICT_ENUM(Morph, Enabled, kBools)
+SFX_LIGHTS(Morph, kOwner)
 
 SFX_STRICT_NUMBER(Morph, Period, double, false)
 
@@ -128,4 +130,7 @@ REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_MorphGeometry, new osgSh
     ADD_USER_SERIALIZER(Period);
     ADD_USER_SERIALIZER(MorphNormals);
     ADD_USER_SERIALIZER(Targets);
+    // Added later, still version 0: unscoped, at the end (older files simply lack them).
+    ADD_USER_SERIALIZER(Enabled);
+    ADD_USER_SERIALIZER(Lights);
 }

@@ -37,6 +37,9 @@ template <class T> const T& defaultObject()
     return *instance;
 }
 
+/// TRUE and FALSE, for bool properties read with SFX_STRICT_ENUM.
+const std::vector<std::pair<const char*, bool>> kBools = {{"FALSE", false}, {"TRUE", true}};
+
 inline void warnBadValue(const char* owner, const char* property, const std::string& token, const std::string& kept)
 {
     OSG_WARN << "osgShaderFX::" << owner << ": property " << property << ": '" << token << "' is not a valid value; "

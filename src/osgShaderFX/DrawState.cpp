@@ -1,0 +1,79 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
+#include "DrawState.h"
+
+#include <osgUtil/StateGraph>
+
+#include <algorithm>
+#include <vector>
+
+namespace osgShaderFX {
+namespace detail {
+
+namespace {
+
+// A value a StateSet lower down may replace unless one above set it with OVERRIDE, while a PROTECTED
+// one below still wins.
+bool replaces(unsigned int current, bool set, unsigned int next)
+{
+    return !set || !(current & osg::StateAttribute::OVERRIDE) || (next & osg::StateAttribute::PROTECTED);
+}
+
+struct ModeSlot
+{
+    osg::StateAttribute::GLModeValue value = osg::StateAttribute::OFF;
+    bool set = false;
+    void apply(osg::StateAttribute::GLModeValue next)
+    {
+        if (next & osg::StateAttribute::INHERIT) return;
+        if (replaces(value, set, next)) value = next, set = true;
+    }
+    bool on() const { return set && (value & osg::StateAttribute::ON); }
+};
+
+struct AttributeSlot
+{
+    const osg::StateAttribute* attribute = nullptr;
+    unsigned int value = 0;
+    void apply(const osg::StateSet::RefAttributePair* pair)
+    {
+        if (!pair || (pair->second & osg::StateAttribute::INHERIT)) return;
+        if (replaces(value, attribute != nullptr, pair->second)) attribute = pair->first.get(), value = pair->second;
+    }
+};
+
+} // namespace
+
+DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
+{
+    std::vector<const osg::StateSet*> chain;
+    for (const osgUtil::StateGraph* sg = cv.getCurrentStateGraph(); sg; sg = sg->_parent)
+        if (sg->getStateSet()) chain.push_back(sg->getStateSet());
+    std::reverse(chain.begin(), chain.end()); // the root first
+    if (own) chain.push_back(own);
+
+    ModeSlot lighting, lights[8], texture2D;
+    AttributeSlot program, material, lightModel, texture;
+    for (const osg::StateSet* ss : chain)
+    {
+        lighting.apply(ss->getMode(GL_LIGHTING));
+        for (int i = 0; i < 8; ++i) lights[i].apply(ss->getMode(GLenum(GL_LIGHT0 + i)));
+        texture2D.apply(ss->getTextureMode(0, GL_TEXTURE_2D));
+        program.apply(ss->getAttributePair(osg::StateAttribute::PROGRAM));
+        material.apply(ss->getAttributePair(osg::StateAttribute::MATERIAL));
+        lightModel.apply(ss->getAttributePair(osg::StateAttribute::LIGHTMODEL));
+        texture.apply(ss->getTextureAttributePair(0, osg::StateAttribute::TEXTURE));
+    }
+    DrawState state;
+    state.program = dynamic_cast<const osg::Program*>(program.attribute);
+    state.lighting = lighting.on();
+    for (int i = 0; i < 8; ++i)
+        if (lights[i].on()) state.lights |= 1u << i;
+    state.material = dynamic_cast<const osg::Material*>(material.attribute);
+    state.lightModel = dynamic_cast<const osg::LightModel*>(lightModel.attribute);
+    state.texture0 = texture.attribute;
+    state.texture2D = texture2D.on();
+    return state;
+}
+
+} // namespace detail
+} // namespace osgShaderFX

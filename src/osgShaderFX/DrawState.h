@@ -1,0 +1,40 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * Internal: what a drawable (or a node's children) is drawn with at this point of a cull traversal,
+ * read from the StateSets the cull visitor has gathered on its way down (the viewer's global state
+ * included, as osgUtil::SceneView pushes it) and a drawable's own, with OSG's OVERRIDE and PROTECTED
+ * rules. As osgUtil::ShaderGenVisitor reads the state it generates shaders for, but during cull, so
+ * that what a parent sets later is seen too. Not installed.
+ */
+#ifndef OSGSHADERFX_DRAWSTATE_H
+#define OSGSHADERFX_DRAWSTATE_H 1
+
+#include <osg/LightModel>
+#include <osg/Material>
+#include <osg/Program>
+#include <osg/StateSet>
+#include <osg/Texture>
+#include <osgUtil/CullVisitor>
+
+namespace osgShaderFX {
+namespace detail {
+
+struct DrawState
+{
+    const osg::Program* program = nullptr; ///< the program in effect, or null (fixed function)
+    bool lighting = false;                 ///< GL_LIGHTING
+    unsigned int lights = 0;               ///< bit i: GL_LIGHT0 + i on
+    const osg::Material* material = nullptr;
+    const osg::LightModel* lightModel = nullptr;
+    const osg::StateAttribute* texture0 = nullptr; ///< the texture on unit 0, or null
+    bool texture2D = false;                        ///< GL_TEXTURE_2D on unit 0
+};
+
+/// The state at the cull visitor's current point, then `own` (a drawable's StateSet, which the visitor
+/// pushes after its drawable's accept() asks) on top, or null.
+DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own);
+
+} // namespace detail
+} // namespace osgShaderFX
+
+#endif
