@@ -703,7 +703,8 @@ TEST_CASE("at weight 0 a morph renders as OSG's fixed function renders the model
     // Both sides of a flat quad (one-sided and two-sided lighting), a curved mesh, each colour mode that
     // matters; the morph at weight 0 of a target that would move it. Fixed function lights per vertex,
     // and so does the morph's own look: the same interpolation, so the bound is 3/255 mean on the flat
-    // quad (the issue's) and on the curved mesh alike; measured below 1/255.
+    // quad (the issue's) and on the curved mesh alike (per-vertex against per-vertex: no interpolation
+    // error to allow for, only rounding and llvmpipe's float pow); measured 0 to 1.63/255.
     struct Case
     {
         const char* name;
@@ -775,6 +776,36 @@ TEST_CASE("at weight 0 a morph renders as OSG's fixed function renders the model
         INFO("weight 1 changes " << changed << " pixels");
         CHECK(changed > 400);
     }
+}
+
+TEST_CASE("an OVERRIDE material above the model is the one a morph lights with", "[render][MorphGeometry]")
+{
+    // As in fixed function: a Material set above with OVERRIDE wins over the model's own.
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    INFO((mode == GLMode::Compatibility ? "compatibility" : "aliasing") << " mode");
+    LookScene scene = lookScene(osg::Material::OFF, false);
+    osg::ref_ptr<osg::Material> above = new osg::Material;
+    above->setDiffuse(osg::Material::FRONT_AND_BACK, osg::Vec4(0.1f, 0.9f, 0.3f, 1.0f));
+    above->setAmbient(osg::Material::FRONT_AND_BACK, osg::Vec4(0.1f, 0.3f, 0.1f, 1.0f));
+    scene.root->getOrCreateStateSet()->setAttributeAndModes(above.get(),
+                                                            osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+    osg::ref_ptr<osg::Geometry> model = flatQuad(osg::Vec3(0, -1, 0));
+    const osg::Vec3d eye(0.5, -4.5, 0.8);
+    osg::ref_ptr<osg::Image> reference = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, eye));
+    osg::ref_ptr<MorphGeometry> morph = new MorphGeometry(*model, osg::CopyOp::DEEP_COPY_ARRAYS);
+    osg::ref_ptr<osg::Light> headlight = new osg::Light(0);
+    headlight->setPosition(osg::Vec4(0, 0, 1, 0));
+    headlight->setDiffuse(osg::Vec4(0.8f, 0.8f, 0.8f, 1));
+    headlight->setSpecular(osg::Vec4(1, 1, 1, 1));
+    headlight->setAmbient(osg::Vec4(0, 0, 0, 1));
+    morph->addLight(headlight.get(), true);
+    morph->addLight(scene.light.get(), false);
+    osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), lookView(mode, eye));
+    int covered = 0;
+    const double mean = test::coveredMeanDifference(*morphed, *reference, covered);
+    INFO("mean difference " << mean << "/255 over " << covered << " pixels");
+    CHECK(covered > 400);
+    CHECK(mean <= 3.0);
 }
 
 TEST_CASE("at weight 1 a morph draws as the target shape drawn by fixed function", "[render][MorphGeometry]")
