@@ -317,7 +317,8 @@ protected:
     bool _tangentsDirty = true;                 ///< children or tangent properties changed since the last preparation
     osg::ref_ptr<osg::StateSet> _compatState;   ///< pushed in cull for every context
     osg::ref_ptr<osg::StateSet> _aliasingState; ///< pushed after it in contexts with aliasing
-    osg::ref_ptr<osg::StateSet> _childTextureState; ///< pushed after it with UseChildTexture
+    osg::ref_ptr<osg::StateSet> _childTextureState; ///< pushed after it with UseChildTexture: a white texel on unit 0
+    osg::ref_ptr<osg::StateSet> _textureAboveState; ///< the same without the texel, under a unit-0 texture set above
     osg::ref_ptr<osg::Program> _program;
     osg::ref_ptr<osg::Image> _generatedTable;
     osg::ref_ptr<osg::Texture2D> _tableTexture;

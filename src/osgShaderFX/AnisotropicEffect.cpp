@@ -3,6 +3,7 @@
 #include <osgShaderFX/AnisotropicEffect.h>
 #include <osgShaderFX/ShaderLoader.h>
 
+#include "DrawState.h"
 #include "LightList.h"
 #include "TextureSetup.h"
 #include "Validation.h"
@@ -419,11 +420,14 @@ void AnisotropicEffect::rebuild()
     aliasing->setDefine("SFX_ALIASING");
     _aliasingState = aliasing;
 
-    // A white texel on unit 0 under the children's own texture, for those that have none.
+    // The children's unit 0 sampled: with a white texel under their own texture, for those that have
+    // none, or (where a texture on unit 0 is set above the effect) with that one left in place.
     osg::ref_ptr<osg::StateSet> childTexture = new osg::StateSet;
     childTexture->setDefine("SFX_ANISO_CHILD_TEXTURE");
-    childTexture->setTextureAttribute(0, createWhiteTexture().get());
     childTexture->addUniform(new osg::Uniform("sfx_childTexture", 0));
+    _textureAboveState = childTexture;
+    childTexture = new osg::StateSet(*childTexture, osg::CopyOp::SHALLOW_COPY);
+    childTexture->setTextureAttribute(0, createWhiteTexture().get());
     _childTextureState = childTexture;
 }
 
@@ -447,7 +451,7 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
         return;
     }
 
-    osg::ref_ptr<osg::StateSet> state, aliasing, childTexture;
+    osg::ref_ptr<osg::StateSet> state, aliasing, childTexture, textureAbove;
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
         // Complete now: a file's properties have all been read, every child added.
@@ -456,6 +460,7 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
         state = _compatState;
         aliasing = _aliasingState;
         childTexture = _childTextureState;
+        textureAbove = _textureAboveState;
     }
     // Decided per cull from the context's own State: one effect serves
     // contexts with and without attribute aliasing at once.
@@ -465,6 +470,7 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
     // stands in where there is none. Whether a child has one can change with any StateSet under the
     // effect, unseen, so the fetch is left out only by setUseChildTexture(false).
     const bool texture = _useChildTexture;
+    if (texture && detail::currentDrawState(*cv, nullptr).texture0) childTexture = textureAbove;
     cv->pushStateSet(state.get());
     if (useAliasing) cv->pushStateSet(aliasing.get());
     if (texture) cv->pushStateSet(childTexture.get());
@@ -478,7 +484,8 @@ void AnisotropicEffect::resizeGLObjectBuffers(unsigned int maxSize)
 {
     osg::Group::resizeGLObjectBuffers(maxSize);
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
-    for (osg::StateSet* ss : {_compatState.get(), _aliasingState.get(), _childTextureState.get()})
+    for (osg::StateSet* ss :
+         {_compatState.get(), _aliasingState.get(), _childTextureState.get(), _textureAboveState.get()})
         if (ss) ss->resizeGLObjectBuffers(maxSize);
     if (_program.valid()) _program->resizeGLObjectBuffers(maxSize);
 }
@@ -487,7 +494,8 @@ void AnisotropicEffect::releaseGLObjects(osg::State* state) const
 {
     osg::Group::releaseGLObjects(state);
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(const_cast<OpenThreads::Mutex&>(_rebuildMutex));
-    for (const osg::StateSet* ss : {_compatState.get(), _aliasingState.get(), _childTextureState.get()})
+    for (const osg::StateSet* ss :
+         {_compatState.get(), _aliasingState.get(), _childTextureState.get(), _textureAboveState.get()})
         if (ss) ss->releaseGLObjects(state);
     if (_program.valid()) _program->releaseGLObjects(state);
 }

@@ -13,7 +13,7 @@
  * and the composed program: a MorphGeometry of the sphere at weight 1 under the effect (the effect's
  * vertex stage calling the morph module) beside the static target mesh under the same effect.
  *
- *   osgshaderfx_benchmark_aniso [--quick]
+ *   osgshaderfx_benchmark_aniso [--quick] [--times] [--rounds N] [--size N]
  */
 #include "AnisotropicReference.h"
 #include "AnisotropicTestScene.h"
@@ -191,12 +191,15 @@ int main(int argc, char** argv)
 {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     bool quick = false, timesOnly = false;
+    int rounds = 0; // 0: 1 with --quick, else 3
     for (int i = 1; i < argc; ++i)
     {
         if (std::strcmp(argv[i], "--quick") == 0) quick = true;
         if (std::strcmp(argv[i], "--times") == 0) timesOnly = true;
         if (std::strcmp(argv[i], "--size") == 0 && i + 1 < argc) kSize = std::max(16, std::atoi(argv[++i]));
+        if (std::strcmp(argv[i], "--rounds") == 0 && i + 1 < argc) rounds = std::max(1, std::atoi(argv[++i]));
     }
+    if (rounds == 0) rounds = quick ? 1 : 3;
     benchmarks::keepMesaBuffersInHeap();
     const unsigned int frames = quick ? 5 : 15;
 
@@ -245,7 +248,7 @@ int main(int argc, char** argv)
     // Part 2: frame time ratios to the pass-through floor.
     std::printf("\nPart 2: ms per frame at %dx%d (median of %u frames, median of %d rounds), ratio to the "
                 "pass-through floor\n",
-                kSize, kSize, frames, quick ? 1 : 3);
+                kSize, kSize, frames, rounds);
     std::printf("%-34s %14s %8s %14s %8s\n", "", "~100k tris", "ratio", "~1M tris", "ratio");
     struct Variant
     {
@@ -304,7 +307,6 @@ int main(int argc, char** argv)
     const unsigned int sphereSegments[2] = {316, 1000}; // 99856 and 1000000 triangles
     // Rounds interleave the variants so that all see the same machine load;
     // each figure is the median over rounds of per-render medians.
-    const int rounds = quick ? 1 : 3;
     std::vector<std::vector<double>> ms(variants.size() * 2);
     for (int round = 0; round < rounds; ++round)
         for (int i = 0; i < 2; ++i)

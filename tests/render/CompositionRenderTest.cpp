@@ -314,6 +314,15 @@ TEST_CASE("an AnisotropicEffect modulates its diffuse term by the child's textur
     CHECK(std::fabs(dark.r() - without.r() * 64.0f / 255.0f) <= 2.0f / 255.0f);
     CHECK(without.r() > 0.3f);
 
+    SECTION("a texture set above the effect modulates the same, not hidden by the stand-in texel")
+    {
+        child->getStateSet()->removeTextureAttribute(0, osg::StateAttribute::TEXTURE);
+        osg::ref_ptr<osg::Group> above = new osg::Group;
+        above->getOrCreateStateSet()->setTextureAttributeAndModes(0, checkerTexture().get());
+        above->addChild(effect.get());
+        osg::ref_ptr<osg::Image> fromAbove = test::renderOrFail(above.get(), settings);
+        CHECK(test::compareImages(*fromAbove, *textured, test::Tolerance::identical()).passed);
+    }
     SECTION("UseChildTexture false ignores it")
     {
         effect->setUseChildTexture(false);

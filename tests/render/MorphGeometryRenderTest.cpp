@@ -603,7 +603,7 @@ LookScene lookScene(osg::Material::ColorMode colorMode, bool twoSided)
     osg::ref_ptr<osg::LightSource> source = new osg::LightSource;
     s.light = source->getLight();
     s.light->setLightNum(1);
-    s.light->setPosition(osg::Vec4(2.0f, -3.0f, 2.5f, 1.0f)); // at a point: attenuation and direction vary
+    s.light->setPosition(osg::Vec4(-3.0f, -2.0f, 2.5f, 1.0f)); // at a point, off to the side of the views
     s.light->setDiffuse(osg::Vec4(0.7f, 0.6f, 0.5f, 1.0f));
     s.light->setSpecular(osg::Vec4(0.8f, 0.8f, 0.8f, 1.0f));
     s.light->setAmbient(osg::Vec4(0.05f, 0.05f, 0.1f, 1.0f));
@@ -636,7 +636,8 @@ LookScene lookScene(osg::Material::ColorMode colorMode, bool twoSided)
         {
             unsigned char* p = checker->data(x, y);
             const bool on = (x / 2 + y / 2) % 2 == 0;
-            p[0] = on ? 250 : 90, p[1] = on ? 240 : 120, p[2] = on ? 200 : 160;
+            p[0] = on ? 250 : 90, p[1] = on ? 240 : 120,
+            p[2] = static_cast<unsigned char>(40 + 26 * x); // a ramp in s: the checker is not symmetric in s and t
         }
     osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(checker.get());
     texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
@@ -810,17 +811,27 @@ TEST_CASE("an OVERRIDE material above the model is the one a morph lights with",
 
 TEST_CASE("at weight 1 a morph draws as the target shape drawn by fixed function", "[render][MorphGeometry]")
 {
-    // The quad's target turns it by 30 degrees about z, normals with it: the morph at weight 1 is lit
-    // from its blended normal exactly as the static target would be.
+    // The quad's target turns it by 75 degrees about z, normals with it, and the eye turns with it: the
+    // morph at weight 1 is lit from its blended normal exactly as the static target would be (the point
+    // light stays, so the turned quad is lit quite differently from the base one).
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
     LookScene scene = lookScene(osg::Material::AMBIENT_AND_DIFFUSE, false);
     osg::ref_ptr<osg::Geometry> base = flatQuad(osg::Vec3(0, -1, 0));
-    const osg::Matrix turn = osg::Matrix::rotate(osg::DegreesToRadians(30.0), osg::Z_AXIS);
+    const osg::Matrix turn = osg::Matrix::rotate(osg::DegreesToRadians(75.0), osg::Z_AXIS);
     osg::ref_ptr<osg::Geometry> target = new osg::Geometry(*base, osg::CopyOp::DEEP_COPY_ARRAYS);
     for (osg::Vec3& p : *static_cast<osg::Vec3Array*>(target->getVertexArray())) p = p * turn;
     for (osg::Vec3& n : *static_cast<osg::Vec3Array*>(target->getNormalArray())) n = osg::Matrix::transform3x3(n, turn);
-    const osg::Vec3d eye(0.8, -4.5, 1.0);
+    const osg::Vec3d eye = osg::Vec3d(0.8, -4.5, 1.0) * turn;
     osg::ref_ptr<osg::Image> reference = renderInLook(scene, target.get(), lookView(GLMode::Compatibility, eye));
+    // Not by chance: the turned shape with the base's normals is lit otherwise.
+    osg::ref_ptr<osg::Geometry> unturnedNormals = new osg::Geometry(*target, osg::CopyOp::DEEP_COPY_ARRAYS);
+    unturnedNormals->setNormalArray(new osg::Vec3Array(*static_cast<const osg::Vec3Array*>(base->getNormalArray())),
+                                    osg::Array::BIND_PER_VERTEX);
+    int differing = 0;
+    const double normalsMatter = test::coveredMeanDifference(
+        *renderInLook(scene, unturnedNormals.get(), lookView(GLMode::Compatibility, eye)), *reference, differing);
+    INFO("the base normals would be off by " << normalsMatter << "/255");
+    CHECK(normalsMatter > 10.0);
     osg::ref_ptr<MorphGeometry> morph = new MorphGeometry(*base, osg::CopyOp::DEEP_COPY_ARRAYS);
     REQUIRE(morph->addTarget(static_cast<osg::Vec3Array*>(target->getVertexArray()),
                              static_cast<osg::Vec3Array*>(target->getNormalArray()), MorphGeometry::ABSOLUTE,

@@ -491,12 +491,13 @@ TEST_CASE("the ground quad lies at GroundHeight over the area", "[GrassField]")
 
 namespace {
 
-// How many of the field's blade quads, at rest, a ray along +x at (y, z) crosses, from the objects'
-// records alone: object i's quads are the rectangles root + t (c, s, 0) w + u (0, 0, h) and the same
-// turned by 90 degrees, t in [-1/2, 1/2], u in [0, 1] (the class comment's two crossed quads).
-unsigned int expectedCrossings(GrassField& f, float y, float z, float xMin, float xMax)
+// Where the field's blade quads, at rest, cross a ray along +x at (y, z), from the objects' records
+// alone: object i's quads are the rectangles root + t (c, s, 0) w + u (0, 0, h) and the same turned by
+// 90 degrees, (c, s) -> (-s, c), t in [-1/2, 1/2], u in [0, 1] (the class comment's two crossed quads).
+// The x of each crossing, sorted.
+std::vector<float> expectedCrossings(GrassField& f, float y, float z, float xMin, float xMax)
 {
-    unsigned int n = 0;
+    std::vector<float> xs;
     for (unsigned int i = 0; i < f.getNumObjects(); ++i)
     {
         osg::Vec4 root, size;
@@ -508,17 +509,17 @@ unsigned int expectedCrossings(GrassField& f, float y, float z, float xMin, floa
             if (std::fabs(axis.y()) < 1e-6f) continue; // along the ray: seen edge on
             const float t = (y - root.y()) / (axis.y() * w);
             const float x = root.x() + t * axis.x() * w;
-            if (std::fabs(t) <= 0.5f && x >= xMin && x <= xMax) ++n;
+            if (std::fabs(t) <= 0.5f && x >= xMin && x <= xMax) xs.push_back(x);
         }
     }
-    return n;
+    std::sort(xs.begin(), xs.end());
+    return xs;
 }
 
 struct Hits
 {
-    unsigned int count = 0;
-    float widest = 0.0f; ///< the largest side of a hit drawable's bounding box
-    bool outsideField = false;
+    std::vector<float> xs; ///< where, sorted
+    float widest = 0.0f;   ///< the largest side of a hit drawable's bounding box
 };
 
 Hits castAlongX(osg::Node& node, float y, float z, float xMin, float xMax)
@@ -530,11 +531,21 @@ Hits castAlongX(osg::Node& node, float y, float z, float xMin, float xMax)
     Hits hits;
     for (const auto& hit : ray->getIntersections())
     {
-        ++hits.count;
+        hits.xs.push_back(float(hit.getWorldIntersectPoint().x()));
         const osg::BoundingBox& box = hit.drawable->getBoundingBox();
         hits.widest = std::max({hits.widest, box.xMax() - box.xMin(), box.yMax() - box.yMin()});
     }
+    std::sort(hits.xs.begin(), hits.xs.end());
     return hits;
+}
+
+// The largest distance between matching crossings, or infinity when their numbers differ.
+float worstMismatch(const std::vector<float>& a, const std::vector<float>& b)
+{
+    if (a.size() != b.size()) return std::numeric_limits<float>::infinity();
+    float worst = 0.0f;
+    for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::fabs(a[i] - b[i]));
+    return worst;
 }
 
 } // namespace
@@ -552,29 +563,30 @@ TEST_CASE("picking sees the blades where they stand, never the shared template",
     f->setTileSize(8.0f);
 
     // Before anything was built or drawn.
-    const Hits atOrigin = castAlongX(*f, 0.0f, 0.3f, -5.0f, 5.0f);
-    CHECK(atOrigin.count == 0);
-    unsigned int total = 0;
+    CHECK(castAlongX(*f, 0.0f, 0.3f, -5.0f, 5.0f).xs.empty());
+    std::size_t total = 0;
     for (float y : {21.3f, 27.77f, 33.1f})
         for (float z : {0.05f, 0.35f, 0.6f})
         {
             const Hits hits = castAlongX(*f, y, z, 10.0f, 46.0f);
-            const unsigned int expected = expectedCrossings(*f, y, z, 10.0f, 46.0f);
-            INFO("ray at y " << y << ", z " << z << ": " << hits.count << " hits, " << expected << " expected");
-            CHECK(hits.count == expected);
+            const std::vector<float> expected = expectedCrossings(*f, y, z, 10.0f, 46.0f);
+            INFO("ray at y " << y << ", z " << z << ": " << hits.xs.size() << " hits, " << expected.size()
+                             << " expected");
+            CHECK(worstMismatch(hits.xs, expected) <= 1e-3f);
             // Found through per-tile bounds: a hit drawable spans one tile (8 m) and a blade's width.
             CHECK(hits.widest <= 8.0f + f->getWidthRange().y() + 1e-3f);
-            total += hits.count;
+            total += hits.xs.size();
         }
     CHECK(total > 100);
 
     SECTION("a disabled field is not picked and needs no update")
     {
         f->setEnabled(false);
-        CHECK(castAlongX(*f, 27.77f, 0.35f, 10.0f, 46.0f).count == 0);
+        CHECK(castAlongX(*f, 27.77f, 0.35f, 10.0f, 46.0f).xs.empty());
         CHECK(f->getNumChildrenRequiringUpdateTraversal() == 0);
         f->setEnabled(true);
-        CHECK(castAlongX(*f, 27.77f, 0.35f, 10.0f, 46.0f).count == expectedCrossings(*f, 27.77f, 0.35f, 10.0f, 46.0f));
+        CHECK(worstMismatch(castAlongX(*f, 27.77f, 0.35f, 10.0f, 46.0f).xs,
+                            expectedCrossings(*f, 27.77f, 0.35f, 10.0f, 46.0f)) <= 1e-3f);
         CHECK(f->getNumChildrenRequiringUpdateTraversal() == 1);
     }
 }
