@@ -596,7 +596,8 @@ struct LookScene
     osg::ref_ptr<osg::Light> light;  ///< light 1, also given to morphs for aliasing mode
 };
 
-LookScene lookScene(osg::Material::ColorMode colorMode, bool twoSided)
+LookScene lookScene(osg::Material::ColorMode colorMode, bool twoSided, float shininess = 24.0f,
+                    float diffuseScale = 1.0f)
 {
     LookScene s;
     s.root = new osg::Group;
@@ -615,9 +616,9 @@ LookScene lookScene(osg::Material::ColorMode colorMode, bool twoSided)
     osg::ref_ptr<osg::Material> material = new osg::Material;
     material->setColorMode(colorMode);
     material->setAmbient(osg::Material::FRONT, osg::Vec4(0.3f, 0.2f, 0.2f, 1.0f));
-    material->setDiffuse(osg::Material::FRONT, osg::Vec4(0.8f, 0.7f, 0.5f, 1.0f));
+    material->setDiffuse(osg::Material::FRONT, osg::Vec4(0.8f, 0.7f, 0.5f, 1.0f) * diffuseScale);
     material->setSpecular(osg::Material::FRONT, osg::Vec4(0.6f, 0.6f, 0.6f, 1.0f));
-    material->setShininess(osg::Material::FRONT, 24.0f);
+    material->setShininess(osg::Material::FRONT, shininess);
     material->setEmission(osg::Material::FRONT, osg::Vec4(0.05f, 0.0f, 0.0f, 1.0f));
     material->setAmbient(osg::Material::BACK, osg::Vec4(0.1f, 0.2f, 0.3f, 1.0f));
     material->setDiffuse(osg::Material::BACK, osg::Vec4(0.2f, 0.5f, 0.9f, 1.0f));
@@ -714,6 +715,7 @@ TEST_CASE("at weight 0 a morph renders as OSG's fixed function renders the model
         bool curved;
         osg::Vec3d eye;
         bool overallLightsOff = false; ///< one overall colour; every light off (compatibility mode only)
+        float shininess = 24.0f;
     };
     const Case cases[] = {
         {"flat quad, overall colour, every light off", osg::Material::DIFFUSE, false, false, {0.5, -4.5, 0.8}, true},
@@ -723,13 +725,16 @@ TEST_CASE("at weight 0 a morph renders as OSG's fixed function renders the model
         {"flat quad, back, two-sided", osg::Material::OFF, true, false, {-0.5, 4.5, 0.8}},
         {"sphere, EMISSION", osg::Material::EMISSION, false, true, {2.5, -3.5, 1.5}},
         {"sphere, AMBIENT, two-sided", osg::Material::AMBIENT, true, true, {2.5, -3.5, 1.5}},
+        // A broad highlight of the light to the side, where the half vector is far from the light's,
+        // on a dim diffuse colour so that nothing saturates.
+        {"sphere, shininess 2, dim", osg::Material::OFF, false, true, {2.5, -3.5, 1.5}, false, 2.0f},
     };
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
     for (const Case& c : cases)
     {
         if (c.overallLightsOff && mode == GLMode::Aliasing) continue; // lights there are the ones given
         INFO(c.name << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing") << " mode");
-        LookScene scene = lookScene(c.colorMode, c.twoSided);
+        LookScene scene = lookScene(c.colorMode, c.twoSided, c.shininess, c.shininess < 10.0f ? 0.25f : 1.0f);
         osg::ref_ptr<osg::Geometry> model =
             c.curved ? scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24) : flatQuad(osg::Vec3(0, -1, 0));
         if (c.curved) colourAndMap(*model);
