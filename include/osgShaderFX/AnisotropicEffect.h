@@ -15,6 +15,8 @@
 
 #include <OpenThreads/Mutex>
 
+#include <atomic>
+
 #include <memory>
 #include <vector>
 
@@ -264,8 +266,13 @@ public:
     // osg::Node
     /// Cull: pushes the effect's state for the children (rebuilt first if a setter changed it, the
     /// tangents prepared first if the children changed).
+    /// A traversal that reaches the effect again from below it (a cycle) stops there, with one message.
     void traverse(osg::NodeVisitor& nv) override;
-    /// osg::Group's; the children's tangents are prepared at the next cull (see prepareTangents()).
+    /// osg::Group's, except that a cycle gives an empty bound there (with one message), not a stack overflow.
+    osg::BoundingSphere computeBound() const override;
+    /// osg::Group's; the children's tangents are prepared at the next cull (see prepareTangents()). Here and
+    /// in insertChild(), replaceChild() and setChild() a child that is the effect or holds it is refused with a
+    /// message: it would make a cycle.
     bool addChild(osg::Node* child) override;
     /// osg::Group's; the children's tangents are prepared at the next cull.
     bool insertChild(unsigned int index, osg::Node* child) override;
@@ -287,6 +294,8 @@ protected:
     void rebuild();
     void rebuildTable();
     unsigned int prepareTangentsLocked();
+    bool closesCycle(const osg::Node* child, const char* call) const;
+    void reportCycle() const;
 
     Evaluation _evaluation;
     TableIndexing _tableIndexing;
@@ -312,6 +321,7 @@ protected:
 
     // Derived state, rebuilt from the above; never serialized.
     OpenThreads::Mutex _rebuildMutex;
+    mutable std::atomic<bool> _cycleReported{false};
     bool _programDirty = true;
     bool _tableDirty = true;
     bool _tangentsDirty = true;                 ///< children or tangent properties changed since the last preparation

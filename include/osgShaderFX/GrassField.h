@@ -108,7 +108,8 @@ public:
     GrassField(const GrassField& copy, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
     META_Node(osgShaderFX, GrassField);
 
-    /// The rectangle, in the xy plane at height getGroundHeight(); default (-10,-10)..(10,10).
+    /// The rectangle, in the xy plane at height getGroundHeight(); default (-10,-10)..(10,10). Corners
+    /// must be finite and within +-1e6 m (a float places a blade to 6 cm there), else refused with a message.
     void setAreaMin(const osg::Vec2& v);
     /// One corner of the rectangle.
     const osg::Vec2& getAreaMin() const { return _areaMin; }
@@ -116,13 +117,15 @@ public:
     void setAreaMax(const osg::Vec2& v);
     /// The opposite corner of the rectangle.
     const osg::Vec2& getAreaMax() const { return _areaMax; }
-    /// z of the flat field and its ground quad; default 0.
+    /// z of the flat field and its ground quad, within +-1e6 m; default 0.
     void setGroundHeight(float z);
     /// z of the flat field.
     float getGroundHeight() const { return _groundHeight; }
 
     /// A model to grow on: objects sit where rays cast down over the area
-    /// meet its upward-facing surface (normal z > 0.5). Default none.
+    /// meet its upward-facing surface (normal z > 0.5). Default none. The field
+    /// itself, or a node that holds it, is refused with a message (a cycle);
+    /// one made later is survived: the bound falls back to the rectangle.
     void setGroundNode(osg::Node* node);
     /// The ground model, or null.
     osg::Node* getGroundNode() const { return _groundNode.get(); }
@@ -161,7 +164,8 @@ public:
     GroundMode getGroundMode() const { return _groundMode; }
 
     /// Grass texture (alpha = coverage); default null: a procedural one. Alpha tested, an RGBA8
-    /// power-of-two image is drawn with createCoverageMipmaps(); others with GL's own mipmaps.
+    /// power-of-two image is drawn with createCoverageMipmaps(); others with GL's own mipmaps. An image
+    /// without pixels (no data, or a size of 0) is refused with a message.
     void setGrassImage(osg::Image* image);
     /// The user's grass texture, or null (the procedural one).
     osg::Image* getGrassImage() const { return _grassImage.get(); }
@@ -179,7 +183,9 @@ public:
     void setWindStrength(float strength);
     /// The scale of every wave's bend.
     float getWindStrength() const { return _windStrength; }
-    /// The waves summed (at most 8); defaults: two, a slow long one and a quick short one.
+    /// The waves summed (at most 8); defaults: two, a slow long one and a quick short one. A wave
+    /// with a non-finite value, |amplitude| > 1000, a wavelength under 0.001 m or a frequency outside
+    /// 0..1000 Hz is dropped with a message naming it.
     void setWaves(const std::vector<Wave>& waves);
     /// The waves summed.
     const std::vector<Wave>& getWaves() const { return _waves; }
@@ -307,6 +313,7 @@ protected:
     OpenThreads::Mutex _mutex;
     bool _dirty = true;
     bool _needsUpdate = false;
+    double _windTime = 0.0; ///< the simulation time of the last update, for the phases of a build
     double _buildSeconds = 0.0;
     unsigned int _numObjects = 0;
     osg::ref_ptr<osg::Group> _content; ///< tiles and the ground quad, traversed but not a child

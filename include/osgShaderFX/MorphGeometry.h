@@ -128,9 +128,17 @@ public:
     static unsigned int getMaxNumTargets() { return 32; }
 
     /// Adds a target; returns its index, or -1 (with a message naming it) when
-    /// it is rejected: wrong vertex count, non-finite values or values beyond
-    /// 1e18 (whose squares overflow float), no base vertices, too many targets.
-    /// `normals` may be null; weight starts at `weight`.
+    /// it is rejected: wrong vertex count, non-finite values, base coordinates
+    /// beyond 1e15 or displacements beyond 1e15 / 33 (so that 32 targets stay
+    /// within 1e15, where the bound's and the cull's float arithmetic would
+    /// overflow), no base vertices, too many targets. `normals` may
+    /// be null; weight starts at `weight` (a NaN or infinite weight, or one that
+    /// would move a vertex beyond 1e15 / 33, is replaced by 0 with a message).
+    /// The arrays are copied and held only for the call, as OSG holds what it is
+    /// given: addTarget(new osg::Vec3Array(...)) frees the array on return. The
+    /// targets are made for the base's vertex count: a base vertex array later
+    /// resized or replaced by one of another size drops them (with a message)
+    /// at the next traversal, and until then they are left out.
     int addTarget(const osg::Vec3Array* positions, const osg::Vec3Array* normals = nullptr, TargetType type = ABSOLUTE,
                   float weight = 0.0f, const std::string& name = std::string());
     /// Removes every target.
@@ -147,8 +155,9 @@ public:
         return _targets.at(i).normalDisplacements.get();
     }
 
-    /// Weight of target i; NaN is rejected with a message, values outside
-    /// [0,1] are clamped unless setAllowWeightsOutsideUnitRange(true).
+    /// Weight of target i; NaN, infinity and a weight that would move a vertex
+    /// beyond 1e15 / 33 are rejected with a message, values outside [0,1] are
+    /// clamped unless setAllowWeightsOutsideUnitRange(true).
     void setWeight(unsigned int i, float weight);
     /// Target i's weight (0 for no such target).
     float getWeight(unsigned int i) const { return i < _targets.size() ? _targets[i].weight : 0.0f; }
@@ -166,7 +175,7 @@ public:
     void setCurve(Curve curve);
     /// The curve of a driven morph.
     Curve getCurve() const { return _curve; }
-    /// Seconds of one cycle of the curve, > 0; default 4.
+    /// Seconds of one cycle of the curve, at least 1e-6 (shorter ones are refused with a message); default 4.
     void setPeriod(double seconds);
     /// Seconds of one cycle of the curve.
     double getPeriod() const { return _period; }
@@ -217,9 +226,13 @@ protected:
         osg::ref_ptr<osg::Vec3Array> displacements;
         osg::ref_ptr<osg::Vec3Array> normalDisplacements;
         float weight = 0.0f;
+        float reach = 0.0f; ///< the largest |component| of a displacement
     };
 
     float acceptWeight(unsigned int i, float weight) const;
+    bool reachable(const Target& target, float weight) const;
+    bool fitsBase(const Target& target) const;
+    void dropMismatchedTargets();
     void rebuild();
     void updateWeightUniform(const std::vector<float>& weights);
     void updateTraversalNeed();

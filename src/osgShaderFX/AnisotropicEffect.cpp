@@ -3,6 +3,7 @@
 #include <osgShaderFX/AnisotropicEffect.h>
 #include <osgShaderFX/ShaderLoader.h>
 
+#include "Cycles.h"
 #include "DrawState.h"
 #include "LightList.h"
 #include "TextureSetup.h"
@@ -431,8 +432,32 @@ void AnisotropicEffect::rebuild()
     _childTextureState = childTexture;
 }
 
+osg::BoundingSphere AnisotropicEffect::computeBound() const
+{
+    const detail::ReentryGuard guard(this);
+    if (guard.reentered())
+    {
+        reportCycle();
+        return osg::BoundingSphere();
+    }
+    return osg::Group::computeBound();
+}
+
+void AnisotropicEffect::reportCycle() const
+{
+    if (_cycleReported.exchange(true)) return;
+    OSG_WARN << "osgShaderFX::AnisotropicEffect '" << getName() << "': reached again from below itself (a cycle, "
+             << "from aliased UniqueIDs in a file?); not traversed again there" << std::endl;
+}
+
 void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
 {
+    const detail::ReentryGuard guard(this);
+    if (guard.reentered())
+    {
+        reportCycle();
+        return;
+    }
     if (!_enabled)
     {
         osg::Group::traverse(nv); // the children as they are

@@ -5,6 +5,7 @@
  * whether any state under the effect has a texture on unit 0. */
 #include <osgShaderFX/AnisotropicEffect.h>
 
+#include "Cycles.h"
 #include "Validation.h"
 
 #include <osg/Geometry>
@@ -125,30 +126,38 @@ unsigned int AnisotropicEffect::prepareTangentsLocked()
     return visitor.geometries;
 }
 
+bool AnisotropicEffect::closesCycle(const osg::Node* child, const char* call) const
+{
+    if (!child || !detail::isAncestorOrSelf(child, this)) return false;
+    OSG_WARN << "osgShaderFX::AnisotropicEffect '" << getName() << "': " << call << "('" << child->getName()
+             << "') refused: the node is the effect itself or holds it (a cycle)" << std::endl;
+    return true;
+}
+
 bool AnisotropicEffect::addChild(osg::Node* child)
 {
-    if (!osg::Group::addChild(child)) return false;
+    if (closesCycle(child, "addChild") || !osg::Group::addChild(child)) return false;
     _tangentsDirty = true;
     return true;
 }
 
 bool AnisotropicEffect::insertChild(unsigned int index, osg::Node* child)
 {
-    if (!osg::Group::insertChild(index, child)) return false;
+    if (closesCycle(child, "insertChild") || !osg::Group::insertChild(index, child)) return false;
     _tangentsDirty = true;
     return true;
 }
 
 bool AnisotropicEffect::replaceChild(osg::Node* origChild, osg::Node* newChild)
 {
-    if (!osg::Group::replaceChild(origChild, newChild)) return false;
+    if (closesCycle(newChild, "replaceChild") || !osg::Group::replaceChild(origChild, newChild)) return false;
     _tangentsDirty = true;
     return true;
 }
 
 bool AnisotropicEffect::setChild(unsigned int i, osg::Node* node)
 {
-    if (!osg::Group::setChild(i, node)) return false;
+    if (closesCycle(node, "setChild") || !osg::Group::setChild(i, node)) return false;
     _tangentsDirty = true;
     return true;
 }

@@ -29,6 +29,7 @@ add_library(osgShaderFX SHARED
     AnisotropicEffectTable.cpp
     AnisotropicEffectTangents.cpp
     DrawState.cpp
+    Cycles.h
     DrawState.h
     GrassField.cpp
     GrassFieldGround.cpp
@@ -40,6 +41,7 @@ add_library(osgShaderFX SHARED
     GrassFieldRecord.h
     GrassFieldTextures.cpp
     GrassFieldTextures.h
+    GrassFieldTiles.h
     GrassFieldWind.cpp
     LightList.cpp
     LightList.h

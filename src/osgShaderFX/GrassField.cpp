@@ -4,10 +4,12 @@
 #include <osgShaderFX/GrassField.h>
 #include <osgShaderFX/ShaderLoader.h>
 
+#include "Cycles.h"
 #include "GrassFieldGround.h"
 #include "GrassFieldPick.h"
 #include "GrassFieldRecord.h"
 #include "GrassFieldTextures.h"
+#include "GrassFieldTiles.h"
 #include "PopulatedArray.h"
 #include "Validation.h"
 
@@ -22,7 +24,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <sstream>
 
 namespace osgShaderFX {
 
@@ -36,6 +40,15 @@ const unsigned int kObjectUnit = 1; // the objects' texture buffer; the blade te
 const unsigned int kMaxDrawObjects = 4096;
 
 using grass::kObjectBytes;
+
+// The largest |coordinate| of the area and the ground height (m): beyond it a float cannot place a
+// blade to better than 6 cm, and sums of coordinates and reaches start to lose the blades.
+const float kMaxCoordinate = 1e6f;
+// Waves: the shortest wavelength (m) and the largest frequency (Hz) and amplitude that stay meaningful
+// in float (shorter or faster ones alias into noise; 2 pi / 1e-40 is infinite).
+const float kMinWavelength = 1e-3f;
+const float kMaxFrequency = 1e3f;
+const float kMaxAmplitude = 1e3f;
 
 void warn(const char* property, const std::string& what)
 {
@@ -89,29 +102,56 @@ void GrassField::dirty()
     dirtyBound();
 }
 
+namespace {
+
+bool withinCoordinates(const osg::Vec2& v)
+{
+    return detail::finite(v) && std::fabs(v.x()) <= kMaxCoordinate && std::fabs(v.y()) <= kMaxCoordinate;
+}
+
+std::string describe(const osg::Vec2& v)
+{
+    std::ostringstream text;
+    text << "(" << v.x() << ", " << v.y() << ")";
+    return text.str();
+}
+
+} // namespace
+
 void GrassField::setAreaMin(const osg::Vec2& v)
 {
-    if (!detail::finite(v)) return warn("AreaMin", "must be finite; keeping the previous one");
+    if (!withinCoordinates(v))
+        return warn("AreaMin", describe(v) + " must be finite and within +-1e6 m; keeping the previous one");
     _areaMin = v;
     dirty();
 }
 
 void GrassField::setAreaMax(const osg::Vec2& v)
 {
-    if (!detail::finite(v)) return warn("AreaMax", "must be finite; keeping the previous one");
+    if (!withinCoordinates(v))
+        return warn("AreaMax", describe(v) + " must be finite and within +-1e6 m; keeping the previous one");
     _areaMax = v;
     dirty();
 }
 
 void GrassField::setGroundHeight(float z)
 {
-    if (!std::isfinite(z)) return warn("GroundHeight", "must be finite; keeping the previous one");
+    if (!std::isfinite(z) || std::fabs(z) > kMaxCoordinate)
+    {
+        std::ostringstream text;
+        text << z << " must be finite and within +-1e6 m; keeping the previous one";
+        return warn("GroundHeight", text.str());
+    }
     _groundHeight = z;
     dirty();
 }
 
 void GrassField::setGroundNode(osg::Node* node)
 {
+    // The ground's bound and rays would come back to the field: a cycle.
+    if (node && detail::isAncestorOrSelf(node, this))
+        return warn("GroundNode",
+                    "'" + node->getName() + "' is the field itself or holds it; keeping the previous one");
     _groundNode = node;
     dirty();
 }
@@ -191,6 +231,11 @@ void GrassField::setGroundMode(GroundMode mode)
 
 void GrassField::setGrassImage(osg::Image* image)
 {
+    const osg::ref_ptr<osg::Image> held(image); // a refused new image is freed
+    if (image && !grass::usableImage(*image))
+        return warn("GrassImage", "'" + image->getFileName() + "' has no pixels (" + std::to_string(image->s()) + "x" +
+                                      std::to_string(image->t()) + ", data " + (image->data() ? "set" : "null") +
+                                      "); keeping the previous one");
     _grassImage = image;
     dirty();
 }
@@ -228,10 +273,15 @@ void GrassField::setWaves(const std::vector<Wave>& waves)
             break;
         }
         if (!std::isfinite(w.amplitude) || !std::isfinite(w.frequency) || !std::isfinite(w.wavelength) ||
-            !std::isfinite(w.phase) || w.wavelength <= 0.0f || w.frequency < 0.0f)
+            !std::isfinite(w.phase) || !(w.wavelength >= kMinWavelength) || !(w.frequency >= 0.0f) ||
+            w.frequency > kMaxFrequency || std::fabs(w.amplitude) > kMaxAmplitude)
         {
-            warn("Waves", "wave " + std::to_string(i) +
-                              " needs finite values, a positive wavelength and a non-negative frequency; ignored");
+            std::ostringstream text;
+            text << "wave " << i << " (amplitude " << w.amplitude << ", frequency " << w.frequency << ", wavelength "
+                 << w.wavelength << ", phase " << w.phase
+                 << ") needs finite values, |amplitude| <= 1000, a wavelength of at least 0.001 m and a frequency "
+                    "of 0..1000 Hz; ignored";
+            warn("Waves", text.str());
             continue;
         }
         kept.push_back(w);
@@ -347,22 +397,25 @@ void GrassField::rebuild()
         minX = std::min(_areaMin.x(), _areaMax.x()), maxX = std::max(_areaMin.x(), _areaMax.x());
         minY = std::min(_areaMin.y(), _areaMax.y()), maxY = std::max(_areaMin.y(), _areaMax.y());
     }
-    const int tilesX = std::max(1, int(std::ceil((maxX - minX) / _tileSize + 1e-6f)));
-    const int tilesY = std::max(1, int(std::ceil((maxY - minY) / _tileSize + 1e-6f)));
-    const float perTile = 1.0f / _tileSize;
-    auto tileOf = [&](const osg::Vec4& r) {
-        const int tx = std::clamp(int((r.x() - minX) * perTile), 0, tilesX - 1);
-        const int ty = std::clamp(int((r.y() - minY) * perTile), 0, tilesY - 1);
+    // The grid's cells are numbered in 64 bits (an area of 2e6 m in tiles of 0.5 m has 1.6e13); only the
+    // cells that hold objects cost anything (grass::TileIndex), so memory and time follow the objects.
+    const double perTile = 1.0 / double(_tileSize);
+    const std::int64_t tilesX =
+        std::max<std::int64_t>(1, std::int64_t(std::ceil((double(maxX) - minX) * perTile + 1e-6)));
+    const std::int64_t tilesY =
+        std::max<std::int64_t>(1, std::int64_t(std::ceil((double(maxY) - minY) * perTile + 1e-6)));
+    auto cellOf = [&](const osg::Vec4& r) {
+        const std::int64_t tx = std::clamp<std::int64_t>(std::int64_t((double(r.x()) - minX) * perTile), 0, tilesX - 1);
+        const std::int64_t ty = std::clamp<std::int64_t>(std::int64_t((double(r.y()) - minY) * perTile), 0, tilesY - 1);
         return ty * tilesX + tx;
     };
-    std::vector<unsigned int> tileStart(std::size_t(tilesX) * tilesY + 1, 0);
     n = 0;
-    forEachObject([&](const osg::Vec4& r, const osg::Vec4&) {
-        ++tileStart[tileOf(r) + 1];
-        ++n;
-    });
+    forEachObject([&](const osg::Vec4&, const osg::Vec4&) { ++n; });
+    grass::TileIndex index(tilesX * tilesY, n);
+    forEachObject([&](const osg::Vec4& r, const osg::Vec4&) { index.count(cellOf(r)); });
+    const std::vector<unsigned int> tileStart = index.finishCounting();
+    auto tileOf = [&](const osg::Vec4& r) { return index.tileOf(cellOf(r)); };
     _numObjects = n;
-    for (std::size_t t = 1; t < tileStart.size(); ++t) tileStart[t] += tileStart[t - 1];
     // All objects in one array sorted by tile, one RGBA32UI texel each (the
     // root's three floats; the rotation's cosine, width and height quantised
     // in one word): 16 bytes per object, read by the vertex stage from a
@@ -420,7 +473,7 @@ void GrassField::rebuild()
             box.expandBy(osg::Vec3(box.xMin() - reach, box.yMin() - reach, box.zMin()));
             box.expandBy(osg::Vec3(box.xMax() + reach, box.yMax() + reach, box.zMax() + _heightRange.y()));
             osg::ref_ptr<osg::Geometry> tile = new osg::Geometry;
-            tile->setName("GrassField tile " + std::to_string(t));
+            tile->setName("GrassField tile " + std::to_string(index.cellOfTile(t)));
             tile->setUseDisplayList(false);
             tile->setUseVertexBufferObjects(true);
             tile->setVertexArray(corners.get());
@@ -447,7 +500,11 @@ void GrassField::rebuild()
     ss->addUniform(new osg::Uniform("sfx_grassShape", scale));
     // Alpha tested, the blades keep their coverage in the far mipmap levels (plain box-filtered
     // levels average the alpha below the cut-off and distant grass vanishes).
-    osg::ref_ptr<osg::Image> blades = _grassImage.valid() ? _grassImage.get() : grass::createGrassImage().get();
+    // The user's image, checked again here: its pixels may have gone since setGrassImage().
+    const bool usable = _grassImage.valid() && grass::usableImage(*_grassImage);
+    if (_grassImage.valid() && !usable)
+        warn("GrassImage", "'" + _grassImage->getFileName() + "' has no pixels now; drawing the procedural blades");
+    osg::ref_ptr<osg::Image> blades = usable ? _grassImage.get() : grass::createGrassImage().get();
     if (_transparency != SORTED_BLEND)
         if (osg::ref_ptr<osg::Image> covered = createCoverageMipmaps(*blades, _alphaCutoff)) blades = covered;
     ss->setTextureAttribute(0, grass::createGrassTexture(blades.get(), false).get());
@@ -488,7 +545,7 @@ void GrassField::rebuild()
         _phases->setDataVariance(osg::Object::DYNAMIC);
         ss->setDataVariance(osg::Object::DYNAMIC);
         ss->addUniform(_phases.get());
-        updateWind(0.0);
+        updateWind(_windTime);
     }
 
     // The ground quad.
@@ -510,6 +567,9 @@ void GrassField::rebuild()
 
 void GrassField::build()
 {
+    // The rays onto a ground node that holds the field (a cycle made after setGroundNode) come back here.
+    const detail::ReentryGuard guard(this);
+    if (guard.reentered()) return;
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
     if (_dirty || !_content) rebuild();
 }
@@ -554,6 +614,14 @@ osg::BoundingSphere GrassField::computeBound() const
 {
     // From the parameters alone, so no build is needed to cull the field.
     osg::BoundingBox box;
+    const detail::ReentryGuard guard(this);
+    if (guard.reentered())
+    {
+        OSG_WARN << "osgShaderFX::GrassField '" << getName() << "': its bound depends on itself (a cycle through "
+                 << "its ground node); using its rectangle" << std::endl;
+        const osg::Vec2 centre = (_areaMin + _areaMax) * 0.5f;
+        return osg::BoundingSphere(osg::Vec3(centre, _groundHeight), (_areaMax - _areaMin).length() * 0.5f);
+    }
     const float reach = _heightRange.y() * float(getMaxSway()) + _widthRange.y();
     if (_groundNode.valid())
     {
@@ -576,6 +644,13 @@ osg::BoundingSphere GrassField::computeBound() const
 void GrassField::traverse(osg::NodeVisitor& nv)
 {
     if (!_enabled) return;
+    const detail::ReentryGuard guard(this);
+    if (guard.reentered())
+    {
+        OSG_WARN << "osgShaderFX::GrassField '" << getName() << "': traversed from inside itself (a cycle through "
+                 << "its ground node?); not traversed again" << std::endl;
+        return;
+    }
     if (nv.getVisitorType() == osg::NodeVisitor::INTERSECTION_VISITOR)
     {
         // The blades where they stand, built now if no frame was drawn yet; never the template.
@@ -590,12 +665,15 @@ void GrassField::traverse(osg::NodeVisitor& nv)
     }
     if (nv.getVisitorType() == osg::NodeVisitor::UPDATE_VISITOR && _needsUpdate && nv.getFrameStamp())
     {
+        // Not a reason to build: the cull does that, with the phases of this time.
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
-        if (_dirty || !_content) rebuild();
-        updateWind(nv.getFrameStamp()->getSimulationTime());
+        _windTime = nv.getFrameStamp()->getSimulationTime();
+        updateWind(_windTime);
     }
     osg::ref_ptr<osg::Group> content;
-    if (nv.asCullVisitor() || nv.getVisitorType() == osg::NodeVisitor::NODE_VISITOR)
+    // Built for the cull only (or build(), or an intersection above): a converter's or optimiser's visitor,
+    // or a bound asked for, never pays for a million blades.
+    if (nv.asCullVisitor())
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
         if (_dirty || !_content) rebuild();

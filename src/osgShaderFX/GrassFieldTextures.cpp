@@ -82,8 +82,8 @@ osg::ref_ptr<osg::Image> GrassField::createCoverageMipmaps(const osg::Image& sou
 {
     const int w0 = source.s(), h0 = source.t();
     auto powerOfTwo = [](int v) { return v > 0 && (v & (v - 1)) == 0; };
-    if (source.getPixelFormat() != GL_RGBA || source.getDataType() != GL_UNSIGNED_BYTE || source.r() != 1 ||
-        source.isMipmap() || !powerOfTwo(w0) || !powerOfTwo(h0) || !(cutoff > 0.0f && cutoff < 1.0f))
+    if (!grass::usableImage(source) || source.getPixelFormat() != GL_RGBA || source.getDataType() != GL_UNSIGNED_BYTE ||
+        source.r() != 1 || source.isMipmap() || !powerOfTwo(w0) || !powerOfTwo(h0) || !(cutoff > 0.0f && cutoff < 1.0f))
         return nullptr;
     // Each level box-filtered from the one above, unscaled (colour weighted by alpha, so
     // transparent texels do not darken the blades); its alpha then scaled so that the fraction of

@@ -9,6 +9,12 @@
 namespace osgShaderFX {
 namespace grass {
 
+/// Whether an image has pixels to draw: data, and a size of at least 1x1x1.
+inline bool usableImage(const osg::Image& image)
+{
+    return image.data() != nullptr && image.s() > 0 && image.t() > 0 && image.r() > 0;
+}
+
 /// A few dozen blades on a 64x128 RGBA8 texture: alpha is coverage, green darker at the root.
 osg::ref_ptr<osg::Image> createGrassImage();
 

@@ -33,6 +33,7 @@ LightList& LightList::operator=(const LightList& other)
 
 bool LightList::add(const char* owner, osg::Light* light, bool eyeSpace)
 {
+    const osg::ref_ptr<osg::Light> held(light); // a refused addLight(new osg::Light) is freed
     if (!light)
     {
         osg::notify(osg::WARN) << "osgShaderFX::" << owner << ": addLight(null) ignored" << std::endl;
@@ -42,6 +43,13 @@ bool LightList::add(const char* owner, osg::Light* light, bool eyeSpace)
     {
         osg::notify(osg::WARN) << "osgShaderFX::" << owner << ": at most " << getMaxNumLights() << " lights; light "
                                << light->getLightNum() << " ignored" << std::endl;
+        return false;
+    }
+    // gl_LightSource has 8 entries: a light numbered beyond would not compile (a black frame).
+    if (light->getLightNum() < 0 || light->getLightNum() >= int(getMaxNumLights()))
+    {
+        osg::notify(osg::WARN) << "osgShaderFX::" << owner << ": light number " << light->getLightNum()
+                               << " is outside 0.." << getMaxNumLights() - 1 << "; the light is ignored" << std::endl;
         return false;
     }
     _lights.push_back({light, eyeSpace});

@@ -24,7 +24,14 @@ namespace {
 const char* const kOwner = "MorphGeometry";
 const int kPositionUnit = 6;
 const int kNormalUnit = 7;
-const float kMaxCoordinate = 1e18f;
+// The largest coordinate a target, or a shape the weights reach, may have: beyond it the bound's and the
+// cull visitor's float arithmetic (squared distances, near/far) overflows and frames turn black.
+const float kMaxCoordinate = 1e15f;
+// The shortest period: below it time / period overflows (a period of 1e-320 s gave NaN weights).
+const double kMinPeriod = 1e-6;
+// The largest a displacement times its weight may move a vertex: 33 of them (the base and 32 targets)
+// stay within kMaxCoordinate.
+const float kMaxDisplacement = kMaxCoordinate / 33.0f;
 
 double smoothstep(double e0, double e1, double x)
 {
@@ -99,6 +106,9 @@ bool MorphGeometry::isLightInEyeSpace(unsigned int i) const
 int MorphGeometry::addTarget(const osg::Vec3Array* positions, const osg::Vec3Array* normals, TargetType type,
                              float weight, const std::string& name)
 {
+    // Held for the call, as OSG holds what it is given: an array made for the call is freed after it.
+    const osg::ref_ptr<const osg::Vec3Array> heldPositions(positions), heldNormals(normals);
+    dropMismatchedTargets();
     const unsigned int index = getNumTargets();
     const std::string what = "osgShaderFX::MorphGeometry '" + getName() + "': " + describe(index, name);
     const osg::Vec3Array* base = dynamic_cast<const osg::Vec3Array*>(getVertexArray());
@@ -163,8 +173,26 @@ int MorphGeometry::addTarget(const osg::Vec3Array* positions, const osg::Vec3Arr
     Target target;
     target.name = name;
     target.displacements = new osg::Vec3Array(base->size());
+    float baseReach = 0.0f;
     for (std::size_t v = 0; v < base->size(); ++v)
-        (*target.displacements)[v] = type == ABSOLUTE ? (*positions)[v] - (*base)[v] : (*positions)[v];
+    {
+        const osg::Vec3 d = type == ABSOLUTE ? (*positions)[v] - (*base)[v] : (*positions)[v];
+        (*target.displacements)[v] = d;
+        target.reach = std::max({target.reach, std::fabs(d.x()), std::fabs(d.y()), std::fabs(d.z())});
+        baseReach =
+            std::max({baseReach, std::fabs((*base)[v].x()), std::fabs((*base)[v].y()), std::fabs((*base)[v].z())});
+    }
+    if (!(baseReach <= kMaxCoordinate) || !(target.reach <= kMaxDisplacement))
+    {
+        OSG_WARN << what << " ignored: base coordinates beyond " << kMaxCoordinate << " or displacements beyond "
+                 << kMaxDisplacement << std::endl;
+        return -1;
+    }
+    if (!std::isfinite(weight))
+    {
+        OSG_WARN << what << ": weight " << weight << " is not a number; using 0" << std::endl;
+        weight = 0.0f;
+    }
     if (normals)
     {
         target.normalDisplacements = new osg::Vec3Array(base->size());
@@ -172,10 +200,50 @@ int MorphGeometry::addTarget(const osg::Vec3Array* positions, const osg::Vec3Arr
             (*target.normalDisplacements)[v] = type == ABSOLUTE ? (*normals)[v] - (*baseNormals)[v] : (*normals)[v];
     }
     target.weight = acceptWeight(index, weight);
+    if (!reachable(target, target.weight))
+    {
+        OSG_WARN << what << ": weight " << target.weight << " would move vertices beyond " << kMaxCoordinate
+                 << "; using 0" << std::endl;
+        target.weight = 0.0f;
+    }
     _targets.push_back(target);
     _dirty = true;
     dirtyBound();
     return static_cast<int>(index);
+}
+
+bool MorphGeometry::reachable(const Target& target, float weight) const
+{
+    // Each of up to 32 targets may add its reach times its weight: the sum stays below the limit.
+    return std::fabs(weight) * target.reach <= kMaxDisplacement;
+}
+
+bool MorphGeometry::fitsBase(const Target& target) const
+{
+    const osg::Array* base = getVertexArray();
+    return base && target.displacements.valid() && target.displacements->size() == base->getNumElements() &&
+           (!target.normalDisplacements.valid() || target.normalDisplacements->size() == base->getNumElements());
+}
+
+void MorphGeometry::dropMismatchedTargets()
+{
+    if (std::all_of(_targets.begin(), _targets.end(), [this](const Target& t) { return fitsBase(t); })) return;
+    const osg::Array* base = getVertexArray();
+    const unsigned int now = base ? base->getNumElements() : 0;
+    std::vector<Target> kept;
+    for (unsigned int i = 0; i < _targets.size(); ++i)
+    {
+        if (fitsBase(_targets[i]))
+            kept.push_back(_targets[i]);
+        else
+            OSG_WARN << "osgShaderFX::MorphGeometry '" << getName() << "': the base vertex array changed to " << now
+                     << " vertices; " << describe(i, _targets[i].name) << " was made for "
+                     << _targets[i].displacements->size() << " and is dropped" << std::endl;
+    }
+    if (kept.size() == _targets.size()) return;
+    _targets.swap(kept);
+    _dirty = true;
+    dirtyBound();
 }
 
 void MorphGeometry::removeTargets()
@@ -209,7 +277,14 @@ void MorphGeometry::setWeight(unsigned int i, float weight)
                  << " rejected; keeping " << _targets[i].weight << std::endl;
         return;
     }
-    _targets[i].weight = acceptWeight(i, weight);
+    weight = acceptWeight(i, weight);
+    if (!reachable(_targets[i], weight))
+    {
+        OSG_WARN << "osgShaderFX::MorphGeometry: weight " << weight << " of " << describe(i, _targets[i].name)
+                 << " would move vertices beyond " << kMaxCoordinate << "; keeping " << _targets[i].weight << std::endl;
+        return;
+    }
+    _targets[i].weight = weight;
     dropBaseKdTree();
     if (_allowOutside) dirtyBound(); // the reachable box follows the weights
     if (_weightMode == STATIC)
@@ -232,6 +307,7 @@ void MorphGeometry::setAllowWeightsOutsideUnitRange(bool allow)
 {
     _allowOutside = allow;
     for (unsigned int i = 0; i < _targets.size(); ++i) _targets[i].weight = acceptWeight(i, _targets[i].weight);
+    // Weights in [0, 1] always stay reachable (each reach is within the limit / 33).
     _dirty = true;
     dirtyBound();
 }
@@ -261,10 +337,10 @@ void MorphGeometry::setCurve(Curve curve)
 
 void MorphGeometry::setPeriod(double seconds)
 {
-    if (!std::isfinite(seconds) || seconds <= 0.0)
+    if (!std::isfinite(seconds) || seconds < kMinPeriod)
     {
-        detail::refuse(kOwner, "Period") << seconds << " must be a positive number of seconds; keeping " << _period
-                                         << std::endl;
+        detail::refuse(kOwner, "Period") << seconds << " must be a number of seconds of at least " << kMinPeriod
+                                         << "; keeping " << _period << std::endl;
         return;
     }
     _period = seconds;
@@ -280,6 +356,7 @@ double MorphGeometry::curveValue(double simulationTime) const
 {
     // Wrapped in double before anything becomes a float.
     double cycles = simulationTime / _period;
+    if (!std::isfinite(cycles)) cycles = 0.0; // a non-finite time: the start of the curve, never NaN
     const double t = cycles - std::floor(cycles);
     switch (_curve)
     {
@@ -325,25 +402,32 @@ osg::Vec3 MorphGeometry::blendedPosition(unsigned int v, const std::vector<float
     if (!base || v >= base->size()) return osg::Vec3();
     osg::Vec3 p = (*base)[v];
     for (std::size_t i = 0; i < _targets.size() && i < weights.size(); ++i)
-        p += (*_targets[i].displacements)[v] * weights[i];
+        if (fitsBase(_targets[i])) p += (*_targets[i].displacements)[v] * weights[i];
     return p;
 }
 
 osg::BoundingBox MorphGeometry::computeBoundingBox() const
 {
-    osg::BoundingBox box = osg::Geometry::computeBoundingBox();
     const osg::Vec3Array* base = dynamic_cast<const osg::Vec3Array*>(getVertexArray());
-    if (!base || _targets.empty()) return box;
+    if (!base || _targets.empty()) return osg::Geometry::computeBoundingBox();
+    // Over every vertex, not through the primitive sets: their indices may lie past a base array changed
+    // since addTarget (osg::Geometry's bound would read beyond it), and the box stays conservative.
+    osg::BoundingBox box;
     // Weight range each target can take: [0,1], or wider when weights may leave it.
     std::vector<std::pair<float, float>> range(_targets.size(), {0.0f, 1.0f});
     if (_allowOutside && _weightMode != SEQUENCE)
         for (std::size_t i = 0; i < _targets.size(); ++i)
             range[i] = {std::min(0.0f, _targets[i].weight), std::max(1.0f, _targets[i].weight)};
     // Per vertex the reachable set is a box sum: per axis, add each target's extreme.
+    // A target the base arrays no longer fit (they were changed after addTarget) is dropped at the next
+    // traversal; until then it is left out, never read past its end.
+    std::vector<std::size_t> fitting;
+    for (std::size_t i = 0; i < _targets.size(); ++i)
+        if (fitsBase(_targets[i])) fitting.push_back(i);
     for (std::size_t v = 0; v < base->size(); ++v)
     {
         osg::Vec3 lo = (*base)[v], hi = (*base)[v];
-        for (std::size_t i = 0; i < _targets.size(); ++i)
+        for (std::size_t i : fitting)
         {
             const osg::Vec3& d = (*_targets[i].displacements)[v];
             for (int c = 0; c < 3; ++c)
@@ -379,6 +463,7 @@ void MorphGeometry::updateWeightUniform(const std::vector<float>& weights)
 
 void MorphGeometry::rebuild()
 {
+    dropMismatchedTargets();
     _dirty = false;
     _looks.clear();
     const unsigned int count = getVertexArray() ? getVertexArray()->getNumElements() : 0;
@@ -533,6 +618,7 @@ osg::StateSet* MorphGeometry::lookState(const detail::DrawState& d, bool aliasin
 const osg::StateSet* MorphGeometry::getMorphStateSet()
 {
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
+    dropMismatchedTargets();
     if (_dirty || !_state) rebuild();
     return _state.get();
 }
@@ -541,6 +627,11 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
 {
     if (!nv.validNodeMask(*this)) return;
     nv.pushOntoNodePath(this);
+    {
+        // The base arrays may have been changed since addTarget: checked at every use, O(targets).
+        OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
+        dropMismatchedTargets();
+    }
     if (nv.getVisitorType() == osg::NodeVisitor::UPDATE_VISITOR && nv.getFrameStamp())
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);

@@ -488,10 +488,10 @@ std::vector<StabilityCase> stabilityCases()
                      MorphGeometry::ABSOLUTE, 0.7f);
         return m;
     });
-    add("huge displacement (1e17, the largest accepted is 1e18)", [] {
+    add("huge displacement (3e13, the largest accepted is 1e15 / 33)", [] {
         osg::ref_ptr<MorphGeometry> m = sphereMorph();
-        m->addTarget(transformed(baseOf(*m), [](const osg::Vec3& p) { return p * 1e17f; }).get(), nullptr,
-                     MorphGeometry::RELATIVE, 1e-17f);
+        REQUIRE(m->addTarget(transformed(baseOf(*m), [](const osg::Vec3& p) { return p * 3e13f; }).get(), nullptr,
+                             MorphGeometry::RELATIVE, 1e-13f) == 0);
         return m;
     });
     for (bool relative : {true, false})

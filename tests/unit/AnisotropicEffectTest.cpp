@@ -3,6 +3,7 @@
 #include "SerializerRoundTrip.h"
 
 #include <osgShaderFX/AnisotropicEffect.h>
+#include <osgShaderFX/MorphGeometry.h>
 
 #include <catch2/catch.hpp>
 
@@ -523,5 +524,123 @@ TEST_CASE("bad values in a file are reported by property and replaced by safe on
         INFO("notified: " << capture.text());
         CHECK(capture.contains(c.message));
         CHECK(c.safe(*e));
+    }
+}
+
+namespace {
+
+// Counts its own destruction: shows whether a refused addLight frees what it was given.
+struct CountedLight : osg::Light
+{
+    CountedLight(int number, int& destroyed) : osg::Light(number), _destroyed(destroyed) {}
+    ~CountedLight() override { ++_destroyed; }
+    int& _destroyed;
+};
+
+} // namespace
+
+TEST_CASE("lights numbered outside gl_LightSource's 0..7 are refused, a refused light is freed",
+          "[AnisotropicEffect][MorphGeometry][reliability]")
+{
+    osg::ref_ptr<AnisotropicEffect> e = new AnisotropicEffect;
+    osg::ref_ptr<osgShaderFX::MorphGeometry> m = new osgShaderFX::MorphGeometry;
+    NotifyCapture capture;
+    int destroyed = 0;
+    for (int number : {8, 100, -1})
+    {
+        INFO(number);
+        e->addLight(new CountedLight(number, destroyed));
+        m->addLight(new CountedLight(number, destroyed));
+        CHECK(capture.contains("light number " + std::to_string(number) + " is outside 0..7; the light is ignored"));
+    }
+    CHECK(e->getNumLights() == 0);
+    CHECK(m->getNumLights() == 0);
+    CHECK(destroyed == 6);
+    e->addLight(new CountedLight(7, destroyed));
+    CHECK(e->getNumLights() == 1);
+    CHECK(destroyed == 6);
+    // Nine lights: the ninth is refused and freed.
+    for (int i = 0; i < 8; ++i) m->addLight(new CountedLight(i, destroyed));
+    CHECK(m->getNumLights() == 8);
+    m->addLight(new CountedLight(0, destroyed));
+    CHECK(destroyed == 7);
+}
+
+TEST_CASE("an effect refuses a child that would make a cycle and survives one made behind its back",
+          "[AnisotropicEffect][reliability]")
+{
+    osg::ref_ptr<AnisotropicEffect> e = new AnisotropicEffect;
+    e->setName("fx");
+    osg::ref_ptr<osg::Group> inner = new osg::Group;
+    REQUIRE(e->addChild(inner.get()));
+    NotifyCapture capture;
+    CHECK_FALSE(e->addChild(e.get()));
+    CHECK(
+        capture.contains("AnisotropicEffect 'fx': addChild('fx') refused: the node is the effect itself or holds it"));
+    osg::ref_ptr<osg::Group> outer = new osg::Group;
+    outer->addChild(e.get());
+    CHECK_FALSE(e->insertChild(0, outer.get()));
+    CHECK_FALSE(e->setChild(0, outer.get()));
+    CHECK_FALSE(e->replaceChild(inner.get(), outer.get()));
+    CHECK(e->getNumChildren() == 1);
+    CHECK(e->getChild(0) == inner.get());
+
+    // osg::Group lets the cycle close below the effect: traversals and the bound stop there.
+    inner->addChild(e.get());
+    capture.clear();
+    e->dirtyBound();
+    CHECK_NOTHROW(e->getBound());
+    osg::NodeVisitor all(osg::NodeVisitor::TRAVERSE_ALL_CHILDREN);
+    e->accept(all);
+    CHECK(capture.contains("reached again from below itself"));
+    inner->removeChild(e.get());
+}
+
+TEST_CASE("aliased UniqueIDs in a file do not make an effect its own child", "[AnisotropicEffect][reliability]")
+{
+    NotifyCapture capture;
+    // The child refers back to the effect being read (UniqueID 1), directly and through a group.
+    osg::ref_ptr<AnisotropicEffect> direct =
+        readEffect("Children 1 {\n osgShaderFX::AnisotropicEffect {\n UniqueID 1\n }\n }");
+    REQUIRE(direct.valid());
+    CHECK(direct->getNumChildren() == 0);
+    CHECK(capture.contains("the node is the effect itself or holds it"));
+    osg::ref_ptr<AnisotropicEffect> through = readEffect(
+        "Children 1 {\n osg::Group {\n UniqueID 2\n Children 1 {\n osgShaderFX::AnisotropicEffect {\n UniqueID 1\n"
+        " }\n }\n }\n }");
+    REQUIRE(through.valid());
+    // The group holds the effect, so the effect refuses the group; whatever OSG kept, nothing recurses.
+    CHECK(through->getNumChildren() == 0);
+    CHECK_NOTHROW(through->getBound());
+    osg::NodeVisitor all(osg::NodeVisitor::TRAVERSE_ALL_CHILDREN);
+    through->accept(all);
+}
+
+TEST_CASE("integers in a file are parsed as integers and floats written with all their digits",
+          "[AnisotropicEffect][serializer][reliability]")
+{
+    NotifyCapture capture;
+    osg::ref_ptr<AnisotropicEffect> e = readEffect("TableResolution 3e9");
+    REQUIRE(e.valid());
+    CHECK(capture.contains("property TableResolution: '3e9' is not a valid value; keeping the default"));
+    CHECK(e->getTableResolution() == 256);
+    capture.clear();
+    e = readEffect("TableResolution 3000000000");
+    CHECK(capture.contains("property TableResolution: '3000000000' is outside -2147483648..2147483647"));
+    capture.clear();
+    e = readEffect("Exponent 1e39");
+    CHECK(capture.contains("property Exponent: '1e39' is out of range"));
+    CHECK(e->getExponent() == 32.0f);
+
+    osg::ref_ptr<AnisotropicEffect> original = new AnisotropicEffect;
+    original->setExponent(32.123456789f);
+    original->setDiffuseColor(osg::Vec4(1.0f / 3.0f, 0.1f, 0.7f, 1.0f));
+    for (const char* type : {"Ascii", "Binary"})
+    {
+        osg::ref_ptr<osg::Node> back = osgShaderFX::test::roundTrip(*original, type);
+        auto* r = dynamic_cast<AnisotropicEffect*>(back.get());
+        REQUIRE(r != nullptr);
+        CHECK(r->getExponent() == original->getExponent());
+        CHECK(r->getDiffuseColor() == original->getDiffuseColor());
     }
 }

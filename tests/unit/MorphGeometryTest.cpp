@@ -511,3 +511,174 @@ TEST_CASE("a morph is picked where it is drawn, at its current weights", "[Morph
         CHECK(y == Approx(0.0f).margin(1e-5));
     }
 }
+
+namespace {
+
+// Counts its own destruction: shows whether addTarget keeps, or frees, what it was given.
+struct CountedArray : osg::Vec3Array
+{
+    explicit CountedArray(const osg::Vec3Array& a, int& destroyed) : osg::Vec3Array(a), _destroyed(destroyed) {}
+    ~CountedArray() override { ++_destroyed; }
+    int& _destroyed;
+};
+
+} // namespace
+
+TEST_CASE("a base vertex array changed after addTarget drops the targets, never reads past them",
+          "[MorphGeometry][reliability]")
+{
+    for (int change = 0; change < 3; ++change)
+    {
+        const char* what[] = {"shrunk in place", "grown in place", "replaced by a shorter array"};
+        INFO(what[change]);
+        osg::ref_ptr<MorphGeometry> m = sphereMorph();
+        const std::size_t before = vertices(*m).size();
+        REQUIRE(m->addTarget(scaled(vertices(*m), 2.0f).get(), scaled(vertices(*m), 1.0f).get(),
+                             MorphGeometry::ABSOLUTE, 1.0f, "big") == 0);
+        m->getMorphStateSet(); // built for the first size
+        osg::Vec3Array* base = static_cast<osg::Vec3Array*>(m->getVertexArray());
+        if (change == 0) base->resize(before / 4);
+        if (change == 1) base->resize(before * 3, osg::Vec3(0.5f, 0.5f, 0.5f));
+        if (change == 2)
+        {
+            osg::ref_ptr<osg::Vec3Array> shorter = new osg::Vec3Array;
+            shorter->resize(before / 2, osg::Vec3(0.25f, 0, 0));
+            m->setVertexArray(shorter.get());
+        }
+        NotifyCapture capture;
+        // The const readers leave the stale target out: the bound is the base's own box.
+        m->dirtyBound();
+        const osg::BoundingBox box = m->getBoundingBox();
+        CHECK(std::isfinite(box.radius()));
+        CHECK(box.xMax() <= 1.0f + 1e-5f); // the x2 target would reach 2
+        CHECK(m->blendedPosition(0, {1.0f}) == vertices(*m)[0]);
+        // The next use drops it with one message naming it.
+        const osg::StateSet* state = m->getMorphStateSet();
+        REQUIRE(state != nullptr);
+        CHECK(m->getNumTargets() == 0);
+        CHECK(capture.contains("target 0 'big' was made for " + std::to_string(before) + " and is dropped"));
+    }
+    SECTION("an array of the same size keeps the targets (they are displacements)")
+    {
+        osg::ref_ptr<MorphGeometry> m = sphereMorph();
+        const std::size_t count = vertices(*m).size();
+        REQUIRE(m->addTarget(scaled(vertices(*m), 2.0f).get()) == 0);
+        osg::ref_ptr<osg::Vec3Array> same = new osg::Vec3Array;
+        same->resize(count, osg::Vec3(1, 0, 0));
+        m->setVertexArray(same.get());
+        m->getMorphStateSet();
+        CHECK(m->getNumTargets() == 1);
+    }
+}
+
+TEST_CASE("addTarget holds its arrays only for the call: a new array is freed, a held one kept",
+          "[MorphGeometry][reliability]")
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    int destroyed = 0;
+    CHECK(m->addTarget(new CountedArray(*scaled(vertices(*m), 2.0f), destroyed),
+                       new CountedArray(vertices(*m), destroyed)) == 0);
+    CHECK(destroyed == 2);
+    // Refused ones too.
+    osg::ref_ptr<osg::Vec3Array> three = new osg::Vec3Array(3);
+    CHECK(m->addTarget(new CountedArray(*three, destroyed)) == -1);
+    CHECK(destroyed == 3);
+    osg::ref_ptr<CountedArray> held = new CountedArray(*scaled(vertices(*m), 3.0f), destroyed);
+    CHECK(m->addTarget(held.get()) == 1);
+    CHECK(destroyed == 3);
+    CHECK(held->referenceCount() == 1);
+}
+
+TEST_CASE("weights that cannot stay finite are refused: NaN and infinity at addTarget, beyond the reach",
+          "[MorphGeometry][reliability]")
+{
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    NotifyCapture capture;
+    REQUIRE(m->addTarget(scaled(vertices(*m), 2.0f).get(), nullptr, MorphGeometry::ABSOLUTE, nan, "n") == 0);
+    CHECK(m->getWeight(0) == 0.0f);
+    CHECK(capture.contains("target 0 'n': weight nan is not a number; using 0"));
+    m->setAllowWeightsOutsideUnitRange(true);
+    capture.clear();
+    REQUIRE(m->addTarget(scaled(vertices(*m), 2.0f).get(), nullptr, MorphGeometry::ABSOLUTE, inf, "i") == 1);
+    CHECK(m->getWeight(1) == 0.0f);
+    CHECK(capture.contains("target 1 'i': weight inf is not a number; using 0"));
+    // Displacements of at most 1 (the x2 sphere): a weight of 1e30 would move vertices by 1e30.
+    capture.clear();
+    m->setWeight(0, 1e30f);
+    CHECK(m->getWeight(0) == 0.0f);
+    CHECK(capture.contains("would move vertices beyond"));
+    m->setWeight(0, -1e12f); // 1e12 x 1 is within 1e15 / 33
+    CHECK(m->getWeight(0) == -1e12f);
+    m->setWeight(1, inf);
+    CHECK(m->getWeight(1) == 0.0f);
+    CHECK(std::isfinite(m->getBoundingBox().radius()));
+    capture.clear();
+    REQUIRE(m->addTarget(scaled(vertices(*m), 2.0f).get(), nullptr, MorphGeometry::ABSOLUTE, 1e30f, "far") == 2);
+    CHECK(m->getWeight(2) == 0.0f);
+    CHECK(capture.contains("target 2 'far': weight 1e+30 would move vertices beyond"));
+    m->dirtyBound();
+    CHECK(m->getBoundingBox().radius() < 1e13f);
+}
+
+TEST_CASE("displacements and base coordinates whose float arithmetic overflows are refused",
+          "[MorphGeometry][reliability]")
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    NotifyCapture capture;
+    CHECK(m->addTarget(scaled(vertices(*m), 1e18f).get(), nullptr, MorphGeometry::RELATIVE, 1.0f, "huge") == -1);
+    CHECK(capture.contains("'huge' ignored: coordinates beyond"));
+    CHECK(m->addTarget(scaled(vertices(*m), 1e14f).get(), nullptr, MorphGeometry::RELATIVE, 1.0f, "large") == -1);
+    CHECK(capture.contains("'large' ignored: base coordinates beyond 1e+15 or displacements beyond 3.0303e+13"));
+    CHECK(m->addTarget(scaled(vertices(*m), 3e13f).get(), nullptr, MorphGeometry::RELATIVE, 1.0f, "ok") == 0);
+    CHECK(std::isfinite(m->getBoundingBox().radius()));
+}
+
+TEST_CASE("a period too short for time / period is refused, non-finite times give the curve start",
+          "[MorphGeometry][reliability]")
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    m->addTarget(scaled(vertices(*m), 2.0f).get(), nullptr, MorphGeometry::ABSOLUTE, 1.0f);
+    m->setWeightMode(MorphGeometry::TIME_DRIVEN);
+    NotifyCapture capture;
+    for (double p : {1e-320, 1e-305, 1e-7, 0.0, -1.0})
+    {
+        INFO(p);
+        m->setPeriod(p);
+        CHECK(m->getPeriod() == 4.0);
+    }
+    CHECK(capture.contains("MorphGeometry: Period 1e-305 must be a number of seconds of at least 1e-06; keeping 4"));
+    m->setPeriod(1e-6);
+    CHECK(m->getPeriod() == 1e-6);
+    for (double t :
+         {0.0, 1.0, 1e7, 1e300, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()})
+    {
+        INFO(t);
+        const float w = m->effectiveWeights(t)[0];
+        CHECK(std::isfinite(w));
+        CHECK(w >= 0.0f);
+        CHECK(w <= 1.0f);
+    }
+    CHECK(m->curveValue(std::numeric_limits<double>::infinity()) == 0.0);
+}
+
+TEST_CASE("a double property round-trips exactly: Period 1/3 in .osgt and .osgb", "[MorphGeometry][reliability]")
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph(6);
+    m->addTarget(scaled(vertices(*m), 2.0f).get(), nullptr, MorphGeometry::ABSOLUTE, 1.0f / 3.0f);
+    m->setWeightMode(MorphGeometry::TIME_DRIVEN);
+    m->setCurve(MorphGeometry::LINEAR_ONE_WAY);
+    m->setPeriod(1.0 / 3.0);
+    for (const char* type : {"Ascii", "Binary"})
+    {
+        INFO(type);
+        osg::ref_ptr<osg::Node> back = osgShaderFX::test::roundTrip(*m, type);
+        MorphGeometry* r = dynamic_cast<MorphGeometry*>(back.get());
+        REQUIRE(r != nullptr);
+        CHECK(r->getPeriod() == 1.0 / 3.0);
+        CHECK(r->getWeight(0) == 1.0f / 3.0f);
+        // t = 1e6 s is exactly 3e6 periods: the one-way curve is at its start, 0 (0.0845 with a float period).
+        CHECK(r->curveValue(1e6) == m->curveValue(1e6));
+        CHECK(r->curveValue(1e6) < 1e-6);
+    }
+}

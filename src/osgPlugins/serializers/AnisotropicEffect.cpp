@@ -41,21 +41,21 @@ const std::vector<std::pair<const char*, Effect::TangentSource>> kTangentSources
 
 SFX_STRICT_ENUM(Effect, Evaluation, kEvaluations)
 SFX_STRICT_ENUM(Effect, TableIndexing, kIndexings)
-SFX_STRICT_NUMBER(Effect, TableResolution, int, true)
+SFX_STRICT_NUMBER(Effect, TableResolution, int)
 SFX_STRICT_ENUM(Effect, TableFilter, kFilters)
 SFX_STRICT_IMAGE(Effect, LookupImage, "the table is generated instead")
 SFX_STRICT_ENUM(Effect, TangentSource, kTangentSources)
-SFX_STRICT_NUMBER(Effect, TangentAttributeIndex, int, true)
+SFX_STRICT_NUMBER(Effect, TangentAttributeIndex, int)
 SFX_STRICT_IMAGE(Effect, TangentMap, "procedural tangents are used instead")
 SFX_STRICT_VEC(Effect, ProceduralAxis, osg::Vec3f, 3)
 SFX_STRICT_VEC(Effect, ProceduralCenter, osg::Vec3f, 3)
 SFX_STRICT_VEC(Effect, AmbientColor, osg::Vec4f, 4)
 SFX_STRICT_VEC(Effect, DiffuseColor, osg::Vec4f, 4)
 SFX_STRICT_VEC(Effect, SpecularColor, osg::Vec4f, 4)
-SFX_STRICT_NUMBER(Effect, Exponent, float, false)
+SFX_STRICT_NUMBER(Effect, Exponent, float)
 SFX_STRICT_IMAGE(Effect, DiffuseMap, "the diffuse colour is used alone")
 SFX_STRICT_IMAGE(Effect, SpecularMap, "the specular colour is used alone")
-SFX_STRICT_NUMBER(Effect, FirstTextureUnit, int, true)
+SFX_STRICT_NUMBER(Effect, FirstTextureUnit, int)
 
 const std::vector<std::pair<const char*, Effect::MaterialSource>> kMaterialSources = {
     {"EFFECT_MATERIAL", Effect::EFFECT_MATERIAL}, {"CHILD_MATERIAL", Effect::CHILD_MATERIAL}};

@@ -36,25 +36,25 @@ const std::vector<std::pair<const char*, Field::Transparency>> kTransparencies =
 
 SFX_STRICT_VEC(Field, AreaMin, osg::Vec2f, 2)
 SFX_STRICT_VEC(Field, AreaMax, osg::Vec2f, 2)
-SFX_STRICT_NUMBER(Field, GroundHeight, float, false)
-SFX_STRICT_NUMBER(Field, Count, unsigned int, true)
-SFX_STRICT_NUMBER(Field, Density, float, false)
-SFX_STRICT_NUMBER(Field, Seed, unsigned int, true)
+SFX_STRICT_NUMBER(Field, GroundHeight, float)
+SFX_STRICT_NUMBER(Field, Count, unsigned int)
+SFX_STRICT_NUMBER(Field, Density, float)
+SFX_STRICT_NUMBER(Field, Seed, unsigned int)
 SFX_STRICT_VEC(Field, WidthRange, osg::Vec2f, 2)
 SFX_STRICT_VEC(Field, HeightRange, osg::Vec2f, 2)
 SFX_STRICT_ENUM(Field, RandomRotation, kBools)
 SFX_STRICT_ENUM(Field, GroundMode, kGroundModes)
 SFX_STRICT_IMAGE(Field, GrassImage, "the procedural grass is used instead")
-SFX_STRICT_NUMBER(Field, ColorShift, float, false)
+SFX_STRICT_NUMBER(Field, ColorShift, float)
 SFX_STRICT_VEC(Field, WindDirection, osg::Vec2f, 2)
-SFX_STRICT_NUMBER(Field, WindStrength, float, false)
+SFX_STRICT_NUMBER(Field, WindStrength, float)
 SFX_STRICT_ENUM(Field, SineMethod, kSines)
-SFX_STRICT_NUMBER(Field, TaylorOrder, int, true)
+SFX_STRICT_NUMBER(Field, TaylorOrder, int)
 SFX_STRICT_ENUM(Field, Transparency, kTransparencies)
-SFX_STRICT_NUMBER(Field, AlphaCutoff, float, false)
+SFX_STRICT_NUMBER(Field, AlphaCutoff, float)
 SFX_STRICT_VEC(Field, FadeRange, osg::Vec2f, 2)
 SFX_STRICT_ENUM(Field, Thinning, kBools)
-SFX_STRICT_NUMBER(Field, TileSize, float, false)
+SFX_STRICT_NUMBER(Field, TileSize, float)
 SFX_STRICT_ENUM(Field, Enabled, kBools)
 
 bool checkGroundNode(const Field& f)
@@ -123,7 +123,11 @@ bool writeWaves(osgDB::OutputStream& os, const Field& f)
 {
     const std::vector<Field::Wave>& waves = f.getWaves();
     os << static_cast<unsigned int>(waves.size()) << os.BEGIN_BRACKET << std::endl;
-    for (const Field::Wave& w : waves) os << w.amplitude << w.frequency << w.wavelength << w.phase << std::endl;
+    for (const Field::Wave& w : waves)
+    {
+        for (float v : {w.amplitude, w.frequency, w.wavelength, w.phase}) writeNumber<float>(os, v);
+        os << std::endl;
+    }
     os << os.END_BRACKET << std::endl;
     return true;
 }

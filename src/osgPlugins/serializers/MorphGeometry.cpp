@@ -42,7 +42,7 @@ SFX_STRICT_ENUM(Morph, MorphNormals, kBools)
 SFX_STRICT_ENUM(Morph, Enabled, kBools)
 SFX_LIGHTS(Morph, kOwner)
 
-SFX_STRICT_NUMBER(Morph, Period, double, false)
+SFX_STRICT_NUMBER(Morph, Period, double)
 
 // Targets N { Target { Name "..." Weight w Displacements <array> Normals TRUE <array> | FALSE } ... }
 const unsigned int kMaxTargetsInFile = 1024;
@@ -101,7 +101,9 @@ bool writeTargets(osgDB::OutputStream& os, const Morph& m)
         os << os.PROPERTY("Name");
         os.writeWrappedString(m.getTargetName(i));
         os << std::endl;
-        os << os.PROPERTY("Weight") << m.getWeight(i) << std::endl;
+        os << os.PROPERTY("Weight");
+        writeNumber<float>(os, m.getWeight(i));
+        os << std::endl;
         os << os.PROPERTY("Displacements");
         os << static_cast<const osg::Array*>(m.getTargetDisplacements(i));
         const osg::Vec3Array* normals = m.getTargetNormalDisplacements(i);

@@ -16,8 +16,12 @@
 #include <osgDB/OutputStream>
 
 #include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -40,48 +44,73 @@ template <class T> const T& defaultObject()
 /// TRUE and FALSE, for bool properties read with SFX_STRICT_ENUM.
 const std::vector<std::pair<const char*, bool>> kBools = {{"FALSE", false}, {"TRUE", true}};
 
-inline void warnBadValue(const char* owner, const char* property, const std::string& token, const std::string& kept)
+inline void warnBadValue(const char* owner, const char* property, const std::string& token, const std::string& kept,
+                         const std::string& why = "is not a valid value")
 {
-    OSG_WARN << "osgShaderFX::" << owner << ": property " << property << ": '" << token << "' is not a valid value; "
-             << kept << std::endl;
+    OSG_WARN << "osgShaderFX::" << owner << ": property " << property << ": '" << token << "' " << why << "; " << kept
+             << std::endl;
 }
 
-/// One number: binary as OSG writes it, ASCII as a token parsed completely.
-/// Returns false (value untouched) when the ASCII token is not a number.
-inline bool readNumber(osgDB::InputStream& is, double& value, bool integer, std::string& token)
+/// One number of type T (int, unsigned int, float, double): binary as the type itself, ASCII as a token
+/// parsed completely, integers as integers and range-checked against T, so no out-of-range conversion
+/// ever happens. Returns false (value untouched, `why` says what is wrong) for a bad token.
+template <class T> bool readNumber(osgDB::InputStream& is, T& value, std::string& token, std::string& why)
 {
     if (is.isBinary())
     {
-        if (integer)
-        {
-            int i = 0;
-            is >> i;
-            value = i;
-        }
-        else
-        {
-            float f = 0.0f;
-            is >> f;
-            value = f;
-        }
+        T v{};
+        is >> v;
+        value = v;
         return true;
     }
     is >> token;
     const char* begin = token.c_str();
     char* end = nullptr;
     errno = 0;
-    const double parsed = integer ? double(std::strtol(begin, &end, 10)) : std::strtod(begin, &end);
-    if (token.empty() || end != begin + token.size() || errno == ERANGE) return false;
-    value = parsed;
+    why = "is not a valid value";
+    if constexpr (std::is_integral<T>::value)
+    {
+        const long long parsed = std::strtoll(begin, &end, 10);
+        if (token.empty() || end != begin + token.size()) return false;
+        if (errno == ERANGE || parsed < static_cast<long long>(std::numeric_limits<T>::min()) ||
+            parsed > static_cast<long long>(std::numeric_limits<T>::max()))
+        {
+            why = "is outside " + std::to_string(std::numeric_limits<T>::min()) + ".." +
+                  std::to_string(std::numeric_limits<T>::max());
+            return false;
+        }
+        value = static_cast<T>(parsed);
+    }
+    else
+    {
+        const double parsed = std::strtod(begin, &end);
+        if (token.empty() || end != begin + token.size()) return false;
+        // Overflow, or beyond what T holds; an underflow to zero or a subnormal is taken as it is.
+        if ((errno == ERANGE && std::fabs(parsed) > 1.0) ||
+            (std::isfinite(parsed) && std::fabs(parsed) > double(std::numeric_limits<T>::max())))
+        {
+            why = "is out of range";
+            return false;
+        }
+        value = static_cast<T>(parsed);
+    }
     return true;
 }
 
-inline void writeNumber(osgDB::OutputStream& os, double value, bool integer)
+/// Writes a number so that it reads back exactly: integers as themselves, floats and doubles with
+/// all their digits (9 and 17 significant; OSG's ASCII writer keeps 6).
+template <class T> void writeNumber(osgDB::OutputStream& os, T value)
 {
-    if (integer)
-        os << static_cast<int>(value);
+    if constexpr (std::is_integral<T>::value)
+        os << value;
+    else if (os.isBinary())
+        os << value;
     else
-        os << static_cast<float>(value);
+    {
+        char text[32];
+        std::snprintf(text, sizeof(text), "%.*g", std::is_same<T, float>::value ? 9 : 17, double(value));
+        os << std::string(text);
+    }
 }
 
 /// Reads N floats; all or nothing.
@@ -89,21 +118,22 @@ template <int N> bool readFloats(osgDB::InputStream& is, float* out, const char*
 {
     float values[N];
     bool ok = true;
-    std::string bad;
+    std::string bad, why;
     for (int i = 0; i < N; ++i)
     {
-        double v = 0.0;
-        std::string token;
-        if (!readNumber(is, v, false, token))
+        float v = 0.0f;
+        std::string token, reason;
+        if (!readNumber(is, v, token, reason))
         {
             ok = false;
             bad = token;
+            why = reason;
         }
-        values[i] = static_cast<float>(v);
+        values[i] = v;
     }
     if (!ok)
     {
-        warnBadValue(owner, property, bad, "keeping the default");
+        warnBadValue(owner, property, bad, "keeping the default", why);
         return false;
     }
     for (int i = 0; i < N; ++i) out[i] = values[i];
@@ -181,21 +211,21 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
         return true;                                                                                                   \
     }
 
-#define SFX_STRICT_NUMBER(CLASS, PROP, TYPE, INTEGER)                                                                  \
+#define SFX_STRICT_NUMBER(CLASS, PROP, TYPE)                                                                           \
     SFX_CHECK_AGAINST_DEFAULT(CLASS, PROP)                                                                             \
     bool read##PROP(osgDB::InputStream& is, CLASS& o)                                                                  \
     {                                                                                                                  \
-        double value = 0.0;                                                                                            \
-        std::string token;                                                                                             \
-        if (osgShaderFX::serializers::readNumber(is, value, INTEGER, token))                                           \
-            o.set##PROP(static_cast<TYPE>(value));                                                                     \
+        TYPE value{};                                                                                                  \
+        std::string token, why;                                                                                        \
+        if (osgShaderFX::serializers::readNumber<TYPE>(is, value, token, why))                                         \
+            o.set##PROP(value);                                                                                        \
         else                                                                                                           \
-            osgShaderFX::serializers::warnBadValue(kOwner, #PROP, token, "keeping the default");                       \
+            osgShaderFX::serializers::warnBadValue(kOwner, #PROP, token, "keeping the default", why);                  \
         return true;                                                                                                   \
     }                                                                                                                  \
     bool write##PROP(osgDB::OutputStream& os, const CLASS& o)                                                          \
     {                                                                                                                  \
-        osgShaderFX::serializers::writeNumber(os, o.get##PROP(), INTEGER);                                             \
+        osgShaderFX::serializers::writeNumber<TYPE>(os, o.get##PROP());                                                \
         os << std::endl;                                                                                               \
         return true;                                                                                                   \
     }
@@ -210,7 +240,7 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
     }                                                                                                                  \
     bool write##PROP(osgDB::OutputStream& os, const CLASS& o)                                                          \
     {                                                                                                                  \
-        for (int i = 0; i < N; ++i) os << o.get##PROP()[i];                                                            \
+        for (int i = 0; i < N; ++i) osgShaderFX::serializers::writeNumber<float>(os, o.get##PROP()[i]);                \
         os << std::endl;                                                                                               \
         return true;                                                                                                   \
     }
