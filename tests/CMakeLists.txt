@@ -23,7 +23,8 @@ add_library(osgShaderFXTestSupport STATIC
     support/Sha256.h
     support/TestMain.cpp
     support/TestShaders.cpp
-    support/TestShaders.h)
+    support/TestShaders.h
+    support/UniformSnapshot.h)
 osgshaderfx_embed_shaders(osgShaderFXTestSupport
     FUNCTION osgShaderFX::test::findTestShader
     FILES
@@ -97,7 +98,8 @@ add_executable(osgShaderFXRenderTests
     render/GrassFieldRenderTest.cpp
     render/MorphGeometryRenderTest.cpp
     render/OffscreenRendererTest.cpp
-    render/RenderToolTest.cpp)
+    render/RenderToolTest.cpp
+    render/ThreadingRenderTest.cpp)
 target_link_libraries(osgShaderFXRenderTests PRIVATE osgShaderFXRenderSupport)
 target_compile_definitions(osgShaderFXRenderTests PRIVATE
     OSGSHADERFX_RENDER_TOOL="$<TARGET_FILE:osgshaderfx_render>"

@@ -235,6 +235,7 @@ protected:
     void dropMismatchedTargets();
     void rebuild();
     void updateWeightUniform(const std::vector<float>& weights);
+    void replaceWeightUniform();
     void updateTraversalNeed();
     void dropBaseKdTree();
     osg::StateSet* lookState(const detail::DrawState& state, bool aliasing);

@@ -8,6 +8,7 @@
 #include <osg/Notify>
 #include <osg/Timer>
 #include <osgDB/WriteFile>
+#include <osgViewer/CompositeViewer>
 #include <osgViewer/Viewer>
 
 #include <algorithm>
@@ -64,6 +65,102 @@ private:
     std::vector<unsigned char> _buffer;
 };
 
+// The same OSMesa context as an osg::GraphicsContext: OSG makes it current in whichever thread it
+// draws in (a draw thread per context, or the caller's) and releases it again, as a window's would.
+class MesaGraphicsContext : public osg::GraphicsContext
+{
+public:
+    MesaGraphicsContext(int width, int height)
+        : _width(width), _height(height), _buffer(static_cast<std::size_t>(width) * height * 4u)
+    {
+        const int attributes[] = {OSMESA_FORMAT,
+                                  OSMESA_RGBA,
+                                  OSMESA_DEPTH_BITS,
+                                  24,
+                                  OSMESA_STENCIL_BITS,
+                                  8,
+                                  OSMESA_PROFILE,
+                                  OSMESA_COMPAT_PROFILE,
+                                  OSMESA_CONTEXT_MAJOR_VERSION,
+                                  3,
+                                  OSMESA_CONTEXT_MINOR_VERSION,
+                                  0,
+                                  0};
+        _context = OSMesaCreateContextAttribs(attributes, nullptr);
+        osg::ref_ptr<Traits> traits = new Traits;
+        traits->width = width;
+        traits->height = height;
+        traits->doubleBuffer = false;
+        _traits = traits;
+        if (_context)
+        {
+            setState(new osg::State);
+            getState()->setGraphicsContext(this);
+            getState()->setContextID(osg::GraphicsContext::createNewContextID());
+        }
+    }
+
+    bool valid() const override { return _context != nullptr; }
+    bool realizeImplementation() override { return _realized = valid(); }
+    bool isRealizedImplementation() const override { return _realized; }
+    void closeImplementation() override { _realized = false; }
+    bool makeCurrentImplementation() override
+    {
+        return OSMesaMakeCurrent(_context, _buffer.data(), GL_UNSIGNED_BYTE, _width, _height);
+    }
+    bool makeContextCurrentImplementation(osg::GraphicsContext*) override { return makeCurrentImplementation(); }
+    bool releaseContextImplementation() override { return OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0); }
+    void bindPBufferToTextureImplementation(GLenum) override {}
+    void swapBuffersImplementation() override { glFinish(); }
+
+    const unsigned char* pixels() const { return _buffer.data(); }
+    void destroy()
+    {
+        if (_context) OSMesaDestroyContext(_context);
+        _context = nullptr;
+    }
+
+protected:
+    ~MesaGraphicsContext() override { destroy(); }
+
+private:
+    int _width, _height;
+    std::vector<unsigned char> _buffer;
+    OSMesaContext _context = nullptr;
+    bool _realized = false;
+};
+
+osgViewer::ViewerBase::ThreadingModel threadingModel(Threading t)
+{
+    switch (t)
+    {
+    case Threading::CullDrawThreadPerContext:
+        return osgViewer::ViewerBase::CullDrawThreadPerContext;
+    case Threading::DrawThreadPerContext:
+        return osgViewer::ViewerBase::DrawThreadPerContext;
+    case Threading::CullThreadPerCameraDrawThreadPerContext:
+        return osgViewer::ViewerBase::CullThreadPerCameraDrawThreadPerContext;
+    case Threading::SingleThreaded:
+    default:
+        return osgViewer::ViewerBase::SingleThreaded;
+    }
+}
+
+// Near and far to start from (OSG narrows them to the scene's bounds each cull), and the camera.
+void setUpCamera(osg::Camera& camera, const RenderSettings& settings, const CameraView& view,
+                 const osg::BoundingSphere& bound, int x, int width, int height)
+{
+    const double aspect = static_cast<double>(width) / height;
+    const double distance = (view.eye - osg::Vec3d(bound.center())).length();
+    const double radius = bound.valid() ? bound.radius() : 1.0;
+    const double zNear = std::max(1e-3 * (distance + radius), distance - radius);
+    const double zFar = std::max(2.0 * zNear, distance + radius);
+    camera.setClearColor(settings.clearColor);
+    camera.setViewport(x, 0, width, height);
+    camera.setProjectionMatrixAsPerspective(settings.fovy, aspect, zNear, zFar);
+    camera.setViewMatrixAsLookAt(view.eye, view.center, view.up);
+}
+
 std::string glString(GLenum name)
 {
     const GLubyte* s = glGetString(name);
@@ -107,6 +204,15 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const Rende
         return nullptr;
     }
     const int totalWidth = width * views;
+    if (settings.threading != Threading::SingleThreaded || settings.compositeViewer || settings.contexts != 1)
+    {
+        if (floatTarget || settings.contexts < 1 || settings.contexts > 2 || (settings.contexts == 2 && views < 2))
+        {
+            _error = "threads, composite viewers and two contexts need RGBA8, and two contexts an extra view";
+            return nullptr;
+        }
+        return renderThroughContexts(scene, settings);
+    }
 
     MesaContext context(static_cast<unsigned int>(totalWidth), settings.height);
     if (!context.valid())
@@ -199,6 +305,118 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const Rende
         osg::flushAllDeletedGLObjects(state->getContextID());
         viewer.setSceneData(nullptr);
     }
+    return image;
+}
+
+osg::ref_ptr<osg::Image> OffscreenRenderer::renderThroughContexts(osg::Node* scene, const RenderSettings& settings)
+{
+    const int width = static_cast<int>(settings.width), height = static_cast<int>(settings.height);
+    const int views = 1 + static_cast<int>(settings.extraViews.size());
+    const int contexts = static_cast<int>(settings.contexts);
+    // Context c holds the views v with v % contexts == c, side by side.
+    std::vector<osg::ref_ptr<MesaGraphicsContext>> gcs;
+    std::vector<osg::State*> states;
+    for (int c = 0; c < contexts; ++c)
+    {
+        const int viewsHere = (views - c + contexts - 1) / contexts;
+        gcs.push_back(new MesaGraphicsContext(width * viewsHere, height));
+        if (!gcs.back()->valid())
+        {
+            _error = "could not create an OSMesa compatibility-profile context";
+            return nullptr;
+        }
+        const bool aliasing = settings.glMode == GLMode::Aliasing;
+        gcs.back()->getState()->setUseVertexAttributeAliasing(aliasing);
+        gcs.back()->getState()->setUseModelViewAndProjectionUniforms(aliasing);
+        states.push_back(gcs.back()->getState());
+    }
+    const osg::BoundingSphere bound = scene->getBound();
+    const double aspect = static_cast<double>(width) / height;
+    auto viewOf = [&](int v) {
+        if (v > 0) return settings.extraViews[v - 1];
+        return settings.frameFromBound ? frameBound(bound, settings.fovy, aspect) : settings.view;
+    };
+    auto slot = [&](int v) { return (v / contexts) * width; };
+
+    osg::ref_ptr<osgViewer::ViewerBase> base;
+    osg::ref_ptr<osgViewer::Viewer> viewer;
+    osg::ref_ptr<osgViewer::CompositeViewer> composite;
+    if (settings.compositeViewer)
+    {
+        composite = new osgViewer::CompositeViewer;
+        for (int v = 0; v < views; ++v)
+        {
+            osg::ref_ptr<osgViewer::View> view = new osgViewer::View;
+            view->setLightingMode(settings.headlight ? osg::View::HEADLIGHT : osg::View::NO_LIGHT);
+            view->getCamera()->setGraphicsContext(gcs[v % contexts].get());
+            setUpCamera(*view->getCamera(), settings, viewOf(v), bound, slot(v), width, height);
+            view->setSceneData(scene);
+            composite->addView(view.get());
+        }
+        base = composite;
+    }
+    else
+    {
+        viewer = new osgViewer::Viewer;
+        viewer->setLightingMode(settings.headlight ? osg::View::HEADLIGHT : osg::View::NO_LIGHT);
+        viewer->getCamera()->setGraphicsContext(gcs[0].get());
+        setUpCamera(*viewer->getCamera(), settings, viewOf(0), bound, 0, width, height);
+        for (int v = 1; v < views; ++v)
+        {
+            osg::ref_ptr<osg::Camera> slave = new osg::Camera;
+            slave->setGraphicsContext(gcs[v % contexts].get());
+            slave->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
+            setUpCamera(*slave, settings, viewOf(v), bound, slot(v), width, height);
+            viewer->addSlave(slave.get(), true);
+        }
+        viewer->setSceneData(scene);
+        base = viewer;
+    }
+    base->setThreadingModel(threadingModel(settings.threading));
+    base->setReleaseContextAtEndOfFrameHint(true);
+    base->realize();
+    if (!base->isRealized())
+    {
+        _error = "osgViewer could not realize the OSMesa contexts";
+        return nullptr;
+    }
+    _frameSeconds.clear();
+    for (unsigned int frame = 0; frame <= settings.warmupFrames; ++frame)
+    {
+        const double lag = (settings.warmupFrames - frame) * settings.frameInterval;
+        const osg::Timer_t start = osg::Timer::instance()->tick();
+        base->frame(std::max(0.0, settings.time - lag));
+        _frameSeconds.push_back(osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()));
+        if (settings.betweenFrames && frame < settings.warmupFrames && settings.threading == Threading::SingleThreaded)
+            settings.betweenFrames(frame, states);
+    }
+    // The draw threads finish the last frame and end; then the caller's thread reads and cleans up.
+    base->stopThreading();
+
+    osg::ref_ptr<osg::Image> image = new osg::Image;
+    image->allocateImage(width * views, height, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+    for (int c = 0; c < contexts; ++c)
+    {
+        MesaGraphicsContext& gc = *gcs[c];
+        gc.makeCurrent();
+        glFinish();
+        if (c == 0) _glDescription = glString(GL_RENDERER) + ", " + glString(GL_VERSION);
+        const int rowBytes = gc.getTraits()->width * 4;
+        for (int v = c; v < views; v += contexts)
+            for (int y = 0; y < height; ++y)
+                std::memcpy(image->data(v * width, y), gc.pixels() + std::size_t(y) * rowBytes + slot(v) * 4,
+                            std::size_t(width) * 4);
+        scene->releaseGLObjects(gc.getState());
+        osg::flushAllDeletedGLObjects(gc.getState()->getContextID());
+        gc.releaseContext();
+    }
+    osg::Camera* camera = viewer ? viewer->getCamera() : composite->getView(0)->getCamera();
+    _viewMatrix = camera->getViewMatrix();
+    _projectionMatrix = camera->getProjectionMatrix();
+    if (viewer) viewer->setSceneData(nullptr);
+    for (unsigned int v = 0; composite && v < composite->getNumViews(); ++v)
+        composite->getView(v)->setSceneData(nullptr);
+    base = nullptr, viewer = nullptr, composite = nullptr;
     return image;
 }
 

@@ -11,10 +11,12 @@
 #include <osg/Image>
 #include <osg/Matrixd>
 #include <osg/Node>
+#include <osg/State>
 #include <osg/Vec3d>
 #include <osg/Vec4>
 #include <osg/ref_ptr>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,15 @@ enum class GLMode
 {
     Compatibility,
     Aliasing
+};
+
+/// osgViewer's threading models (osgViewer::ViewerBase::ThreadingModel).
+enum class Threading
+{
+    SingleThreaded,
+    CullDrawThreadPerContext,
+    DrawThreadPerContext,
+    CullThreadPerCameraDrawThreadPerContext
 };
 
 /// RGBA8 reads the window's 8-bit colour buffer; RGBA32F renders into a float
@@ -73,6 +84,19 @@ struct RenderSettings
     /// wide. For checking that nothing view-dependent is shared between views.
     std::vector<CameraView> extraViews;
 
+    /// How osgViewer threads the frames. Anything but SingleThreaded, a CompositeViewer or two contexts
+    /// draws through a GraphicsContext that makes the OSMesa context current in whichever thread OSG
+    /// draws in (RGBA8 only); otherwise the context stays current in the caller's thread.
+    Threading threading = Threading::SingleThreaded;
+    /// The extra views as Views of one osgViewer::CompositeViewer instead of slave cameras of a Viewer.
+    bool compositeViewer = false;
+    /// 1, or 2: view v is drawn in OSMesa context v % 2 (two contexts need an extra view). Each
+    /// context has its own osg::State and context ID, so per-context GL objects are exercised.
+    unsigned int contexts = 1;
+    /// Called after every frame but the last (SingleThreaded only), with the contexts' states: for
+    /// releasing or resizing GL objects between frames.
+    std::function<void(unsigned int frame, const std::vector<osg::State*>& states)> betweenFrames;
+
     osg::Vec4 clearColor = osg::Vec4(0.0f, 0.0f, 0.0f, 1.0f);
     /// osgViewer's headlight (light 0 at the eye), as osgviewer has it.
     bool headlight = true;
@@ -105,6 +129,8 @@ public:
     const std::vector<double>& frameSeconds() const { return _frameSeconds; }
 
 private:
+    osg::ref_ptr<osg::Image> renderThroughContexts(osg::Node* scene, const RenderSettings& settings);
+
     std::string _error;
     std::string _glDescription;
     osg::Matrixd _viewMatrix;

@@ -290,8 +290,21 @@ void MorphGeometry::setWeight(unsigned int i, float weight)
     if (_weightMode == STATIC)
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
-        if (!_dirty) updateWeightUniform(effectiveWeights(0.0));
+        if (!_dirty && _state.valid()) replaceWeightUniform();
     }
+}
+
+void MorphGeometry::replaceWeightUniform()
+{
+    // A static morph's weights are a STATIC uniform: a draw thread may still be reading it
+    // (DrawThreadPerContext), so a new weight goes into a new uniform in a copy of the module's state,
+    // which the next cull pushes; the one being drawn is left alone.
+    osg::ref_ptr<osg::StateSet> next = new osg::StateSet(*_state, osg::CopyOp::SHALLOW_COPY);
+    next->removeUniform(_weights.get());
+    _weights = new osg::Uniform(osg::Uniform::FLOAT, "sfx_morphWeights", int(_weights->getNumElements()));
+    updateWeightUniform(effectiveWeights(0.0));
+    next->addUniform(_weights.get());
+    _state = next;
 }
 
 void MorphGeometry::dropBaseKdTree()

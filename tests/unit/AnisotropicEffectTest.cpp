@@ -1,6 +1,7 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
 #include "NotifyCapture.h"
 #include "SerializerRoundTrip.h"
+#include "UniformSnapshot.h"
 
 #include <osgShaderFX/AnisotropicEffect.h>
 #include <osgShaderFX/MorphGeometry.h>
@@ -642,5 +643,33 @@ TEST_CASE("integers in a file are parsed as integers and floats written with all
         REQUIRE(r != nullptr);
         CHECK(r->getExponent() == original->getExponent());
         CHECK(r->getDiffuseColor() == original->getDiffuseColor());
+    }
+}
+
+TEST_CASE("effect setters after realize change no STATIC uniform in place",
+          "[AnisotropicEffect][reliability][threading]")
+{
+    osg::ref_ptr<AnisotropicEffect> e = new AnisotropicEffect;
+    e->setEvaluation(AnisotropicEffect::LOOKUP_TEXTURE);
+    const std::vector<std::pair<const char*, std::function<void(AnisotropicEffect&)>>> setters = {
+        {"setAmbientColor", [](AnisotropicEffect& x) { x.setAmbientColor(osg::Vec4(0.2f, 0.1f, 0.0f, 1.0f)); }},
+        {"setDiffuseColor", [](AnisotropicEffect& x) { x.setDiffuseColor(osg::Vec4(0.1f, 0.5f, 0.1f, 1.0f)); }},
+        {"setSpecularColor", [](AnisotropicEffect& x) { x.setSpecularColor(osg::Vec4(1.0f, 0.9f, 0.8f, 1.0f)); }},
+        {"setExponent", [](AnisotropicEffect& x) { x.setExponent(64.0f); }},
+        {"setTableResolution", [](AnisotropicEffect& x) { x.setTableResolution(64); }},
+        {"setProceduralAxis", [](AnisotropicEffect& x) { x.setProceduralAxis(osg::Vec3(1.0f, 0.0f, 0.0f)); }},
+        {"setProceduralCenter", [](AnisotropicEffect& x) { x.setProceduralCenter(osg::Vec3(0.0f, 1.0f, 0.0f)); }},
+        {"addLight", [](AnisotropicEffect& x) { x.addLight(new osg::Light(1)); }},
+        {"setEvaluation", [](AnisotropicEffect& x) { x.setEvaluation(AnisotropicEffect::ANALYTIC); }},
+    };
+    for (const auto& setter : setters)
+    {
+        INFO(setter.first);
+        const osgShaderFX::test::UniformSnapshot before = osgShaderFX::test::snapshotUniforms(e->getEffectStateSet());
+        setter.second(*e);
+        const osgShaderFX::test::UniformSnapshot after = osgShaderFX::test::snapshotUniforms(e->getEffectStateSet());
+        const std::vector<std::string> changed = osgShaderFX::test::changedInPlaceWhileStatic(before, after);
+        INFO("changed in place: " << (changed.empty() ? std::string("none") : changed.front()));
+        CHECK(changed.empty());
     }
 }

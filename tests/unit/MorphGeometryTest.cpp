@@ -3,6 +3,7 @@
 #include "MorphScene.h"
 #include "NotifyCapture.h"
 #include "SerializerRoundTrip.h"
+#include "UniformSnapshot.h"
 
 #include <osgShaderFX/MorphGeometry.h>
 
@@ -15,6 +16,7 @@
 #include <osgUtil/LineSegmentIntersector>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 using osgShaderFX::MorphGeometry;
@@ -681,4 +683,37 @@ TEST_CASE("a double property round-trips exactly: Period 1/3 in .osgt and .osgb"
         CHECK(r->curveValue(1e6) == m->curveValue(1e6));
         CHECK(r->curveValue(1e6) < 1e-6);
     }
+}
+
+TEST_CASE("setters after realize change no STATIC uniform in place: a draw thread may be reading it",
+          "[MorphGeometry][reliability][threading]")
+{
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    REQUIRE(m->addTarget(scaled(vertices(*m), 2.0f).get(), nullptr, MorphGeometry::ABSOLUTE, 0.25f) == 0);
+    REQUIRE(m->addTarget(scaled(vertices(*m), 0.5f).get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f) == 1);
+    const std::vector<std::pair<const char*, std::function<void(MorphGeometry&)>>> setters = {
+        {"setWeight", [](MorphGeometry& g) { g.setWeight(0, 0.75f); }},
+        {"setWeight of another target", [](MorphGeometry& g) { g.setWeight(1, 0.5f); }},
+        {"setAllowWeightsOutsideUnitRange", [](MorphGeometry& g) { g.setAllowWeightsOutsideUnitRange(true); }},
+        {"setWeight outside", [](MorphGeometry& g) { g.setWeight(0, 1.5f); }},
+        {"setMorphNormals", [](MorphGeometry& g) { g.setMorphNormals(false); }},
+        {"setPeriod", [](MorphGeometry& g) { g.setPeriod(2.0); }},
+        {"setEnabled", [](MorphGeometry& g) { g.setEnabled(false); }},
+    };
+    for (const auto& setter : setters)
+    {
+        INFO(setter.first);
+        const osgShaderFX::test::UniformSnapshot before = osgShaderFX::test::snapshotUniforms(m->getMorphStateSet());
+        setter.second(*m);
+        const osgShaderFX::test::UniformSnapshot after = osgShaderFX::test::snapshotUniforms(m->getMorphStateSet());
+        const std::vector<std::string> changed = osgShaderFX::test::changedInPlaceWhileStatic(before, after);
+        INFO("changed in place: " << (changed.empty() ? std::string("none") : changed.front()));
+        CHECK(changed.empty());
+    }
+    // The weights did reach the state the next cull pushes.
+    const osg::Uniform* weights = m->getMorphStateSet()->getUniform("sfx_morphWeights");
+    REQUIRE(weights != nullptr);
+    float w = 0.0f;
+    weights->getElement(0, w);
+    CHECK(w == 1.5f);
 }

@@ -1,0 +1,56 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * Test harness: what a StateSet's uniforms hold, to show that a setter called after realize never
+ * changes a STATIC uniform in place (a DrawThreadPerContext draw thread may be reading it): a value
+ * that changes must be in a DYNAMIC uniform, or in a new uniform object.
+ */
+#ifndef OSGSHADERFX_TESTS_UNIFORMSNAPSHOT_H
+#define OSGSHADERFX_TESTS_UNIFORMSNAPSHOT_H 1
+
+#include <osg/StateSet>
+#include <osg/Uniform>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace osgShaderFX {
+namespace test {
+
+/// Each uniform object of a StateSet with its values.
+using UniformSnapshot = std::map<const osg::Uniform*, std::vector<double>>;
+
+inline UniformSnapshot snapshotUniforms(const osg::StateSet* ss)
+{
+    UniformSnapshot snapshot;
+    if (!ss) return snapshot;
+    for (const auto& entry : ss->getUniformList())
+    {
+        const osg::Uniform* u = entry.second.first.get();
+        std::vector<double> values;
+        if (u->getFloatArray())
+            for (unsigned int i = 0; i < u->getFloatArray()->size(); ++i) values.push_back((*u->getFloatArray())[i]);
+        if (u->getIntArray())
+            for (unsigned int i = 0; i < u->getIntArray()->size(); ++i) values.push_back((*u->getIntArray())[i]);
+        snapshot[u] = values;
+    }
+    return snapshot;
+}
+
+/// The names of the uniforms in both snapshots (the same objects) whose values changed while STATIC.
+inline std::vector<std::string> changedInPlaceWhileStatic(const UniformSnapshot& before, const UniformSnapshot& after)
+{
+    std::vector<std::string> names;
+    for (const auto& a : after)
+    {
+        const auto b = before.find(a.first);
+        if (b != before.end() && b->second != a.second && a.first->getDataVariance() != osg::Object::DYNAMIC)
+            names.push_back(a.first->getName());
+    }
+    return names;
+}
+
+} // namespace test
+} // namespace osgShaderFX
+
+#endif
