@@ -113,3 +113,4 @@ catch_discover_tests(osgShaderFXRenderTests
     PROPERTIES LABELS render ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
 
 add_subdirectory(benchmarks)
+add_subdirectory(fuzz)

@@ -399,15 +399,18 @@ void GrassField::rebuild()
     }
     // The grid's cells are numbered in 64 bits (an area of 2e6 m in tiles of 0.5 m has 1.6e13); only the
     // cells that hold objects cost anything (grass::TileIndex), so memory and time follow the objects.
-    const double perTile = 1.0 / double(_tileSize);
-    const std::int64_t tilesX =
-        std::max<std::int64_t>(1, std::int64_t(std::ceil((double(maxX) - minX) * perTile + 1e-6)));
-    const std::int64_t tilesY =
-        std::max<std::int64_t>(1, std::int64_t(std::ceil((double(maxY) - minY) * perTile + 1e-6)));
+    // At most 2^30 cells a side (a ground model may be larger than any area), clamped in double before
+    // any conversion: no empty extent or huge coordinate converts out of range.
+    const double perTile = 1.0 / double(_tileSize), maxCells = double(1 << 30);
+    if (n == 0 && _groundNode) minX = maxX = minY = maxY = 0.0f; // nothing placed on the ground
+    auto cellsAlong = [&](float lo, float hi) {
+        return std::int64_t(std::clamp(std::ceil((double(hi) - lo) * perTile + 1e-6), 1.0, maxCells));
+    };
+    const std::int64_t tilesX = cellsAlong(minX, maxX), tilesY = cellsAlong(minY, maxY);
     auto cellOf = [&](const osg::Vec4& r) {
-        const std::int64_t tx = std::clamp<std::int64_t>(std::int64_t((double(r.x()) - minX) * perTile), 0, tilesX - 1);
-        const std::int64_t ty = std::clamp<std::int64_t>(std::int64_t((double(r.y()) - minY) * perTile), 0, tilesY - 1);
-        return ty * tilesX + tx;
+        const double cx = std::clamp((double(r.x()) - minX) * perTile, 0.0, double(tilesX - 1));
+        const double cy = std::clamp((double(r.y()) - minY) * perTile, 0.0, double(tilesY - 1));
+        return std::int64_t(cy) * tilesX + std::int64_t(cx);
     };
     n = 0;
     forEachObject([&](const osg::Vec4&, const osg::Vec4&) { ++n; });

@@ -1,7 +1,9 @@
 # ctest -L package: install the build into a fresh prefix, check what landed,
 # then configure, build and run an outside consumer with find_package() and
 # compile one with pkg-config.
-#   cmake -DBUILD_DIR= -DCONSUMER_DIR= -DWORK_DIR= -DOSG_PLUGIN_DIR_NAME= -DVERSION= -DLIBDIR= -P InstallAndConsume.cmake
+#   cmake -DBUILD_DIR= -DCONSUMER_DIR= -DWORK_DIR= -DOSG_PLUGIN_DIR_NAME= -DVERSION= -DLIBDIR=
+#         [-DCXX_FLAGS= -DCXX_COMPILER=] -P InstallAndConsume.cmake
+# CXX_FLAGS and CXX_COMPILER are the build's: a consumer of a sanitized library is sanitized too.
 
 function(run)
     execute_process(COMMAND ${ARGN} RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -63,7 +65,12 @@ message(STATUS "the package asks for osg, osgDB, osgUtil and OpenThreads only")
 
 # find_package() consumer.
 set(consumerBuild "${WORK_DIR}/consumer-build")
-run("${CMAKE_COMMAND}" -S "${CONSUMER_DIR}" -B "${consumerBuild}" "-DCMAKE_PREFIX_PATH=${prefix}")
+set(compiler)
+if(CXX_COMPILER)
+    set(compiler "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}")
+endif()
+run("${CMAKE_COMMAND}" -S "${CONSUMER_DIR}" -B "${consumerBuild}" "-DCMAKE_PREFIX_PATH=${prefix}" ${compiler}
+    "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")
 run("${CMAKE_COMMAND}" --build "${consumerBuild}")
 run("${consumerBuild}/consumer")
 message(STATUS "find_package consumer: ${RUN_OUTPUT}")
@@ -79,13 +86,18 @@ message(STATUS "find_package(osgShaderFX 1.0) refused ${VERSION}, as SameMajorVe
 
 # pkg-config consumer.
 find_program(PKG_CONFIG pkg-config)
-find_program(CXX NAMES c++ g++)
+if(CXX_COMPILER)
+    set(CXX "${CXX_COMPILER}")
+else()
+    find_program(CXX NAMES c++ g++)
+endif()
+separate_arguments(extraFlags UNIX_COMMAND "${CXX_FLAGS}")
 if(PKG_CONFIG AND CXX)
     set(ENV{PKG_CONFIG_PATH} "${lib}/pkgconfig")
     run("${PKG_CONFIG}" --cflags --libs osgShaderFX)
     string(STRIP "${RUN_OUTPUT}" flags)
     separate_arguments(flags UNIX_COMMAND "${flags}")
-    run("${CXX}" -std=c++17 "${CONSUMER_DIR}/main.cpp" -o "${WORK_DIR}/consumer-pkgconfig"
+    run("${CXX}" -std=c++17 ${extraFlags} "${CONSUMER_DIR}/main.cpp" -o "${WORK_DIR}/consumer-pkgconfig"
         "-DCONSUMER_PLUGIN_DIR=\"${lib}/${OSG_PLUGIN_DIR_NAME}\"" ${flags} "-Wl,-rpath,${lib}")
     run("${WORK_DIR}/consumer-pkgconfig")
     message(STATUS "pkg-config consumer: ${RUN_OUTPUT}")

@@ -8,6 +8,9 @@ add_library(osgdb_serializers_osgshaderfx MODULE
     StrictValues.h)
 target_link_libraries(osgdb_serializers_osgshaderfx PRIVATE osgShaderFX::osgShaderFX)
 target_compile_options(osgdb_serializers_osgshaderfx PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+# Never unmapped: osgDB closes its plugins at exit, and each class's default object (StrictValues.h's
+# defaultObject(), made once, never destroyed) would then look leaked to LeakSanitizer.
+target_link_options(osgdb_serializers_osgshaderfx PRIVATE "LINKER:-z,nodelete")
 set_target_properties(osgdb_serializers_osgshaderfx PROPERTIES
     PREFIX ""
     CXX_VISIBILITY_PRESET hidden

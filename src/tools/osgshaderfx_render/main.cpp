@@ -76,6 +76,32 @@ bool hasUnterminatedQuote(const std::string& fileName)
     return inside;
 }
 
+// The first count in an .osgt file ("vector 4000000000 {", "Children 9999999999 {") that its bytes
+// cannot hold: each element takes at least two bytes (a value and a separator). OSG's reader would
+// reserve the memory first (bad_alloc, or an abort under AddressSanitizer) or loop reading; 0 if none.
+unsigned long long absurdCount(const std::string& fileName, unsigned long long& size)
+{
+    std::ifstream in(fileName, std::ios::binary);
+    char header[6] = {0};
+    in.read(header, 6);
+    if (std::string(header, 6) != "#Ascii") return 0;
+    in.seekg(0, std::ios::end);
+    size = static_cast<unsigned long long>(in.tellg());
+    in.seekg(0);
+    std::string previous, token;
+    while (in >> token)
+    {
+        if (token == "{" && !previous.empty() && previous.find_first_not_of("0123456789") == std::string::npos &&
+            previous.size() < 20)
+        {
+            const unsigned long long count = std::stoull(previous);
+            if (count > size / 2) return count;
+        }
+        previous = token;
+    }
+    return 0;
+}
+
 struct Arguments
 {
     std::string scene;
@@ -152,6 +178,14 @@ int run(int argc, char** argv)
     {
         std::cerr << "osgshaderfx_render: could not read a scene from " << args.scene
                   << " (a quoted string runs to the end of the file)" << std::endl;
+        return 1;
+    }
+    unsigned long long fileSize = 0;
+    if (const unsigned long long count = absurdCount(args.scene, fileSize))
+    {
+        std::cerr << "osgshaderfx_render: could not read a scene from " << args.scene
+                  << " (an array size in it is absurd: " << count << " elements in a file of " << fileSize << " bytes)"
+                  << std::endl;
         return 1;
     }
     osg::ref_ptr<BufferedNotifyHandler> buffer = new BufferedNotifyHandler;

@@ -1,0 +1,23 @@
+# Fuzzing: tests/fuzz/README.md. The replay tool runs the saved corpus and every crash input as a
+# regular test in every build (sanitizers included in the debug preset); the libFuzzer harness itself
+# is built by OSGSHADERFX_BUILD_FUZZERS with clang (the fuzz preset).
+set(fuzz_library_dir "${PROJECT_BINARY_DIR}/lib/${OSGSHADERFX_OSG_PLUGIN_DIR_NAME}")
+
+add_executable(osgshaderfx_fuzz_replay PluginFuzzer.cpp)
+target_compile_definitions(osgshaderfx_fuzz_replay PRIVATE OSGSHADERFX_FUZZ_REPLAY
+    OSGSHADERFX_FUZZ_LIBRARY_DIR="${fuzz_library_dir}")
+target_link_libraries(osgshaderfx_fuzz_replay PRIVATE osgShaderFX::osgShaderFX osgShaderFX::OpenSceneGraph)
+add_dependencies(osgshaderfx_fuzz_replay osgdb_serializers_osgshaderfx)
+file(GLOB fuzz_inputs CONFIGURE_DEPENDS
+    "${CMAKE_CURRENT_SOURCE_DIR}/corpus/plugin/*" "${CMAKE_CURRENT_SOURCE_DIR}/crashes/plugin/*")
+add_test(NAME fuzz/plugin-corpus-and-crashes COMMAND osgshaderfx_fuzz_replay ${fuzz_inputs})
+set_tests_properties(fuzz/plugin-corpus-and-crashes PROPERTIES LABELS unit TIMEOUT 300
+    ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
+
+if(OSGSHADERFX_BUILD_FUZZERS)
+    add_executable(osgshaderfx_fuzz_plugin PluginFuzzer.cpp)
+    target_compile_definitions(osgshaderfx_fuzz_plugin PRIVATE OSGSHADERFX_FUZZ_LIBRARY_DIR="${fuzz_library_dir}")
+    target_link_libraries(osgshaderfx_fuzz_plugin PRIVATE osgShaderFX::osgShaderFX osgShaderFX::OpenSceneGraph)
+    target_link_options(osgshaderfx_fuzz_plugin PRIVATE -fsanitize=fuzzer)
+    add_dependencies(osgshaderfx_fuzz_plugin osgdb_serializers_osgshaderfx)
+endif()

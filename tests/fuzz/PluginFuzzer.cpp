@@ -1,0 +1,162 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * libFuzzer harness: one .osgt or .osgb document (the osg2 reader tells them apart by their first
+ * bytes) read through OSG's own reader with our serializer plugin, and the objects read exercised as an
+ * application would: the bound, a plain visitor, an update traversal at a frame, a ray through the
+ * scene, and a write back to .osgt. Inputs that reach one of OSG's own known faults before any of our
+ * code runs (tests/fuzz/KNOWN_OSG_ISSUES.md) are checked for first and left alone.
+ *
+ * Built by OSGSHADERFX_BUILD_FUZZERS (clang, -fsanitize=fuzzer); the same file, with
+ * OSGSHADERFX_FUZZ_REPLAY, is a replay tool in every build: it runs the saved corpus and every crash
+ * input as a regular test.
+ */
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/Group>
+#include <osg/NodeVisitor>
+#include <osg/Notify>
+#include <osgDB/ReaderWriter>
+#include <osgDB/Registry>
+#include <osgUtil/IntersectionVisitor>
+#include <osgUtil/LineSegmentIntersector>
+#include <osgUtil/UpdateVisitor>
+
+#include <osgShaderFX/GrassField.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+osgDB::ReaderWriter* osg2()
+{
+    static osgDB::ReaderWriter* rw = [] {
+        osg::setNotifyLevel(osg::FATAL);
+        osgDB::Registry::instance()->getLibraryFilePathList().push_front(OSGSHADERFX_FUZZ_LIBRARY_DIR);
+        osgDB::Registry::instance()->loadLibrary(
+            osgDB::Registry::instance()->createLibraryNameForExtension("serializers_osgshaderfx"));
+        return osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
+    }();
+    return rw;
+}
+
+// OSG's own faults, reached without our code (KNOWN_OSG_ISSUES.md): a node that is its own ancestor
+// (OSG 1, 2), and primitive indices past the vertex array, which osg::Geometry's bound reads (OSG 3).
+bool reachesKnownOsgFault(osg::Node* root)
+{
+    std::vector<std::pair<osg::Node*, std::vector<osg::Node*>>> open{{root, {}}};
+    std::set<osg::Node*> seen;
+    while (!open.empty())
+    {
+        osg::Node* node = open.back().first;
+        std::vector<osg::Node*> path = open.back().second;
+        open.pop_back();
+        for (osg::Node* p : path)
+            if (p == node) return true; // a cycle
+        if (!seen.insert(node).second) continue;
+        path.push_back(node);
+        if (osg::Geometry* g = node->asGeometry())
+        {
+            const unsigned int vertices = g->getVertexArray() ? g->getVertexArray()->getNumElements() : 0;
+            for (unsigned int i = 0; i < g->getNumPrimitiveSets(); ++i)
+            {
+                const osg::PrimitiveSet* p = g->getPrimitiveSet(i);
+                if (!p) return true;
+                for (unsigned int k = 0; k < p->getNumIndices(); ++k)
+                    if (p->index(k) >= vertices) return true;
+            }
+        }
+        if (osg::Group* group = node->asGroup())
+            for (unsigned int i = 0; i < group->getNumChildren(); ++i)
+            {
+                if (!group->getChild(i)) return true;
+                open.push_back({group->getChild(i), path});
+            }
+        if (auto* field = dynamic_cast<osgShaderFX::GrassField*>(node))
+        {
+            if (field->getGroundNode()) open.push_back({field->getGroundNode(), path});
+        }
+    }
+    return false;
+}
+
+// A field that would place millions of blades is correct but slow: left out of the ray, as a test
+// time limit would leave it.
+bool cheapToBuild(osg::Node* root)
+{
+    struct Finder : osg::NodeVisitor
+    {
+        Finder() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+        void apply(osg::Node& node) override
+        {
+            if (auto* f = dynamic_cast<osgShaderFX::GrassField*>(&node))
+                if (f->getCount() > 20000 || f->getDensity() > 0.0f) cheap = false;
+            traverse(node);
+        }
+        bool cheap = true;
+    } finder;
+    root->accept(finder);
+    return finder.cheap;
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+    osgDB::ReaderWriter* rw = osg2();
+    if (!rw || size == 0 || size > 1 << 20) return 0;
+    std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+    osgDB::ReaderWriter::ReadResult result = rw->readNode(in, nullptr);
+    osg::ref_ptr<osg::Node> node = result.getNode();
+    if (!node || reachesKnownOsgFault(node.get())) return 0;
+
+    const osg::BoundingSphere bound = node->getBound();
+    osg::NodeVisitor all(osg::NodeVisitor::TRAVERSE_ALL_CHILDREN);
+    node->accept(all);
+    osgUtil::UpdateVisitor update;
+    osg::ref_ptr<osg::FrameStamp> stamp = new osg::FrameStamp;
+    stamp->setFrameNumber(1);
+    stamp->setSimulationTime(1e6 + 0.25);
+    update.setFrameStamp(stamp.get());
+    node->accept(update);
+    if (bound.valid() && cheapToBuild(node.get()))
+    {
+        const osg::Vec3 c = bound.center(), up(0.0f, 0.0f, bound.radius() + 1.0f);
+        osg::ref_ptr<osgUtil::LineSegmentIntersector> ray = new osgUtil::LineSegmentIntersector(c + up, c - up);
+        osgUtil::IntersectionVisitor visitor(ray.get());
+        node->accept(visitor);
+    }
+    std::ostringstream out;
+    osg::ref_ptr<osgDB::Options> ascii = new osgDB::Options("Ascii");
+    rw->writeNode(*node, out, ascii.get());
+    return 0;
+}
+
+#ifdef OSGSHADERFX_FUZZ_REPLAY
+#    include <fstream>
+#    include <iterator>
+
+// Replays files (or every file of the folders) given: each must come back without a crash or a hang.
+int main(int argc, char** argv)
+{
+    int replayed = 0;
+    for (int i = 1; i < argc; ++i)
+    {
+        std::ifstream file(argv[i], std::ios::binary);
+        if (!file)
+        {
+            std::fprintf(stderr, "replay: cannot read %s\n", argv[i]);
+            return 1;
+        }
+        const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+        LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+        ++replayed;
+    }
+    std::printf("replay: %d inputs, no crash\n", replayed);
+    return 0;
+}
+#endif
