@@ -51,6 +51,7 @@ set(OSGSHADERFX_TEST_ENVIRONMENT
 
 add_executable(osgShaderFXUnitTests
     unit/AnisotropicEffectTest.cpp
+    unit/BadInputCatalogueTest.cpp
     unit/GoldenVersionsTest.cpp
     unit/GrassFieldTest.cpp
     unit/MorphGeometryTest.cpp
@@ -73,6 +74,8 @@ catch_discover_tests(osgShaderFXUnitTests
     PROPERTIES LABELS unit ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
 
 add_subdirectory(package)
+# Needs no OSMesa: the fuzz preset and the no-offscreen build have it too.
+add_subdirectory(fuzz)
 
 if(NOT OSGSHADERFX_BUILD_OFFSCREEN)
     message(STATUS "osgShaderFX: OSGSHADERFX_BUILD_OFFSCREEN is OFF: the render tests (label render) and the "
@@ -113,4 +116,3 @@ catch_discover_tests(osgShaderFXRenderTests
     PROPERTIES LABELS render ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
 
 add_subdirectory(benchmarks)
-add_subdirectory(fuzz)

@@ -289,6 +289,7 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const Rende
             viewer.frame(std::max(0.0, settings.time - lag));
             glFinish();
             _frameSeconds.push_back(osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()));
+            if (settings.betweenFrames && frame < settings.warmupFrames) settings.betweenFrames(frame, {state});
         }
 
         _viewMatrix = camera->getViewMatrix();

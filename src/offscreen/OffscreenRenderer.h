@@ -93,8 +93,8 @@ struct RenderSettings
     /// 1, or 2: view v is drawn in OSMesa context v % 2 (two contexts need an extra view). Each
     /// context has its own osg::State and context ID, so per-context GL objects are exercised.
     unsigned int contexts = 1;
-    /// Called after every frame but the last (SingleThreaded only), with the contexts' states: for
-    /// releasing or resizing GL objects between frames.
+    /// Called after every frame but the last (SingleThreaded only), with the contexts' states and the
+    /// frame's context current: for releasing or resizing GL objects between frames, or reading pixels.
     std::function<void(unsigned int frame, const std::vector<osg::State*>& states)> betweenFrames;
 
     osg::Vec4 clearColor = osg::Vec4(0.0f, 0.0f, 0.0f, 1.0f);

@@ -21,3 +21,7 @@ target_link_libraries(osgshaderfx_benchmark_morph PRIVATE osgShaderFXBenchmarkSu
 add_executable(osgshaderfx_benchmark_grass GrassFieldBenchmark.cpp)
 # The render support's GrassField probe measures each sine method's error on the GPU.
 target_link_libraries(osgshaderfx_benchmark_grass PRIVATE osgShaderFXBenchmarkSupport osgShaderFXRenderSupport)
+
+# The soak: not a test (CI runs a short version from .ci/run).
+add_executable(osgshaderfx_soak SoakProgram.cpp)
+target_link_libraries(osgshaderfx_soak PRIVATE osgShaderFXBenchmarkSupport osgShaderFXRenderSupport)

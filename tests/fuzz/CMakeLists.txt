@@ -1,7 +1,8 @@
 # Fuzzing: tests/fuzz/README.md. The replay tool runs the saved corpus and every crash input as a
 # regular test in every build (sanitizers included in the debug preset); the libFuzzer harness itself
 # is built by OSGSHADERFX_BUILD_FUZZERS with clang (the fuzz preset).
-set(fuzz_library_dir "${PROJECT_BINARY_DIR}/lib/${OSGSHADERFX_OSG_PLUGIN_DIR_NAME}")
+# What OSG_LIBRARY_PATH would say: OSG looks for osgPlugins-<version>/osgdb_serializers_osgshaderfx.so under it.
+set(fuzz_library_dir "${PROJECT_BINARY_DIR}/lib")
 
 add_executable(osgshaderfx_fuzz_replay PluginFuzzer.cpp)
 target_compile_definitions(osgshaderfx_fuzz_replay PRIVATE OSGSHADERFX_FUZZ_REPLAY

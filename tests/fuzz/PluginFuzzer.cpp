@@ -15,6 +15,7 @@
 #include <osg/Group>
 #include <osg/NodeVisitor>
 #include <osg/Notify>
+#include <osgDB/FileUtils>
 #include <osgDB/ReaderWriter>
 #include <osgDB/Registry>
 #include <osgUtil/IntersectionVisitor>
@@ -25,6 +26,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 #include <string>
@@ -37,8 +39,15 @@ osgDB::ReaderWriter* osg2()
     static osgDB::ReaderWriter* rw = [] {
         osg::setNotifyLevel(osg::FATAL);
         osgDB::Registry::instance()->getLibraryFilePathList().push_front(OSGSHADERFX_FUZZ_LIBRARY_DIR);
-        osgDB::Registry::instance()->loadLibrary(
-            osgDB::Registry::instance()->createLibraryNameForExtension("serializers_osgshaderfx"));
+        // Found, not loaded: OSG loads it when it meets our first class, as for any file. (Loaded here
+        // first, with Registry::loadLibrary, binary files were misread: see the closing note of issue 13.)
+        if (osgDB::findLibraryFile(
+                osgDB::Registry::instance()->createLibraryNameForExtension("serializers_osgshaderfx"))
+                .empty())
+        {
+            std::fprintf(stderr, "fuzz: the serializer plugin is not under %s\n", OSGSHADERFX_FUZZ_LIBRARY_DIR);
+            std::abort();
+        }
         return osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
     }();
     return rw;
@@ -109,8 +118,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 {
     osgDB::ReaderWriter* rw = osg2();
     if (!rw || size == 0 || size > 1 << 20) return 0;
-    std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
-    osgDB::ReaderWriter::ReadResult result = rw->readNode(in, nullptr);
+    // As osgDB::readNodeFile does for a file: the type from its start (a stream has no extension).
+    const std::string bytes(reinterpret_cast<const char*>(data), size);
+    osg::ref_ptr<osgDB::Options> type = new osgDB::Options;
+    type->setPluginStringData("fileType", bytes.compare(0, 6, "#Ascii") == 0 ? "Ascii" : "Binary");
+    std::istringstream in(bytes);
+    osgDB::ReaderWriter::ReadResult result = rw->readNode(in, type.get());
     osg::ref_ptr<osg::Node> node = result.getNode();
     if (!node || reachesKnownOsgFault(node.get())) return 0;
 

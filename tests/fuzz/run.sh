@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Runs the libFuzzer harness for a bounded time and sorts what it found (tests/fuzz/README.md).
+#   tests/fuzz/run.sh [SECONDS] [BUILD_DIR]     defaults: 60, build-fuzz
+# Starts from the saved corpus (tests/fuzz/corpus/plugin, never written to: new inputs go to
+# BUILD_DIR/fuzz-corpus) with the dictionary of our names. Crashes, hangs and memory blow-ups are
+# kept going past (-fork) and saved under BUILD_DIR/fuzz-artifacts; each is replayed once and sorted
+# by its top stack frames: in our code (src/osgShaderFX, src/osgPlugins) the run fails; in OSG's own
+# reader it is listed for tests/fuzz/KNOWN_OSG_ISSUES.md and the run passes.
+set -uo pipefail
+cd "$(dirname "$0")/../.."
+seconds=${1:-60}
+build=${2:-build-fuzz}
+fuzzer="$build/bin/osgshaderfx_fuzz_plugin"
+[ -x "$fuzzer" ] || { echo "fuzz: $fuzzer is not built (cmake --preset fuzz && cmake --build --preset fuzz)" >&2; exit 2; }
+corpus="$build/fuzz-corpus"
+artifacts="$build/fuzz-artifacts"
+mkdir -p "$corpus" "$artifacts"
+export OSG_NOTIFY_LEVEL=FATAL OSG_FILE_PATH=
+export ASAN_OPTIONS="detect_leaks=0:allocator_may_return_null=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+
+"$fuzzer" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -max_total_time="$seconds" \
+    -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+    -dict=tests/fuzz/osgshaderfx.dict -artifact_prefix="$artifacts/" "$corpus" tests/fuzz/corpus/plugin \
+    > "$build/fuzz.log" 2>&1
+status=$?
+executions=$(grep -o 'exec/s: [0-9]*\|#[0-9]*' "$build/fuzz.log" | grep '^#' | tail -1 | tr -d '#')
+echo "fuzz: ${seconds} s, ${executions:-?} executions, corpus $(ls "$corpus" | wc -l) inputs, libFuzzer exit $status"
+
+ours=0
+for artifact in "$artifacts"/*; do
+    [ -e "$artifact" ] || continue
+    # The top frames of the fault, past libFuzzer's and the sanitizers' own (a timeout's handler).
+    trace=$("$fuzzer" -timeout=10 -rss_limit_mb=2048 "$artifact" 2>&1 | grep -E '^ +#[0-9]+ ' |
+        grep -vE 'fuzzer::|__sanitizer|__interceptor|libc\.so|asan_|ubsan_' | head -4)
+    if echo "$trace" | grep -qE 'src/osgShaderFX/|src/osgPlugins/|tests/fuzz/'; then
+        echo "fuzz: OURS $(basename "$artifact")"
+        ours=$((ours + 1))
+    else
+        echo "fuzz: OSG  $(basename "$artifact")"
+    fi
+    echo "$trace" | sed 's/^/      /'
+done
+[ "$ours" -eq 0 ] || { echo "fuzz: $ours input(s) crash our code: fix them, then keep each in tests/fuzz/crashes/plugin" >&2; exit 1; }
+exit 0
