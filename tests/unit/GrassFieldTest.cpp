@@ -2,6 +2,7 @@
 #include "GrassWindReference.h"
 #include "NotifyCapture.h"
 #include "SerializerRoundTrip.h"
+#include "UniformSnapshot.h"
 
 #include <osgShaderFX/GrassField.h>
 
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
 #include <vector>
@@ -933,5 +935,35 @@ TEST_CASE("floats are written with all their digits and read back exactly", "[Gr
         REQUIRE(r->getWaves().size() == 1);
         CHECK(r->getWaves()[0].wavelength == 7.0f / 3.0f);
         CHECK(r->getWaves()[0].phase == 0.1f);
+    }
+}
+
+TEST_CASE("field setters after realize change no STATIC uniform in place", "[GrassField][reliability][threading]")
+{
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setCount(200);
+    auto fieldState = [&f]() -> const osg::StateSet* {
+        osg::Geometry* tile = f->getTileGeometry(0); // builds
+        return tile && tile->getNumParents() > 0 ? tile->getParent(0)->getStateSet() : nullptr;
+    };
+    const std::vector<std::pair<const char*, std::function<void(GrassField&)>>> setters = {
+        {"setWindStrength", [](GrassField& g) { g.setWindStrength(2.0f); }},
+        {"setWindDirection", [](GrassField& g) { g.setWindDirection(osg::Vec2(0.0f, 1.0f)); }},
+        {"setColorShift", [](GrassField& g) { g.setColorShift(0.1f); }},
+        {"setAlphaCutoff", [](GrassField& g) { g.setAlphaCutoff(0.3f); }},
+        {"setFadeRange", [](GrassField& g) { g.setFadeRange(osg::Vec2(5.0f, 9.0f)); }},
+        {"setTaylorOrder", [](GrassField& g) { g.setTaylorOrder(9); }},
+        {"setWidthRange", [](GrassField& g) { g.setWidthRange(osg::Vec2(0.1f, 0.2f)); }},
+    };
+    for (const auto& setter : setters)
+    {
+        INFO(setter.first);
+        const test::UniformSnapshot before = test::snapshotUniforms(fieldState());
+        REQUIRE_FALSE(before.empty());
+        setter.second(*f);
+        const test::UniformSnapshot after = test::snapshotUniforms(fieldState());
+        const std::vector<std::string> changed = test::changedInPlaceWhileStatic(before, after);
+        INFO("changed in place: " << (changed.empty() ? std::string("none") : changed.front()));
+        CHECK(changed.empty());
     }
 }
