@@ -20,6 +20,7 @@ include(osgShaderFXEmbedShaders)
 option(OSGSHADERFX_BUILD_OFFSCREEN "Build the OSMesa offscreen renderer and the render tool" ON)
 option(OSGSHADERFX_BUILD_EXAMPLES "Build the examples" ON)
 option(OSGSHADERFX_BUILD_TESTS "Build the tests" ON)
+option(OSGSHADERFX_BUILD_BENCHMARKS "Build the benchmarks and the soak (with the tests)" ON)
 option(OSGSHADERFX_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; see the fuzz preset)" OFF)
 
 # Everything lands in a few folders of the build tree, so osgviewer finds the

@@ -115,4 +115,6 @@ catch_discover_tests(osgShaderFXRenderTests
     EXTRA_ARGS -w NoTests
     PROPERTIES LABELS render ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
 
-add_subdirectory(benchmarks)
+if(OSGSHADERFX_BUILD_BENCHMARKS)
+    add_subdirectory(benchmarks)
+endif()

@@ -288,7 +288,7 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const Rende
             const osg::Timer_t start = osg::Timer::instance()->tick();
             viewer.frame(std::max(0.0, settings.time - lag));
             glFinish();
-            _frameSeconds.push_back(osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()));
+            recordFrameTime(osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()));
             if (settings.betweenFrames && frame < settings.warmupFrames) settings.betweenFrames(frame, {state});
         }
 
@@ -387,7 +387,7 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::renderThroughContexts(osg::Node* sce
         const double lag = (settings.warmupFrames - frame) * settings.frameInterval;
         const osg::Timer_t start = osg::Timer::instance()->tick();
         base->frame(std::max(0.0, settings.time - lag));
-        _frameSeconds.push_back(osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()));
+        recordFrameTime(osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()));
         if (settings.betweenFrames && frame < settings.warmupFrames && settings.threading == Threading::SingleThreaded)
             settings.betweenFrames(frame, states);
     }
@@ -419,6 +419,14 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::renderThroughContexts(osg::Node* sce
         composite->getView(v)->setSceneData(nullptr);
     base = nullptr, viewer = nullptr, composite = nullptr;
     return image;
+}
+
+void OffscreenRenderer::recordFrameTime(double seconds)
+{
+    // The last kMaxFrameTimes at most: a long run (the soak's 100 000 frames) must not grow with its length.
+    if (_frameSeconds.size() >= kMaxFrameTimes)
+        _frameSeconds.erase(_frameSeconds.begin(), _frameSeconds.begin() + kMaxFrameTimes / 2);
+    _frameSeconds.push_back(seconds);
 }
 
 osg::ref_ptr<osg::Image> toOpaqueRGB(const osg::Image& rgba8)

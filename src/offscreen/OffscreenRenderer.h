@@ -124,12 +124,14 @@ public:
     /// View and projection matrices of the last frame rendered (OSG's row-vector convention).
     const osg::Matrixd& viewMatrix() const { return _viewMatrix; }
     const osg::Matrixd& projectionMatrix() const { return _projectionMatrix; }
-    /// Wall time of each frame of the last render, seconds, up to a glFinish()
-    /// after the frame (the first frames include program compilation).
+    /// Wall time of each frame of the last render (of its last 2048 to 4096 frames in a longer
+    /// one), seconds, up to a glFinish() after the frame (the first frames include program compilation).
     const std::vector<double>& frameSeconds() const { return _frameSeconds; }
 
 private:
     osg::ref_ptr<osg::Image> renderThroughContexts(osg::Node* scene, const RenderSettings& settings);
+    void recordFrameTime(double seconds);
+    static const std::size_t kMaxFrameTimes = 4096;
 
     std::string _error;
     std::string _glDescription;
