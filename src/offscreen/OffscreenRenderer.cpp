@@ -21,28 +21,33 @@ namespace offscreen {
 
 namespace {
 
+// Compatibility profile, 3.x: llvmpipe then gives GL 4.5 compat, where both the gl_ built-ins and OSG's
+// aliased attributes work. RGBA, 24-bit depth, 8-bit stencil. Null where Mesa refuses.
+OSMesaContext createCompatibilityContext()
+{
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_STENCIL_BITS,
+                              8,
+                              OSMESA_PROFILE,
+                              OSMESA_COMPAT_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              0,
+                              0};
+    return OSMesaCreateContextAttribs(attributes, nullptr);
+}
+
 // One OSMesa context with its own colour buffer; current while it lives.
 class MesaContext
 {
 public:
     MesaContext(unsigned int width, unsigned int height) : _buffer(static_cast<std::size_t>(width) * height * 4u)
     {
-        // Compatibility profile, 3.x: llvmpipe then gives GL 4.5 compat,
-        // where both the gl_ built-ins and OSG's aliased attributes work.
-        const int attributes[] = {OSMESA_FORMAT,
-                                  OSMESA_RGBA,
-                                  OSMESA_DEPTH_BITS,
-                                  24,
-                                  OSMESA_STENCIL_BITS,
-                                  8,
-                                  OSMESA_PROFILE,
-                                  OSMESA_COMPAT_PROFILE,
-                                  OSMESA_CONTEXT_MAJOR_VERSION,
-                                  3,
-                                  OSMESA_CONTEXT_MINOR_VERSION,
-                                  0,
-                                  0};
-        _context = OSMesaCreateContextAttribs(attributes, nullptr);
+        _context = createCompatibilityContext();
         if (_context && !OSMesaMakeCurrent(_context, _buffer.data(), GL_UNSIGNED_BYTE, static_cast<GLsizei>(width),
                                            static_cast<GLsizei>(height)))
         {
@@ -73,20 +78,7 @@ public:
     MesaGraphicsContext(int width, int height)
         : _width(width), _height(height), _buffer(static_cast<std::size_t>(width) * height * 4u)
     {
-        const int attributes[] = {OSMESA_FORMAT,
-                                  OSMESA_RGBA,
-                                  OSMESA_DEPTH_BITS,
-                                  24,
-                                  OSMESA_STENCIL_BITS,
-                                  8,
-                                  OSMESA_PROFILE,
-                                  OSMESA_COMPAT_PROFILE,
-                                  OSMESA_CONTEXT_MAJOR_VERSION,
-                                  3,
-                                  OSMESA_CONTEXT_MINOR_VERSION,
-                                  0,
-                                  0};
-        _context = OSMesaCreateContextAttribs(attributes, nullptr);
+        _context = createCompatibilityContext();
         osg::ref_ptr<Traits> traits = new Traits;
         traits->width = width;
         traits->height = height;

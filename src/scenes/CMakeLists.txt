@@ -1,6 +1,8 @@
 # Internal: the geometry and scenes the examples and the tests share (the sphere, the box, the
 # thesis's three scenes). Links the library alone: no OSMesa, no viewer.
 add_library(osgShaderFXScenes STATIC
+    AllEffectsScene.cpp
+    AllEffectsScene.h
     AnisotropicScene.cpp
     AnisotropicScene.h
     DiffuseSphere.cpp

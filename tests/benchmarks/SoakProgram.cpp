@@ -11,15 +11,12 @@
  * the frame's checksum (FNV-1a of its RGBA bytes) and how many of its pixels are lit. Exits 1 when the
  * resident set grew by more than 16 MiB after the first report, or a frame came out black.
  */
-#include "AnisotropicScene.h"
-#include "GrassScene.h"
+#include "AllEffectsScene.h"
 #include "MallocThresholds.h"
-#include "MorphScene.h"
 
 #include <offscreen/OffscreenRenderer.h>
 
 #include <osg/GL>
-#include <osg/MatrixTransform>
 
 #include <cstdint>
 #include <cstdio>
@@ -44,18 +41,7 @@ double residentMiB()
 
 osg::ref_ptr<osg::Group> soakScene()
 {
-    osg::ref_ptr<osg::Group> root = new osg::Group;
-    osg::ref_ptr<osg::MatrixTransform> grass =
-        new osg::MatrixTransform(osg::Matrix::scale(0.15, 0.15, 0.15) * osg::Matrix::translate(0.0, 2.0, -1.2));
-    grass->addChild(scenes::createGrassScene(3000).get());
-    root->addChild(grass.get());
-    osg::ref_ptr<osg::MatrixTransform> morph = new osg::MatrixTransform(osg::Matrix::translate(-1.6, 0.0, 0.0));
-    morph->addChild(scenes::createMorphScene().get());
-    root->addChild(morph.get());
-    osg::ref_ptr<osg::MatrixTransform> ornament = new osg::MatrixTransform(osg::Matrix::translate(1.6, 0.0, 0.0));
-    ornament->addChild(scenes::createOrnament(AnisotropicEffect::ANALYTIC).get());
-    root->addChild(ornament.get());
-    return root;
+    return scenes::createAllEffectsScene(3000);
 }
 
 } // namespace

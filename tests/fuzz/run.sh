@@ -32,7 +32,7 @@ for artifact in "$artifacts"/*; do
     [ -e "$artifact" ] || continue
     # The top frames of the fault, past libFuzzer's and the sanitizers' own (a timeout's handler).
     trace=$("$fuzzer" -timeout=10 -rss_limit_mb=2048 "$artifact" 2>&1 | grep -E '^ +#[0-9]+ ' |
-        grep -vE 'fuzzer::|__sanitizer|__interceptor|libc\.so|asan_|ubsan_' | head -4)
+        grep -vE 'fuzzer::|__sanitizer|__interceptor|libc\.so|libstdc\+\+|nptl/|raise|abort|asan_|ubsan_' | head -4)
     if echo "$trace" | grep -qE 'src/osgShaderFX/|src/osgPlugins/|tests/fuzz/'; then
         echo "fuzz: OURS $(basename "$artifact")"
         ours=$((ours + 1))

@@ -6,10 +6,8 @@
  * (offscreen::Threading). And one scene drawn by two OSMesa contexts at once, with its GL objects
  * released and resized between frames: each context's image is the one-context render's.
  */
-#include "AnisotropicScene.h"
-#include "GrassScene.h"
+#include "AllEffectsScene.h"
 #include "ImageCompare.h"
-#include "MorphScene.h"
 #include "RenderHelpers.h"
 
 #include <offscreen/OffscreenRenderer.h>
@@ -18,8 +16,6 @@
 #include <osgShaderFX/MorphGeometry.h>
 
 #include <catch2/catch.hpp>
-
-#include <osg/MatrixTransform>
 
 using namespace osgShaderFX;
 using offscreen::GLMode;
@@ -30,18 +26,7 @@ namespace {
 // The three effects side by side; everything in it changes from frame to frame.
 osg::ref_ptr<osg::Group> animatedScene()
 {
-    osg::ref_ptr<osg::Group> root = new osg::Group;
-    osg::ref_ptr<osg::MatrixTransform> grass =
-        new osg::MatrixTransform(osg::Matrix::scale(0.15, 0.15, 0.15) * osg::Matrix::translate(0.0, 2.0, -1.2));
-    grass->addChild(scenes::createGrassScene(1500).get());
-    root->addChild(grass.get());
-    osg::ref_ptr<osg::MatrixTransform> morph = new osg::MatrixTransform(osg::Matrix::translate(-1.6, 0.0, 0.0));
-    morph->addChild(scenes::createMorphScene().get());
-    root->addChild(morph.get());
-    osg::ref_ptr<osg::MatrixTransform> ornament = new osg::MatrixTransform(osg::Matrix::translate(1.6, 0.0, 0.0));
-    ornament->addChild(scenes::createOrnament(AnisotropicEffect::ANALYTIC).get());
-    root->addChild(ornament.get());
-    return root;
+    return scenes::createAllEffectsScene(1500);
 }
 
 offscreen::RenderSettings settings(GLMode mode)

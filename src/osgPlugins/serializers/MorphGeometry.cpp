@@ -75,9 +75,19 @@ bool readTargets(osgDB::InputStream& is, Morph& m)
         is >> is.PROPERTY("Weight") >> weight;
         is >> is.PROPERTY("Displacements");
         osg::ref_ptr<osg::Array> displacements, normals;
-        is >> displacements;
-        is >> is.PROPERTY("Normals") >> hasNormals;
-        if (hasNormals) is >> normals;
+        try
+        {
+            // OSG's array reader reserves what the file's count says (bad_alloc on an absurd one).
+            is >> displacements;
+            is >> is.PROPERTY("Normals") >> hasNormals;
+            if (hasNormals) is >> normals;
+        }
+        catch (const std::exception& e)
+        {
+            OSG_WARN << "osgShaderFX::" << kOwner << ": property Targets: target " << i << " could not be read ("
+                     << e.what() << "); the rest of the targets are skipped" << std::endl;
+            return true;
+        }
         is >> is.END_BRACKET;
         const osg::Vec3Array* d = dynamic_cast<const osg::Vec3Array*>(displacements.get());
         if (!d)

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -255,7 +256,18 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
     }                                                                                                                  \
     bool read##PROP(osgDB::InputStream& is, CLASS& o)                                                                  \
     {                                                                                                                  \
-        osg::ref_ptr<osg::Image> image = is.readImage();                                                               \
+        osg::ref_ptr<osg::Image> image;                                                                                \
+        /* OSG's image reader throws on sizes from the file (std::length_error, bad_alloc): one message. */            \
+        try                                                                                                            \
+        {                                                                                                              \
+            image = is.readImage();                                                                                    \
+        }                                                                                                              \
+        catch (const std::exception& e)                                                                                \
+        {                                                                                                              \
+            OSG_WARN << "osgShaderFX::" << kOwner << ": property " #PROP ": the image could not be read (" << e.what() \
+                     << "); " WITHOUT << std::endl;                                                                    \
+            return true;                                                                                               \
+        }                                                                                                              \
         if (image.valid() && image->data())                                                                            \
             o.set##PROP(image.get());                                                                                  \
         else                                                                                                           \
