@@ -51,11 +51,12 @@ inline osg::Vec4 shapeScale(const osg::Vec2& widthRange, const osg::Vec2& height
                      (heightRange.y() - heightRange.x()) / float(kSizeSteps));
 }
 
-// The nearest of steps + 1 values lo + k / perStep, k = 0..steps (0 for NaN).
+// The nearest of steps + 1 values lo + k / perStep, k = 0..steps (0 for NaN). Clamped in float before the
+// conversion: a range so narrow that perStep is infinite gives an infinite k (found by fuzzing).
 inline std::uint32_t quantize(float value, float lo, float perStep, std::uint32_t steps)
 {
     const float k = (value - lo) * perStep + 0.5f;
-    return k > 0.0f ? std::min(std::uint32_t(k), steps) : 0u;
+    return k > 0.0f ? std::uint32_t(std::min(k, float(steps))) : 0u;
 }
 
 // `perStep`: steps per unit of cosine, width and height (0 for an empty range).

@@ -2,7 +2,9 @@
 # Runs the libFuzzer harness for a bounded time and sorts what it found (tests/fuzz/README.md).
 #   tests/fuzz/run.sh [SECONDS] [BUILD_DIR]     defaults: 60, build-fuzz
 # Starts from the saved corpus (tests/fuzz/corpus/plugin, never written to: new inputs go to
-# BUILD_DIR/fuzz-corpus) with the dictionary of our names. Crashes, hangs and memory blow-ups are
+# BUILD_DIR/fuzz-corpus) with the dictionary of our names. A single allocation over 512 MB counts as
+# out of memory at once (OSG's reader takes string and array sizes from the file, OSG-4): otherwise such
+# an input spends seconds filling gigabytes and the run stalls on it. Crashes, hangs and memory blow-ups are
 # kept going past (-fork) and saved under BUILD_DIR/fuzz-artifacts; each is replayed once and sorted
 # by its top stack frames: in our code (src/osgShaderFX, src/osgPlugins) the run fails; in OSG's own
 # reader it is listed for tests/fuzz/KNOWN_OSG_ISSUES.md and the run passes.
@@ -20,11 +22,12 @@ export ASAN_OPTIONS="detect_leaks=0:allocator_may_return_null=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
 "$fuzzer" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 -max_total_time="$seconds" \
-    -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+    -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=512 -max_len=65536 -print_final_stats=1 \
     -dict=tests/fuzz/osgshaderfx.dict -artifact_prefix="$artifacts/" "$corpus" tests/fuzz/corpus/plugin \
     > "$build/fuzz.log" 2>&1
 status=$?
-executions=$(grep -o 'exec/s: [0-9]*\|#[0-9]*' "$build/fuzz.log" | grep '^#' | tail -1 | tr -d '#')
+# Fork mode prints "#N: cov: ..." status lines, N the executions so far.
+executions=$(grep -oE '^#[0-9]+: cov' "$build/fuzz.log" | tail -1 | grep -oE '[0-9]+')
 echo "fuzz: ${seconds} s, ${executions:-?} executions, corpus $(ls "$corpus" | wc -l) inputs, libFuzzer exit $status"
 
 ours=0
@@ -33,7 +36,7 @@ for artifact in "$artifacts"/*; do
     # The top frames of the fault, past libFuzzer's and the sanitizers' own (a timeout's handler).
     trace=$("$fuzzer" -timeout=10 -rss_limit_mb=2048 "$artifact" 2>&1 | grep -E '^ +#[0-9]+ ' |
         grep -vE 'fuzzer::|__sanitizer|__interceptor|libc\.so|libstdc\+\+|nptl/|raise|abort|asan_|ubsan_' | head -4)
-    if echo "$trace" | grep -qE 'src/osgShaderFX/|src/osgPlugins/|tests/fuzz/'; then
+    if echo "$trace" | grep -qE 'src/osgShaderFX/|src/osgPlugins/'; then
         echo "fuzz: OURS $(basename "$artifact")"
         ours=$((ours + 1))
     else

@@ -967,3 +967,23 @@ TEST_CASE("field setters after realize change no STATIC uniform in place", "[Gra
         CHECK(changed.empty());
     }
 }
+
+TEST_CASE("a range so narrow that its step is infinite quantises to its ends, never converts infinity",
+          "[GrassField][reliability]")
+{
+    // Width 0 .. 1e-40 m: the step is 1e-40 / 2047, subnormal, and its inverse infinite. Found by fuzzing
+    // (UndefinedBehaviorSanitizer: inf converted to unsigned int); the input replays from
+    // tests/fuzz/crashes/plugin/narrow-range-quantise.osgb.
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setCount(64);
+    f->setWidthRange(osg::Vec2(0.0f, 1e-40f));
+    REQUIRE(f->getWidthRange().y() > 0.0f);
+    REQUIRE(f->getNumObjects() == 64);
+    for (unsigned int i = 0; i < 64; ++i)
+    {
+        osg::Vec4 root, size;
+        f->getObject(i, root, size);
+        CHECK(size.x() >= 0.0f);
+        CHECK(size.x() <= 2e-40f); // subnormal steps round: within one step of the end
+    }
+}
