@@ -153,6 +153,14 @@ void setUpCamera(osg::Camera& camera, const RenderSettings& settings, const Came
     camera.setViewMatrixAsLookAt(view.eye, view.center, view.up);
 }
 
+// View v of the settings: the main one (framing the bound, or as given), or extra view v - 1.
+CameraView viewOf(const RenderSettings& settings, const osg::BoundingSphere& bound, int v)
+{
+    if (v > 0) return settings.extraViews[v - 1];
+    const double aspect = static_cast<double>(settings.width) / settings.height;
+    return settings.frameFromBound ? frameBound(bound, settings.fovy, aspect) : settings.view;
+}
+
 std::string glString(GLenum name)
 {
     const GLubyte* s = glGetString(name);
@@ -233,30 +241,15 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const Rende
         state->setUseVertexAttributeAliasing(aliasing);
         state->setUseModelViewAndProjectionUniforms(aliasing);
 
-        const double aspect = static_cast<double>(width) / height;
-        const CameraView view =
-            settings.frameFromBound ? frameBound(scene->getBound(), settings.fovy, aspect) : settings.view;
         const osg::BoundingSphere bound = scene->getBound();
-        const double distance = (view.eye - osg::Vec3d(bound.center())).length();
-        const double radius = bound.valid() ? bound.radius() : 1.0;
-        // Near/far are only the starting point: OSG narrows them to the scene's bounds each cull.
-        const double zNear = std::max(1e-3 * (distance + radius), distance - radius);
-        const double zFar = std::max(2.0 * zNear, distance + radius);
-        camera->setClearColor(settings.clearColor);
-        camera->setViewport(0, 0, width, height);
-        camera->setProjectionMatrixAsPerspective(settings.fovy, aspect, zNear, zFar);
-        camera->setViewMatrixAsLookAt(view.eye, view.center, view.up);
+        setUpCamera(*camera, settings, viewOf(settings, bound, 0), bound, 0, width, height);
         for (int v = 1; v < views; ++v)
         {
             // ABSOLUTE_RF: the slave keeps its own view and projection.
-            const CameraView& extra = settings.extraViews[v - 1];
             osg::ref_ptr<osg::Camera> slave = new osg::Camera;
             slave->setGraphicsContext(gc);
             slave->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
-            slave->setViewport(v * width, 0, width, height);
-            slave->setClearColor(settings.clearColor);
-            slave->setProjectionMatrixAsPerspective(settings.fovy, aspect, zNear, zFar);
-            slave->setViewMatrixAsLookAt(extra.eye, extra.center, extra.up);
+            setUpCamera(*slave, settings, viewOf(settings, bound, v), bound, v * width, width, height);
             viewer.addSlave(slave.get(), true);
         }
         if (floatTarget)
@@ -273,16 +266,7 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const Rende
             _error = "osgViewer could not realize the embedded window";
             return nullptr;
         }
-        _frameSeconds.clear();
-        for (unsigned int frame = 0; frame <= settings.warmupFrames; ++frame)
-        {
-            const double lag = (settings.warmupFrames - frame) * settings.frameInterval;
-            const osg::Timer_t start = osg::Timer::instance()->tick();
-            viewer.frame(std::max(0.0, settings.time - lag));
-            glFinish();
-            recordFrameTime(osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()));
-            if (settings.betweenFrames && frame < settings.warmupFrames) settings.betweenFrames(frame, {state});
-        }
+        runFrames(viewer, settings, {state}, true);
 
         _viewMatrix = camera->getViewMatrix();
         _projectionMatrix = camera->getProjectionMatrix();
@@ -324,11 +308,6 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::renderThroughContexts(osg::Node* sce
         states.push_back(gcs.back()->getState());
     }
     const osg::BoundingSphere bound = scene->getBound();
-    const double aspect = static_cast<double>(width) / height;
-    auto viewOf = [&](int v) {
-        if (v > 0) return settings.extraViews[v - 1];
-        return settings.frameFromBound ? frameBound(bound, settings.fovy, aspect) : settings.view;
-    };
     auto slot = [&](int v) { return (v / contexts) * width; };
 
     osg::ref_ptr<osgViewer::ViewerBase> base;
@@ -342,7 +321,7 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::renderThroughContexts(osg::Node* sce
             osg::ref_ptr<osgViewer::View> view = new osgViewer::View;
             view->setLightingMode(settings.headlight ? osg::View::HEADLIGHT : osg::View::NO_LIGHT);
             view->getCamera()->setGraphicsContext(gcs[v % contexts].get());
-            setUpCamera(*view->getCamera(), settings, viewOf(v), bound, slot(v), width, height);
+            setUpCamera(*view->getCamera(), settings, viewOf(settings, bound, v), bound, slot(v), width, height);
             view->setSceneData(scene);
             composite->addView(view.get());
         }
@@ -353,13 +332,13 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::renderThroughContexts(osg::Node* sce
         viewer = new osgViewer::Viewer;
         viewer->setLightingMode(settings.headlight ? osg::View::HEADLIGHT : osg::View::NO_LIGHT);
         viewer->getCamera()->setGraphicsContext(gcs[0].get());
-        setUpCamera(*viewer->getCamera(), settings, viewOf(0), bound, 0, width, height);
+        setUpCamera(*viewer->getCamera(), settings, viewOf(settings, bound, 0), bound, 0, width, height);
         for (int v = 1; v < views; ++v)
         {
             osg::ref_ptr<osg::Camera> slave = new osg::Camera;
             slave->setGraphicsContext(gcs[v % contexts].get());
             slave->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
-            setUpCamera(*slave, settings, viewOf(v), bound, slot(v), width, height);
+            setUpCamera(*slave, settings, viewOf(settings, bound, v), bound, slot(v), width, height);
             viewer->addSlave(slave.get(), true);
         }
         viewer->setSceneData(scene);
@@ -373,16 +352,7 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::renderThroughContexts(osg::Node* sce
         _error = "osgViewer could not realize the OSMesa contexts";
         return nullptr;
     }
-    _frameSeconds.clear();
-    for (unsigned int frame = 0; frame <= settings.warmupFrames; ++frame)
-    {
-        const double lag = (settings.warmupFrames - frame) * settings.frameInterval;
-        const osg::Timer_t start = osg::Timer::instance()->tick();
-        base->frame(std::max(0.0, settings.time - lag));
-        recordFrameTime(osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()));
-        if (settings.betweenFrames && frame < settings.warmupFrames && settings.threading == Threading::SingleThreaded)
-            settings.betweenFrames(frame, states);
-    }
+    runFrames(*base, settings, states, false);
     // The draw threads finish the last frame and end; then the caller's thread reads and cleans up.
     base->stopThreading();
 
@@ -411,6 +381,23 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::renderThroughContexts(osg::Node* sce
         composite->getView(v)->setSceneData(nullptr);
     base = nullptr, viewer = nullptr, composite = nullptr;
     return image;
+}
+
+void OffscreenRenderer::runFrames(osgViewer::ViewerBase& viewer, const RenderSettings& settings,
+                                  const std::vector<osg::State*>& states, bool finishEachFrame)
+{
+    _frameSeconds.clear();
+    for (unsigned int frame = 0; frame <= settings.warmupFrames; ++frame)
+    {
+        const double lag = (settings.warmupFrames - frame) * settings.frameInterval;
+        const osg::Timer_t start = osg::Timer::instance()->tick();
+        viewer.frame(std::max(0.0, settings.time - lag));
+        if (finishEachFrame) glFinish(); // the context is current here: the frame's time includes its drawing
+
+        recordFrameTime(osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()));
+        if (settings.betweenFrames && frame < settings.warmupFrames && settings.threading == Threading::SingleThreaded)
+            settings.betweenFrames(frame, states);
+    }
 }
 
 void OffscreenRenderer::recordFrameTime(double seconds)

@@ -20,6 +20,10 @@
 #include <string>
 #include <vector>
 
+namespace osgViewer {
+class ViewerBase;
+}
+
 namespace osgShaderFX {
 namespace offscreen {
 
@@ -130,6 +134,8 @@ public:
 
 private:
     osg::ref_ptr<osg::Image> renderThroughContexts(osg::Node* scene, const RenderSettings& settings);
+    void runFrames(osgViewer::ViewerBase& viewer, const RenderSettings& settings,
+                   const std::vector<osg::State*>& states, bool finishEachFrame);
     void recordFrameTime(double seconds);
     static const std::size_t kMaxFrameTimes = 4096;
 
