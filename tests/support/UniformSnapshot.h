@@ -10,6 +10,9 @@
 #include <osg/StateSet>
 #include <osg/Uniform>
 
+#include <catch2/catch.hpp>
+
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -48,6 +51,24 @@ inline std::vector<std::string> changedInPlaceWhileStatic(const UniformSnapshot&
             names.push_back(a.first->getName());
     }
     return names;
+}
+
+/// Calls each setter on `object` in turn and checks that no uniform of `state(object)` (the state the
+/// next cull pushes) that was there before changed its value in place while STATIC.
+template <class T>
+void checkSettersChangeNoStaticUniform(T& object, const std::function<const osg::StateSet*(T&)>& state,
+                                       const std::vector<std::pair<const char*, std::function<void(T&)>>>& setters)
+{
+    for (const auto& setter : setters)
+    {
+        INFO(setter.first);
+        const UniformSnapshot before = snapshotUniforms(state(object));
+        REQUIRE_FALSE(before.empty());
+        setter.second(object);
+        const std::vector<std::string> changed = changedInPlaceWhileStatic(before, snapshotUniforms(state(object)));
+        INFO("changed in place: " << (changed.empty() ? std::string("none") : changed.front()));
+        CHECK(changed.empty());
+    }
 }
 
 } // namespace test

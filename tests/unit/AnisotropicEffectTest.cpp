@@ -662,14 +662,6 @@ TEST_CASE("effect setters after realize change no STATIC uniform in place",
         {"addLight", [](AnisotropicEffect& x) { x.addLight(new osg::Light(1)); }},
         {"setEvaluation", [](AnisotropicEffect& x) { x.setEvaluation(AnisotropicEffect::ANALYTIC); }},
     };
-    for (const auto& setter : setters)
-    {
-        INFO(setter.first);
-        const osgShaderFX::test::UniformSnapshot before = osgShaderFX::test::snapshotUniforms(e->getEffectStateSet());
-        setter.second(*e);
-        const osgShaderFX::test::UniformSnapshot after = osgShaderFX::test::snapshotUniforms(e->getEffectStateSet());
-        const std::vector<std::string> changed = osgShaderFX::test::changedInPlaceWhileStatic(before, after);
-        INFO("changed in place: " << (changed.empty() ? std::string("none") : changed.front()));
-        CHECK(changed.empty());
-    }
+    osgShaderFX::test::checkSettersChangeNoStaticUniform<AnisotropicEffect>(
+        *e, [](AnisotropicEffect& x) { return x.getEffectStateSet(); }, setters);
 }

@@ -746,15 +746,17 @@ TEST_CASE("the tile grid costs what the objects cost: a huge area in small tiles
         CHECK(f->getNumObjects() == 6000);
         CHECK(f->getNumTiles() <= 6000u);
         CHECK(f->getNumTiles() >= 5900u); // nearly every blade alone in its cell
-        // Every object lies in its tile's bound: the 64-bit cell numbers did not wrap.
+        // The tiles partition the objects (8 corners each), and each tile is one cell's worth across: the
+        // 64-bit cell numbers did not wrap.
         unsigned int objects = 0;
         for (unsigned int t = 0; t < f->getNumTiles(); ++t)
         {
-            const osg::BoundingBox& box = f->getTileGeometry(t)->getBoundingBox();
+            osg::Geometry* tile = f->getTileGeometry(t);
+            const osg::BoundingBox& box = tile->getBoundingBox();
             CHECK(box.xMax() - box.xMin() < 2.0f);
-            objects += 1;
+            objects += tile->getPrimitiveSet(0)->getNumIndices() / 8;
         }
-        CHECK(objects == f->getNumTiles());
+        CHECK(objects == 6000u);
     }
 }
 
@@ -955,17 +957,8 @@ TEST_CASE("field setters after realize change no STATIC uniform in place", "[Gra
         {"setTaylorOrder", [](GrassField& g) { g.setTaylorOrder(9); }},
         {"setWidthRange", [](GrassField& g) { g.setWidthRange(osg::Vec2(0.1f, 0.2f)); }},
     };
-    for (const auto& setter : setters)
-    {
-        INFO(setter.first);
-        const test::UniformSnapshot before = test::snapshotUniforms(fieldState());
-        REQUIRE_FALSE(before.empty());
-        setter.second(*f);
-        const test::UniformSnapshot after = test::snapshotUniforms(fieldState());
-        const std::vector<std::string> changed = test::changedInPlaceWhileStatic(before, after);
-        INFO("changed in place: " << (changed.empty() ? std::string("none") : changed.front()));
-        CHECK(changed.empty());
-    }
+    osgShaderFX::test::checkSettersChangeNoStaticUniform<GrassField>(
+        *f, [&fieldState](GrassField&) { return fieldState(); }, setters);
 }
 
 TEST_CASE("a range so narrow that its step is infinite quantises to its ends, never converts infinity",

@@ -700,16 +700,8 @@ TEST_CASE("setters after realize change no STATIC uniform in place: a draw threa
         {"setPeriod", [](MorphGeometry& g) { g.setPeriod(2.0); }},
         {"setEnabled", [](MorphGeometry& g) { g.setEnabled(false); }},
     };
-    for (const auto& setter : setters)
-    {
-        INFO(setter.first);
-        const osgShaderFX::test::UniformSnapshot before = osgShaderFX::test::snapshotUniforms(m->getMorphStateSet());
-        setter.second(*m);
-        const osgShaderFX::test::UniformSnapshot after = osgShaderFX::test::snapshotUniforms(m->getMorphStateSet());
-        const std::vector<std::string> changed = osgShaderFX::test::changedInPlaceWhileStatic(before, after);
-        INFO("changed in place: " << (changed.empty() ? std::string("none") : changed.front()));
-        CHECK(changed.empty());
-    }
+    osgShaderFX::test::checkSettersChangeNoStaticUniform<MorphGeometry>(
+        *m, [](MorphGeometry& x) { return x.getMorphStateSet(); }, setters);
     // The weights did reach the state the next cull pushes.
     const osg::Uniform* weights = m->getMorphStateSet()->getUniform("sfx_morphWeights");
     REQUIRE(weights != nullptr);
