@@ -34,6 +34,7 @@ set(OSGSHADERFX_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/${OSGSHADERFX_OSG_PL
 # the scenes examples and tests share beside them. Nothing depends on the examples or the tests.
 add_subdirectory(src/osgShaderFX)
 add_subdirectory(src/osgPlugins/serializers)
+add_subdirectory(src/osgPlugins/pseudoloader)
 if(OSGSHADERFX_BUILD_OFFSCREEN OR OSGSHADERFX_BUILD_EXAMPLES)
     include(osgShaderFXOpenSceneGraphViewer)
 endif()

@@ -57,6 +57,7 @@ add_executable(osgShaderFXUnitTests
     unit/MorphGeometryTest.cpp
     unit/ImageCompareTest.cpp
     unit/MutantListTest.cpp
+    unit/PseudoLoaderTest.cpp
     unit/SerializerPluginTest.cpp
     unit/ShaderLoaderTest.cpp
     unit/VersionTest.cpp)
@@ -64,7 +65,7 @@ target_link_libraries(osgShaderFXUnitTests PRIVATE osgShaderFXTestSupport)
 target_compile_definitions(osgShaderFXUnitTests PRIVATE
     OSGSHADERFX_TEST_PROJECT_VERSION="${PROJECT_VERSION}"
     OSGSHADERFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(osgShaderFXUnitTests osgdb_serializers_osgshaderfx)
+add_dependencies(osgShaderFXUnitTests osgdb_serializers_osgshaderfx osgdb_aniso osgdb_grass osgdb_morph)
 # -w NoTests: a test whose name does not reach Catch whole (CMake splits lists
 # at ';' and keeps an open '[' with what follows) matches nothing, and must fail
 # rather than pass having run nothing.

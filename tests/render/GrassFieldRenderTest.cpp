@@ -18,6 +18,7 @@
 
 #include <osg/Geode>
 #include <osg/Material>
+#include <osg/MatrixTransform>
 #include <osg/ShapeDrawable>
 #include <osgDB/ReadFile>
 
@@ -388,16 +389,51 @@ TEST_CASE("the grass example renders alike from its .osgt and in both GL modes",
 {
     offscreen::RenderSettings settings = exampleView();
     osg::ref_ptr<osg::Image> built = test::renderOrFail(scenes::createGrassScene().get(), settings);
+    // The file is the example field under a tilt for osgviewer's home view: the same field drawn
+    // under the same transform.
     osg::ref_ptr<osg::Node> loaded = osgDB::readRefNodeFile(std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/grass.osgt");
     REQUIRE(loaded.valid());
+    osg::ref_ptr<osg::MatrixTransform> tilt = dynamic_cast<osg::MatrixTransform*>(loaded.get());
+    REQUIRE(tilt.valid());
+    REQUIRE(tilt->getNumChildren() == 1);
+    REQUIRE(dynamic_cast<GrassField*>(tilt->getChild(0)) != nullptr);
+    osg::ref_ptr<osg::MatrixTransform> builtTilted = new osg::MatrixTransform(tilt->getMatrix());
+    builtTilted->addChild(scenes::createGrassScene().get());
     osg::ref_ptr<osg::Image> fromFile = test::renderOrFail(loaded.get(), settings);
-    CHECK(test::compareImages(*fromFile, *built, test::Tolerance::identical()).passed);
+    osg::ref_ptr<osg::Image> builtUnderTilt = test::renderOrFail(builtTilted.get(), settings);
+    CHECK(test::compareImages(*fromFile, *builtUnderTilt, test::Tolerance::identical()).passed);
     settings.glMode = GLMode::Aliasing;
     osg::ref_ptr<osg::Image> aliasing = test::renderOrFail(scenes::createGrassScene().get(), settings);
     test::Tolerance tight;
     tight.maxDelta = 2.0;
     tight.meanDelta = 0.05;
     CHECK(test::compareImages(*aliasing, *built, tight).passed);
+}
+
+TEST_CASE("the grass file is seen as a field from osgviewer's home position", "[render][GrassField]")
+{
+    // osgviewer's home position looks along +y from the bound's centre: an untilted z-up field is
+    // edge-on there, a strip a few pixels high: 1.7% of the frame green, measured; the tilted file 16%.
+    auto greenShare = [](const osg::Image& image) {
+        int green = 0;
+        for (int y = 0; y < image.t(); ++y)
+            for (int x = 0; x < image.s(); ++x)
+            {
+                const osg::Vec4 c = test::pixelAt(image, x, y);
+                green += c.g() > c.r() + 0.05f && c.g() > c.b() + 0.05f;
+            }
+        return double(green) / (image.s() * image.t());
+    };
+    offscreen::RenderSettings settings;
+    settings.width = settings.height = 128;
+    settings.time = 2.0;
+    osg::ref_ptr<osg::Node> loaded = osgDB::readRefNodeFile(std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/grass.osgt");
+    REQUIRE(loaded.valid());
+    const double share = greenShare(*test::renderOrFail(loaded.get(), settings));
+    const double edgeOn = greenShare(*test::renderOrFail(scenes::createGrassScene().get(), settings));
+    INFO("green share from the home position: file " << share << ", untilted field " << edgeOn);
+    CHECK(edgeOn < 0.05);
+    CHECK(share > 0.12);
 }
 
 TEST_CASE("far grass fades or thins out", "[render][GrassField]")

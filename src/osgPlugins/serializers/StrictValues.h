@@ -13,6 +13,7 @@
 #include <osg/Vec3f>
 #include <osg/Vec4f>
 #include <osgDB/InputStream>
+#include <osgDB/Options>
 #include <osgDB/OutputStream>
 
 #include <cerrno>
@@ -50,6 +51,41 @@ inline void warnBadValue(const char* owner, const char* property, const std::str
 {
     OSG_WARN << "osgShaderFX::" << owner << ": property " << property << ": '" << token << "' " << why << "; " << kept
              << std::endl;
+}
+
+/// The plugin string (osgDB::Options::setPluginStringData) under which a read is strict: a bad or refused
+/// value fails the whole read with the message (InputStream::throwException, which the osg2 reader returns
+/// as its error) instead of warning and keeping the default. The pseudo-loaders read their options so:
+/// options load exactly as written or not at all. Files never are.
+inline const char* strictValuesOption()
+{
+    return "osgShaderFX.StrictValues";
+}
+
+inline bool strictValues(const osgDB::InputStream& is)
+{
+    const osgDB::Options* options = is.getOptions();
+    return options && !options->getPluginStringData(strictValuesOption()).empty();
+}
+
+/// A bad token: a warning that keeps the default, or under strictValues() the read's error.
+inline void badValue(osgDB::InputStream& is, const char* owner, const char* property, const std::string& token,
+                     const std::string& why = "is not a valid value")
+{
+    if (strictValues(is))
+        is.throwException(std::string("osgShaderFX::") + owner + ": property " + property + ": '" + token + "' " + why);
+    else
+        warnBadValue(owner, property, token, "keeping the default", why);
+}
+
+/// Under strictValues(), a value the class's setter did not take as given (refused, with its own message,
+/// or clamped) fails the read.
+template <class V>
+void checkTaken(osgDB::InputStream& is, const V& given, const V& taken, const char* owner, const char* property)
+{
+    if (strictValues(is) && !(given == taken))
+        is.throwException(std::string("osgShaderFX::") + owner + ": property " + property +
+                          ": the class did not take the value as given (refused or adjusted)");
 }
 
 /// One number of type T (int, unsigned int, float, double): binary as the type itself, ASCII as a token
@@ -134,7 +170,7 @@ template <int N> bool readFloats(osgDB::InputStream& is, float* out, const char*
     }
     if (!ok)
     {
-        warnBadValue(owner, property, bad, "keeping the default", why);
+        badValue(is, owner, property, bad, why);
         return false;
     }
     for (int i = 0; i < N; ++i) out[i] = values[i];
@@ -156,7 +192,7 @@ bool readEnum(osgDB::InputStream& is, E& value, const std::vector<std::pair<cons
                 value = n.second;
                 return true;
             }
-        warnBadValue(owner, property, std::to_string(i), "keeping the default");
+        badValue(is, owner, property, std::to_string(i));
         return false;
     }
     std::string token;
@@ -167,7 +203,7 @@ bool readEnum(osgDB::InputStream& is, E& value, const std::vector<std::pair<cons
             value = n.second;
             return true;
         }
-    warnBadValue(owner, property, token, "keeping the default");
+    badValue(is, owner, property, token);
     return false;
 }
 
@@ -202,7 +238,11 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
     bool read##PROP(osgDB::InputStream& is, CLASS& o)                                                                  \
     {                                                                                                                  \
         auto value = o.get##PROP();                                                                                    \
-        if (osgShaderFX::serializers::readEnum(is, value, NAMES, kOwner, #PROP)) o.set##PROP(value);                   \
+        if (osgShaderFX::serializers::readEnum(is, value, NAMES, kOwner, #PROP))                                       \
+        {                                                                                                              \
+            o.set##PROP(value);                                                                                        \
+            osgShaderFX::serializers::checkTaken(is, value, o.get##PROP(), kOwner, #PROP);                             \
+        }                                                                                                              \
         return true;                                                                                                   \
     }                                                                                                                  \
     bool write##PROP(osgDB::OutputStream& os, const CLASS& o)                                                          \
@@ -219,9 +259,12 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
         TYPE value{};                                                                                                  \
         std::string token, why;                                                                                        \
         if (osgShaderFX::serializers::readNumber<TYPE>(is, value, token, why))                                         \
+        {                                                                                                              \
             o.set##PROP(value);                                                                                        \
+            osgShaderFX::serializers::checkTaken(is, value, static_cast<TYPE>(o.get##PROP()), kOwner, #PROP);          \
+        }                                                                                                              \
         else                                                                                                           \
-            osgShaderFX::serializers::warnBadValue(kOwner, #PROP, token, "keeping the default", why);                  \
+            osgShaderFX::serializers::badValue(is, kOwner, #PROP, token, why);                                         \
         return true;                                                                                                   \
     }                                                                                                                  \
     bool write##PROP(osgDB::OutputStream& os, const CLASS& o)                                                          \
@@ -236,7 +279,11 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
     bool read##PROP(osgDB::InputStream& is, CLASS& o)                                                                  \
     {                                                                                                                  \
         VEC value;                                                                                                     \
-        if (osgShaderFX::serializers::readFloats<N>(is, value.ptr(), kOwner, #PROP)) o.set##PROP(value);               \
+        if (osgShaderFX::serializers::readFloats<N>(is, value.ptr(), kOwner, #PROP))                                   \
+        {                                                                                                              \
+            o.set##PROP(value);                                                                                        \
+            osgShaderFX::serializers::checkTaken(is, value, VEC(o.get##PROP()), kOwner, #PROP);                        \
+        }                                                                                                              \
         return true;                                                                                                   \
     }                                                                                                                  \
     bool write##PROP(osgDB::OutputStream& os, const CLASS& o)                                                          \

@@ -11,7 +11,9 @@
 #include <osg/ApplicationUsage>
 #include <osg/ArgumentParser>
 #include <osg/Notify>
+#include <osgDB/FileNameUtils>
 #include <osgDB/FileUtils>
+#include <osgDB/Options>
 #include <osgDB/ReadFile>
 
 #include <exception>
@@ -106,6 +108,7 @@ struct Arguments
 {
     std::string scene;
     std::string output;
+    std::string readerOptions; ///< -O, for the scene's reader (a pseudo-loader's options among them)
     RenderSettings settings;
     bool help = false;
 };
@@ -117,6 +120,8 @@ osg::ApplicationUsage* describe(osg::ArgumentParser& arguments)
     usage->setDescription("Renders a scene file offscreen (OSMesa) to an image, no display needed.");
     usage->setCommandLineUsage("osgshaderfx_render SCENE -o OUT.png [options]");
     usage->addCommandLineOption("-o <file>, --output <file>", "The image to write (the format follows the extension)");
+    usage->addCommandLineOption("-O <options>", "Options for the scene's reader, as osgviewer's -O (for MODEL.aniso, "
+                                                "MODEL.grass, MODEL.morph: the effect's properties, Name=Value)");
     osgShaderFX::offscreen::describeRenderOptions(*usage);
     usage->addCommandLineOption("-h, --help", "This text");
     return usage;
@@ -135,6 +140,8 @@ Arguments parseArguments(int argc, char** argv)
     std::string error;
     for (const char* name : {"-o", "--output"})
         if (osgShaderFX::offscreen::readOptionValue(arguments, name, args.output, error) < 0) throw UsageError{error};
+    if (osgShaderFX::offscreen::readOptionValue(arguments, "-O", args.readerOptions, error) < 0)
+        throw UsageError{error};
     if (!osgShaderFX::offscreen::readRenderOptions(arguments, args.settings, error)) throw UsageError{error};
     const std::string unknown = osgShaderFX::offscreen::firstUnknownOption(arguments);
     if (!unknown.empty()) throw UsageError{"unknown option " + unknown};
@@ -169,21 +176,27 @@ int run(int argc, char** argv)
         return 0;
     }
 
-    if (osgDB::fileType(args.scene) != osgDB::REGULAR_FILE)
+    // A pseudo-loader's name (MODEL.osgt.aniso) is no file; the model inside it is.
+    std::string file = args.scene;
+    if (osgDB::fileType(file) != osgDB::REGULAR_FILE &&
+        osgDB::fileType(osgDB::getNameLessExtension(file)) == osgDB::REGULAR_FILE &&
+        !osgDB::getFileExtension(osgDB::getNameLessExtension(file)).empty())
+        file = osgDB::getNameLessExtension(file);
+    if (osgDB::fileType(file) != osgDB::REGULAR_FILE)
     {
         std::cerr << "osgshaderfx_render: no such file: " << args.scene << std::endl;
         return 1;
     }
-    if (hasUnterminatedQuote(args.scene))
+    if (hasUnterminatedQuote(file))
     {
-        std::cerr << "osgshaderfx_render: could not read a scene from " << args.scene
+        std::cerr << "osgshaderfx_render: could not read a scene from " << file
                   << " (a quoted string runs to the end of the file)" << std::endl;
         return 1;
     }
     unsigned long long fileSize = 0;
-    if (const unsigned long long count = absurdCount(args.scene, fileSize))
+    if (const unsigned long long count = absurdCount(file, fileSize))
     {
-        std::cerr << "osgshaderfx_render: could not read a scene from " << args.scene
+        std::cerr << "osgshaderfx_render: could not read a scene from " << file
                   << " (an array size in it is absurd: " << count << " elements in a file of " << fileSize << " bytes)"
                   << std::endl;
         return 1;
@@ -194,7 +207,8 @@ int run(int argc, char** argv)
     osg::ref_ptr<osg::Node> scene;
     try
     {
-        scene = osgDB::readRefNodeFile(args.scene);
+        osg::ref_ptr<osgDB::Options> options = new osgDB::Options(args.readerOptions);
+        scene = osgDB::readRefNodeFile(args.scene, options.get());
     }
     catch (const std::bad_alloc&)
     {

@@ -1,0 +1,404 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * The pseudo-loaders, OSG's .trans/.shadow convention: the last extension names the plugin, the rest is
+ * the inner file, options come through osgDB::Options (osgviewer's -O):
+ *
+ *   MODEL.aniso  the model under an AnisotropicEffect
+ *   MODEL.grass  a GrassField on the model's upward-facing surfaces, its area the model's bound, beside it
+ *   MODEL.morph  every geometry of the model a MorphGeometry onto the model Target=FILE (projectOntoTarget)
+ *
+ * Options are Name=Value words whose names are the serializer's property names and whose values are
+ * written as in an .osgt, commas for spaces (DiffuseColor=1,0.5,0,1). They are read by the serializer
+ * plugin itself, strictly (StrictValues.h): one vocabulary, one set of checks, for files and options.
+ * Words without '=' are handed to the inner file's reader. An unknown option, a bad value or an unreadable
+ * inner file gives one message and loads nothing.
+ *
+ * This one source builds three plugins, osgdb_aniso, osgdb_grass and osgdb_morph (OSG looks a plugin up by
+ * its extension); SFX_PSEUDO_EXTENSION says which.
+ */
+#include "../serializers/StrictValues.h"
+
+#include <osgShaderFX/AnisotropicEffect.h>
+#include <osgShaderFX/GrassField.h>
+#include <osgShaderFX/MorphGeometry.h>
+
+#include <osg/ComputeBoundsVisitor>
+#include <osg/Geometry>
+#include <osg/Group>
+#include <osg/NodeVisitor>
+#include <osg/Notify>
+#include <osgDB/FileNameUtils>
+#include <osgDB/FileUtils>
+#include <osgDB/ObjectWrapper>
+#include <osgDB/ReadFile>
+#include <osgDB/ReaderWriter>
+#include <osgDB/Registry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef SFX_PSEUDO_EXTENSION
+#    error "SFX_PSEUDO_EXTENSION (aniso, grass or morph) must be defined"
+#endif
+#define SFX_STRINGIFY2(x) #x
+#define SFX_STRINGIFY(x) SFX_STRINGIFY2(x)
+
+namespace {
+
+using namespace osgShaderFX;
+
+struct Option
+{
+    std::string name;
+    std::string value;
+};
+
+/// The options of one load: ours (Name=Value) and the words for the inner file's reader.
+struct LoadOptions
+{
+    std::vector<Option> ours;
+    std::string inner;
+};
+
+/// Properties that are objects or lists in an .osgt: no single word holds them.
+const std::set<std::string> kNotAsOptions = {"LookupImage", "TangentMap", "DiffuseMap", "SpecularMap", "Lights",
+                                             "GrassImage",  "Waves",      "GroundNode", "Targets"};
+
+/// The morph loader's own options, which are not MorphGeometry properties.
+const std::set<std::string> kMorphLoaderOptions = {"Target", "Center", "Weight"};
+
+osgDB::ReaderWriter::ReadResult failure(const std::string& file, const std::string& why)
+{
+    const std::string message =
+        "osgShaderFX ." SFX_STRINGIFY(SFX_PSEUDO_EXTENSION) ": " + file + ": " + why + "; nothing loaded";
+    OSG_WARN << message << std::endl;
+    return osgDB::ReaderWriter::ReadResult(message);
+}
+
+bool splitOptions(const std::string& text, LoadOptions& out, std::string& error)
+{
+    std::istringstream words(text);
+    std::string word;
+    std::set<std::string> seen;
+    while (words >> word)
+    {
+        const std::size_t eq = word.find('=');
+        if (eq == std::string::npos)
+        {
+            out.inner += (out.inner.empty() ? "" : " ") + word;
+            continue;
+        }
+        Option o{word.substr(0, eq), word.substr(eq + 1)};
+        if (o.name.empty())
+        {
+            error = "option '" + word + "' has no name";
+            return false;
+        }
+        if (!seen.insert(o.name).second)
+        {
+            error = "option " + o.name + " is given twice";
+            return false;
+        }
+        // One .osgt token per comma-separated part: nothing that opens a block, a string or a comment.
+        if (o.value.empty() || o.value.find_first_of("{}\"#") != std::string::npos || o.value.front() == ',' ||
+            o.value.back() == ',' || o.value.find(",,") != std::string::npos)
+        {
+            error = "option " + o.name + ": '" + o.value + "' is not a valid value";
+            return false;
+        }
+        out.ours.push_back(o);
+    }
+    return true;
+}
+
+std::string joined(const std::vector<std::string>& names)
+{
+    std::string text;
+    for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
+    return text;
+}
+
+/// A `className` object with `options` set, read by the serializer plugin as a one-object .osgt in which
+/// the options are properties, in the order the wrapper reads them (OSG drops every property after one out
+/// of order). Null, with `error` set, for an unknown option or a bad value.
+osg::ref_ptr<osg::Object> readWithProperties(const std::string& className, const std::vector<Option>& options,
+                                             std::string& error)
+{
+    osgDB::ObjectWrapper* wrapper = osgDB::Registry::instance()->getObjectWrapperManager()->findWrapper(className);
+    osgDB::ReaderWriter* osgt = osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
+    if (!wrapper || !osgt)
+    {
+        error = "the serializer plugin for " + className +
+                " (osgdb_serializers_osgshaderfx) or OSG's osgt "
+                "plugin was not found";
+        return nullptr;
+    }
+    std::vector<std::string> names;
+    for (const auto& serializer : wrapper->getSerializerList())
+        if (serializer.valid()) names.push_back(serializer->getName());
+    for (const Option& o : options)
+    {
+        if (std::find(names.begin(), names.end(), o.name) == names.end())
+        {
+            error = "unknown option " + o.name + " (" + className + " has " + joined(names) + ")";
+            return nullptr;
+        }
+        if (kNotAsOptions.count(o.name))
+        {
+            error = "option " + o.name + " is not a single value; set it in an .osgt file";
+            return nullptr;
+        }
+    }
+    std::ostringstream text;
+    text << "#Ascii Scene\n#Version 161\n#Generator osgShaderFX pseudo-loader\n" << className << " {\n  UniqueID 1\n";
+    for (const std::string& name : names)
+        for (const Option& o : options)
+            if (o.name == name)
+            {
+                std::string value = o.value;
+                std::replace(value.begin(), value.end(), ',', ' ');
+                text << "  " << o.name << " " << value << "\n";
+            }
+    text << "}\n";
+
+    osg::ref_ptr<osgDB::Options> strict = new osgDB::Options;
+    strict->setPluginStringData(serializers::strictValuesOption(), "1");
+    std::istringstream in(text.str());
+    osgDB::ReaderWriter::ReadResult result = osgt->readObject(in, strict.get());
+    if (!result.success() || !result.getObject())
+    {
+        error = result.message().empty() ? "the options could not be read" : result.message();
+        // OSG appends the field path ("At osgShaderFX::X"): the message names the property already.
+        const std::size_t at = error.find(" At ");
+        if (at != std::string::npos) error.erase(at);
+        return nullptr;
+    }
+    // A property's value must be one token per component: anything left over was not read.
+    return result.getObject();
+}
+
+/// Every osg::Geometry under a node, each once, with the parents it has there.
+struct CollectGeometries : osg::NodeVisitor
+{
+    CollectGeometries() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+    void apply(osg::Drawable& drawable) override
+    {
+        osg::Geometry* geometry = drawable.asGeometry();
+        if (geometry && !dynamic_cast<MorphGeometry*>(geometry) &&
+            std::find(found.begin(), found.end(), geometry) == found.end())
+            found.push_back(geometry);
+    }
+    std::vector<osg::ref_ptr<osg::Geometry>> found;
+};
+
+bool parseVec3(const std::string& text, osg::Vec3& v)
+{
+    float x, y, z;
+    char end;
+    if (std::sscanf(text.c_str(), "%f,%f,%f%c", &x, &y, &z, &end) != 3) return false;
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) return false;
+    v.set(x, y, z);
+    return true;
+}
+
+class ReaderWriterShaderFXPseudoLoader : public osgDB::ReaderWriter
+{
+public:
+    ReaderWriterShaderFXPseudoLoader()
+    {
+        supportsExtension(SFX_STRINGIFY(SFX_PSEUDO_EXTENSION),
+                          "osgShaderFX pseudo-loader: MODEL." SFX_STRINGIFY(SFX_PSEUDO_EXTENSION));
+        supportsOption("Name=Value", "a property of the effect, by its serializer name (commas for spaces)");
+        if (extension() == "morph")
+        {
+            supportsOption("Target=FILE", "the model to morph onto (required)");
+            supportsOption("Center=x,y,z", "where the rays start (default: the centre of the model's bound)");
+            supportsOption("Weight=w", "the target's weight (default 1; with the default TIME_DRIVEN mode it "
+                                       "scales the curve)");
+        }
+    }
+
+    const char* className() const override { return "osgShaderFX pseudo-loader"; }
+
+    ReadResult readObject(const std::string& file, const osgDB::Options* options) const override
+    {
+        return readNode(file, options);
+    }
+
+    ReadResult readNode(const std::string& file, const osgDB::Options* options) const override
+    {
+        const std::string ext = osgDB::getLowerCaseFileExtension(file);
+        if (!acceptsExtension(ext)) return ReadResult::FILE_NOT_HANDLED;
+        const std::string innerName = osgDB::getNameLessExtension(file);
+        if (osgDB::getFileExtension(innerName).empty())
+            return failure(file, "no model named before ." + ext + " (MODEL.osgt." + ext + ")");
+
+        LoadOptions parsed;
+        std::string error;
+        if (!splitOptions(options ? options->getOptionString() : std::string(), parsed, error))
+            return failure(file, error);
+        osg::ref_ptr<osgDB::Options> innerOptions =
+            options ? static_cast<osgDB::Options*>(options->clone(osg::CopyOp::SHALLOW_COPY)) : new osgDB::Options;
+        innerOptions->setOptionString(parsed.inner);
+        osg::ref_ptr<osg::Node> model = osgDB::readRefNodeFile(innerName, innerOptions.get());
+        if (!model) return failure(file, "the model '" + innerName + "' could not be read");
+
+        if (ext == "aniso") return wrapInEffect(file, *model, parsed);
+        if (ext == "grass") return growGrass(file, *model, parsed);
+        return morph(file, innerName, *model, parsed, innerOptions.get());
+    }
+
+private:
+    static std::string extension() { return SFX_STRINGIFY(SFX_PSEUDO_EXTENSION); }
+
+    static ReadResult wrapInEffect(const std::string& file, osg::Node& model, const LoadOptions& parsed)
+    {
+        std::string error;
+        osg::ref_ptr<osg::Object> object = readWithProperties("osgShaderFX::AnisotropicEffect", parsed.ours, error);
+        auto* effect = dynamic_cast<AnisotropicEffect*>(object.get());
+        if (!effect) return failure(file, error);
+        effect->setName(osgDB::getSimpleFileName(file));
+        effect->addChild(&model);
+        return effect;
+    }
+
+    static ReadResult growGrass(const std::string& file, osg::Node& model, const LoadOptions& parsed)
+    {
+        std::string error;
+        osg::ref_ptr<osg::Object> object = readWithProperties("osgShaderFX::GrassField", parsed.ours, error);
+        osg::ref_ptr<GrassField> field = dynamic_cast<GrassField*>(object.get());
+        if (!field) return failure(file, error);
+        auto given = [&](const char* name) {
+            return std::any_of(parsed.ours.begin(), parsed.ours.end(), [&](const Option& o) { return o.name == name; });
+        };
+        osg::ComputeBoundsVisitor bounds;
+        model.accept(bounds);
+        const osg::BoundingBox& box = bounds.getBoundingBox();
+        if (!box.valid()) return failure(file, "the model '" + osgDB::getNameLessExtension(file) + "' is empty");
+        if (!given("AreaMin")) field->setAreaMin(osg::Vec2(box.xMin(), box.yMin()));
+        if (!given("AreaMax")) field->setAreaMax(osg::Vec2(box.xMax(), box.yMax()));
+        if (field->getAreaMin() != osg::Vec2(box.xMin(), box.yMin()) && !given("AreaMin"))
+            return failure(file, "the model's extent is outside what a GrassField takes (+-1e6 m)");
+        field->setGroundNode(&model);
+        field->setName(osgDB::getSimpleFileName(file));
+        osg::ref_ptr<osg::Group> scene = new osg::Group;
+        scene->setName(osgDB::getSimpleFileName(file));
+        scene->addChild(&model);
+        scene->addChild(field.get());
+        return scene.get();
+    }
+
+    static ReadResult morph(const std::string& file, const std::string& innerName, osg::Node& read,
+                            const LoadOptions& parsed, const osgDB::Options* innerOptions)
+    {
+        // A file that is one geometry: a group to hold the morph that replaces it.
+        osg::ref_ptr<osg::Group> holder;
+        if (read.asDrawable())
+        {
+            holder = new osg::Group;
+            holder->addChild(&read);
+        }
+        osg::Node& model = holder.valid() ? *holder : read;
+        std::vector<Option> properties;
+        std::string targetName;
+        osg::Vec3 center = model.getBound().center();
+        float weight = 1.0f;
+        bool modeGiven = false;
+        for (const Option& o : parsed.ours)
+        {
+            if (o.name == "Target")
+                targetName = o.value;
+            else if (o.name == "Center")
+            {
+                if (!parseVec3(o.value, center)) return failure(file, "option Center: '" + o.value + "' is not x,y,z");
+            }
+            else if (o.name == "Weight")
+            {
+                char* end = nullptr;
+                weight = std::strtof(o.value.c_str(), &end);
+                if (end != o.value.c_str() + o.value.size() || !std::isfinite(weight))
+                    return failure(file, "option Weight: '" + o.value + "' is not a number");
+            }
+            else
+            {
+                modeGiven = modeGiven || o.name == "WeightMode";
+                properties.push_back(o);
+            }
+        }
+        if (targetName.empty()) return failure(file, "option Target=FILE (the model to morph onto) is missing");
+        // The pseudo-loader plays the morph unless told otherwise; the class's default is STATIC.
+        if (!modeGiven) properties.push_back({"WeightMode", "TIME_DRIVEN"});
+
+        std::string error;
+        osg::ref_ptr<osg::Object> object = readWithProperties("osgShaderFX::MorphGeometry", properties, error);
+        osg::ref_ptr<MorphGeometry> settings = dynamic_cast<MorphGeometry*>(object.get());
+        if (!settings) return failure(file, error);
+
+        // The target as named, else beside the model.
+        std::string targetPath = osgDB::findDataFile(targetName, innerOptions);
+        if (targetPath.empty())
+            targetPath =
+                osgDB::findDataFile(osgDB::concatPaths(osgDB::getFilePath(innerName), targetName), innerOptions);
+        osg::ref_ptr<osg::Node> target =
+            targetPath.empty() ? nullptr : osgDB::readRefNodeFile(targetPath, innerOptions);
+        if (!target) return failure(file, "the target '" + targetName + "' could not be read");
+
+        CollectGeometries collect;
+        model.accept(collect);
+        if (collect.found.empty()) return failure(file, "the model '" + innerName + "' has no geometry to morph");
+        unsigned int total = 0;
+        for (const auto& g : collect.found)
+            if (g->getVertexArray()) total += g->getVertexArray()->getNumElements();
+        // Large models take a while: say how far the rays are, every tenth of the way.
+        const bool large = total >= 100000;
+        unsigned int doneBefore = 0, lastTenth = 0;
+
+        unsigned int morphed = 0;
+        for (const auto& geometry : collect.found)
+        {
+            osg::ref_ptr<osg::Vec3Array> positions = new osg::Vec3Array, normals = new osg::Vec3Array;
+            MorphTargetReport report;
+            auto progress = [&](unsigned int done, unsigned int) {
+                const unsigned int tenth = total ? (doneBefore + done) * 10u / total : 10u;
+                if (large && tenth > lastTenth)
+                {
+                    lastTenth = tenth;
+                    OSG_NOTICE << "osgShaderFX .morph: " << tenth * 10 << "% of " << total << " rays" << std::endl;
+                }
+                return true;
+            };
+            const unsigned int vertices = geometry->getVertexArray() ? geometry->getVertexArray()->getNumElements() : 0;
+            const bool built = projectOntoTarget(*geometry, *target, center, *positions, *normals, &report, progress);
+            doneBefore += vertices;
+            if (!built) continue; // projectOntoTarget said why
+            osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*geometry, osg::CopyOp::SHALLOW_COPY);
+            m->setEnabled(settings->getEnabled());
+            m->setAllowWeightsOutsideUnitRange(settings->getAllowWeightsOutsideUnitRange());
+            m->setWeightMode(settings->getWeightMode());
+            m->setCurve(settings->getCurve());
+            m->setPeriod(settings->getPeriod());
+            m->setMorphNormals(settings->getMorphNormals());
+            if (m->addTarget(positions.get(), normals.get(), MorphGeometry::ABSOLUTE, weight,
+                             osgDB::getSimpleFileName(targetName)) < 0)
+                continue;
+            OSG_INFO << "osgShaderFX .morph: '" << geometry->getName() << "': " << report.vertices << " rays, "
+                     << report.misses << " missed, " << report.seconds << " s" << std::endl;
+            // Every parent that holds the geometry holds the morph instead.
+            const osg::Node::ParentList parents = geometry->getParents();
+            for (osg::Group* parent : parents) parent->replaceChild(geometry.get(), m.get());
+            ++morphed;
+        }
+        if (morphed == 0) return failure(file, "no geometry of '" + innerName + "' could be projected onto the target");
+        return &model;
+    }
+};
+
+} // namespace
+
+REGISTER_OSGPLUGIN(SFX_PSEUDO_EXTENSION, ReaderWriterShaderFXPseudoLoader)

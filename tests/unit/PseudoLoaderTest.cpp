@@ -1,0 +1,224 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * The pseudo-loaders MODEL.aniso, MODEL.grass and MODEL.morph, through osgDB::readNodeFile as osgviewer
+ * calls it, on models these tests build with OSG's shapes and write with osgDB. Expected values come from
+ * the options as written and from the shapes' closed forms (a box's faces, a flat top's height).
+ */
+#include "NotifyCapture.h"
+
+#include <osgShaderFX/AnisotropicEffect.h>
+#include <osgShaderFX/GrassField.h>
+#include <osgShaderFX/MorphGeometry.h>
+
+#include <catch2/catch.hpp>
+
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/ShapeDrawable>
+#include <osgDB/FileUtils>
+#include <osgDB/ReadFile>
+#include <osgDB/WriteFile>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+using osgShaderFX::AnisotropicEffect;
+using osgShaderFX::GrassField;
+using osgShaderFX::MorphGeometry;
+using osgShaderFX::test::NotifyCapture;
+
+namespace {
+
+std::string outputDir()
+{
+    const std::string dir = std::string(OSGSHADERFX_TEST_OUTPUT_DIR) + "/pseudoloader";
+    osgDB::makeDirectory(dir);
+    return dir;
+}
+
+osg::ref_ptr<osg::Geode> shapeGeode(osg::Shape* shape)
+{
+    osg::ref_ptr<osg::TessellationHints> hints = new osg::TessellationHints;
+    hints->setDetailRatio(1.0f);
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(new osg::ShapeDrawable(shape, hints.get()));
+    return geode;
+}
+
+/// The models, written once: a unit sphere, a box of half-size 0.8, a slab whose top is z = 2 over
+/// x in [20, 30], y in [-5, 5].
+std::string model(const std::string& name)
+{
+    const std::string path = outputDir() + "/" + name + ".osgt";
+    if (osgDB::fileExists(path)) return path;
+    osg::ref_ptr<osg::Geode> geode;
+    if (name == "sphere") geode = shapeGeode(new osg::Sphere(osg::Vec3(), 1.0f));
+    if (name == "box") geode = shapeGeode(new osg::Box(osg::Vec3(), 1.6f));
+    if (name == "slab") geode = shapeGeode(new osg::Box(osg::Vec3(25, 0, 1.5f), 10.0f, 10.0f, 1.0f));
+    REQUIRE(geode.valid());
+    REQUIRE(osgDB::writeNodeFile(*geode, path));
+    return path;
+}
+
+osg::ref_ptr<osg::Node> load(const std::string& file, const std::string& options)
+{
+    osg::ref_ptr<osgDB::Options> o = new osgDB::Options(options);
+    return osgDB::readRefNodeFile(file, o.get());
+}
+
+} // namespace
+
+TEST_CASE("MODEL.aniso wraps the model in an AnisotropicEffect with the options as properties", "[PseudoLoader]")
+{
+    // Out of the serializer's order on purpose: it is the loader's job to read them in its order.
+    osg::ref_ptr<osg::Node> node = load(model("sphere") + ".aniso", "Exponent=64 TangentSource=PROCEDURAL "
+                                                                    "Evaluation=LOOKUP_TEXTURE "
+                                                                    "DiffuseColor=1,0.5,0.25,1 Enabled=FALSE");
+    auto* effect = dynamic_cast<AnisotropicEffect*>(node.get());
+    REQUIRE(effect != nullptr);
+    CHECK(effect->getEvaluation() == AnisotropicEffect::LOOKUP_TEXTURE);
+    CHECK(effect->getExponent() == 64.0f);
+    CHECK(effect->getTangentSource() == AnisotropicEffect::PROCEDURAL);
+    CHECK(effect->getDiffuseColor() == osg::Vec4(1.0f, 0.5f, 0.25f, 1.0f));
+    CHECK_FALSE(effect->getEnabled());
+    // What was not given keeps the class's documented default.
+    CHECK(effect->getTableResolution() == 256);
+    REQUIRE(effect->getNumChildren() == 1);
+    auto* geode = dynamic_cast<osg::Geode*>(effect->getChild(0));
+    REQUIRE(geode != nullptr);
+    REQUIRE(geode->getNumDrawables() == 1);
+    CHECK(geode->getDrawable(0)->asGeometry() != nullptr);
+
+    SECTION("no options: the class's documented defaults")
+    {
+        osg::ref_ptr<osg::Node> plain = load(model("sphere") + ".aniso", "");
+        auto* e = dynamic_cast<AnisotropicEffect*>(plain.get());
+        REQUIRE(e != nullptr);
+        CHECK(e->getEvaluation() == AnisotropicEffect::ANALYTIC);
+        CHECK(e->getExponent() == 32.0f);
+    }
+}
+
+TEST_CASE("a pseudo-loader's bad option, value or model gives one message and loads nothing", "[PseudoLoader]")
+{
+    struct Case
+    {
+        const char* what;
+        std::string file;
+        const char* options;
+        const char* message;
+    };
+    const Case cases[] = {
+        {"unknown option", model("sphere") + ".aniso", "Shiny=1", "unknown option Shiny"},
+        {"a word for a number", model("sphere") + ".aniso", "Exponent=abc",
+         "property Exponent: 'abc' is not a valid value"},
+        {"an unknown enum name", model("sphere") + ".aniso", "Evaluation=SHINY", "property Evaluation: 'SHINY'"},
+        {"too few components", model("sphere") + ".aniso", "DiffuseColor=1,0", "property DiffuseColor"},
+        {"a value the setter refuses", model("sphere") + ".aniso", "Exponent=-3", "property Exponent"},
+        {"NaN", model("sphere") + ".aniso", "Exponent=nan", "property Exponent"},
+        {"an object property", model("sphere") + ".aniso", "LookupImage=x.png", "option LookupImage is not a single"},
+        {"a block in a value", model("sphere") + ".aniso", "Exponent={", "'{' is not a valid value"},
+        {"given twice", model("sphere") + ".aniso", "Exponent=2 Exponent=3", "option Exponent is given twice"},
+        {"a count beyond its type", model("slab") + ".grass", "Count=99999999999", "property Count: '99999999999'"},
+        {"a count the class refuses", model("slab") + ".grass", "Count=20000000", "property Count"},
+        {"a missing model", outputDir() + "/absent.osgt.aniso", "", "the model"},
+        {"no model before the extension", outputDir() + "/sphere.aniso", "", "no model named"},
+        {"no target", model("sphere") + ".morph", "Period=4", "option Target=FILE"},
+        {"an unreadable target", model("sphere") + ".morph", "Target=absent.osgt", "the target 'absent.osgt'"},
+        {"a bad centre", model("sphere") + ".morph", "Target=box.osgt Center=1,2", "option Center"},
+        {"a bad morph property", model("sphere") + ".morph", "Target=box.osgt Period=0", "property Period"},
+    };
+    for (const Case& c : cases)
+    {
+        INFO(c.what << ": " << c.file << " -O '" << c.options << "'");
+        NotifyCapture capture;
+        osg::ref_ptr<osg::Node> node = load(c.file, c.options);
+        CHECK_FALSE(node.valid());
+        INFO("printed: " << capture.text());
+        CHECK(capture.contains(c.message));
+        CHECK(capture.contains("nothing loaded"));
+    }
+}
+
+TEST_CASE("MODEL.grass grows a field on the model's upward faces, over its bound", "[PseudoLoader]")
+{
+    osg::ref_ptr<osg::Node> node = load(model("slab") + ".grass", "Count=300 Seed=7");
+    auto* group = dynamic_cast<osg::Group*>(node.get());
+    REQUIRE(group != nullptr);
+    REQUIRE(group->getNumChildren() == 2);
+    auto* field = dynamic_cast<GrassField*>(group->getChild(1));
+    REQUIRE(field != nullptr);
+    CHECK(group->getChild(0) == field->getGroundNode()); // the model, drawn, and the ground the field grows on
+    CHECK(field->getCount() == 300);
+    CHECK(field->getSeed() == 7);
+    // The slab spans x 20..30, y -5..5: the area is its bound's.
+    CHECK(field->getAreaMin().x() == Approx(20.0f));
+    CHECK(field->getAreaMin().y() == Approx(-5.0f));
+    CHECK(field->getAreaMax().x() == Approx(30.0f));
+    CHECK(field->getAreaMax().y() == Approx(5.0f));
+    // Every object stands on the slab's top, z = 2.
+    REQUIRE(field->getNumObjects() > 250);
+    float worst = 0.0f;
+    for (unsigned int i = 0; i < field->getNumObjects(); ++i)
+    {
+        osg::Vec4 root, size;
+        field->getObject(i, root, size);
+        worst = std::max(worst, std::fabs(root.z() - 2.0f));
+        CHECK(root.x() >= 20.0f);
+        CHECK(root.x() <= 30.0f);
+    }
+    CHECK(worst < 1e-4f);
+
+    SECTION("an area given as options wins over the bound")
+    {
+        osg::ref_ptr<osg::Node> n = load(model("slab") + ".grass", "Count=10 AreaMin=21,-1 AreaMax=22,1");
+        auto* g = dynamic_cast<osg::Group*>(n.get());
+        REQUIRE(g != nullptr);
+        auto* f = dynamic_cast<GrassField*>(g->getChild(1));
+        REQUIRE(f != nullptr);
+        CHECK(f->getAreaMin() == osg::Vec2(21, -1));
+        CHECK(f->getAreaMax() == osg::Vec2(22, 1));
+    }
+}
+
+TEST_CASE("MODEL.morph morphs every geometry of the model onto the target's surface", "[PseudoLoader]")
+{
+    model("box");
+    osg::ref_ptr<osg::Node> node = load(model("sphere") + ".morph", "Target=box.osgt Period=4");
+    auto* geode = dynamic_cast<osg::Geode*>(node.get());
+    REQUIRE(geode != nullptr);
+    REQUIRE(geode->getNumDrawables() == 1);
+    auto* morph = dynamic_cast<MorphGeometry*>(geode->getDrawable(0));
+    REQUIRE(morph != nullptr);
+    CHECK(morph->getPeriod() == 4.0);
+    CHECK(morph->getWeightMode() == MorphGeometry::TIME_DRIVEN); // the loader plays the morph
+    REQUIRE(morph->getNumTargets() == 1);
+    CHECK(morph->getWeight(0) == 1.0f);
+    // base + displacement is on the box of half-size 0.8 (rays from the centre, the box is convex): the
+    // largest coordinate's magnitude is 0.8 at every vertex.
+    const auto* base = dynamic_cast<const osg::Vec3Array*>(morph->getVertexArray());
+    const osg::Vec3Array* displacement = morph->getTargetDisplacements(0);
+    REQUIRE(base != nullptr);
+    REQUIRE(displacement != nullptr);
+    REQUIRE(displacement->size() == base->size());
+    float worst = 0.0f;
+    for (std::size_t i = 0; i < base->size(); ++i)
+    {
+        const osg::Vec3 p = (*base)[i] + (*displacement)[i];
+        const float face = std::max({std::fabs(p.x()), std::fabs(p.y()), std::fabs(p.z())});
+        worst = std::max(worst, std::fabs(face - 0.8f));
+    }
+    CHECK(worst < 1e-4f);
+
+    SECTION("static weights and the target's weight as options")
+    {
+        osg::ref_ptr<osg::Node> n = load(model("sphere") + ".morph", "Target=box.osgt WeightMode=STATIC Weight=0.25");
+        auto* g = dynamic_cast<osg::Geode*>(n.get());
+        REQUIRE(g != nullptr);
+        auto* m = dynamic_cast<MorphGeometry*>(g->getDrawable(0));
+        REQUIRE(m != nullptr);
+        CHECK(m->getWeightMode() == MorphGeometry::STATIC);
+        CHECK(m->getWeight(0) == 0.25f);
+    }
+}
