@@ -11,6 +11,8 @@ set(OSGSHADERFX_TEST_OUTPUT_DIR "${PROJECT_BINARY_DIR}/tests/output")
 add_library(osgShaderFXTestSupport STATIC
     support/AnisotropicReference.cpp
     support/AnisotropicReference.h
+    support/EveryProperty.cpp
+    support/EveryProperty.h
     support/GrassWindReference.cpp
     support/GrassWindReference.h
     support/ImageCompare.cpp
@@ -60,9 +62,16 @@ add_executable(osgShaderFXUnitTests
     unit/PseudoLoaderTest.cpp
     unit/SerializerPluginTest.cpp
     unit/ShaderLoaderTest.cpp
+    unit/StockToolsTest.cpp
     unit/VersionTest.cpp)
 target_link_libraries(osgShaderFXUnitTests PRIVATE osgShaderFXTestSupport)
+# Debian's own tools (package openscenegraph), run on our files by the [stock] tests.
+find_program(OSGSHADERFX_OSGCONV osgconv)
+if(NOT OSGSHADERFX_OSGCONV)
+    set(OSGSHADERFX_OSGCONV "")
+endif()
 target_compile_definitions(osgShaderFXUnitTests PRIVATE
+    OSGSHADERFX_OSGCONV="${OSGSHADERFX_OSGCONV}"
     OSGSHADERFX_TEST_PROJECT_VERSION="${PROJECT_VERSION}"
     OSGSHADERFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(osgShaderFXUnitTests osgdb_serializers_osgshaderfx osgdb_aniso osgdb_grass osgdb_morph)
@@ -73,6 +82,22 @@ catch_discover_tests(osgShaderFXUnitTests
     TEST_PREFIX "unit/"
     EXTRA_ARGS -w NoTests
     PROPERTIES LABELS unit ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
+
+# Debian's osgviewer on every example in a real window on Xvfb (label stock): skipped, visibly, where
+# Xvfb or its tools are missing.
+find_program(OSGSHADERFX_OSGVIEWER osgviewer)
+if(NOT OSGSHADERFX_OSGVIEWER)
+    set(OSGSHADERFX_OSGVIEWER "")
+endif()
+add_executable(osgshaderfx_stock_viewer_test stock/StockViewerTest.cpp)
+target_link_libraries(osgshaderfx_stock_viewer_test PRIVATE osgShaderFX::OpenSceneGraph)
+target_compile_options(osgshaderfx_stock_viewer_test PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+add_dependencies(osgshaderfx_stock_viewer_test osgdb_serializers_osgshaderfx)
+add_test(NAME stock/osgviewer-shows-every-example
+    COMMAND osgshaderfx_stock_viewer_test "${OSGSHADERFX_OSGVIEWER}" "${CMAKE_CURRENT_SOURCE_DIR}/stock/capture-osgviewer.sh"
+            "${PROJECT_SOURCE_DIR}/examples/data" "${OSGSHADERFX_TEST_OUTPUT_DIR}/stock-osgviewer")
+set_tests_properties(stock/osgviewer-shows-every-example PROPERTIES
+    LABELS stock SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
 
 add_subdirectory(package)
 # Needs no OSMesa: the fuzz preset and the no-offscreen build have it too.

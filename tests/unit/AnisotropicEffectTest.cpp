@@ -1,4 +1,5 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
+#include "EveryProperty.h"
 #include "NotifyCapture.h"
 #include "SerializerRoundTrip.h"
 #include "UniformSnapshot.h"
@@ -26,13 +27,7 @@ namespace {
 
 const double kPi = 3.14159265358979323846;
 
-osg::ref_ptr<osg::Image> makeImage(int w, int h, unsigned char seed)
-{
-    osg::ref_ptr<osg::Image> image = new osg::Image;
-    image->allocateImage(w, h, 1, GL_RGBA, GL_UNSIGNED_BYTE);
-    for (unsigned int i = 0; i < image->getTotalSizeInBytes(); ++i) image->data()[i] = (unsigned char)(seed + 7 * i);
-    return image;
-}
+using osgShaderFX::test::patternImage;
 
 bool sameImage(const osg::Image* a, const osg::Image* b)
 {
@@ -73,37 +68,7 @@ osg::ref_ptr<osg::Geometry> quad(bool texCoords)
 
 osg::ref_ptr<AnisotropicEffect> everythingChanged()
 {
-    osg::ref_ptr<AnisotropicEffect> e = new AnisotropicEffect;
-    e->setEvaluation(AnisotropicEffect::LOOKUP_TEXTURE);
-    e->setTableIndexing(AnisotropicEffect::DOT_PRODUCT);
-    e->setTableResolution(64);
-    e->setTableFilter(AnisotropicEffect::NEAREST);
-    e->setLookupImage(makeImage(8, 4, 1).get());
-    e->setTangentSource(AnisotropicEffect::TANGENT_MAP);
-    e->setTangentAttributeIndex(7);
-    e->setTangentMap(makeImage(4, 4, 2).get());
-    e->setProceduralAxis(osg::Vec3(1, 2, 3));
-    e->setProceduralCenter(osg::Vec3(-1, 0.5f, 4));
-    e->setAmbientColor(osg::Vec4(0.1f, 0.2f, 0.3f, 0.4f));
-    e->setDiffuseColor(osg::Vec4(0.5f, 0.6f, 0.7f, 0.8f));
-    e->setSpecularColor(osg::Vec4(0.9f, 0.8f, 0.7f, 0.6f));
-    e->setExponent(12.5f);
-    e->setDiffuseMap(makeImage(2, 2, 3).get());
-    e->setSpecularMap(makeImage(2, 2, 4).get());
-    e->setFirstTextureUnit(9);
-    osg::ref_ptr<osg::Light> a = new osg::Light(2);
-    a->setPosition(osg::Vec4(1, 2, 3, 0));
-    a->setDiffuse(osg::Vec4(0.3f, 0.2f, 0.1f, 1));
-    a->setSpecular(osg::Vec4(0.5f, 0.25f, 0.75f, 1));
-    osg::ref_ptr<osg::Light> b = new osg::Light(5);
-    b->setPosition(osg::Vec4(0, 0, 4, 1));
-    b->setAmbient(osg::Vec4(0.125f, 0, 0, 1));
-    e->addLight(a.get(), false);
-    e->addLight(b.get(), true);
-    e->setEnabled(false);
-    e->setUseChildTexture(false);
-    e->setMaterialSource(AnisotropicEffect::CHILD_MATERIAL);
-    return e;
+    return osgShaderFX::test::anisotropicEffectWithEveryProperty();
 }
 
 void checkSameProperties(const AnisotropicEffect& a, const AnisotropicEffect& b)
@@ -316,15 +281,15 @@ TEST_CASE("each feature is a define, and only what the scene uses", "[Anisotropi
          {"SFX_ANISO_LOOKUP", "SFX_ANISO_ANGLE"}},
         {"maps",
          [](AnisotropicEffect& e) {
-             e.setDiffuseMap(makeImage(2, 2, 0).get());
-             e.setSpecularMap(makeImage(2, 2, 0).get());
+             e.setDiffuseMap(patternImage(2, 2, 0).get());
+             e.setSpecularMap(patternImage(2, 2, 0).get());
          },
          {"SFX_ANISO_DIFFUSE_MAP", "SFX_ANISO_SPECULAR_MAP"},
          {}},
         {"tangent map",
          [](AnisotropicEffect& e) {
              e.setTangentSource(AnisotropicEffect::TANGENT_MAP);
-             e.setTangentMap(makeImage(2, 2, 0).get());
+             e.setTangentMap(patternImage(2, 2, 0).get());
          },
          {"SFX_ANISO_TANGENT_MAP"},
          {"SFX_ANISO_TANGENT_PROCEDURAL"}},

@@ -1,4 +1,5 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
+#include "EveryProperty.h"
 #include "GrassWindReference.h"
 #include "NotifyCapture.h"
 #include "SerializerRoundTrip.h"
@@ -621,37 +622,9 @@ TEST_CASE("every GrassField property survives .osgt and .osgb", "[GrassField][se
 {
     const std::string fileType = GENERATE(std::string("Ascii"), std::string("Binary"));
     INFO(fileType);
-    osg::ref_ptr<GrassField> f = new GrassField;
-    f->setAreaMin(osg::Vec2(-3, -4));
-    f->setAreaMax(osg::Vec2(5, 6));
-    f->setGroundHeight(0.25f);
-    f->setCount(123);
-    f->setDensity(0.5f);
-    f->setSeed(77);
-    f->setWidthRange(osg::Vec2(0.1f, 0.2f));
-    f->setHeightRange(osg::Vec2(0.5f, 1.5f));
-    f->setRandomRotation(false);
-    f->setGroundMode(GrassField::GROUND_OFF);
-    f->setColorShift(0.25f);
-    f->setWindDirection(osg::Vec2(0, 1));
-    f->setWindStrength(2.0f);
-    GrassField::Wave w, v;
-    w.amplitude = 0.2f, w.frequency = 2.0f, w.wavelength = 3.0f, w.phase = 0.5f;
-    v.amplitude = -0.125f, v.frequency = 0.75f, v.wavelength = 11.5f, v.phase = -2.25f;
-    f->setWaves({w, v});
-    osg::ref_ptr<osg::Image> blades = new osg::Image;
-    blades->allocateImage(8, 16, 1, GL_RGBA, GL_UNSIGNED_BYTE);
-    for (unsigned int i = 0; i < blades->getTotalSizeInBytes(); ++i) blades->data()[i] = (unsigned char)(31 * i + 7);
-    f->setGrassImage(blades.get());
-    f->setSineMethod(GrassField::TAYLOR);
-    f->setTaylorOrder(9);
-    f->setTransparency(GrassField::SORTED_BLEND);
-    f->setAlphaCutoff(0.3f);
-    f->setFadeRange(osg::Vec2(10, 20));
-    f->setThinning(true);
-    f->setTileSize(4.0f);
-    f->setGroundNode(quad(0, 1, true).get());
-    f->setEnabled(false);
+    osg::ref_ptr<GrassField> f = osgShaderFX::test::grassFieldWithEveryProperty(quad(0, 1, true).get());
+    const osg::Image* blades = f->getGrassImage();
+    REQUIRE(blades != nullptr);
     osg::ref_ptr<osg::Node> node = osgShaderFX::test::roundTrip(*f, fileType);
     auto* b = dynamic_cast<GrassField*>(node.get());
     REQUIRE(b != nullptr);

@@ -1,5 +1,6 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
 #include "DiffuseSphere.h"
+#include "EveryProperty.h"
 #include "MorphScene.h"
 #include "NotifyCapture.h"
 #include "SerializerRoundTrip.h"
@@ -381,20 +382,8 @@ TEST_CASE("every MorphGeometry property and target survives .osgt and .osgb", "[
 {
     const std::string fileType = GENERATE(std::string("Ascii"), std::string("Binary"));
     INFO(fileType);
-    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    osg::ref_ptr<MorphGeometry> m = osgShaderFX::test::morphGeometryWithEveryProperty();
     const osg::Vec3Array& base = vertices(*m);
-    m->setAllowWeightsOutsideUnitRange(true);
-    m->addTarget(scaled(base, 2.0f).get(), scaled(base, -1.0f).get(), MorphGeometry::ABSOLUTE, 1.5f, "big \"one\"");
-    m->addTarget(scaled(base, 0.0f, osg::Vec3(0, 1, 0)).get(), nullptr, MorphGeometry::RELATIVE, -0.5f, "");
-    m->setWeightMode(MorphGeometry::SEQUENCE);
-    m->setCurve(MorphGeometry::LINEAR_ONE_WAY);
-    m->setPeriod(7.25);
-    m->setMorphNormals(false);
-    m->setEnabled(false);
-    osg::ref_ptr<osg::Light> light = new osg::Light(3);
-    light->setPosition(osg::Vec4(1, -2, 3, 1));
-    light->setDiffuse(osg::Vec4(0.25f, 0.5f, 0.75f, 1));
-    m->addLight(light.get(), true);
     osg::ref_ptr<osg::Node> node = osgShaderFX::test::roundTrip(*m, fileType);
     auto* back = dynamic_cast<MorphGeometry*>(node.get());
     REQUIRE(back != nullptr);

@@ -1,0 +1,187 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * Debian's own osgconv on our files, as an artist runs it: every example scene and one object of each
+ * class with every property changed go .osgt -> .osgb -> .osgt through two osgconv processes, and what
+ * comes back is what went in, property for property (the text our writer makes of the object before, and
+ * the text osgconv's process writes after, are equal line for line but for the DataVariance marks of
+ * osgconv's optimizer; the object before holds every property of its class). The pseudo-loader goes through osgconv
+ * too. (osgviewer, which needs a display, is tested under Xvfb by tests/stock/.)
+ */
+#include "EveryProperty.h"
+#include "SerializerRoundTrip.h"
+
+#include <osgShaderFX/AnisotropicEffect.h>
+#include <osgShaderFX/GrassField.h>
+#include <osgShaderFX/MorphGeometry.h>
+
+#include <catch2/catch.hpp>
+
+#include <osg/Geode>
+#include <osg/ShapeDrawable>
+#include <osgDB/FileUtils>
+#include <osgDB/ObjectWrapper>
+#include <osgDB/ReadFile>
+#include <osgDB/Registry>
+#include <osgDB/WriteFile>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace test = osgShaderFX::test;
+
+namespace {
+
+std::string outputDir()
+{
+    const std::string dir = std::string(OSGSHADERFX_TEST_OUTPUT_DIR) + "/stock-osgconv";
+    osgDB::makeDirectory(dir);
+    return dir;
+}
+
+std::string readText(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+/// Runs Debian's osgconv with `arguments`; its output goes to `log`. The exit status.
+int osgconv(const std::string& arguments, const std::string& log)
+{
+    const std::string command = std::string(OSGSHADERFX_OSGCONV) + " " + arguments + " > '" + log + "' 2>&1";
+    return std::system(command.c_str());
+}
+
+/// The first line where two texts differ, for the report; empty where they are equal.
+std::string firstDifference(const std::string& a, const std::string& b)
+{
+    std::istringstream la(a), lb(b);
+    std::string x, y;
+    for (int line = 1;; ++line)
+    {
+        const bool moreA = bool(std::getline(la, x)), moreB = bool(std::getline(lb, y));
+        if (!moreA && !moreB) return std::string();
+        if (!moreA || !moreB || x != y)
+            return "line " + std::to_string(line) + ": '" + (moreA ? x : "<end>") + "' became '" +
+                   (moreB ? y : "<end>") + "'";
+    }
+}
+
+/// `text` without the lines osgconv's optimizer adds (it always runs osgUtil::Optimizer, whose static-object
+/// detection marks every object of unspecified DataVariance STATIC); all else is compared as written.
+std::string withoutOptimizerMarks(const std::string& text)
+{
+    std::istringstream lines(text);
+    std::string line, kept;
+    while (std::getline(lines, line))
+        if (line.find_first_not_of(' ') == std::string::npos ||
+            line.substr(line.find_first_not_of(' ')) != "DataVariance STATIC ")
+            kept += line + "\n";
+    return kept;
+}
+
+/// The property names our wrapper of `className` reads and writes.
+std::vector<std::string> propertyNames(const std::string& className)
+{
+    std::vector<std::string> names;
+    osgDB::ObjectWrapper* wrapper = osgDB::Registry::instance()->getObjectWrapperManager()->findWrapper(className);
+    if (wrapper)
+        for (const auto& serializer : wrapper->getSerializerList()) names.push_back(serializer->getName());
+    return names;
+}
+
+} // namespace
+
+TEST_CASE("the stock osgconv round-trips every example and every property of each class", "[stock]")
+{
+    REQUIRE_FALSE(std::string(OSGSHADERFX_OSGCONV).empty()); // Debian's openscenegraph package, in .ci/install-deps
+
+    struct Case
+    {
+        std::string name;
+        osg::ref_ptr<osg::Node> node;
+        std::string className; ///< where every property of the class is to be in the file
+    };
+    std::vector<Case> cases;
+    for (const char* example : {"anisotropic", "grass", "morph"})
+    {
+        osg::ref_ptr<osg::Node> node =
+            osgDB::readRefNodeFile(std::string(OSGSHADERFX_SOURCE_DIR) + "/examples/data/" + example + ".osgt");
+        REQUIRE(node.valid());
+        cases.push_back({std::string("example-") + example, node, ""});
+    }
+    osg::ref_ptr<osgShaderFX::AnisotropicEffect> effect = test::anisotropicEffectWithEveryProperty();
+    effect->addChild(new osg::Geode);
+    cases.push_back({"every-AnisotropicEffect", effect, "osgShaderFX::AnisotropicEffect"});
+    osg::ref_ptr<osg::Geode> morphs = new osg::Geode;
+    morphs->addDrawable(test::morphGeometryWithEveryProperty().get());
+    cases.push_back({"every-MorphGeometry", morphs, "osgShaderFX::MorphGeometry"});
+    osg::ref_ptr<osg::Geode> ground = new osg::Geode;
+    ground->addDrawable(new osg::ShapeDrawable(new osg::Box(osg::Vec3(0, 0, -0.5f), 4.0f, 4.0f, 1.0f)));
+    cases.push_back({"every-GrassField", test::grassFieldWithEveryProperty(ground.get()), "osgShaderFX::GrassField"});
+
+    for (const Case& c : cases)
+    {
+        INFO(c.name);
+        const std::string before = test::writeNodeOrFail(*c.node, "Ascii");
+        if (!c.className.empty())
+        {
+            const std::vector<std::string> names = propertyNames(c.className);
+            REQUIRE(names.size() > 5);
+            for (const std::string& name : names)
+            {
+                INFO("property " << name << " is in the file written before");
+                CHECK(before.find("  " + name + " ") != std::string::npos);
+            }
+        }
+        const std::string dir = outputDir() + "/" + c.name;
+        {
+            std::ofstream out(dir + ".osgt", std::ios::binary);
+            out << before;
+        }
+        const int toBinary = osgconv("'" + dir + ".osgt' '" + dir + ".osgb'", dir + "-to-osgb.log");
+        INFO("osgconv .osgt -> .osgb printed: " << readText(dir + "-to-osgb.log"));
+        REQUIRE(toBinary == 0);
+        const int toText = osgconv("'" + dir + ".osgb' '" + dir + "-back.osgt'", dir + "-to-osgt.log");
+        INFO("osgconv .osgb -> .osgt printed: " << readText(dir + "-to-osgt.log"));
+        REQUIRE(toText == 0);
+        const std::string after = withoutOptimizerMarks(readText(dir + "-back.osgt"));
+        INFO("first difference: " << firstDifference(withoutOptimizerMarks(before), after));
+        CHECK(after == withoutOptimizerMarks(before));
+    }
+}
+
+TEST_CASE("the stock osgconv writes a pseudo-loader's scene", "[stock][PseudoLoader]")
+{
+    REQUIRE_FALSE(std::string(OSGSHADERFX_OSGCONV).empty());
+    const std::string dir = outputDir();
+    osg::ref_ptr<osg::Geode> cow = new osg::Geode; // any model the project did not write as an effect
+    cow->addDrawable(new osg::ShapeDrawable(new osg::Sphere(osg::Vec3(), 1.0f)));
+    REQUIRE(osgDB::writeNodeFile(*cow, dir + "/cow.osgt"));
+    const int status =
+        osgconv("'" + dir + "/cow.osgt.aniso' -O 'Evaluation=PER_VERTEX Exponent=64' '" + dir + "/cow-aniso.osgt'",
+                dir + "/cow-aniso.log");
+    INFO("osgconv printed: " << readText(dir + "/cow-aniso.log"));
+    REQUIRE(status == 0);
+    osg::ref_ptr<osg::Node> written = osgDB::readRefNodeFile(dir + "/cow-aniso.osgt");
+    auto* effect = dynamic_cast<osgShaderFX::AnisotropicEffect*>(written.get());
+    REQUIRE(effect != nullptr);
+    CHECK(effect->getEvaluation() == osgShaderFX::AnisotropicEffect::PER_VERTEX);
+    CHECK(effect->getExponent() == 64.0f);
+    REQUIRE(effect->getNumChildren() == 1);
+    CHECK(dynamic_cast<osg::Geode*>(effect->getChild(0)) != nullptr);
+
+    // A bad option: osgconv loads nothing and says why.
+    const int refused =
+        osgconv("'" + dir + "/cow.osgt.aniso' -O 'Exponent=shiny' '" + dir + "/cow-bad.osgt'", dir + "/cow-bad.log");
+    const std::string printed = readText(dir + "/cow-bad.log");
+    INFO("osgconv printed: " << printed);
+    CHECK(refused != 0);
+    CHECK(printed.find("property Exponent: 'shiny' is not a valid value") != std::string::npos);
+    CHECK_FALSE(osgDB::fileExists(dir + "/cow-bad.osgt"));
+}
