@@ -12,12 +12,14 @@ if(OSGSHADERFX_BUILD_OFFSCREEN)
 endif()
 target_compile_options(osgShaderFXExampleMain PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
-# osgshaderfx_add_example(name [RENDER_ARGS args...]): RENDER_ARGS are passed
-# when render-examples renders it offscreen.
+# osgshaderfx_add_example(name [RENDER_FILE file] [RENDER_ARGS args...]): RENDER_ARGS are passed
+# when render-examples renders it offscreen; with RENDER_FILE, the artist's file is what is rendered
+# (by osgshaderfx_render, as a user would), not the program's scene.
 function(osgshaderfx_add_example name)
-    cmake_parse_arguments(ARG "" "" "RENDER_ARGS" ${ARGN})
+    cmake_parse_arguments(ARG "" "RENDER_FILE" "RENDER_ARGS" ${ARGN})
     add_executable(${name} ${name}/main.cpp)
     set_property(GLOBAL PROPERTY OSGSHADERFX_RENDER_ARGS_${name} ${ARG_RENDER_ARGS})
+    set_property(GLOBAL PROPERTY OSGSHADERFX_RENDER_FILE_${name} ${ARG_RENDER_FILE})
     target_link_libraries(${name} PRIVATE osgShaderFXExampleMain)
     target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
     set_property(GLOBAL APPEND PROPERTY OSGSHADERFX_EXAMPLES ${name})
@@ -26,6 +28,8 @@ endfunction()
 osgshaderfx_add_example(osgshaderfx_aniso)
 osgshaderfx_add_example(osgshaderfx_grass RENDER_ARGS --time 2 --eye 0,-14,5 --center 0,0,0.4 --up 0,0,1)
 osgshaderfx_add_example(osgshaderfx_morph RENDER_ARGS --time 1)
+osgshaderfx_add_example(osgshaderfx_showcase RENDER_FILE "${CMAKE_CURRENT_SOURCE_DIR}/data/showcase.osgt"
+    RENDER_ARGS --time 2 --size 800x600)
 osgshaderfx_add_example(osgshaderfx_sphere)
 
 # The main job: every example rendered offscreen to <build>/renders/<name>.png.
@@ -39,12 +43,19 @@ set(renderCommands)
 foreach(example IN LISTS examples)
     string(REPLACE "osgshaderfx_" "" short "${example}")
     get_property(extra GLOBAL PROPERTY OSGSHADERFX_RENDER_ARGS_${example})
-    list(APPEND renderCommands
-        COMMAND $<TARGET_FILE:${example}> --offscreen "${OSGSHADERFX_RENDER_DIR}/${short}.png" ${extra})
+    get_property(file GLOBAL PROPERTY OSGSHADERFX_RENDER_FILE_${example})
+    if(file)
+        list(APPEND renderCommands
+            COMMAND "${CMAKE_COMMAND}" -E env "OSG_LIBRARY_PATH=${PROJECT_BINARY_DIR}/lib"
+                    $<TARGET_FILE:osgshaderfx_render> "${file}" -o "${OSGSHADERFX_RENDER_DIR}/${short}.png" ${extra})
+    else()
+        list(APPEND renderCommands
+            COMMAND $<TARGET_FILE:${example}> --offscreen "${OSGSHADERFX_RENDER_DIR}/${short}.png" ${extra})
+    endif()
 endforeach()
 add_custom_target(render-examples
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${OSGSHADERFX_RENDER_DIR}"
     ${renderCommands}
     COMMAND "${CMAKE_COMMAND}" -E echo "Renders are in ${OSGSHADERFX_RENDER_DIR}"
-    DEPENDS ${examples}
+    DEPENDS ${examples} osgshaderfx_render osgdb_serializers_osgshaderfx
     VERBATIM)

@@ -128,6 +128,7 @@ add_executable(osgShaderFXRenderTests
     render/MorphGeometryRenderTest.cpp
     render/OffscreenRendererTest.cpp
     render/RenderToolTest.cpp
+    render/ShowcaseRenderTest.cpp
     render/ThreadingRenderTest.cpp)
 target_link_libraries(osgShaderFXRenderTests PRIVATE osgShaderFXRenderSupport)
 target_compile_definitions(osgShaderFXRenderTests PRIVATE

@@ -14,6 +14,7 @@
 #include "Validation.h"
 
 #include <osg/BlendFunc>
+#include <osg/ComputeBoundsVisitor>
 #include <osg/Depth>
 #include <osg/Notify>
 #include <osg/TextureBuffer>
@@ -628,9 +629,16 @@ osg::BoundingSphere GrassField::computeBound() const
     const float reach = _heightRange.y() * float(getMaxSway()) + _widthRange.y();
     if (_groundNode.valid())
     {
-        const osg::BoundingSphere g = _groundNode->getBound();
+        // Objects stand where the ground is, within the area: the ground's box (its drawables', not its
+        // bounding sphere, which is as tall as the ground is wide) clipped to the rectangle.
+        osg::ComputeBoundsVisitor bounds;
+        _groundNode->accept(bounds);
+        const osg::BoundingBox& g = bounds.getBoundingBox();
         if (!g.valid()) return osg::BoundingSphere();
-        box.expandBy(g);
+        const osg::Vec2 lo(std::min(_areaMin.x(), _areaMax.x()), std::min(_areaMin.y(), _areaMax.y()));
+        const osg::Vec2 hi(std::max(_areaMin.x(), _areaMax.x()), std::max(_areaMin.y(), _areaMax.y()));
+        box.expandBy(osg::Vec3(std::max(lo.x(), g.xMin()), std::max(lo.y(), g.yMin()), g.zMin()));
+        box.expandBy(osg::Vec3(std::min(hi.x(), g.xMax()), std::min(hi.y(), g.yMax()), g.zMax()));
         box.expandBy(box.corner(7) + osg::Vec3(reach, reach, _heightRange.y()));
         box.expandBy(box.corner(0) - osg::Vec3(reach, reach, 0.0f));
     }

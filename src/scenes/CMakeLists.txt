@@ -10,7 +10,9 @@ add_library(osgShaderFXScenes STATIC
     GrassScene.cpp
     GrassScene.h
     MorphScene.cpp
-    MorphScene.h)
+    MorphScene.h
+    ShowcaseScene.cpp
+    ShowcaseScene.h)
 osgshaderfx_embed_shaders(osgShaderFXScenes
     FUNCTION osgShaderFX::scenes::findSceneShader
     FILES

@@ -215,7 +215,7 @@ TEST_CASE("the ornaments' .osgt renders as the scene built in code", "[render][A
 TEST_CASE("loading and drawing the example files says nothing at OSG's default level", "[render][AnisotropicEffect]")
 {
     // Normal operation is information (OSG_INFO): at NOTICE, OSG's default, nothing is printed.
-    for (const char* file : {"anisotropic.osgt", "morph.osgt", "grass.osgt"})
+    for (const char* file : {"anisotropic.osgt", "morph.osgt", "grass.osgt", "showcase.osgt"})
     {
         INFO(file);
         test::NotifyCapture capture;

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <osg/Geode>
 #include <osg/Material>
 #include <osg/ShapeDrawable>
@@ -31,7 +33,8 @@ ToolRun runTool(const std::string& arguments)
 {
     const std::string folder = test::outputFolder("RenderTool");
     osgDB::makeDirectory(folder);
-    const std::string errFile = folder + "/stderr.txt";
+    // One file per process: CTest runs the test cases side by side.
+    const std::string errFile = folder + "/stderr-" + std::to_string(::getpid()) + ".txt";
     const std::string command =
         std::string("'") + OSGSHADERFX_RENDER_TOOL + "' " + arguments + " >/dev/null 2>'" + errFile + "'";
     const int status = std::system(command.c_str());
@@ -81,6 +84,45 @@ TEST_CASE("osgshaderfx_render renders a scene it has never seen to a PNG", "[ren
     CHECK(centre.r() > 0.3f); // the lit face of the red box
     CHECK(centre.g() < 0.15f);
     CHECK(test::probe(*image, 0, 0, osg::Vec4(0, 0, 0, 1), 0.0).passed); // background
+}
+
+TEST_CASE("osgshaderfx_render hands -O to the scene's reader: a pseudo-loader's options",
+          "[render][tool][PseudoLoader]")
+{
+    // The same sphere wrapped by MODEL.aniso: the options change what is drawn, a bad one loads nothing.
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(new osg::ShapeDrawable(new osg::Sphere(osg::Vec3(), 1.0f)));
+    const std::string folder = test::outputFolder("RenderTool");
+    osgDB::makeDirectory(folder);
+    const std::string scene = folder + "/ball.osgt";
+    REQUIRE(osgDB::writeNodeFile(*geode, scene));
+    auto centre = [&](const std::string& options, const std::string& png) {
+        std::remove(png.c_str());
+        const ToolRun run = runTool("'" + scene + ".aniso' -O '" + options + "' -o '" + png + "' --size 40x40");
+        INFO(run.stderrText);
+        REQUIRE(run.exitCode == 0);
+        osg::ref_ptr<osg::Image> image = osgDB::readRefImageFile(png);
+        REQUIRE(image.valid());
+        return test::pixelAt(*image, 20, 20);
+    };
+    // Diffuse and ambient as given, no highlight: the lit centre is the colour's hue.
+    const osg::Vec4 green =
+        centre("DiffuseColor=0,1,0,1 AmbientColor=0,0.2,0,1 SpecularColor=0,0,0,1", folder + "/ball-green.png");
+    const osg::Vec4 blue =
+        centre("DiffuseColor=0,0,1,1 AmbientColor=0,0,0.2,1 SpecularColor=0,0,0,1", folder + "/ball-blue.png");
+    CHECK(green.g() > 0.2f);
+    CHECK(green.r() < 0.02f);
+    CHECK(green.b() < 0.02f);
+    CHECK(blue.b() > 0.2f);
+    CHECK(blue.g() < 0.02f);
+
+    const std::string bad = folder + "/ball-bad.png";
+    std::remove(bad.c_str());
+    const ToolRun run = runTool("'" + scene + ".aniso' -O 'Exponent=abc' -o '" + bad + "'");
+    CHECK(run.exitCode != 0);
+    CHECK(lineCount(run.stderrText) == 1);
+    CHECK(run.stderrText.find("property Exponent: 'abc' is not a valid value") != std::string::npos);
+    CHECK_FALSE(osgDB::fileExists(bad));
 }
 
 TEST_CASE("osgshaderfx_render fails with one line and no PNG on bad input", "[render][tool]")

@@ -91,6 +91,8 @@ int main(int argc, char** argv)
         {"grass.osgt", "a field of grass, seen from above its plane",
          [](const Shares& s) { return s.clear < 0.95 && s.green > 0.08; }},
         {"morph.osgt", "the tan morphing shape", [](const Shares& s) { return s.clear < 0.9 && s.tan > 0.15; }},
+        {"showcase.osgt", "grass on a terrain with gold ornaments",
+         [](const Shares& s) { return s.clear < 0.95 && s.green > 0.05 && s.tan > 0.005; }},
     };
     int failures = 0;
     for (const Example& e : scenes)

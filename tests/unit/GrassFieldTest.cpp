@@ -797,7 +797,6 @@ TEST_CASE("a ground node that is the field or holds it is refused, a cycle made 
     const osg::BoundingSphere bound = ground->getBound(); // recursed until the stack overflowed
     CHECK(bound.valid());
     CHECK(std::isfinite(bound.radius()));
-    CHECK(capture.contains("its bound depends on itself"));
     g->build(); // its rays onto the ground reach the field again: no recursion, no deadlock
     CHECK(g->getNumObjects() == 50);
     osg::ref_ptr<osgUtil::LineSegmentIntersector> ray =
@@ -806,6 +805,29 @@ TEST_CASE("a ground node that is the field or holds it is refused, a cycle made 
     ground->accept(visitor);
     CHECK(ray->containsIntersections());
     ground->removeChild(g.get());
+}
+
+TEST_CASE("a field on a ground node is bounded by the ground's box within the area", "[GrassField]")
+{
+    // A flat 12 m x 12 m ground at z = 0: objects stand on it, within reach (the tallest blade swayed
+    // as far as it goes, plus the widest blade) of the rectangle, up to the tallest blade. Its bounding
+    // sphere (8.5 m) is as tall as it is wide; a box made from that sphere gave a 16 m radius.
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setAreaMin(osg::Vec2(-6, -6));
+    f->setAreaMax(osg::Vec2(6, 6));
+    f->setGroundNode(quad(0.0f, 0.0f, true, 6.0f).get());
+    const float reach = f->getHeightRange().y() * 0.985f + f->getWidthRange().y();
+    const float half = 6.0f + reach, top = f->getHeightRange().y();
+    const float expected = 0.5f * std::sqrt(4.0f * half * half + 4.0f * half * half + top * top);
+    const osg::BoundingSphere b = f->getBound();
+    CHECK(b.radius() == Approx(expected).epsilon(1e-4));
+    CHECK(b.center().z() == Approx(top * 0.5f).margin(1e-4));
+
+    SECTION("a ground larger than the area: the area bounds it")
+    {
+        f->setGroundNode(quad(0.0f, 0.0f, true, 20.0f).get());
+        CHECK(f->getBound().radius() == Approx(expected).epsilon(1e-4));
+    }
 }
 
 TEST_CASE("a grass image without pixels is refused, never read", "[GrassField][reliability]")
