@@ -1,11 +1,21 @@
 # The example programs: each builds its scene from src/scenes (shared with the tests, which probe and
 # golden-test exactly what the examples show) and runs it through ExampleMain: a viewer window, or with
 # the offscreen part built, --offscreen OUT.png.
+# The windows' keys and overlay: no OSMesa, so the unit tests can press the keys.
+find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgText)
+add_library(osgShaderFXExampleControls STATIC
+    common/ExampleControls.cpp
+    common/ExampleControls.h)
+target_include_directories(osgShaderFXExampleControls PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common")
+target_link_libraries(osgShaderFXExampleControls PUBLIC osgShaderFX::osgShaderFX osgShaderFX::OpenSceneGraphViewer
+    ${OSGTEXT_LIBRARY})
+target_compile_options(osgShaderFXExampleControls PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+
 add_library(osgShaderFXExampleMain STATIC
     common/ExampleMain.cpp
     common/ExampleMain.h)
 target_include_directories(osgShaderFXExampleMain PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common")
-target_link_libraries(osgShaderFXExampleMain PUBLIC osgShaderFXScenes osgShaderFX::OpenSceneGraphViewer)
+target_link_libraries(osgShaderFXExampleMain PUBLIC osgShaderFXScenes osgShaderFXExampleControls)
 if(OSGSHADERFX_BUILD_OFFSCREEN)
     target_link_libraries(osgShaderFXExampleMain PUBLIC osgShaderFXOffscreen)
     target_compile_definitions(osgShaderFXExampleMain PRIVATE OSGSHADERFX_HAVE_OFFSCREEN)

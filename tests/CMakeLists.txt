@@ -19,6 +19,7 @@ add_library(osgShaderFXTestSupport STATIC
     support/ImageCompare.h
     support/NotifyCapture.cpp
     support/NotifyCapture.h
+    support/ReportTable.h
     support/SerializerRoundTrip.cpp
     support/SerializerRoundTrip.h
     support/Sha256.cpp
@@ -98,6 +99,12 @@ add_test(NAME stock/osgviewer-shows-every-example
             "${PROJECT_SOURCE_DIR}/examples/data" "${OSGSHADERFX_TEST_OUTPUT_DIR}/stock-osgviewer")
 set_tests_properties(stock/osgviewer-shows-every-example PROPERTIES
     LABELS stock SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
+
+# The examples' keys, where the examples are built.
+if(TARGET osgShaderFXExampleControls)
+    target_sources(osgShaderFXUnitTests PRIVATE unit/ExampleControlsTest.cpp)
+    target_link_libraries(osgShaderFXUnitTests PRIVATE osgShaderFXExampleControls)
+endif()
 
 add_subdirectory(package)
 # Needs no OSMesa: the fuzz preset and the no-offscreen build have it too.

@@ -6,6 +6,9 @@
 #    include <offscreen/RenderOptions.h>
 #endif
 
+#include "ExampleControls.h"
+
+#include <osg/Group>
 #include <osgGA/TrackballManipulator>
 #include <osgViewer/Viewer>
 #include <osgViewer/ViewerEventHandlers>
@@ -116,9 +119,19 @@ int runExample(int argc, char** argv, const std::string& description, const Scen
         std::cerr << name << ": no display; use --offscreen OUT.png to render to a file" << std::endl;
         return 1;
     }
+    // The window: the scene, the overlay of its settings, the keys that change them (h lists them).
+    const Controls controls = controlsFor(*scene);
+    osg::ref_ptr<osg::Group> root = new osg::Group;
+    root->addChild(scene.get());
+    root->addChild(createOverlay(controls, width, height).get());
     osgViewer::Viewer viewer;
-    viewer.setSceneData(scene.get());
-    viewer.setCameraManipulator(new osgGA::TrackballManipulator);
+    viewer.setSceneData(root.get());
+    osg::ref_ptr<osgGA::TrackballManipulator> trackball = new osgGA::TrackballManipulator;
+    viewer.setCameraManipulator(trackball.get());
+    trackball->setNode(scene.get()); // the home position frames the scene, not the overlay
+    trackball->home(0.0);
+    viewer.addEventHandler(createKeyHandler(controls).get());
+    viewer.addEventHandler(new osgViewer::HelpHandler(usage));
     viewer.addEventHandler(new osgViewer::StatsHandler);
     viewer.setUpViewInWindow(64, 64, width, height);
     viewer.realize();

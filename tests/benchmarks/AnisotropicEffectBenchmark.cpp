@@ -20,6 +20,7 @@
 #include "DiffuseSphere.h"
 #include "ImageCompare.h"
 #include "MallocThresholds.h"
+#include "ReportTable.h"
 #include "TestShaders.h"
 
 #include <offscreen/OffscreenRenderer.h>
@@ -211,6 +212,22 @@ int main(int argc, char** argv)
     if (!timesOnly)
         std::printf("%-34s %10s %10s %10s %12s %12s\n", "evaluation", "max err", "RMS err", "ms/frame", "table max",
                     "table RMS");
+    // The floor of this table's frame times: the same sphere under a pass-through shader, measured
+    // before the rows and after them (the ratio column divides by their mean).
+    auto floorMs = [&] {
+        osg::ref_ptr<osg::Geode> g = sphere(segments);
+        g->getOrCreateStateSet()->setAttributeAndModes(
+            test::createTestProgram("Passthrough.vert", "Constant.frag").get());
+        return msPerFrame(g.get(), frames);
+    };
+    const double floorBefore = timesOnly ? 0.0 : floorMs();
+    struct ErrorRow
+    {
+        std::string name;
+        Error error;
+        double ms;
+    };
+    std::vector<ErrorRow> errorRows;
     auto row = [&](const char* name, Effect::Evaluation evaluation, const std::function<void(Effect&)>& setup) {
         if (timesOnly) return;
         osg::ref_ptr<osg::Geometry> geometry = scenes::createSphereGeometry(osg::Vec3(), 1.0f, segments, segments / 2);
@@ -218,6 +235,7 @@ int main(int argc, char** argv)
         setup(*scene.effect);
         const Error e = measureError(scene);
         const double ms = msPerFrame(scene.root.get(), frames);
+        errorRows.push_back({name, e, ms});
         if (evaluation == Effect::LOOKUP_TEXTURE)
         {
             const Error t = tableError(*scene.effect);
@@ -244,6 +262,15 @@ int main(int argc, char** argv)
                 });
             }
     row("per vertex, table 256 (Blinn-Phong)", Effect::PER_VERTEX, [](Effect&) {});
+    if (!timesOnly)
+    {
+        const double floorAfter = floorMs(), floor = 0.5 * (floorBefore + floorAfter);
+        std::printf("pass-through floor: %.2f ms before the rows, %.2f ms after\n", floorBefore, floorAfter);
+        test::ReportTable table("aniso-error", {"variant", "max error", "RMS error", "ms/frame", "ratio to floor"});
+        for (const ErrorRow& r : errorRows)
+            table.row({r.name, test::ReportTable::number(r.error.max), test::ReportTable::number(r.error.rms),
+                       test::ReportTable::number(r.ms), test::ReportTable::number(r.ms / floor, 3)});
+    }
 
     // Part 2: frame time ratios to the pass-through floor.
     std::printf("\nPart 2: ms per frame at %dx%d (median of %u frames, median of %d rounds), ratio to the "
@@ -316,10 +343,14 @@ int main(int argc, char** argv)
                 ms[2 * v + i].push_back(msPerFrame(scene.get(), frames));
             }
     const double floor100k = median(ms[0]), floor1M = median(ms[1]);
+    test::ReportTable times("aniso-frame-time",
+                            {"variant", "ms/frame ~100k tris", "ratio", "ms/frame ~1M tris", "ratio"});
     for (std::size_t v = 0; v < variants.size(); ++v)
     {
         const double a = median(ms[2 * v]), b = median(ms[2 * v + 1]);
         std::printf("%-34s %11.2f ms %7.2fx %11.2f ms %7.2fx\n", variants[v].name, a, a / floor100k, b, b / floor1M);
+        times.row({variants[v].name, test::ReportTable::number(a), test::ReportTable::number(a / floor100k, 3),
+                   test::ReportTable::number(b), test::ReportTable::number(b / floor1M, 3)});
     }
     // The composed program: the morph under the effect against the static mesh under it.
     std::size_t staticRow = 0, morphRow = 0;

@@ -25,3 +25,29 @@ target_link_libraries(osgshaderfx_benchmark_grass PRIVATE osgShaderFXBenchmarkSu
 # The soak: not a test (CI runs a short version from .ci/run).
 add_executable(osgshaderfx_soak SoakProgram.cpp)
 target_link_libraries(osgshaderfx_soak PRIVATE osgShaderFXBenchmarkSupport osgShaderFXRenderSupport)
+
+# The report (cmake/osgShaderFXReport.cmake): the benchmarks and the stability tests, their tables as
+# Markdown and gnuplot plots in <build>/report/report.md. report-quick runs the benchmarks' --quick.
+find_program(OSGSHADERFX_GNUPLOT gnuplot)
+if(NOT OSGSHADERFX_GNUPLOT)
+    message(STATUS "osgShaderFX: gnuplot not found (Debian gnuplot-nox): the report will have no plots")
+    set(OSGSHADERFX_GNUPLOT "")
+endif()
+foreach(variant report report-quick)
+    set(quick OFF)
+    if(variant STREQUAL "report-quick")
+        set(quick ON)
+    endif()
+    add_custom_target(${variant}
+        COMMAND "${CMAKE_COMMAND}" -DREPORT_DIR=${PROJECT_BINARY_DIR}/report -DQUICK=${quick}
+                -DBENCH_ANISO=$<TARGET_FILE:osgshaderfx_benchmark_aniso>
+                -DBENCH_MORPH=$<TARGET_FILE:osgshaderfx_benchmark_morph>
+                -DBENCH_GRASS=$<TARGET_FILE:osgshaderfx_benchmark_grass>
+                -DRENDER_TESTS=$<TARGET_FILE:osgShaderFXRenderTests> -DRENDER_TOOL=$<TARGET_FILE:osgshaderfx_render>
+                -DLIBRARY_PATH=${PROJECT_BINARY_DIR}/lib -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                -DGNUPLOT=${OSGSHADERFX_GNUPLOT} -P "${PROJECT_SOURCE_DIR}/cmake/osgShaderFXReport.cmake"
+        DEPENDS osgshaderfx_benchmark_aniso osgshaderfx_benchmark_morph osgshaderfx_benchmark_grass
+                osgShaderFXRenderTests osgshaderfx_render osgdb_serializers_osgshaderfx
+        USES_TERMINAL
+        VERBATIM)
+endforeach()

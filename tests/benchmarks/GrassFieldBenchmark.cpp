@@ -26,6 +26,7 @@
  */
 #include "GrassFieldProbe.h"
 #include "MallocThresholds.h"
+#include "ReportTable.h"
 
 #include <offscreen/OffscreenRenderer.h>
 #include <osgShaderFX/GrassField.h>
@@ -392,6 +393,9 @@ int main(int argc, char** argv)
                 "bent", "build ms", "ms/frame", "upright", "bent", "warm", "fresh", "", "MiB", "ms/frame", "build ms",
                 "floor", "bent", "field");
     std::vector<std::string> edgeOnRows, spreadRows, variantRows;
+    test::ReportTable times("grass-frame-time",
+                            {"objects", "floor: static geometry ms/frame", "GrassField ms/frame", "ratio to floor",
+                             "thesis design (Geode per object) ms/frame", "GrassField build ms", "thesis build ms"});
     for (unsigned int count : counts)
     {
         if (only != 0 && count != only) continue;
@@ -430,6 +434,11 @@ int main(int argc, char** argv)
         char thesisColumns[64] = "         -           -";
         if (perObject.valid())
             std::snprintf(thesisColumns, sizeof(thesisColumns), "%10.2f %11.1f", median(seen[3]), thesisBuild);
+        times.row({std::to_string(count), test::ReportTable::number(median(floors)),
+                   test::ReportTable::number(median(ours)), test::ReportTable::number(medianRatio(ours, floors), 3),
+                   perObject.valid() ? test::ReportTable::number(median(seen[3])) : "-",
+                   test::ReportTable::number(buildMs),
+                   perObject.valid() ? test::ReportTable::number(thesisBuild) : "-"});
         std::printf("%9u | %8.2f %8.2f %11.1f | %10.2f %6.3fx %6.3fx | %7.1f %7.1f %8.2f %+6.1f | %s | %6.3f %6.3f "
                     "%6.3f\n",
                     count, median(floors), median(bents), floorBuild, median(ours), medianRatio(ours, floors),
@@ -505,8 +514,15 @@ int main(int argc, char** argv)
         fields.back()->setTaylorOrder(m.order);
         scenes.push_back(fields.back().get());
     }
+    // The floor, in the same turns: the first field's quads as static geometry.
+    fields[0]->build();
+    osg::ref_ptr<osg::Node> sineFloor = staticFloor(*fields[0], false);
+    scenes.push_back(sineFloor.get());
     const std::vector<std::vector<double>> ms = framesInTurn(scenes, cycles, fieldView(fields[0]->getBound(), 30.0));
-    for (std::size_t i = 0; i < scenes.size(); ++i)
+    const double floorMs = median(ms.back());
+    test::ReportTable sineTable("grass-error",
+                                {"variant", "max top error", "sine max error", "ms/frame", "ratio to floor"});
+    for (std::size_t i = 0; i < fields.size(); ++i)
     {
         double topError = 0.0;
         for (double t : {0.5, 3.0})
@@ -520,8 +536,12 @@ int main(int argc, char** argv)
             }
             topError = std::max(topError, test::worstTopError(*fields[i], probe, t));
         }
-        std::printf("%-24s %12.2e %12.2e %12.2f\n", methods[i].name,
-                    GrassField::sineMethodError(methods[i].method, methods[i].order), topError, median(ms[i]));
+        const double sineError = GrassField::sineMethodError(methods[i].method, methods[i].order);
+        std::printf("%-24s %12.2e %12.2e %12.2f\n", methods[i].name, sineError, topError, median(ms[i]));
+        sineTable.row({methods[i].name, test::ReportTable::number(topError), test::ReportTable::number(sineError),
+                       test::ReportTable::number(median(ms[i])),
+                       test::ReportTable::number(median(ms[i]) / floorMs, 3)});
     }
+    std::printf("floor (the first field's quads as static geometry): %.2f ms\n", floorMs);
     return 0;
 }

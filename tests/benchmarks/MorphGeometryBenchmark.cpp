@@ -16,6 +16,7 @@
 #include "DiffuseSphere.h"
 #include "MallocThresholds.h"
 #include "MorphScene.h"
+#include "ReportTable.h"
 #include "TestShaders.h"
 
 #include <offscreen/OffscreenRenderer.h>
@@ -209,10 +210,15 @@ int main(int argc, char** argv)
                 frames, rounds);
     std::printf("%-40s %8u vertices %7s %8u vertices %7s\n", "", vertexCounts[0], "ratio", vertexCounts[1], "ratio");
     const double floor0 = median(ms[0]), floor1 = median(ms[1]);
+    test::ReportTable times("morph-frame-time",
+                            {"variant", "ms/frame " + std::to_string(vertexCounts[0]) + " vertices", "ratio",
+                             "ms/frame " + std::to_string(vertexCounts[1]) + " vertices", "ratio"});
     for (std::size_t v = 0; v < variants.size(); ++v)
     {
         const double a = median(ms[2 * v]), b = median(ms[2 * v + 1]);
         std::printf("%-40s %14.2f ms %6.2fx %14.2f ms %6.2fx\n", variants[v].name, a, a / floor0, b, b / floor1);
+        times.row({variants[v].name, test::ReportTable::number(a), test::ReportTable::number(a / floor0, 3),
+                   test::ReportTable::number(b), test::ReportTable::number(b / floor1, 3)});
     }
     std::printf("osgAnimation::MorphTransformHardware: not run (it loads a morphing.vert that neither OSG nor its\n"
                 "data ship, and crashes in init() unless sources are set by hand)\n");
@@ -239,6 +245,7 @@ int main(int argc, char** argv)
     // 4. Relative against absolute storage.
     std::printf("\n4. stored displacement error against double, displacement 1e-3 along the offset\n");
     std::printf("%12s %16s %16s\n", "offset", "relative", "absolute");
+    test::ReportTable storage("morph-error", {"offset", "RELATIVE max error", "ABSOLUTE max error"});
     for (double offset : {1e2, 1e3, 1e4, 1e5, 1e6, 1e7})
     {
         osg::ref_ptr<osg::Geometry> g = scenes::createSphereGeometry(osg::Vec3(float(offset), 0, 0), 1.0f, 32, 16);
@@ -259,6 +266,8 @@ int main(int argc, char** argv)
             for (int t = 0; t < 2; ++t)
                 e[t] = std::max(e[t], std::fabs(double((*m->getTargetDisplacements(t))[v].x()) - exact[v]));
         std::printf("%12.0e %16.3e %16.3e\n", offset, e[0], e[1]);
+        storage.row(
+            {test::ReportTable::number(offset), test::ReportTable::number(e[0]), test::ReportTable::number(e[1])});
     }
     return 0;
 }

@@ -12,6 +12,7 @@
 #include "ImageCompare.h"
 #include "NotifyCapture.h"
 #include "RenderHelpers.h"
+#include "ReportTable.h"
 
 #include <offscreen/OffscreenRenderer.h>
 #include <osgShaderFX/AnisotropicEffect.h>
@@ -459,6 +460,12 @@ TEST_CASE("AnisotropicEffect stays finite and in range on stiff and extreme inpu
                                << "), covered " << covered);
         CHECK(inRange);
         CHECK(covered > 48 * 48 / 10); // the object was drawn
+        const char* evaluationNames[] = {"ANALYTIC", "LOOKUP_TEXTURE", "PER_VERTEX"};
+        test::ReportTable("stability", {"effect", "case", "variant", "largest value", "bound", "non-finite texels"},
+                          true)
+            .row({"AnisotropicEffect", c.name, evaluationNames[int(evaluation)], test::ReportTable::number(high),
+                  test::ReportTable::number(std::max({top.r, top.g, top.b})),
+                  std::to_string(scan.nanTexels + scan.infTexels)});
     }
 }
 

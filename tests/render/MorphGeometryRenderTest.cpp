@@ -10,6 +10,7 @@
 #include "ImageCompare.h"
 #include "MorphScene.h"
 #include "RenderHelpers.h"
+#include "ReportTable.h"
 
 #include <offscreen/OffscreenRenderer.h>
 #include <osgShaderFX/MorphGeometry.h>
@@ -552,6 +553,18 @@ TEST_CASE("MorphGeometry stays finite on stiff and extreme inputs", "[render][Mo
         }
         INFO("worst relative position difference " << worst);
         CHECK(worst < 1e-6);
+        float largest = 0.0f;
+        for (int y = 0; y < image->t(); ++y)
+            for (int x = 0; x < image->s(); ++x)
+            {
+                const osg::Vec4 p = test::pixelAt(*image, x, y);
+                for (int i = 0; i < 3; ++i)
+                    if (std::isfinite(p[i])) largest = std::max(largest, std::fabs(p[i]));
+            }
+        test::ReportTable("stability", {"effect", "case", "variant", "largest value", "bound", "non-finite texels"},
+                          true)
+            .row({"MorphGeometry", c.name, "position error " + test::ReportTable::number(worst, 2),
+                  test::ReportTable::number(largest), "-", std::to_string(scan.nanTexels + scan.infTexels)});
     }
 }
 

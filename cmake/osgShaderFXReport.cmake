@@ -1,0 +1,204 @@
+# The report: `cmake --build --preset report` (or report-quick) runs this script (cmake -P) from the build
+# tree. It runs the three benchmarks and the stability tests with OSGSHADERFX_REPORT_DIR set (each writes
+# its tables there as .tsv, tests/support/ReportTable.h), then writes REPORT_DIR/report.md: the machine,
+# Mesa and OSG, each effect's error against run time, the frame times against the peers, the stability
+# catalogue; and one gnuplot PNG per effect. Nothing in it is typed by hand: every figure is this run's.
+#
+# -D: REPORT_DIR, QUICK (ON: the benchmarks' --quick), BENCH_ANISO, BENCH_MORPH, BENCH_GRASS,
+#     RENDER_TESTS, RENDER_TOOL, LIBRARY_PATH (OSG_LIBRARY_PATH), SOURCE_DIR, GNUPLOT (may be empty).
+cmake_minimum_required(VERSION 3.16)
+
+set(data "${REPORT_DIR}/data")
+file(REMOVE_RECURSE "${REPORT_DIR}")
+file(MAKE_DIRECTORY "${data}")
+set(ENV{OSGSHADERFX_REPORT_DIR} "${data}")
+set(ENV{OSG_LIBRARY_PATH} "${LIBRARY_PATH}")
+set(ENV{OSG_NOTIFY_LEVEL} "WARN")
+
+set(quickArgs)
+set(mode "full: the benchmarks' own rounds and frame counts")
+if(QUICK)
+    set(quickArgs --quick)
+    set(mode "quick: the benchmarks' --quick (one round, fewer frames and sizes; figures are noisier)")
+endif()
+
+function(run_step name)
+    message(STATUS "report: ${name}")
+    string(TIMESTAMP started "%s")
+    execute_process(COMMAND ${ARGN}
+        OUTPUT_FILE "${data}/${name}.txt" ERROR_FILE "${data}/${name}.err"
+        RESULT_VARIABLE result)
+    string(TIMESTAMP ended "%s")
+    math(EXPR seconds "${ended} - ${started}")
+    if(NOT result EQUAL 0)
+        file(READ "${data}/${name}.err" err)
+        message(FATAL_ERROR "report: ${name} failed (${result}):\n${err}")
+    endif()
+    set(SECONDS_${name} ${seconds} PARENT_SCOPE)
+endfunction()
+
+run_step(benchmark_aniso "${BENCH_ANISO}" ${quickArgs})
+run_step(benchmark_morph "${BENCH_MORPH}" ${quickArgs})
+run_step(benchmark_grass "${BENCH_GRASS}" ${quickArgs})
+run_step(stability "${RENDER_TESTS}" "*stays finite*")
+
+# The machine, Mesa, OSG.
+execute_process(COMMAND uname -srm OUTPUT_VARIABLE kernel OUTPUT_STRIP_TRAILING_WHITESPACE)
+cmake_host_system_information(RESULT cores QUERY NUMBER_OF_LOGICAL_CORES)
+cmake_host_system_information(RESULT memory QUERY TOTAL_PHYSICAL_MEMORY)
+set(cpu "unknown")
+if(EXISTS /proc/cpuinfo)
+    file(STRINGS /proc/cpuinfo cpuLines REGEX "^model name")
+    list(GET cpuLines 0 cpuLine)
+    string(REGEX REPLACE "^model name[ \t]*:[ \t]*" "" cpu "${cpuLine}")
+endif()
+execute_process(COMMAND "${RENDER_TOOL}" "${SOURCE_DIR}/examples/data/anisotropic.osgt" -o "${data}/probe.png"
+    --size 16x16 OUTPUT_VARIABLE probe ERROR_VARIABLE probeErr OUTPUT_STRIP_TRAILING_WHITESPACE)
+string(REGEX REPLACE "^wrote [^ ]+ \\([0-9]+x[0-9]+, (.*)\\)$" "\\1" gl "${probe}")
+set(osg "unknown")
+find_program(OSGVERSION osgversion)
+if(OSGVERSION)
+    execute_process(COMMAND "${OSGVERSION}" OUTPUT_VARIABLE osg OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+string(TIMESTAMP now "%Y-%m-%d %H:%M UTC" UTC)
+
+# A .tsv table as Markdown.
+function(markdown_table tsv out)
+    if(NOT EXISTS "${tsv}")
+        set(${out} "(not produced by this run)\n" PARENT_SCOPE)
+        return()
+    endif()
+    file(STRINGS "${tsv}" lines)
+    set(md "")
+    set(first TRUE)
+    foreach(line IN LISTS lines)
+        string(REPLACE "\t" " | " cells "${line}")
+        string(APPEND md "| ${cells} |\n")
+        if(first)
+            string(REGEX MATCHALL "\t" tabs "${line}")
+            set(separator "| --- |")
+            foreach(tab IN LISTS tabs)
+                string(APPEND separator " --- |")
+            endforeach()
+            string(APPEND md "${separator}\n")
+            set(first FALSE)
+        endif()
+    endforeach()
+    set(${out} "${md}" PARENT_SCOPE)
+endfunction()
+
+# One plot: `using` columns of the .tsv against each other, points labelled by the first column.
+function(plot name title xlabel ylabel xcol ycols ylogscale xlogscale)
+    if(NOT GNUPLOT OR NOT EXISTS "${data}/${name}.tsv")
+        set(PLOT_${name} "" PARENT_SCOPE)
+        return()
+    endif()
+    set(gp "set terminal pngcairo size 900,560 font ',10'\nset output '${REPORT_DIR}/${name}.png'\n")
+    string(APPEND gp "set datafile separator '\\t'\nset key outside bottom center horizontal\nset grid\n")
+    string(APPEND gp "set title \"${title}\"\nset xlabel \"${xlabel}\"\nset ylabel \"${ylabel}\"\n")
+    if(ylogscale)
+        string(APPEND gp "set logscale y\nset format y '%.0e'\n")
+    endif()
+    if(xlogscale)
+        string(APPEND gp "set logscale x\nset format x '%.0e'\n")
+    endif()
+    # The header row names the series (autotitle columnheader); the first column labels the points.
+    string(APPEND gp "set key autotitle columnheader\n")
+    set(plots "")
+    set(styles 7 5 9 11)
+    set(i 0)
+    foreach(ycol IN LISTS ycols)
+        list(GET styles ${i} pt)
+        string(APPEND plots "'${data}/${name}.tsv' using ${xcol}:${ycol} with points pt ${pt} ps 1.3, ")
+        math(EXPR i "${i} + 1")
+    endforeach()
+    list(GET ycols 0 firstY)
+    string(APPEND plots "'${data}/${name}.tsv' using ${xcol}:${firstY}:1 with labels left offset 0.8,0.4 font ',7' notitle")
+    string(APPEND gp "plot ${plots}\n")
+    file(WRITE "${data}/${name}.gp" "${gp}")
+    execute_process(COMMAND "${GNUPLOT}" "${data}/${name}.gp" RESULT_VARIABLE result ERROR_VARIABLE err)
+    if(NOT result EQUAL 0)
+        message(FATAL_ERROR "report: gnuplot failed on ${name}:\n${err}")
+    endif()
+    set(PLOT_${name} "![${title}](${name}.png)\n\n" PARENT_SCOPE)
+endfunction()
+
+plot(aniso-error "AnisotropicEffect: error against the double reference, against frame time" "ms/frame (512x512, 99856 triangles)"
+    "error (colour units)" 4 "2;3" ON OFF)
+plot(grass-error "GrassField: wind error of the sine methods against frame time (100k objects)" "ms/frame"
+    "largest top error (fraction of the blade height)" 4 "2" ON OFF)
+plot(morph-error "MorphGeometry: stored displacement error against the model's offset (no time trade-off)"
+    "offset of the model (m)" "largest error of a 1e-3 displacement (m)" 1 "2;3" ON ON)
+
+foreach(t aniso-error aniso-frame-time grass-error grass-frame-time morph-error morph-frame-time stability)
+    markdown_table("${data}/${t}.tsv" MD_${t})
+endforeach()
+
+# The stability catalogue's summary: cases, and how many had a non-finite texel.
+set(cases 0)
+set(dirty 0)
+if(EXISTS "${data}/stability.tsv")
+    file(STRINGS "${data}/stability.tsv" rows)
+    list(REMOVE_AT rows 0)
+    foreach(row IN LISTS rows)
+        math(EXPR cases "${cases} + 1")
+        string(REGEX MATCH "[^\t]*$" nonFinite "${row}")
+        if(NOT nonFinite STREQUAL "0")
+            math(EXPR dirty "${dirty} + 1")
+        endif()
+    endforeach()
+endif()
+
+file(WRITE "${REPORT_DIR}/report.md" "# osgShaderFX report
+
+Written ${now} by `cmake --build --preset report` (${mode}). Every figure below is from this run; the
+tables are the benchmarks' own (`osgshaderfx_benchmark_aniso`, `_morph`, `_grass`) and the stability
+tests' (`osgShaderFXRenderTests \"*stays finite*\"`), whose full output is in `data/`.
+
+| | |
+| --- | --- |
+| machine | ${cpu}, ${cores} logical cores, ${memory} MiB, ${kernel} |
+| GL | ${gl} |
+| OSG | ${osg} |
+| run time | aniso ${SECONDS_benchmark_aniso} s, morph ${SECONDS_benchmark_morph} s, grass ${SECONDS_benchmark_grass} s, stability ${SECONDS_stability} s |
+
+Frame times are the CPU rasteriser's (llvmpipe): compare ratios within one table, never across machines.
+
+## AnisotropicEffect
+
+Error of each evaluation against a double-precision evaluation of the strand model on the same sphere
+(colour units, 0..1), its frame time, and the ratio to a pass-through shader on the same mesh measured in
+the same run.
+
+${PLOT_aniso-error}${MD_aniso-error}
+Frame times against the pass-through floor and the peer, `osgFX::AnisotropicLighting` (which renders a flat
+grey under Mesa: its time, not its look):
+
+${MD_aniso-frame-time}
+## MorphGeometry
+
+The morph evaluates p0 + sum w_i d_i exactly in float: it has no approximation to trade for time. Its error
+is that of storing a displacement in float at the model's offset, RELATIVE (the displacement itself) against
+ABSOLUTE (the target's position):
+
+${PLOT_morph-error}${MD_morph-error}
+Frame times against the static floor and the peers (`osgAnimation`'s software morph, a plain
+`osg::Geometry`):
+
+${MD_morph-frame-time}
+## GrassField
+
+The wind's sine methods: the largest distance of a blade's top from the exact wind (in double, measured on
+the GPU), the method's own bound, and frame time, with the ratio to the same quads as static geometry:
+
+${PLOT_grass-error}${MD_grass-error}
+Frame times against static geometry and the thesis's design (one Geode per object), from 30 degrees above:
+
+${MD_grass-frame-time}
+## Stability catalogue
+
+Stiff and extreme inputs rendered to RGBA32F, every texel checked: ${cases} cases, ${dirty} with a
+non-finite texel. Largest value: the largest finite channel value; bound: what the lighting can reach.
+
+${MD_stability}")
+message(STATUS "report: ${REPORT_DIR}/report.md")
