@@ -16,10 +16,12 @@ set(ENV{OSG_LIBRARY_PATH} "${LIBRARY_PATH}")
 set(ENV{OSG_NOTIFY_LEVEL} "WARN")
 
 set(quickArgs)
+set(command "cmake --build --preset report")
 set(mode "full: the benchmarks' own rounds and frame counts")
 if(QUICK)
     set(quickArgs --quick)
-    set(mode "quick: the benchmarks' --quick (one round, fewer frames and sizes; figures are noisier)")
+    set(command "cmake --build --preset report-quick")
+    set(mode "quick: the benchmarks' --quick, one round, fewer frames and sizes, noisier figures")
 endif()
 
 function(run_step name)
@@ -151,7 +153,7 @@ endif()
 
 file(WRITE "${REPORT_DIR}/report.md" "# osgShaderFX report
 
-Written ${now} by `cmake --build --preset report` (${mode}). Every figure below is from this run; the
+Written ${now} by `${command}` (${mode}). Every figure below is from this run; the
 tables are the benchmarks' own (`osgshaderfx_benchmark_aniso`, `_morph`, `_grass`) and the stability
 tests' (`osgShaderFXRenderTests \"*stays finite*\"`), whose full output is in `data/`.
 

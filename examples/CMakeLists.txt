@@ -69,3 +69,21 @@ add_custom_target(render-examples
     COMMAND "${CMAKE_COMMAND}" -E echo "Renders are in ${OSGSHADERFX_RENDER_DIR}"
     DEPENDS ${examples} osgshaderfx_render osgdb_serializers_osgshaderfx
     VERBATIM)
+
+# The README's pictures (pictures/pictures.txt): rendered from the artist's files by osgshaderfx_render
+# into the source tree, to be committed.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/pictures/pictures.txt")
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/pictures/pictures.txt" pictureLines REGEX "^[a-z]")
+set(pictureCommands)
+foreach(line IN LISTS pictureLines)
+    separate_arguments(words UNIX_COMMAND "${line}")
+    list(POP_FRONT words pictureName pictureFile)
+    list(APPEND pictureCommands
+        COMMAND "${CMAKE_COMMAND}" -E env "OSG_LIBRARY_PATH=${PROJECT_BINARY_DIR}/lib"
+                $<TARGET_FILE:osgshaderfx_render> "${CMAKE_CURRENT_SOURCE_DIR}/data/${pictureFile}"
+                -o "${CMAKE_CURRENT_SOURCE_DIR}/pictures/${pictureName}.png" ${words})
+endforeach()
+add_custom_target(readme-pictures
+    ${pictureCommands}
+    DEPENDS osgshaderfx_render osgdb_serializers_osgshaderfx
+    VERBATIM)

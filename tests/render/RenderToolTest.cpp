@@ -125,6 +125,42 @@ TEST_CASE("osgshaderfx_render hands -O to the scene's reader: a pseudo-loader's 
     CHECK_FALSE(osgDB::fileExists(bad));
 }
 
+TEST_CASE("the README's pictures are what the command renders", "[render][tool][pictures]")
+{
+    // examples/pictures/pictures.txt is what `cmake --build --preset readme-pictures` runs; each picture
+    // rendered again by the tool with the same options matches the committed one (so none was edited by
+    // hand, and none went stale when a scene changed).
+    const std::string dir = std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/../pictures";
+    std::ifstream list(dir + "/pictures.txt");
+    REQUIRE(list.good());
+    std::string line;
+    int pictures = 0;
+    while (std::getline(list, line))
+    {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream words(line);
+        std::string name, file, option, options;
+        words >> name >> file;
+        while (words >> option) options += " '" + option + "'";
+        INFO(name << ": " << file << options);
+        const std::string png = test::outputFolder("RenderTool") + "/picture-" + name + ".png";
+        std::remove(png.c_str());
+        const ToolRun run =
+            runTool("'" + std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/" + file + "' -o '" + png + "'" + options);
+        INFO(run.stderrText);
+        REQUIRE(run.exitCode == 0);
+        osg::ref_ptr<osg::Image> rendered = osgDB::readRefImageFile(png);
+        osg::ref_ptr<osg::Image> committed = osgDB::readRefImageFile(dir + "/" + name + ".png");
+        REQUIRE(rendered.valid());
+        REQUIRE(committed.valid());
+        const test::Comparison c = test::compareImages(*rendered, *committed, test::Tolerance());
+        INFO(c.summary() << "; regenerate with cmake --build --preset readme-pictures and commit");
+        CHECK(c.passed);
+        ++pictures;
+    }
+    CHECK(pictures == 4); // the showcase and one per effect
+}
+
 TEST_CASE("osgshaderfx_render fails with one line and no PNG on bad input", "[render][tool]")
 {
     const std::string folder = test::outputFolder("RenderTool");
