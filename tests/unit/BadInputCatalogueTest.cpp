@@ -15,8 +15,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <osg/Geode>
 #include <osg/Geometry>
 #include <osg/Light>
+#include <osg/ShapeDrawable>
+#include <osgDB/FileUtils>
+#include <osgDB/ReadFile>
+#include <osgDB/WriteFile>
 
 #include <cmath>
 #include <fstream>
@@ -494,6 +499,30 @@ std::vector<Row> rows()
                      return readAs<Field>("GrassField", "GroundNode {\n osgShaderFX::GrassField {\n UniqueID 1\n }\n }")
                                 ->getGroundNode() == nullptr;
                  }});
+    // The pseudo-loaders, on a sphere written by osgDB: each refuses and loads nothing.
+    auto pseudo = [](const std::string& name, const std::string& options) {
+        const std::string dir = std::string(OSGSHADERFX_TEST_OUTPUT_DIR) + "/catalogue";
+        osgDB::makeDirectory(dir);
+        osg::ref_ptr<osg::Geode> model = new osg::Geode;
+        model->addDrawable(new osg::ShapeDrawable(new osg::Sphere(osg::Vec3(), 1.0f)));
+        osgDB::writeNodeFile(*model, dir + "/model.osgt");
+        osg::ref_ptr<osgDB::Options> o = new osgDB::Options(options);
+        return !osgDB::readRefNodeFile(dir + "/" + name, o.get()).valid();
+    };
+    r.push_back({"pseudo-loader", "`model.osgt.aniso -O Shiny=1`", "unknown option Shiny", "nothing loaded",
+                 [=] { return pseudo("model.osgt.aniso", "Shiny=1"); }});
+    r.push_back({"pseudo-loader", "`model.osgt.aniso -O Exponent=abc`", "property Exponent: 'abc' is not a valid value",
+                 "nothing loaded", [=] { return pseudo("model.osgt.aniso", "Exponent=abc"); }});
+    r.push_back({"pseudo-loader", "`model.osgt.aniso -O Exponent=-3`", "did not take the value as given",
+                 "nothing loaded", [=] { return pseudo("model.osgt.aniso", "Exponent=-3"); }});
+    r.push_back({"pseudo-loader", "`model.osgt.aniso -O LookupImage=t.png`", "option LookupImage is not a single value",
+                 "nothing loaded", [=] { return pseudo("model.osgt.aniso", "LookupImage=t.png"); }});
+    r.push_back({"pseudo-loader", "`model.osgt.grass -O Count=99999999999`", "'99999999999' is outside 0..4294967295",
+                 "nothing loaded", [=] { return pseudo("model.osgt.grass", "Count=99999999999"); }});
+    r.push_back({"pseudo-loader", "`model.osgt.morph` without `Target`", "option Target=FILE", "nothing loaded",
+                 [=] { return pseudo("model.osgt.morph", "Period=4"); }});
+    r.push_back({"pseudo-loader", "`absent.osgt.aniso`", "the model", "nothing loaded",
+                 [=] { return pseudo("absent.osgt.aniso", ""); }});
     return r;
 }
 

@@ -76,7 +76,7 @@ const std::set<std::string> kMorphLoaderOptions = {"Target", "Center", "Weight"}
 osgDB::ReaderWriter::ReadResult failure(const std::string& file, const std::string& why)
 {
     const std::string message =
-        "osgShaderFX ." SFX_STRINGIFY(SFX_PSEUDO_EXTENSION) ": " + file + ": " + why + "; nothing loaded";
+        "osgShaderFX::PseudoLoader ." SFX_STRINGIFY(SFX_PSEUDO_EXTENSION) ": " + file + ": " + why + "; nothing loaded";
     OSG_WARN << message << std::endl;
     return osgDB::ReaderWriter::ReadResult(message);
 }
@@ -369,7 +369,8 @@ private:
                 if (large && tenth > lastTenth)
                 {
                     lastTenth = tenth;
-                    OSG_NOTICE << "osgShaderFX .morph: " << tenth * 10 << "% of " << total << " rays" << std::endl;
+                    OSG_NOTICE << "osgShaderFX::PseudoLoader .morph: " << tenth * 10 << "% of " << total << " rays"
+                               << std::endl;
                 }
                 return true;
             };
@@ -387,8 +388,8 @@ private:
             if (m->addTarget(positions.get(), normals.get(), MorphGeometry::ABSOLUTE, weight,
                              osgDB::getSimpleFileName(targetName)) < 0)
                 continue;
-            OSG_INFO << "osgShaderFX .morph: '" << geometry->getName() << "': " << report.vertices << " rays, "
-                     << report.misses << " missed, " << report.seconds << " s" << std::endl;
+            OSG_INFO << "osgShaderFX::PseudoLoader .morph: '" << geometry->getName() << "': " << report.vertices
+                     << " rays, " << report.misses << " missed, " << report.seconds << " s" << std::endl;
             // Every parent that holds the geometry holds the morph instead.
             const osg::Node::ParentList parents = geometry->getParents();
             for (osg::Group* parent : parents) parent->replaceChild(geometry.get(), m.get());
