@@ -80,9 +80,17 @@ add_dependencies(osgShaderFXUnitTests osgdb_serializers_osgshaderfx osgdb_aniso 
 # at ';' and keeps an open '[' with what follows) matches nothing, and must fail
 # rather than pass having run nothing.
 catch_discover_tests(osgShaderFXUnitTests
+    TEST_SPEC "~[stock]"
     TEST_PREFIX "unit/"
     EXTRA_ARGS -w NoTests
     PROPERTIES LABELS unit ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
+# The cases that run Debian's own osgconv on our files: label stock (the sanitizer suite leaves them out:
+# a stock binary has no sanitizer runtime to load our instrumented plugin with).
+catch_discover_tests(osgShaderFXUnitTests
+    TEST_SPEC "[stock]"
+    TEST_PREFIX "stock/"
+    EXTRA_ARGS -w NoTests
+    PROPERTIES LABELS stock ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
 
 # Debian's osgviewer on every example in a real window on Xvfb (label stock): skipped, visibly, where
 # Xvfb or its tools are missing.

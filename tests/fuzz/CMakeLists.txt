@@ -15,10 +15,30 @@ add_test(NAME fuzz/plugin-corpus-and-crashes COMMAND osgshaderfx_fuzz_replay ${f
 set_tests_properties(fuzz/plugin-corpus-and-crashes PROPERTIES LABELS unit TIMEOUT 300
     ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
 
+# The pseudo-loaders' option strings: the same way.
+add_executable(osgshaderfx_fuzz_replay_pseudoloader PseudoLoaderFuzzer.cpp)
+target_compile_definitions(osgshaderfx_fuzz_replay_pseudoloader PRIVATE OSGSHADERFX_FUZZ_REPLAY
+    OSGSHADERFX_FUZZ_LIBRARY_DIR="${fuzz_library_dir}")
+target_link_libraries(osgshaderfx_fuzz_replay_pseudoloader PRIVATE osgShaderFX::osgShaderFX
+    osgShaderFX::OpenSceneGraph)
+add_dependencies(osgshaderfx_fuzz_replay_pseudoloader osgdb_serializers_osgshaderfx osgdb_aniso osgdb_grass
+    osgdb_morph)
+file(GLOB fuzz_pseudo_inputs CONFIGURE_DEPENDS
+    "${CMAKE_CURRENT_SOURCE_DIR}/corpus/pseudoloader/*" "${CMAKE_CURRENT_SOURCE_DIR}/crashes/pseudoloader/*")
+add_test(NAME fuzz/pseudoloader-corpus-and-crashes COMMAND osgshaderfx_fuzz_replay_pseudoloader ${fuzz_pseudo_inputs})
+set_tests_properties(fuzz/pseudoloader-corpus-and-crashes PROPERTIES LABELS unit TIMEOUT 300
+    ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
+
 if(OSGSHADERFX_BUILD_FUZZERS)
     add_executable(osgshaderfx_fuzz_plugin PluginFuzzer.cpp)
     target_compile_definitions(osgshaderfx_fuzz_plugin PRIVATE OSGSHADERFX_FUZZ_LIBRARY_DIR="${fuzz_library_dir}")
     target_link_libraries(osgshaderfx_fuzz_plugin PRIVATE osgShaderFX::osgShaderFX osgShaderFX::OpenSceneGraph)
     target_link_options(osgshaderfx_fuzz_plugin PRIVATE -fsanitize=fuzzer)
     add_dependencies(osgshaderfx_fuzz_plugin osgdb_serializers_osgshaderfx)
+    add_executable(osgshaderfx_fuzz_pseudoloader PseudoLoaderFuzzer.cpp)
+    target_compile_definitions(osgshaderfx_fuzz_pseudoloader PRIVATE
+        OSGSHADERFX_FUZZ_LIBRARY_DIR="${fuzz_library_dir}")
+    target_link_libraries(osgshaderfx_fuzz_pseudoloader PRIVATE osgShaderFX::osgShaderFX osgShaderFX::OpenSceneGraph)
+    target_link_options(osgshaderfx_fuzz_pseudoloader PRIVATE -fsanitize=fuzzer)
+    add_dependencies(osgshaderfx_fuzz_pseudoloader osgdb_serializers_osgshaderfx osgdb_aniso osgdb_grass osgdb_morph)
 endif()
