@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <string>
 
 using osgShaderFX::AnisotropicEffect;
@@ -220,5 +221,38 @@ TEST_CASE("MODEL.morph morphs every geometry of the model onto the target's surf
         REQUIRE(m != nullptr);
         CHECK(m->getWeightMode() == MorphGeometry::STATIC);
         CHECK(m->getWeight(0) == 0.25f);
+    }
+}
+
+TEST_CASE("a pseudo-loader wraps a model of another format, read by its own plugin", "[PseudoLoader]")
+{
+    // A unit cube as Wavefront OBJ text, written here as any modelling tool writes one: OSG's obj plugin
+    // reads it, not ours.
+    const std::string path = outputDir() + "/cube.obj";
+    {
+        std::ofstream obj(path);
+        obj << "# a unit cube\n";
+        for (int i = 0; i < 8; ++i) obj << "v " << (i & 1) << " " << ((i >> 1) & 1) << " " << ((i >> 2) & 1) << "\n";
+        obj << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+    }
+    osg::ref_ptr<osg::Node> wrapped = load(path + ".aniso", "Exponent=8");
+    auto* effect = dynamic_cast<AnisotropicEffect*>(wrapped.get());
+    REQUIRE(effect != nullptr);
+    CHECK(effect->getExponent() == 8.0f);
+    REQUIRE(effect->getNumChildren() == 1);
+    CHECK(effect->getBound().radius() == Approx(std::sqrt(3.0) / 2.0).epsilon(1e-3));
+
+    // Grass on its top face, z = 1, over x, y in [0, 1].
+    osg::ref_ptr<osg::Node> grown = load(path + ".grass", "Count=40");
+    auto* group = dynamic_cast<osg::Group*>(grown.get());
+    REQUIRE(group != nullptr);
+    auto* field = dynamic_cast<GrassField*>(group->getChild(1));
+    REQUIRE(field != nullptr);
+    REQUIRE(field->getNumObjects() == 40);
+    for (unsigned int i = 0; i < field->getNumObjects(); ++i)
+    {
+        osg::Vec4 root, size;
+        field->getObject(i, root, size);
+        CHECK(root.z() == Approx(1.0f).margin(1e-5));
     }
 }
