@@ -179,7 +179,23 @@ osg::ref_ptr<osg::Object> readWithProperties(const std::string& className, const
         if (at != std::string::npos) error.erase(at);
         return nullptr;
     }
-    // A property's value must be one token per component: anything left over was not read.
+    // Every option read, and whole: OSG skips what a property leaves unread (Exponent=1,2) without a word.
+    for (const Option& o : options)
+    {
+        const std::string read = strict->getPluginStringData("osgShaderFX.read." + o.name);
+        const std::size_t given = std::count(o.value.begin(), o.value.end(), ',') + 1;
+        if (read.empty())
+        {
+            error = "option " + o.name + " was not read";
+            return nullptr;
+        }
+        if (read != std::to_string(given))
+        {
+            error = "option " + o.name + ": '" + o.value + "' is " + std::to_string(given) + " value" +
+                    (given == 1 ? "" : "s") + ", the property takes " + read;
+            return nullptr;
+        }
+    }
     return result.getObject();
 }
 

@@ -88,6 +88,15 @@ void checkTaken(osgDB::InputStream& is, const V& given, const V& taken, const ch
                           ": the class did not take the value as given (refused or adjusted)");
 }
 
+/// Under strictValues(), records on the read's options that `property` was read as `tokens` values
+/// (the plugin string "osgShaderFX.read.<property>"): the pseudo-loaders check that every option was
+/// read, and whole, since OSG skips what a property leaves unread without a word.
+inline void noteRead(osgDB::InputStream& is, const char* property, int tokens)
+{
+    if (strictValues(is))
+        is.getOptions()->setPluginStringData(std::string("osgShaderFX.read.") + property, std::to_string(tokens));
+}
+
 /// One number of type T (int, unsigned int, float, double): binary as the type itself, ASCII as a token
 /// parsed completely, integers as integers and range-checked against T, so no out-of-range conversion
 /// ever happens. Returns false (value untouched, `why` says what is wrong) for a bad token.
@@ -153,6 +162,7 @@ template <class T> void writeNumber(osgDB::OutputStream& os, T value)
 /// Reads N floats; all or nothing.
 template <int N> bool readFloats(osgDB::InputStream& is, float* out, const char* owner, const char* property)
 {
+    noteRead(is, property, N);
     float values[N];
     bool ok = true;
     std::string bad, why;
@@ -182,6 +192,7 @@ template <class E>
 bool readEnum(osgDB::InputStream& is, E& value, const std::vector<std::pair<const char*, E>>& names, const char* owner,
               const char* property)
 {
+    noteRead(is, property, 1);
     if (is.isBinary())
     {
         int i = 0;
@@ -258,6 +269,7 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
     {                                                                                                                  \
         TYPE value{};                                                                                                  \
         std::string token, why;                                                                                        \
+        osgShaderFX::serializers::noteRead(is, #PROP, 1);                                                              \
         if (osgShaderFX::serializers::readNumber<TYPE>(is, value, token, why))                                         \
         {                                                                                                              \
             o.set##PROP(value);                                                                                        \
