@@ -70,9 +70,6 @@ struct LoadOptions
 const std::set<std::string> kNotAsOptions = {"LookupImage", "TangentMap", "DiffuseMap", "SpecularMap", "Lights",
                                              "GrassImage",  "Waves",      "GroundNode", "Targets"};
 
-/// The morph loader's own options, which are not MorphGeometry properties.
-const std::set<std::string> kMorphLoaderOptions = {"Target", "Center", "Weight"};
-
 osgDB::ReaderWriter::ReadResult failure(const std::string& file, const std::string& why)
 {
     const std::string message =
@@ -135,8 +132,8 @@ osg::ref_ptr<osg::Object> readWithProperties(const std::string& className, const
     if (!wrapper || !osgt)
     {
         error = "the serializer plugin for " + className +
-                " (osgdb_serializers_osgshaderfx) or OSG's osgt "
-                "plugin was not found";
+                " (osgdb_serializers_osgshaderfx) or OSG's osgt plugin "
+                "was not found";
         return nullptr;
     }
     std::vector<std::string> names;
@@ -199,7 +196,7 @@ osg::ref_ptr<osg::Object> readWithProperties(const std::string& className, const
     return result.getObject();
 }
 
-/// Every osg::Geometry under a node, each once, with the parents it has there.
+/// Every osg::Geometry under a node, each once, but the morphs already there.
 struct CollectGeometries : osg::NodeVisitor
 {
     CollectGeometries() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
