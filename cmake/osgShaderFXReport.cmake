@@ -89,8 +89,9 @@ function(markdown_table tsv out)
     set(${out} "${md}" PARENT_SCOPE)
 endfunction()
 
-# One plot: `using` columns of the .tsv against each other, points labelled by the first column.
-function(plot name title xlabel ylabel xcol ycols ylogscale xlogscale)
+# One plot: `using` columns of the .tsv against each other, errors on a log scale, points labelled by
+# the first column; the x axis on a log scale too with `xlogscale`.
+function(plot name title xlabel ylabel xcol ycols xlogscale)
     if(NOT GNUPLOT OR NOT EXISTS "${data}/${name}.tsv")
         set(PLOT_${name} "" PARENT_SCOPE)
         return()
@@ -98,9 +99,7 @@ function(plot name title xlabel ylabel xcol ycols ylogscale xlogscale)
     set(gp "set terminal pngcairo size 900,560 font ',10'\nset output '${REPORT_DIR}/${name}.png'\n")
     string(APPEND gp "set datafile separator '\\t'\nset key outside bottom center horizontal\nset grid\n")
     string(APPEND gp "set title \"${title}\"\nset xlabel \"${xlabel}\"\nset ylabel \"${ylabel}\"\n")
-    if(ylogscale)
-        string(APPEND gp "set logscale y\nset format y '%.0e'\n")
-    endif()
+    string(APPEND gp "set logscale y\nset format y '%.0e'\n")
     if(xlogscale)
         string(APPEND gp "set logscale x\nset format x '%.0e'\n")
     endif()
@@ -126,11 +125,11 @@ function(plot name title xlabel ylabel xcol ycols ylogscale xlogscale)
 endfunction()
 
 plot(aniso-error "AnisotropicEffect: error against the double reference, against frame time" "ms/frame (512x512, 99856 triangles)"
-    "error (colour units)" 4 "2;3" ON OFF)
+    "error (colour units)" 4 "2;3" OFF)
 plot(grass-error "GrassField: wind error of the sine methods against frame time (100k objects)" "ms/frame"
-    "largest top error (fraction of the blade height)" 4 "2" ON OFF)
+    "largest top error (fraction of the blade height)" 4 "2" OFF)
 plot(morph-error "MorphGeometry: stored displacement error against the model's offset (no time trade-off)"
-    "offset of the model (m)" "largest error of a 1e-3 displacement (m)" 1 "2;3" ON ON)
+    "offset of the model (m)" "largest error of a 1e-3 displacement (m)" 1 "2;3" ON)
 
 foreach(t aniso-error aniso-frame-time grass-error grass-frame-time morph-error morph-frame-time stability)
     markdown_table("${data}/${t}.tsv" MD_${t})

@@ -223,7 +223,8 @@ private:
     Controls _controls;
 };
 
-/// Rewrites the overlay's text once a frame: the settings and the mean frame time of the last frames.
+/// Keeps the overlay's text current: the settings as soon as a key changes them, the mean frame time of the
+/// last frames twice a second. The text is laid out again only when it changed.
 class OverlayUpdate : public osg::Drawable::UpdateCallback
 {
 public:
@@ -238,9 +239,14 @@ public:
             _meanMs = _meanMs < 0.0 ? ms : 0.9 * _meanMs + 0.1 * ms;
         }
         _last = now;
-        std::string text = _controls.text();
-        if (_meanMs >= 0.0) text += format("frame %.1f ms", _meanMs) + "\n";
-        text += "h: keys";
+        if (_meanMs >= 0.0 && now - _shownAt >= 0.5)
+        {
+            _frame = format("frame %.1f ms", _meanMs) + "\n";
+            _shownAt = now;
+        }
+        const std::string text = _controls.text() + _frame + "h: keys";
+        if (text == _shown) return;
+        _shown = text;
         static_cast<osgText::Text*>(drawable)->setText(text);
     }
 
@@ -248,6 +254,9 @@ private:
     Controls _controls;
     double _last = -1.0;
     double _meanMs = -1.0;
+    double _shownAt = -1e30;
+    std::string _frame; ///< the frame-time line as last shown
+    std::string _shown; ///< the whole text as last set
 };
 
 } // namespace

@@ -52,8 +52,8 @@ Controls controlsFor(osg::Node& scene);
 /// handler shows on h).
 osg::ref_ptr<osgGA::GUIEventHandler> createKeyHandler(const Controls& controls);
 
-/// A HUD camera of the window's size drawing the controls' text and the frame time, top left,
-/// refreshed every frame.
+/// A HUD camera of the window's size drawing the controls' text and the frame time, top left: the
+/// settings as they change, the frame time twice a second; laid out again only when the text changed.
 osg::ref_ptr<osg::Camera> createOverlay(const Controls& controls, int width, int height);
 
 } // namespace examples

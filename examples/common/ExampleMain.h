@@ -6,9 +6,9 @@
  *
  * Without --offscreen the scene opens in an osgViewer window with the trackball (left button rotates,
  * middle pans, right zooms), the keys of ExampleControls.h for the effects in the scene (h lists them)
- * and an overlay of their settings and the frame time. With it the scene is rendered by OSMesa to OUT.png, no display needed,
- * taking osgshaderfx_render's options (--size, --time, --frames, --aliasing, --eye/--center/--up);
- * a build without the offscreen part (OSGSHADERFX_BUILD_OFFSCREEN=OFF) has the window alone.
+ * and an overlay of their settings and the frame time. With it the scene is rendered by OSMesa to OUT.png, no display
+ * needed, taking osgshaderfx_render's options (--size, --time, --frames, --aliasing, --eye/--center/--up); a build
+ * without the offscreen part (OSGSHADERFX_BUILD_OFFSCREEN=OFF) has the window alone.
  */
 #ifndef OSGSHADERFX_EXAMPLES_EXAMPLEMAIN_H
 #define OSGSHADERFX_EXAMPLES_EXAMPLEMAIN_H 1

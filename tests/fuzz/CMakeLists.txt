@@ -4,7 +4,7 @@
 # What OSG_LIBRARY_PATH would say: OSG looks for osgPlugins-<version>/osgdb_serializers_osgshaderfx.so under it.
 set(fuzz_library_dir "${PROJECT_BINARY_DIR}/lib")
 
-add_executable(osgshaderfx_fuzz_replay PluginFuzzer.cpp)
+add_executable(osgshaderfx_fuzz_replay PluginFuzzer.cpp FuzzReplayMain.cpp)
 target_compile_definitions(osgshaderfx_fuzz_replay PRIVATE OSGSHADERFX_FUZZ_REPLAY
     OSGSHADERFX_FUZZ_LIBRARY_DIR="${fuzz_library_dir}")
 target_link_libraries(osgshaderfx_fuzz_replay PRIVATE osgShaderFX::osgShaderFX osgShaderFX::OpenSceneGraph)
@@ -16,7 +16,7 @@ set_tests_properties(fuzz/plugin-corpus-and-crashes PROPERTIES LABELS unit TIMEO
     ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
 
 # The pseudo-loaders' option strings: the same way.
-add_executable(osgshaderfx_fuzz_replay_pseudoloader PseudoLoaderFuzzer.cpp)
+add_executable(osgshaderfx_fuzz_replay_pseudoloader PseudoLoaderFuzzer.cpp FuzzReplayMain.cpp)
 target_compile_definitions(osgshaderfx_fuzz_replay_pseudoloader PRIVATE OSGSHADERFX_FUZZ_REPLAY
     OSGSHADERFX_FUZZ_LIBRARY_DIR="${fuzz_library_dir}")
 target_link_libraries(osgshaderfx_fuzz_replay_pseudoloader PRIVATE osgShaderFX::osgShaderFX

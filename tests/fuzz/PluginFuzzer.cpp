@@ -7,8 +7,8 @@
  * code runs (tests/fuzz/KNOWN_OSG_ISSUES.md) are checked for first and left alone.
  *
  * Built by OSGSHADERFX_BUILD_FUZZERS (clang, -fsanitize=fuzzer); the same file, with
- * OSGSHADERFX_FUZZ_REPLAY, is a replay tool in every build: it runs the saved corpus and every crash
- * input as a regular test.
+ * OSGSHADERFX_FUZZ_REPLAY and FuzzReplayMain.cpp, is a replay tool in every build: it runs the saved
+ * corpus and every crash input as a regular test.
  */
 #include <osg/Geode>
 #include <osg/Geometry>
@@ -150,26 +150,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 }
 
 #ifdef OSGSHADERFX_FUZZ_REPLAY
-#    include <fstream>
-#    include <iterator>
-
-// Replays files (or every file of the folders) given: each must come back without a crash or a hang.
-int main(int argc, char** argv)
+// FuzzReplayMain.cpp's main replays the inputs.
+std::string fuzzReplaySummary()
 {
-    int replayed = 0;
-    for (int i = 1; i < argc; ++i)
-    {
-        std::ifstream file(argv[i], std::ios::binary);
-        if (!file)
-        {
-            std::fprintf(stderr, "replay: cannot read %s\n", argv[i]);
-            return 1;
-        }
-        const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-        LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
-        ++replayed;
-    }
-    std::printf("replay: %d inputs, no crash\n", replayed);
-    return 0;
+    return std::string();
 }
 #endif

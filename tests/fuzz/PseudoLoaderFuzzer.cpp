@@ -7,7 +7,8 @@
  * nothing, never a crash, a hang or undefined behaviour.
  *
  * Built by OSGSHADERFX_BUILD_FUZZERS (clang, -fsanitize=fuzzer); with OSGSHADERFX_FUZZ_REPLAY it is
- * the replay tool of tests/fuzz/corpus/pseudoloader and crashes/pseudoloader in every build.
+ * the replay tool (with FuzzReplayMain.cpp) of tests/fuzz/corpus/pseudoloader and crashes/pseudoloader in
+ * every build.
  */
 #include <osg/Geode>
 #include <osg/NodeVisitor>
@@ -103,25 +104,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 }
 
 #ifdef OSGSHADERFX_FUZZ_REPLAY
-#    include <fstream>
-#    include <iterator>
-
-int main(int argc, char** argv)
+// FuzzReplayMain.cpp's main replays the inputs; a corpus that loads nothing would test little.
+std::string fuzzReplaySummary()
 {
-    int replayed = 0;
-    for (int i = 1; i < argc; ++i)
-    {
-        std::ifstream in(argv[i], std::ios::binary);
-        if (!in)
-        {
-            std::fprintf(stderr, "replay: cannot read %s\n", argv[i]);
-            return 1;
-        }
-        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
-        ++replayed;
-    }
-    std::printf("replay: %d option strings, %d loaded a scene, no crash\n", replayed, loaded);
-    return 0;
+    return std::to_string(loaded) + " loaded a scene";
 }
 #endif

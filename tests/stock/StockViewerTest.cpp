@@ -84,7 +84,7 @@ int main(int argc, char** argv)
 
     // Measured on Mesa llvmpipe at 512 x 512, from osgviewer's home position: anisotropic 0.87 clear,
     // 0.107 red, 0.0039 white; grass 0.81 clear, 0.155 green (edge-on before the file was tilted: 0.99
-    // clear, 0.010 green); morph 0.71 clear, 0.28 tan.
+    // clear, 0.010 green); morph 0.71 clear, 0.28 tan; showcase 0.79 clear, 0.166 green, 0.021 tan (the gold).
     const std::vector<Example> scenes = {
         {"anisotropic.osgt", "three red ornaments with white strand highlights",
          [](const Shares& s) { return s.clear < 0.95 && s.red > 0.05 && s.white > 0.001; }},

@@ -68,6 +68,28 @@ osg::ref_ptr<osg::Node> load(const std::string& file, const std::string& options
     return osgDB::readRefNodeFile(file, o.get());
 }
 
+/// The field MODEL.grass loads: the second child of a group whose first is the model.
+GrassField* fieldOf(osg::Node* node)
+{
+    auto* group = dynamic_cast<osg::Group*>(node);
+    REQUIRE(group != nullptr);
+    REQUIRE(group->getNumChildren() == 2);
+    auto* field = dynamic_cast<GrassField*>(group->getChild(1));
+    REQUIRE(field != nullptr);
+    return field;
+}
+
+/// The one morph MODEL.morph made of the sphere model's one geometry.
+MorphGeometry* morphOf(osg::Node* node)
+{
+    auto* geode = dynamic_cast<osg::Geode*>(node);
+    REQUIRE(geode != nullptr);
+    REQUIRE(geode->getNumDrawables() == 1);
+    auto* morph = dynamic_cast<MorphGeometry*>(geode->getDrawable(0));
+    REQUIRE(morph != nullptr);
+    return morph;
+}
+
 } // namespace
 
 TEST_CASE("MODEL.aniso wraps the model in an AnisotropicEffect with the options as properties", "[PseudoLoader]")
@@ -150,12 +172,9 @@ TEST_CASE("a pseudo-loader's bad option, value or model gives one message and lo
 TEST_CASE("MODEL.grass grows a field on the model's upward faces, over its bound", "[PseudoLoader]")
 {
     osg::ref_ptr<osg::Node> node = load(model("slab") + ".grass", "Count=300 Seed=7");
-    auto* group = dynamic_cast<osg::Group*>(node.get());
-    REQUIRE(group != nullptr);
-    REQUIRE(group->getNumChildren() == 2);
-    auto* field = dynamic_cast<GrassField*>(group->getChild(1));
-    REQUIRE(field != nullptr);
-    CHECK(group->getChild(0) == field->getGroundNode()); // the model, drawn, and the ground the field grows on
+    GrassField* field = fieldOf(node.get());
+    CHECK(node->asGroup()->getChild(0) ==
+          field->getGroundNode()); // the model, drawn, and the ground the field grows on
     CHECK(field->getCount() == 300);
     CHECK(field->getSeed() == 7);
     // The slab spans x 20..30, y -5..5: the area is its bound's.
@@ -179,10 +198,7 @@ TEST_CASE("MODEL.grass grows a field on the model's upward faces, over its bound
     SECTION("an area given as options wins over the bound")
     {
         osg::ref_ptr<osg::Node> n = load(model("slab") + ".grass", "Count=10 AreaMin=21,-1 AreaMax=22,1");
-        auto* g = dynamic_cast<osg::Group*>(n.get());
-        REQUIRE(g != nullptr);
-        auto* f = dynamic_cast<GrassField*>(g->getChild(1));
-        REQUIRE(f != nullptr);
+        GrassField* f = fieldOf(n.get());
         CHECK(f->getAreaMin() == osg::Vec2(21, -1));
         CHECK(f->getAreaMax() == osg::Vec2(22, 1));
     }
@@ -192,11 +208,7 @@ TEST_CASE("MODEL.morph morphs every geometry of the model onto the target's surf
 {
     model("box");
     osg::ref_ptr<osg::Node> node = load(model("sphere") + ".morph", "Target=box.osgt Period=4");
-    auto* geode = dynamic_cast<osg::Geode*>(node.get());
-    REQUIRE(geode != nullptr);
-    REQUIRE(geode->getNumDrawables() == 1);
-    auto* morph = dynamic_cast<MorphGeometry*>(geode->getDrawable(0));
-    REQUIRE(morph != nullptr);
+    MorphGeometry* morph = morphOf(node.get());
     CHECK(morph->getPeriod() == 4.0);
     CHECK(morph->getWeightMode() == MorphGeometry::TIME_DRIVEN); // the loader plays the morph
     REQUIRE(morph->getNumTargets() == 1);
@@ -220,10 +232,7 @@ TEST_CASE("MODEL.morph morphs every geometry of the model onto the target's surf
     SECTION("static weights and the target's weight as options")
     {
         osg::ref_ptr<osg::Node> n = load(model("sphere") + ".morph", "Target=box.osgt WeightMode=STATIC Weight=0.25");
-        auto* g = dynamic_cast<osg::Geode*>(n.get());
-        REQUIRE(g != nullptr);
-        auto* m = dynamic_cast<MorphGeometry*>(g->getDrawable(0));
-        REQUIRE(m != nullptr);
+        MorphGeometry* m = morphOf(n.get());
         CHECK(m->getWeightMode() == MorphGeometry::STATIC);
         CHECK(m->getWeight(0) == 0.25f);
     }
@@ -249,10 +258,7 @@ TEST_CASE("a pseudo-loader wraps a model of another format, read by its own plug
 
     // Grass on its top face, z = 1, over x, y in [0, 1].
     osg::ref_ptr<osg::Node> grown = load(path + ".grass", "Count=40");
-    auto* group = dynamic_cast<osg::Group*>(grown.get());
-    REQUIRE(group != nullptr);
-    auto* field = dynamic_cast<GrassField*>(group->getChild(1));
-    REQUIRE(field != nullptr);
+    GrassField* field = fieldOf(grown.get());
     REQUIRE(field->getNumObjects() == 40);
     for (unsigned int i = 0; i < field->getNumObjects(); ++i)
     {

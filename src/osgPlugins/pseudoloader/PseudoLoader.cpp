@@ -294,9 +294,11 @@ private:
         model.accept(bounds);
         const osg::BoundingBox& box = bounds.getBoundingBox();
         if (!box.valid()) return failure(file, "the model '" + osgDB::getNameLessExtension(file) + "' is empty");
-        if (!given("AreaMin")) field->setAreaMin(osg::Vec2(box.xMin(), box.yMin()));
-        if (!given("AreaMax")) field->setAreaMax(osg::Vec2(box.xMax(), box.yMax()));
-        if (field->getAreaMin() != osg::Vec2(box.xMin(), box.yMin()) && !given("AreaMin"))
+        const osg::Vec2 lo(box.xMin(), box.yMin()), hi(box.xMax(), box.yMax());
+        if (!given("AreaMin")) field->setAreaMin(lo);
+        if (!given("AreaMax")) field->setAreaMax(hi);
+        // The setters refuse corners beyond +-1e6 m (with their message).
+        if ((!given("AreaMin") && field->getAreaMin() != lo) || (!given("AreaMax") && field->getAreaMax() != hi))
             return failure(file, "the model's extent is outside what a GrassField takes (+-1e6 m)");
         field->setGroundNode(&model);
         field->setName(osgDB::getSimpleFileName(file));

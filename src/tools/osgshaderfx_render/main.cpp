@@ -207,7 +207,9 @@ int run(int argc, char** argv)
     osg::ref_ptr<osg::Node> scene;
     try
     {
-        osg::ref_ptr<osgDB::Options> options = new osgDB::Options(args.readerOptions);
+        // Without -O, the registry's own options (OSG_OPTIONS), as osgviewer reads files.
+        osg::ref_ptr<osgDB::Options> options =
+            args.readerOptions.empty() ? nullptr : new osgDB::Options(args.readerOptions);
         scene = osgDB::readRefNodeFile(args.scene, options.get());
     }
     catch (const std::bad_alloc&)
