@@ -54,7 +54,8 @@ osgDB::ReaderWriter* osg2()
 }
 
 // OSG's own faults, reached without our code (KNOWN_OSG_ISSUES.md): a node that is its own ancestor
-// (OSG 1, 2), and primitive indices past the vertex array, which osg::Geometry's bound reads (OSG 3).
+// (OSG 1, 2), primitive indices past the vertex array, which osg::Geometry's bound reads (OSG 3), and a
+// vertex array not of Vec3, which OSG's line intersector reads as if it were (OSG 7).
 bool reachesKnownOsgFault(osg::Node* root)
 {
     std::vector<std::pair<osg::Node*, std::vector<osg::Node*>>> open{{root, {}}};
@@ -70,7 +71,11 @@ bool reachesKnownOsgFault(osg::Node* root)
         path.push_back(node);
         if (osg::Geometry* g = node->asGeometry())
         {
-            const unsigned int vertices = g->getVertexArray() ? g->getVertexArray()->getNumElements() : 0;
+            const osg::Array* array = g->getVertexArray();
+            if (array && array->getType() != osg::Array::Vec3ArrayType &&
+                array->getType() != osg::Array::Vec3dArrayType)
+                return true;
+            const unsigned int vertices = array ? array->getNumElements() : 0;
             for (unsigned int i = 0; i < g->getNumPrimitiveSets(); ++i)
             {
                 const osg::PrimitiveSet* p = g->getPrimitiveSet(i);
