@@ -32,6 +32,8 @@ osgshaderfx_embed_shaders(osgShaderFXTestSupport
     FUNCTION osgShaderFX::test::findTestShader
     FILES
         "${PROJECT_SOURCE_DIR}/shaders/tests/Passthrough.vert"
+        "${PROJECT_SOURCE_DIR}/shaders/tests/PassthroughNormal.vert"
+        "${PROJECT_SOURCE_DIR}/shaders/tests/Interpolated.frag"
         "${PROJECT_SOURCE_DIR}/shaders/tests/Constant.frag"
         "${PROJECT_SOURCE_DIR}/shaders/tests/MorphAttribute.vert"
         "${PROJECT_SOURCE_DIR}/shaders/tests/NonFinite.frag"

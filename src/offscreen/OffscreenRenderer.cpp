@@ -14,12 +14,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <vector>
 
 namespace osgShaderFX {
 namespace offscreen {
 
 namespace {
+
+double processCpuSeconds()
+{
+    timespec t{};
+    return clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t) == 0 ? double(t.tv_sec) + 1e-9 * double(t.tv_nsec) : 0.0;
+}
 
 // Compatibility profile, 3.x: llvmpipe then gives GL 4.5 compat, where both the gl_ built-ins and OSG's
 // aliased attributes work. RGBA, 24-bit depth, 8-bit stencil. Null where Mesa refuses.
@@ -387,25 +394,32 @@ void OffscreenRenderer::runFrames(osgViewer::ViewerBase& viewer, const RenderSet
                                   const std::vector<osg::State*>& states, bool finishEachFrame)
 {
     _frameSeconds.clear();
+    _frameCpuSeconds.clear();
     for (unsigned int frame = 0; frame <= settings.warmupFrames; ++frame)
     {
         const double lag = (settings.warmupFrames - frame) * settings.frameInterval;
         const osg::Timer_t start = osg::Timer::instance()->tick();
+        const double cpuStart = processCpuSeconds();
         viewer.frame(std::max(0.0, settings.time - lag));
         if (finishEachFrame) glFinish(); // the context is current here: the frame's time includes its drawing
 
-        recordFrameTime(osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()));
+        recordFrameTime(osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()),
+                        processCpuSeconds() - cpuStart);
         if (settings.betweenFrames && frame < settings.warmupFrames && settings.threading == Threading::SingleThreaded)
             settings.betweenFrames(frame, states);
     }
 }
 
-void OffscreenRenderer::recordFrameTime(double seconds)
+void OffscreenRenderer::recordFrameTime(double seconds, double cpuSeconds)
 {
     // The last kMaxFrameTimes at most: a long run (the soak's 100 000 frames) must not grow with its length.
     if (_frameSeconds.size() >= kMaxFrameTimes)
+    {
         _frameSeconds.erase(_frameSeconds.begin(), _frameSeconds.begin() + kMaxFrameTimes / 2);
+        _frameCpuSeconds.erase(_frameCpuSeconds.begin(), _frameCpuSeconds.begin() + kMaxFrameTimes / 2);
+    }
     _frameSeconds.push_back(seconds);
+    _frameCpuSeconds.push_back(cpuSeconds);
 }
 
 osg::ref_ptr<osg::Image> toOpaqueRGB(const osg::Image& rgba8)

@@ -131,12 +131,15 @@ public:
     /// Wall time of each frame of the last render (of its last 2048 to 4096 frames in a longer
     /// one), seconds, up to a glFinish() after the frame (the first frames include program compilation).
     const std::vector<double>& frameSeconds() const { return _frameSeconds; }
+    /// The process's CPU time over each of those frames (all threads, llvmpipe's included), seconds:
+    /// the work a frame costs, steadier than its wall time where other processes share the cores.
+    const std::vector<double>& frameCpuSeconds() const { return _frameCpuSeconds; }
 
 private:
     osg::ref_ptr<osg::Image> renderThroughContexts(osg::Node* scene, const RenderSettings& settings);
     void runFrames(osgViewer::ViewerBase& viewer, const RenderSettings& settings,
                    const std::vector<osg::State*>& states, bool finishEachFrame);
-    void recordFrameTime(double seconds);
+    void recordFrameTime(double seconds, double cpuSeconds);
     static const std::size_t kMaxFrameTimes = 4096;
 
     std::string _error;
@@ -144,6 +147,7 @@ private:
     osg::Matrixd _viewMatrix;
     osg::Matrixd _projectionMatrix;
     std::vector<double> _frameSeconds;
+    std::vector<double> _frameCpuSeconds;
 };
 
 /// The RGB of an 8-bit RGBA render, alpha dropped, so a PNG shows what the

@@ -13,7 +13,10 @@
  * and the composed program: a MorphGeometry of the sphere at weight 1 under the effect (the effect's
  * vertex stage calling the morph module) beside the static target mesh under the same effect.
  *
- *   osgshaderfx_benchmark_aniso [--quick] [--times] [--rounds N] [--size N]
+ *   osgshaderfx_benchmark_aniso [--quick] [--times] [--rounds N] [--size N] [--only TEXT]
+ *
+ * --only TEXT keeps, in part 2, the floors and the rows whose name contains TEXT (more rounds of a few
+ * rows in the same time).
  */
 #include "AnisotropicReference.h"
 #include "AnisotropicTestScene.h"
@@ -35,6 +38,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <string>
 #include <vector>
 
 using namespace osgShaderFX;
@@ -64,8 +68,14 @@ double median(std::vector<double> v)
     return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-// Median ms per frame after three frames that compile and warm up.
-double msPerFrame(osg::Node* scene, unsigned int frames)
+struct FrameTime
+{
+    double wall = 0.0, cpu = 0.0; // ms
+};
+
+// Median ms per frame after three frames that compile and warm up: wall time, and the process's CPU
+// time (all threads), which other processes on the cores disturb less.
+FrameTime timePerFrame(osg::Node* scene, unsigned int frames)
 {
     offscreen::OffscreenRenderer renderer;
     if (!renderer.render(scene, settingsFor(offscreen::PixelFormat::RGBA8, frames + 3)))
@@ -74,7 +84,14 @@ double msPerFrame(osg::Node* scene, unsigned int frames)
         std::exit(1);
     }
     const std::vector<double>& t = renderer.frameSeconds();
-    return median(std::vector<double>(t.begin() + 3, t.end())) * 1000.0;
+    const std::vector<double>& c = renderer.frameCpuSeconds();
+    return {median(std::vector<double>(t.begin() + 3, t.end())) * 1000.0,
+            median(std::vector<double>(c.begin() + 3, c.end())) * 1000.0};
+}
+
+double msPerFrame(osg::Node* scene, unsigned int frames)
+{
+    return timePerFrame(scene, frames).wall;
 }
 
 struct Error
@@ -193,12 +210,14 @@ int main(int argc, char** argv)
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     bool quick = false, timesOnly = false;
     int rounds = 0; // 0: 1 with --quick, else 3
+    std::string only;
     for (int i = 1; i < argc; ++i)
     {
         if (std::strcmp(argv[i], "--quick") == 0) quick = true;
         if (std::strcmp(argv[i], "--times") == 0) timesOnly = true;
         if (std::strcmp(argv[i], "--size") == 0 && i + 1 < argc) kSize = std::max(16, std::atoi(argv[++i]));
         if (std::strcmp(argv[i], "--rounds") == 0 && i + 1 < argc) rounds = std::max(1, std::atoi(argv[++i]));
+        if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) only = argv[++i];
     }
     if (rounds == 0) rounds = quick ? 1 : 3;
     benchmarks::keepMesaBuffersInHeap();
@@ -274,20 +293,27 @@ int main(int argc, char** argv)
 
     // Part 2: frame time ratios to the pass-through floor.
     std::printf("\nPart 2: ms per frame at %dx%d (median of %u frames, median of %d rounds), ratio to the "
-                "pass-through floor\n",
+                "pass-through floor, of wall time and of the process's CPU time\n",
                 kSize, kSize, frames, rounds);
-    std::printf("%-34s %14s %8s %14s %8s\n", "", "~100k tris", "ratio", "~1M tris", "ratio");
+    std::printf("%-34s %14s %8s %8s %14s %8s %8s\n", "", "~100k tris", "ratio", "CPU", "~1M tris", "ratio", "CPU");
     struct Variant
     {
         const char* name;
         std::function<osg::ref_ptr<osg::Node>(unsigned int segments)> build;
     };
-    const std::vector<Variant> variants = {
+    std::vector<Variant> variants = {
         {"pass-through (floor)",
          [](unsigned int s) -> osg::ref_ptr<osg::Node> {
              osg::ref_ptr<osg::Geode> g = sphere(s);
              g->getOrCreateStateSet()->setAttributeAndModes(
                  test::createTestProgram("Passthrough.vert", "Constant.frag").get());
+             return g;
+         }},
+        {"normal in, vec4 out (floor 2)",
+         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
+             osg::ref_ptr<osg::Geode> g = sphere(s);
+             g->getOrCreateStateSet()->setAttributeAndModes(
+                 test::createTestProgram("PassthroughNormal.vert", "Interpolated.frag").get());
              return g;
          }},
         {"AnisotropicEffect analytic",
@@ -331,26 +357,40 @@ int main(int argc, char** argv)
              return fx;
          }},
     };
+    if (!only.empty())
+        variants.erase(std::remove_if(variants.begin() + 1, variants.end(),
+                                      [&](const Variant& v) {
+                                          const std::string name = v.name;
+                                          return name.find(only) == std::string::npos &&
+                                                 name.find("floor") == std::string::npos;
+                                      }),
+                       variants.end());
     const unsigned int sphereSegments[2] = {316, 1000}; // 99856 and 1000000 triangles
     // Rounds interleave the variants so that all see the same machine load;
     // each figure is the median over rounds of per-render medians.
-    std::vector<std::vector<double>> ms(variants.size() * 2);
+    std::vector<std::vector<double>> ms(variants.size() * 2), cpu(variants.size() * 2);
     for (int round = 0; round < rounds; ++round)
         for (int i = 0; i < 2; ++i)
             for (std::size_t v = 0; v < variants.size(); ++v)
             {
                 osg::ref_ptr<osg::Node> scene = variants[v].build(sphereSegments[i]);
-                ms[2 * v + i].push_back(msPerFrame(scene.get(), frames));
+                const FrameTime t = timePerFrame(scene.get(), frames);
+                ms[2 * v + i].push_back(t.wall);
+                cpu[2 * v + i].push_back(t.cpu);
             }
     const double floor100k = median(ms[0]), floor1M = median(ms[1]);
-    test::ReportTable times("aniso-frame-time",
-                            {"variant", "ms/frame ~100k tris", "ratio", "ms/frame ~1M tris", "ratio"});
+    const double cpuFloor100k = median(cpu[0]), cpuFloor1M = median(cpu[1]);
+    test::ReportTable times("aniso-frame-time", {"variant", "ms/frame ~100k tris", "ratio", "CPU ratio",
+                                                 "ms/frame ~1M tris", "ratio", "CPU ratio"});
     for (std::size_t v = 0; v < variants.size(); ++v)
     {
         const double a = median(ms[2 * v]), b = median(ms[2 * v + 1]);
-        std::printf("%-34s %11.2f ms %7.2fx %11.2f ms %7.2fx\n", variants[v].name, a, a / floor100k, b, b / floor1M);
+        const double ca = median(cpu[2 * v]) / cpuFloor100k, cb = median(cpu[2 * v + 1]) / cpuFloor1M;
+        std::printf("%-34s %11.2f ms %7.2fx %7.2fx %11.2f ms %7.2fx %7.2fx\n", variants[v].name, a, a / floor100k, ca,
+                    b, b / floor1M, cb);
         times.row({variants[v].name, test::ReportTable::number(a), test::ReportTable::number(a / floor100k, 3),
-                   test::ReportTable::number(b), test::ReportTable::number(b / floor1M, 3)});
+                   test::ReportTable::number(ca, 3), test::ReportTable::number(b),
+                   test::ReportTable::number(b / floor1M, 3), test::ReportTable::number(cb, 3)});
     }
     // The composed program: the morph under the effect against the static mesh under it.
     std::size_t staticRow = 0, morphRow = 0;
@@ -359,8 +399,12 @@ int main(int argc, char** argv)
         if (std::strcmp(variants[v].name, "analytic, static stretched mesh") == 0) staticRow = v;
         if (std::strcmp(variants[v].name, "analytic, morph to it at weight 1") == 0) morphRow = v;
     }
-    std::printf("\nmorph under the effect / static mesh under it: %.2fx at ~100k, %.2fx at ~1M triangles\n",
-                median(ms[2 * morphRow]) / median(ms[2 * staticRow]),
-                median(ms[2 * morphRow + 1]) / median(ms[2 * staticRow + 1]));
+    if (staticRow != 0 && morphRow != 0)
+        std::printf("\nmorph under the effect / static mesh under it: %.2fx at ~100k, %.2fx at ~1M triangles "
+                    "(CPU time: %.2fx, %.2fx)\n",
+                    median(ms[2 * morphRow]) / median(ms[2 * staticRow]),
+                    median(ms[2 * morphRow + 1]) / median(ms[2 * staticRow + 1]),
+                    median(cpu[2 * morphRow]) / median(cpu[2 * staticRow]),
+                    median(cpu[2 * morphRow + 1]) / median(cpu[2 * staticRow + 1]));
     return 0;
 }

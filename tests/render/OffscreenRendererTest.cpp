@@ -10,7 +10,10 @@
 
 #include <osg/Geode>
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
+#include <vector>
 
 using namespace osgShaderFX;
 using offscreen::GLMode;
@@ -61,6 +64,31 @@ TEST_CASE("each frame's simulation time reaches the shaders", "[render][Offscree
     const test::Probe centre = test::probe(*image, 48, 32, osg::Vec4(0.25f, 0.325f, 0.0f, 1.0f));
     INFO(centre.summary());
     CHECK(centre.passed);
+}
+
+TEST_CASE("each frame's wall time and CPU time are recorded", "[render][OffscreenRenderer]")
+{
+    offscreen::RenderSettings settings = small();
+    settings.warmupFrames = 4;
+    offscreen::OffscreenRenderer renderer;
+    REQUIRE(renderer.render(scenes::createDiffuseSphere().get(), settings));
+    const std::vector<double>& wall = renderer.frameSeconds();
+    const std::vector<double>& cpu = renderer.frameCpuSeconds();
+    REQUIRE(wall.size() == 5);
+    REQUIRE(cpu.size() == 5);
+    // The process's threads run on at most every core at once: a frame's CPU time is at most the cores
+    // times its wall time (and a clock read once, not a difference, would be the whole run's).
+    const double cores = std::max(1u, std::thread::hardware_concurrency());
+    double total = 0.0;
+    for (std::size_t i = 0; i < cpu.size(); ++i)
+    {
+        INFO("frame " << i << ": " << wall[i] << " s wall, " << cpu[i] << " s CPU");
+        CHECK(std::isfinite(cpu[i]));
+        CHECK(cpu[i] >= 0.0);
+        CHECK(cpu[i] <= cores * wall[i] + 1e-3);
+        total += cpu[i];
+    }
+    CHECK(total > 0.0);
 }
 
 TEST_CASE("default framing fits the scene's bound in the field of view", "[render][OffscreenRenderer]")
