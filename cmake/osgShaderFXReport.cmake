@@ -173,7 +173,9 @@ the same run.
 
 ${PLOT_aniso-error}${MD_aniso-error}
 Frame times against the pass-through floor and the peer, `osgFX::AnisotropicLighting` (which renders a flat
-grey under Mesa: its time, not its look):
+grey under Mesa: its time, not its look). Each ratio is given for the wall time and for the process's CPU
+time (llvmpipe's threads included), which other processes on the cores disturb less. The second floor reads
+the normal and hands one vector to a fragment stage that writes it: the least any per-vertex lighting does.
 
 ${MD_aniso-frame-time}
 ## MorphGeometry
