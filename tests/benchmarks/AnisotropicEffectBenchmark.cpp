@@ -8,10 +8,12 @@
  * strand model (per vertex: against its own Blinn-Phong model), with the
  * median frame time of the same scene.
  * Part 2: frame time at 512x512 on spheres of about 100k and 1M triangles,
- * as ratios to the same geometry drawn by a pass-through shader (the floor),
- * with osgFX::AnisotropicLighting beside them; the unit-0 texture fetch (UseChildTexture) on and off;
- * and the composed program: a MorphGeometry of the sphere at weight 1 under the effect (the effect's
- * vertex stage calling the morph module) beside the static target mesh under the same effect.
+ * as ratios to the same geometry drawn by a pass-through shader (the floor), of wall time and of the
+ * process's CPU time; a second floor that reads the normal and hands it to the fragment stage in one
+ * vector (the least per-vertex lighting does); osgFX::AnisotropicLighting beside them; the unit-0
+ * texture fetch (UseChildTexture) on and off; and the composed program: a MorphGeometry of the sphere
+ * at weight 1 under the effect (the effect's vertex stage calling the morph module) beside the static
+ * target mesh under the same effect.
  *
  *   osgshaderfx_benchmark_aniso [--quick] [--times] [--rounds N] [--size N] [--only TEXT]
  *
