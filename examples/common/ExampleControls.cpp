@@ -289,7 +289,7 @@ osg::ref_ptr<osg::Camera> createOverlay(const Controls& controls, int width, int
     text->setPosition(osg::Vec3(8.0f, float(height) - 16.0f, 0.0f));
     text->setColor(osg::Vec4(1.0f, 1.0f, 0.85f, 1.0f));
     text->setBackdropType(osgText::Text::OUTLINE);
-    text->setDataVariance(osg::Object::DYNAMIC); // rewritten every frame, read by the draw thread
+    text->setDataVariance(osg::Object::DYNAMIC); // rewritten when its text changes, read by the draw thread
     text->setText(controls.text());
     text->setUpdateCallback(new OverlayUpdate(controls));
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;

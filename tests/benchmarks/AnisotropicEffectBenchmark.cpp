@@ -176,6 +176,14 @@ osg::ref_ptr<osg::Geode> sphere(unsigned int segments)
     return geode;
 }
 
+// The sphere under one of the test programs: the floors.
+osg::ref_ptr<osg::Node> sphereUnder(unsigned int segments, const char* vertex, const char* fragment)
+{
+    osg::ref_ptr<osg::Geode> g = sphere(segments);
+    g->getOrCreateStateSet()->setAttributeAndModes(test::createTestProgram(vertex, fragment).get());
+    return g;
+}
+
 // The sphere stretched to (1.2, 1, 0.9), normals by the inverse: the morph's target.
 void stretched(const osg::Geometry& sphere, osg::Vec3Array& positions, osg::Vec3Array& normals)
 {
@@ -235,12 +243,7 @@ int main(int argc, char** argv)
                     "table RMS");
     // The floor of this table's frame times: the same sphere under a pass-through shader, measured
     // before the rows and after them (the ratio column divides by their mean).
-    auto floorMs = [&] {
-        osg::ref_ptr<osg::Geode> g = sphere(segments);
-        g->getOrCreateStateSet()->setAttributeAndModes(
-            test::createTestProgram("Passthrough.vert", "Constant.frag").get());
-        return msPerFrame(g.get(), frames);
-    };
+    auto floorMs = [&] { return msPerFrame(sphereUnder(segments, "Passthrough.vert", "Constant.frag").get(), frames); };
     const double floorBefore = timesOnly ? 0.0 : floorMs();
     struct ErrorRow
     {
@@ -304,20 +307,9 @@ int main(int argc, char** argv)
         std::function<osg::ref_ptr<osg::Node>(unsigned int segments)> build;
     };
     std::vector<Variant> variants = {
-        {"pass-through (floor)",
-         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
-             osg::ref_ptr<osg::Geode> g = sphere(s);
-             g->getOrCreateStateSet()->setAttributeAndModes(
-                 test::createTestProgram("Passthrough.vert", "Constant.frag").get());
-             return g;
-         }},
+        {"pass-through (floor)", [](unsigned int s) { return sphereUnder(s, "Passthrough.vert", "Constant.frag"); }},
         {"normal in, vec4 out (floor 2)",
-         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
-             osg::ref_ptr<osg::Geode> g = sphere(s);
-             g->getOrCreateStateSet()->setAttributeAndModes(
-                 test::createTestProgram("PassthroughNormal.vert", "Interpolated.frag").get());
-             return g;
-         }},
+         [](unsigned int s) { return sphereUnder(s, "PassthroughNormal.vert", "Interpolated.frag"); }},
         {"AnisotropicEffect analytic",
          [](unsigned int s) -> osg::ref_ptr<osg::Node> {
              return test::createReferenceScene(Effect::ANALYTIC, sphere(s)->getDrawable(0)->asGeometry()).root;

@@ -9,8 +9,10 @@
 #include <catch2/catch.hpp>
 
 #include <osg/Geode>
+#include <osg/NodeCallback>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <thread>
 #include <vector>
@@ -70,8 +72,20 @@ TEST_CASE("each frame's wall time and CPU time are recorded", "[render][Offscree
 {
     offscreen::RenderSettings settings = small();
     settings.warmupFrames = 4;
+    // Each frame's update sleeps 50 ms: wall time the process spends without using the CPU.
+    osg::ref_ptr<osg::Group> scene = new osg::Group;
+    scene->addChild(scenes::createDiffuseSphere().get());
+    struct Sleep : osg::NodeCallback
+    {
+        void operator()(osg::Node* node, osg::NodeVisitor* nv) override
+        {
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            traverse(node, nv);
+        }
+    };
+    scene->setUpdateCallback(new Sleep);
     offscreen::OffscreenRenderer renderer;
-    REQUIRE(renderer.render(scenes::createDiffuseSphere().get(), settings));
+    REQUIRE(renderer.render(scene.get(), settings));
     const std::vector<double>& wall = renderer.frameSeconds();
     const std::vector<double>& cpu = renderer.frameCpuSeconds();
     REQUIRE(wall.size() == 5);
@@ -86,6 +100,8 @@ TEST_CASE("each frame's wall time and CPU time are recorded", "[render][Offscree
         CHECK(std::isfinite(cpu[i]));
         CHECK(cpu[i] >= 0.0);
         CHECK(cpu[i] <= cores * wall[i] + 1e-3);
+        CHECK(wall[i] >= 0.05);
+        if (i > 0) CHECK(cpu[i] < wall[i] - 0.025); // not the wall time again (the first frame compiles)
         total += cpu[i];
     }
     CHECK(total > 0.0);

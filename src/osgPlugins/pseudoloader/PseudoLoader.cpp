@@ -179,7 +179,7 @@ osg::ref_ptr<osg::Object> readWithProperties(const std::string& className, const
     // Every option read, and whole: OSG skips what a property leaves unread (Exponent=1,2) without a word.
     for (const Option& o : options)
     {
-        const std::string read = strict->getPluginStringData("osgShaderFX.read." + o.name);
+        const std::string read = strict->getPluginStringData(serializers::readTokensKey(o.name));
         const std::size_t given = std::count(o.value.begin(), o.value.end(), ',') + 1;
         if (read.empty())
         {

@@ -88,13 +88,18 @@ void checkTaken(osgDB::InputStream& is, const V& given, const V& taken, const ch
                           ": the class did not take the value as given (refused or adjusted)");
 }
 
+/// The plugin string under which a strict read records how many values `property` took.
+inline std::string readTokensKey(const std::string& property)
+{
+    return "osgShaderFX.read." + property;
+}
+
 /// Under strictValues(), records on the read's options that `property` was read as `tokens` values
-/// (the plugin string "osgShaderFX.read.<property>"): the pseudo-loaders check that every option was
-/// read, and whole, since OSG skips what a property leaves unread without a word.
+/// (under readTokensKey()): the pseudo-loaders check that every option was read, and whole, since OSG
+/// skips what a property leaves unread without a word.
 inline void noteRead(osgDB::InputStream& is, const char* property, int tokens)
 {
-    if (strictValues(is))
-        is.getOptions()->setPluginStringData(std::string("osgShaderFX.read.") + property, std::to_string(tokens));
+    if (strictValues(is)) is.getOptions()->setPluginStringData(readTokensKey(property), std::to_string(tokens));
 }
 
 /// One number of type T (int, unsigned int, float, double): binary as the type itself, ASCII as a token
