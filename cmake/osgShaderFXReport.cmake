@@ -40,6 +40,7 @@ function(run_step name)
 endfunction()
 
 run_step(benchmark_aniso "${BENCH_ANISO}" ${quickArgs})
+run_step(benchmark_aniso_serial "${BENCH_ANISO}" --times --serial ${quickArgs})
 run_step(benchmark_morph "${BENCH_MORPH}" ${quickArgs})
 run_step(benchmark_grass "${BENCH_GRASS}" ${quickArgs})
 run_step(stability "${RENDER_TESTS}" "*stays finite*")
@@ -131,7 +132,7 @@ plot(grass-error "GrassField: wind error of the sine methods against frame time 
 plot(morph-error "MorphGeometry: stored displacement error against the model's offset (no time trade-off)"
     "offset of the model (m)" "largest error of a 1e-3 displacement (m)" 1 "2;3" ON)
 
-foreach(t aniso-error aniso-frame-time grass-error grass-frame-time morph-error morph-frame-time stability)
+foreach(t aniso-error aniso-frame-time aniso-frame-time-serial grass-error grass-frame-time morph-error morph-frame-time stability)
     markdown_table("${data}/${t}.tsv" MD_${t})
 endforeach()
 
@@ -161,7 +162,7 @@ tests' (`osgShaderFXRenderTests \"*stays finite*\"`), whose full output is in `d
 | machine | ${cpu}, ${cores} logical cores, ${memory} MiB, ${kernel} |
 | GL | ${gl} |
 | OSG | ${osg} |
-| run time | aniso ${SECONDS_benchmark_aniso} s, morph ${SECONDS_benchmark_morph} s, grass ${SECONDS_benchmark_grass} s, stability ${SECONDS_stability} s |
+| run time | aniso ${SECONDS_benchmark_aniso} s (serial ${SECONDS_benchmark_aniso_serial} s), morph ${SECONDS_benchmark_morph} s, grass ${SECONDS_benchmark_grass} s, stability ${SECONDS_stability} s |
 
 Frame times are the CPU rasteriser's (llvmpipe): compare ratios within one table, never across machines.
 
@@ -176,8 +177,18 @@ Frame times against the pass-through floor and the peer, `osgFX::AnisotropicLigh
 grey under Mesa: its time, not its look). Each ratio is given for the wall time and for the process's CPU
 time (llvmpipe's threads included), which other processes on the cores disturb less. The second floor reads
 the normal and hands one vector to a fragment stage that writes it: the least any per-vertex lighting does.
+Floors 3 and 4 have the effect's own inputs and outputs and none of its maths: floor 3 reads vertex, normal
+and texture coordinate and hands two vectors on, as the per-pixel paths do; floor 4 hands one vector on and
+makes one table fetch, as the per-vertex path does for one light. A path's ratio less its interface floor's
+is what its shading maths cost.
 
 ${MD_aniso-frame-time}
+The same rows with llvmpipe serial (`--serial`, LP_NUM_THREADS=0): the rasteriser runs on the drawing
+thread, so wall time is the whole cost of a frame, the wall and CPU ratios agree, and the figures move less
+with the scheduling of llvmpipe's threads on the cores (each frame's CPU time is checked to stay within its
+wall time).
+
+${MD_aniso-frame-time-serial}
 ## MorphGeometry
 
 The morph evaluates p0 + sum w_i d_i exactly in float: it has no approximation to trade for time. Its error

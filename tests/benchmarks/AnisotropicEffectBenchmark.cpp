@@ -10,15 +10,21 @@
  * Part 2: frame time at 512x512 on spheres of about 100k and 1M triangles,
  * as ratios to the same geometry drawn by a pass-through shader (the floor), of wall time and of the
  * process's CPU time; a second floor that reads the normal and hands it to the fragment stage in one
- * vector (the least per-vertex lighting does); osgFX::AnisotropicLighting beside them; the unit-0
- * texture fetch (UseChildTexture) on and off; and the composed program: a MorphGeometry of the sphere
- * at weight 1 under the effect (the effect's vertex stage calling the morph module) beside the static
- * target mesh under the same effect.
+ * vector (the least per-vertex lighting does); two floors with the effect's own inputs and outputs and
+ * none of its maths (floor 3: the per-pixel paths' two vectors; floor 4: the per-vertex path's one
+ * vector and one table fetch), so that what the shading maths add is their difference;
+ * osgFX::AnisotropicLighting beside them; the unit-0 texture fetch (UseChildTexture) on and off; and the
+ * composed program: a MorphGeometry of the sphere at weight 1 under the effect (the effect's vertex stage
+ * calling the morph module) beside the static target mesh under the same effect.
  *
- *   osgshaderfx_benchmark_aniso [--quick] [--times] [--rounds N] [--size N] [--only TEXT]
+ *   osgshaderfx_benchmark_aniso [--quick] [--times] [--rounds N] [--size N] [--only TEXT] [--serial]
  *
  * --only TEXT keeps, in part 2, the floors and the rows whose name contains TEXT (more rounds of a few
  * rows in the same time).
+ * --serial runs llvmpipe without its rasteriser threads (LP_NUM_THREADS=0, set before the first context):
+ * all the work of a frame on one thread, so wall time is the whole cost and the ratios move less with
+ * the scheduling of three threads on two cores; the table is then aniso-frame-time-serial. Each frame's
+ * CPU time is checked to stay within its wall time, else the run fails (the threads were not off).
  */
 #include "AnisotropicReference.h"
 #include "AnisotropicTestScene.h"
@@ -32,6 +38,7 @@
 #include <osgShaderFX/MorphGeometry.h>
 
 #include <osg/Geode>
+#include <osg/Texture2D>
 #include <osgFX/AnisotropicLighting>
 
 #include <algorithm>
@@ -41,6 +48,7 @@
 #include <cstring>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace osgShaderFX;
@@ -48,7 +56,8 @@ using Effect = AnisotropicEffect;
 
 namespace {
 
-int kSize = 512; // --size N changes it (fragment cost against vertex cost)
+int kSize = 512;        // --size N changes it (fragment cost against vertex cost)
+bool serialRun = false; // --serial: llvmpipe without rasteriser threads
 const glm::dvec3 kEye(3.2, -4.4, 1.8);
 
 offscreen::RenderSettings settingsFor(offscreen::PixelFormat format, unsigned int frames)
@@ -87,6 +96,14 @@ FrameTime timePerFrame(osg::Node* scene, unsigned int frames)
     }
     const std::vector<double>& t = renderer.frameSeconds();
     const std::vector<double>& c = renderer.frameCpuSeconds();
+    // One thread at work: no frame can take more CPU time than wall time (5 % and 2 ms for the clocks).
+    for (std::size_t i = 3; serialRun && i < t.size() && i < c.size(); ++i)
+        if (c[i] > 1.05 * t[i] + 0.002)
+        {
+            std::fprintf(stderr, "--serial: frame %zu took %.2f ms of CPU time in %.2f ms: llvmpipe ran threads\n", i,
+                         c[i] * 1000.0, t[i] * 1000.0);
+            std::exit(1);
+        }
     return {median(std::vector<double>(t.begin() + 3, t.end())) * 1000.0,
             median(std::vector<double>(c.begin() + 3, c.end())) * 1000.0};
 }
@@ -184,6 +201,21 @@ osg::ref_ptr<osg::Node> sphereUnder(unsigned int segments, const char* vertex, c
     return g;
 }
 
+// Floor 4: the per-vertex path's interface, with a generated per-vertex table on unit 0 to fetch from.
+osg::ref_ptr<osg::Node> sphereUnderLookup(unsigned int segments)
+{
+    osg::ref_ptr<osg::Node> g = sphereUnder(segments, "PassthroughLookup.vert", "Lookup.frag");
+    osg::ref_ptr<osg::Texture2D> table =
+        new osg::Texture2D(Effect::createTable(Effect::PER_VERTEX, Effect::DOT_PRODUCT, 256, 32.0f).get());
+    table->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
+    table->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
+    table->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
+    table->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
+    g->getOrCreateStateSet()->setTextureAttribute(0, table.get());
+    g->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_table", 0));
+    return g;
+}
+
 // The sphere stretched to (1.2, 1, 0.9), normals by the inverse: the morph's target.
 void stretched(const osg::Geometry& sphere, osg::Vec3Array& positions, osg::Vec3Array& normals)
 {
@@ -228,7 +260,10 @@ int main(int argc, char** argv)
         if (std::strcmp(argv[i], "--size") == 0 && i + 1 < argc) kSize = std::max(16, std::atoi(argv[++i]));
         if (std::strcmp(argv[i], "--rounds") == 0 && i + 1 < argc) rounds = std::max(1, std::atoi(argv[++i]));
         if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) only = argv[++i];
+        if (std::strcmp(argv[i], "--serial") == 0) serialRun = true;
     }
+    // Read by llvmpipe when the first context creates its screen, which none has yet.
+    if (serialRun) setenv("LP_NUM_THREADS", "0", 1);
     if (rounds == 0) rounds = quick ? 1 : 3;
     benchmarks::keepMesaBuffersInHeap();
     const unsigned int frames = quick ? 5 : 15;
@@ -298,8 +333,8 @@ int main(int argc, char** argv)
 
     // Part 2: frame time ratios to the pass-through floor.
     std::printf("\nPart 2: ms per frame at %dx%d (median of %u frames, median of %d rounds), ratio to the "
-                "pass-through floor, of wall time and of the process's CPU time\n",
-                kSize, kSize, frames, rounds);
+                "pass-through floor, of wall time and of the process's CPU time%s\n",
+                kSize, kSize, frames, rounds, serialRun ? "; llvmpipe serial (LP_NUM_THREADS=0)" : "");
     std::printf("%-34s %14s %8s %8s %14s %8s %8s\n", "", "~100k tris", "ratio", "CPU", "~1M tris", "ratio", "CPU");
     struct Variant
     {
@@ -310,6 +345,9 @@ int main(int argc, char** argv)
         {"pass-through (floor)", [](unsigned int s) { return sphereUnder(s, "Passthrough.vert", "Constant.frag"); }},
         {"normal in, vec4 out (floor 2)",
          [](unsigned int s) { return sphereUnder(s, "PassthroughNormal.vert", "Interpolated.frag"); }},
+        {"analytic's interface (floor 3)",
+         [](unsigned int s) { return sphereUnder(s, "PassthroughTwo.vert", "InterpolatedTwo.frag"); }},
+        {"per vertex's interface (floor 4)", sphereUnderLookup},
         {"AnisotropicEffect analytic",
          [](unsigned int s) -> osg::ref_ptr<osg::Node> {
              return test::createReferenceScene(Effect::ANALYTIC, sphere(s)->getDrawable(0)->asGeometry()).root;
@@ -374,8 +412,9 @@ int main(int argc, char** argv)
             }
     const double floor100k = median(ms[0]), floor1M = median(ms[1]);
     const double cpuFloor100k = median(cpu[0]), cpuFloor1M = median(cpu[1]);
-    test::ReportTable times("aniso-frame-time", {"variant", "ms/frame ~100k tris", "ratio", "CPU ratio",
-                                                 "ms/frame ~1M tris", "ratio", "CPU ratio"});
+    test::ReportTable times(
+        serialRun ? "aniso-frame-time-serial" : "aniso-frame-time",
+        {"variant", "ms/frame ~100k tris", "ratio", "CPU ratio", "ms/frame ~1M tris", "ratio", "CPU ratio"});
     for (std::size_t v = 0; v < variants.size(); ++v)
     {
         const double a = median(ms[2 * v]), b = median(ms[2 * v + 1]);
@@ -386,13 +425,27 @@ int main(int argc, char** argv)
                    test::ReportTable::number(ca, 3), test::ReportTable::number(b),
                    test::ReportTable::number(b / floor1M, 3), test::ReportTable::number(cb, 3)});
     }
-    // The composed program: the morph under the effect against the static mesh under it.
-    std::size_t staticRow = 0, morphRow = 0;
-    for (std::size_t v = 0; v < variants.size(); ++v)
+    // A row by name; 0 (the floor's) where --only left it out.
+    auto rowOf = [&](const char* name) {
+        for (std::size_t v = 1; v < variants.size(); ++v)
+            if (std::strcmp(variants[v].name, name) == 0) return v;
+        return std::size_t(0);
+    };
+    // What the shading maths add to the interface they need: each path against its interface floor.
+    const std::pair<const char*, const char*> above[2] = {
+        {"AnisotropicEffect analytic", "analytic's interface (floor 3)"},
+        {"AnisotropicEffect per vertex", "per vertex's interface (floor 4)"}};
+    for (const auto& [path, floorName] : above)
     {
-        if (std::strcmp(variants[v].name, "analytic, static stretched mesh") == 0) staticRow = v;
-        if (std::strcmp(variants[v].name, "analytic, morph to it at weight 1") == 0) morphRow = v;
+        const std::size_t p = rowOf(path), f = rowOf(floorName);
+        if (p == 0 || f == 0) continue;
+        std::printf("%s above %s at ~1M triangles: %+.3f (wall), %+.3f (CPU) of the pass-through floor\n", path,
+                    floorName, (median(ms[2 * p + 1]) - median(ms[2 * f + 1])) / floor1M,
+                    (median(cpu[2 * p + 1]) - median(cpu[2 * f + 1])) / cpuFloor1M);
     }
+    // The composed program: the morph under the effect against the static mesh under it.
+    const std::size_t staticRow = rowOf("analytic, static stretched mesh");
+    const std::size_t morphRow = rowOf("analytic, morph to it at weight 1");
     if (staticRow != 0 && morphRow != 0)
         std::printf("\nmorph under the effect / static mesh under it: %.2fx at ~100k, %.2fx at ~1M triangles "
                     "(CPU time: %.2fx, %.2fx)\n",
