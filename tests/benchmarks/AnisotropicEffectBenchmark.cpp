@@ -398,32 +398,48 @@ int main(int argc, char** argv)
                                       }),
                        variants.end());
     const unsigned int sphereSegments[2] = {316, 1000}; // 99856 and 1000000 triangles
-    // Rounds interleave the variants so that all see the same machine load;
-    // each figure is the median over rounds of per-render medians.
-    std::vector<std::vector<double>> ms(variants.size() * 2), cpu(variants.size() * 2);
+    // Rounds interleave the variants so that all see the same machine load, and every variant is
+    // measured between two renders of the floor: its ratios are to the mean of those two, so a slower
+    // or faster spell of the machine longer than three renders moves a row and its floor together.
+    // Each figure is the median over rounds (ms: of per-render medians; the floor's: of all its renders).
+    struct Samples
+    {
+        std::vector<double> wall, cpu, wallRatio, cpuRatio;
+    };
+    std::vector<Samples> samples(variants.size() * 2);
     for (int round = 0; round < rounds; ++round)
         for (int i = 0; i < 2; ++i)
-            for (std::size_t v = 0; v < variants.size(); ++v)
-            {
+        {
+            auto measure = [&](std::size_t v) {
                 osg::ref_ptr<osg::Node> scene = variants[v].build(sphereSegments[i]);
                 const FrameTime t = timePerFrame(scene.get(), frames);
-                ms[2 * v + i].push_back(t.wall);
-                cpu[2 * v + i].push_back(t.cpu);
+                samples[2 * v + i].wall.push_back(t.wall);
+                samples[2 * v + i].cpu.push_back(t.cpu);
+                return t;
+            };
+            FrameTime before = measure(0);
+            for (std::size_t v = 1; v < variants.size(); ++v)
+            {
+                const FrameTime t = measure(v), after = measure(0);
+                samples[2 * v + i].wallRatio.push_back(2.0 * t.wall / (before.wall + after.wall));
+                samples[2 * v + i].cpuRatio.push_back(2.0 * t.cpu / (before.cpu + after.cpu));
+                before = after;
             }
-    const double floor100k = median(ms[0]), floor1M = median(ms[1]);
-    const double cpuFloor100k = median(cpu[0]), cpuFloor1M = median(cpu[1]);
+        }
+    samples[0].wallRatio = samples[0].cpuRatio = samples[1].wallRatio = samples[1].cpuRatio = {1.0};
+    auto ratio = [&](std::size_t v, int i) { return median(samples[2 * v + i].wallRatio); };
+    auto cpuRatio = [&](std::size_t v, int i) { return median(samples[2 * v + i].cpuRatio); };
     test::ReportTable times(
         serialRun ? "aniso-frame-time-serial" : "aniso-frame-time",
         {"variant", "ms/frame ~100k tris", "ratio", "CPU ratio", "ms/frame ~1M tris", "ratio", "CPU ratio"});
     for (std::size_t v = 0; v < variants.size(); ++v)
     {
-        const double a = median(ms[2 * v]), b = median(ms[2 * v + 1]);
-        const double ca = median(cpu[2 * v]) / cpuFloor100k, cb = median(cpu[2 * v + 1]) / cpuFloor1M;
-        std::printf("%-34s %11.2f ms %7.2fx %7.2fx %11.2f ms %7.2fx %7.2fx\n", variants[v].name, a, a / floor100k, ca,
-                    b, b / floor1M, cb);
-        times.row({variants[v].name, test::ReportTable::number(a), test::ReportTable::number(a / floor100k, 3),
-                   test::ReportTable::number(ca, 3), test::ReportTable::number(b),
-                   test::ReportTable::number(b / floor1M, 3), test::ReportTable::number(cb, 3)});
+        const double a = median(samples[2 * v].wall), b = median(samples[2 * v + 1].wall);
+        std::printf("%-34s %11.2f ms %7.2fx %7.2fx %11.2f ms %7.2fx %7.2fx\n", variants[v].name, a, ratio(v, 0),
+                    cpuRatio(v, 0), b, ratio(v, 1), cpuRatio(v, 1));
+        times.row({variants[v].name, test::ReportTable::number(a), test::ReportTable::number(ratio(v, 0), 3),
+                   test::ReportTable::number(cpuRatio(v, 0), 3), test::ReportTable::number(b),
+                   test::ReportTable::number(ratio(v, 1), 3), test::ReportTable::number(cpuRatio(v, 1), 3)});
     }
     // A row by name; 0 (the floor's) where --only left it out.
     auto rowOf = [&](const char* name) {
@@ -440,8 +456,7 @@ int main(int argc, char** argv)
         const std::size_t p = rowOf(path), f = rowOf(floorName);
         if (p == 0 || f == 0) continue;
         std::printf("%s above %s at ~1M triangles: %+.3f (wall), %+.3f (CPU) of the pass-through floor\n", path,
-                    floorName, (median(ms[2 * p + 1]) - median(ms[2 * f + 1])) / floor1M,
-                    (median(cpu[2 * p + 1]) - median(cpu[2 * f + 1])) / cpuFloor1M);
+                    floorName, ratio(p, 1) - ratio(f, 1), cpuRatio(p, 1) - cpuRatio(f, 1));
     }
     // The composed program: the morph under the effect against the static mesh under it.
     const std::size_t staticRow = rowOf("analytic, static stretched mesh");
@@ -449,9 +464,7 @@ int main(int argc, char** argv)
     if (staticRow != 0 && morphRow != 0)
         std::printf("\nmorph under the effect / static mesh under it: %.2fx at ~100k, %.2fx at ~1M triangles "
                     "(CPU time: %.2fx, %.2fx)\n",
-                    median(ms[2 * morphRow]) / median(ms[2 * staticRow]),
-                    median(ms[2 * morphRow + 1]) / median(ms[2 * staticRow + 1]),
-                    median(cpu[2 * morphRow]) / median(cpu[2 * staticRow]),
-                    median(cpu[2 * morphRow + 1]) / median(cpu[2 * staticRow + 1]));
+                    ratio(morphRow, 0) / ratio(staticRow, 0), ratio(morphRow, 1) / ratio(staticRow, 1),
+                    cpuRatio(morphRow, 0) / cpuRatio(staticRow, 0), cpuRatio(morphRow, 1) / cpuRatio(staticRow, 1));
     return 0;
 }
