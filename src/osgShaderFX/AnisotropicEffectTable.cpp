@@ -9,8 +9,6 @@
 
 namespace osgShaderFX {
 
-namespace {} // namespace
-
 void AnisotropicEffect::strandTerms(double lt, double vt, double& diffuse, double& specularBase)
 {
     lt = std::clamp(lt, -1.0, 1.0);
