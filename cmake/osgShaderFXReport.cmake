@@ -175,7 +175,8 @@ the same run.
 ${PLOT_aniso-error}${MD_aniso-error}
 Frame times against the pass-through floor and the peer, `osgFX::AnisotropicLighting` (which renders a flat
 grey under Mesa: its time, not its look). Each ratio is given for the wall time and for the process's CPU
-time (llvmpipe's threads included), which other processes on the cores disturb less. The second floor reads
+time (llvmpipe's threads included), which other processes on the cores disturb less, and is to the mean of
+the floor renders just before and just after the row's. The second floor reads
 the normal and hands one vector to a fragment stage that writes it: the least any per-vertex lighting does.
 Floors 3 and 4 have the effect's own inputs and outputs and none of its maths: floor 3 reads vertex, normal
 and texture coordinate and hands two vectors on, as the per-pixel paths do; floor 4 hands one vector on and

@@ -8,14 +8,15 @@
  * strand model (per vertex: against its own Blinn-Phong model), with the
  * median frame time of the same scene.
  * Part 2: frame time at 512x512 on spheres of about 100k and 1M triangles,
- * as ratios to the same geometry drawn by a pass-through shader (the floor), of wall time and of the
- * process's CPU time; a second floor that reads the normal and hands it to the fragment stage in one
- * vector (the least per-vertex lighting does); two floors with the effect's own inputs and outputs and
- * none of its maths (floor 3: the per-pixel paths' two vectors; floor 4: the per-vertex path's one
- * vector and one table fetch), so that what the shading maths add is their difference;
- * osgFX::AnisotropicLighting beside them; the unit-0 texture fetch (UseChildTexture) on and off; and the
- * composed program: a MorphGeometry of the sphere at weight 1 under the effect (the effect's vertex stage
- * calling the morph module) beside the static target mesh under the same effect.
+ * as ratios to the same geometry drawn by a pass-through shader (the floor, rendered just before and
+ * just after each row: the ratio is to their mean), of wall time and of the process's CPU time; a second
+ * floor that reads the normal and hands it to the fragment stage in one vector (the least per-vertex
+ * lighting does); two floors with the effect's own inputs and outputs and none of its maths (floor 3: the
+ * per-pixel paths' two vectors; floor 4: the per-vertex path's one vector and one table fetch), so that
+ * what the shading maths add is their difference; osgFX::AnisotropicLighting beside them; the unit-0
+ * texture fetch (UseChildTexture) on and off; and the composed program: a MorphGeometry of the sphere at
+ * weight 1 under the effect (the effect's vertex stage calling the morph module) beside the static target
+ * mesh under the same effect.
  *
  *   osgshaderfx_benchmark_aniso [--quick] [--times] [--rounds N] [--size N] [--only TEXT] [--serial]
  *
@@ -401,7 +402,8 @@ int main(int argc, char** argv)
     // Rounds interleave the variants so that all see the same machine load, and every variant is
     // measured between two renders of the floor: its ratios are to the mean of those two, so a slower
     // or faster spell of the machine longer than three renders moves a row and its floor together.
-    // Each figure is the median over rounds (ms: of per-render medians; the floor's: of all its renders).
+    // The ms figures are medians over rounds of per-render medians (the floor's over all its renders),
+    // the ratios medians over rounds of those paired ratios.
     struct Samples
     {
         std::vector<double> wall, cpu, wallRatio, cpuRatio;
