@@ -428,9 +428,8 @@ int main(int argc, char** argv)
                 before = after;
             }
         }
-    samples[0].wallRatio = samples[0].cpuRatio = samples[1].wallRatio = samples[1].cpuRatio = {1.0};
-    auto ratio = [&](std::size_t v, int i) { return median(samples[2 * v + i].wallRatio); };
-    auto cpuRatio = [&](std::size_t v, int i) { return median(samples[2 * v + i].cpuRatio); };
+    auto ratio = [&](std::size_t v, int i) { return v == 0 ? 1.0 : median(samples[2 * v + i].wallRatio); };
+    auto cpuRatio = [&](std::size_t v, int i) { return v == 0 ? 1.0 : median(samples[2 * v + i].cpuRatio); };
     test::ReportTable times(
         serialRun ? "aniso-frame-time-serial" : "aniso-frame-time",
         {"variant", "ms/frame ~100k tris", "ratio", "CPU ratio", "ms/frame ~1M tris", "ratio", "CPU ratio"});
