@@ -499,6 +499,67 @@ std::vector<Row> rows()
                      return readAs<Field>("GrassField", "GroundNode {\n osgShaderFX::GrassField {\n UniqueID 1\n }\n }")
                                 ->getGroundNode() == nullptr;
                  }});
+    // --- Object-valued properties whose UniqueID names an object of another type read before them: the
+    // object itself (UniqueID 1), its own StateSet (5), or a morph's primitive set (2). OSG hands such an
+    // object back unchecked; each reader checks its type.
+    const std::string stateSet = "  StateSet TRUE {\n osg::StateSet {\n UniqueID 5\n }\n }\n";
+    auto aliasedImage = [](const char* cls, const char* property) {
+        return [=] {
+            osg::ref_ptr<osg::Node> n =
+                readAs<osg::Node>(cls, std::string(property) + " ClassName osg::Image UniqueID 1");
+            if (Effect* e = dynamic_cast<Effect*>(n.get()))
+                return !e->getLookupImage() && !e->getTangentMap() && !e->getDiffuseMap() && !e->getSpecularMap();
+            Field* f = dynamic_cast<Field*>(n.get());
+            return f && !f->getGrassImage();
+        };
+    };
+    const std::pair<const char*, const char*> maps[] = {
+        {"LookupImage", "`LookupImage` naming the effect's own UniqueID"},
+        {"TangentMap", "`TangentMap` likewise"},
+        {"DiffuseMap", "`DiffuseMap` likewise"},
+        {"SpecularMap", "`SpecularMap` likewise"}};
+    for (const auto& map : maps)
+        r.push_back({"AnisotropicEffect file", map.second, "names an osgShaderFX::AnisotropicEffect here, not an image",
+                     "no image", aliasedImage("AnisotropicEffect", map.first)});
+    r.push_back({"AnisotropicEffect file", "a `Lights` entry naming a StateSet's UniqueID",
+                 "entry 0 is an osg::StateSet, not an osg::Light", "no light", [=] {
+                     return readAs<Effect>("AnisotropicEffect", stateSet +
+                                                                    "Lights 1 {\n Light osg::Light {\n UniqueID 5\n }\n"
+                                                                    " EyeSpace FALSE\n }")
+                                ->getNumLights() == 0;
+                 }});
+    r.push_back({"MorphGeometry file", "a `Lights` entry naming the primitive set's UniqueID",
+                 "entry 0 is an osg::DrawArrays, not an osg::Light", "no light", [] {
+                     return readAs<MorphGeometry>("MorphGeometry", std::string(kMorphBody) +
+                                                                       "Lights 1 {\n Light osg::Light {\n UniqueID 2\n"
+                                                                       " }\n EyeSpace FALSE\n }")
+                                ->getNumLights() == 0;
+                 }});
+    auto aliasedTarget = [](const std::string& displacements, const std::string& normals) {
+        return [=] {
+            const std::string target = "Targets 1 {\n Target {\n Name \"t\"\n Weight 1\n Displacements " +
+                                       displacements + "\n Normals " + normals + "\n }\n }";
+            osg::ref_ptr<MorphGeometry> m = readAs<MorphGeometry>("MorphGeometry", kMorphBody + target);
+            return m.valid() && m->getNumTargets() == 0 && m->getVertexArray()->getNumElements() == 3;
+        };
+    };
+    const char* const vec3 = "osg::Vec3Array {\n UniqueID 7\n Binding BIND_PER_VERTEX\n vector 3 {\n 0 0 1\n"
+                             " 0 0 1\n 0 0 1\n }\n }";
+    const char* const primitives = "osg::Vec3Array {\n UniqueID 2\n }";
+    r.push_back({"MorphGeometry file", "a target's `Displacements` naming the primitive set's UniqueID",
+                 "has no Vec3Array of displacements (the file names an osg::DrawArrays)", "the base shape",
+                 aliasedTarget(primitives, "FALSE")});
+    r.push_back({"MorphGeometry file", "a target's `Normals` naming the primitive set's UniqueID",
+                 "holds no Vec3Array of them (the file names an osg::DrawArrays)", "the base shape",
+                 aliasedTarget(vec3, std::string("TRUE ") + primitives)});
+    r.push_back({"GrassField file", "`GrassImage` naming the field's own UniqueID",
+                 "names an osgShaderFX::GrassField here, not an image", "the procedural blades",
+                 aliasedImage("GrassField", "GrassImage")});
+    r.push_back({"GrassField file", "`GroundNode` naming a StateSet's UniqueID",
+                 "the file names an osg::StateSet here, not a node", "no ground node", [=] {
+                     return readAs<Field>("GrassField", stateSet + "GroundNode {\n osg::Geode {\n UniqueID 5\n }\n }")
+                                ->getGroundNode() == nullptr;
+                 }});
     // The pseudo-loaders, on a sphere written by osgDB: each refuses and loads nothing.
     auto pseudo = [](const std::string& name, const std::string& options) {
         const std::string dir = std::string(OSGSHADERFX_TEST_OUTPUT_DIR) + "/catalogue";

@@ -65,13 +65,15 @@ bool checkGroundNode(const Field& f)
 bool readGroundNode(osgDB::InputStream& is, Field& f)
 {
     is >> is.BEGIN_BRACKET;
-    osg::ref_ptr<osg::Node> node = is.readObjectOfType<osg::Node>();
+    std::string other;
+    osg::ref_ptr<osg::Node> node = readObjectChecked<osg::Node>(is, other);
     is >> is.END_BRACKET;
     if (node.valid())
         f.setGroundNode(node.get());
     else
-        OSG_WARN << "osgShaderFX::" << kOwner << ": property GroundNode: not a node; the field uses its rectangle"
-                 << std::endl;
+        OSG_WARN << "osgShaderFX::" << kOwner << ": property GroundNode: "
+                 << (other.empty() ? std::string("not a node") : "the file names an " + other + " here, not a node")
+                 << "; the field uses its rectangle" << std::endl;
     return true;
 }
 

@@ -7,6 +7,8 @@
 #ifndef OSGSHADERFX_SERIALIZERS_LIGHTSSERIALIZER_H
 #define OSGSHADERFX_SERIALIZERS_LIGHTSSERIALIZER_H 1
 
+#include "StrictValues.h"
+
 #include <osg/Light>
 #include <osg/Notify>
 #include <osgDB/InputStream>
@@ -34,12 +36,14 @@ template <class T> bool readLightList(osgDB::InputStream& is, T& o, const char* 
     {
         bool eyeSpace = false;
         is >> is.PROPERTY("Light");
-        osg::ref_ptr<osg::Light> light = is.readObjectOfType<osg::Light>();
+        std::string other;
+        osg::ref_ptr<osg::Light> light = readObjectChecked<osg::Light>(is, other);
         is >> is.PROPERTY("EyeSpace") >> eyeSpace;
         if (light.valid())
             o.addLight(light.get(), eyeSpace);
         else
-            OSG_WARN << "osgShaderFX::" << owner << ": property Lights: entry " << i << " is not an osg::Light; skipped"
+            OSG_WARN << "osgShaderFX::" << owner << ": property Lights: entry " << i << " is "
+                     << (other.empty() ? std::string("not") : "an " + other + ", not") << " an osg::Light; skipped"
                      << std::endl;
     }
     is >> is.END_BRACKET;

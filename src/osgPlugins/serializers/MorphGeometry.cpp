@@ -52,6 +52,19 @@ bool checkTargets(const Morph& m)
     return m.getNumTargets() > 0;
 }
 
+/// A target's array as `is >> array` reads it, the class of what the file named instead in `other`.
+osg::ref_ptr<const osg::Vec3Array> readVec3Array(osgDB::InputStream& is, std::string& other)
+{
+    osg::ref_ptr<osg::Array> array;
+    if (is.getFileVersion() >= 112) // OSG writes arrays as objects from version 112 on
+        array = readObjectChecked<osg::Array>(is, other);
+    else
+        is >> array;
+    osg::ref_ptr<const osg::Vec3Array> vec3 = dynamic_cast<const osg::Vec3Array*>(array.get());
+    if (array.valid() && !vec3.valid()) other = classNameOf(*array);
+    return vec3;
+}
+
 bool readTargets(osgDB::InputStream& is, Morph& m)
 {
     unsigned int count = 0;
@@ -74,13 +87,14 @@ bool readTargets(osgDB::InputStream& is, Morph& m)
         is.readWrappedString(name);
         is >> is.PROPERTY("Weight") >> weight;
         is >> is.PROPERTY("Displacements");
-        osg::ref_ptr<osg::Array> displacements, normals;
+        osg::ref_ptr<const osg::Vec3Array> displacements, normals;
+        std::string otherDisplacements, otherNormals;
         try
         {
             // OSG's array reader reserves what the file's count says (bad_alloc on an absurd one).
-            is >> displacements;
+            displacements = readVec3Array(is, otherDisplacements);
             is >> is.PROPERTY("Normals") >> hasNormals;
-            if (hasNormals) is >> normals;
+            if (hasNormals) normals = readVec3Array(is, otherNormals);
         }
         catch (const std::exception& e)
         {
@@ -89,14 +103,25 @@ bool readTargets(osgDB::InputStream& is, Morph& m)
             return true;
         }
         is >> is.END_BRACKET;
-        const osg::Vec3Array* d = dynamic_cast<const osg::Vec3Array*>(displacements.get());
-        if (!d)
+        if (!displacements.valid())
         {
             OSG_WARN << "osgShaderFX::" << kOwner << ": property Targets: target " << i << " '" << name
-                     << "' has no Vec3Array of displacements; dropped" << std::endl;
+                     << "' has no Vec3Array of displacements"
+                     << (otherDisplacements.empty() ? std::string() : " (the file names an " + otherDisplacements + ")")
+                     << "; dropped" << std::endl;
             continue;
         }
-        m.addTarget(d, dynamic_cast<const osg::Vec3Array*>(normals.get()), Morph::RELATIVE, weight, name);
+        if (hasNormals && !normals.valid())
+        {
+            // Dropping only the normals would light the morphed shape with the base's normals, unannounced
+            // in the picture: the target goes as a whole, as one with bad displacements does.
+            OSG_WARN << "osgShaderFX::" << kOwner << ": property Targets: target " << i << " '" << name
+                     << "' says it has normals but holds no Vec3Array of them"
+                     << (otherNormals.empty() ? std::string() : " (the file names an " + otherNormals + ")")
+                     << "; dropped" << std::endl;
+            continue;
+        }
+        m.addTarget(displacements.get(), normals.get(), Morph::RELATIVE, weight, name);
     }
     is >> is.END_BRACKET;
     return true;

@@ -310,9 +310,43 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
         return true;                                                                                                   \
     }
 
+/// "osg::StateSet" for an object, through osg::Object alone (for messages about what a file named).
+inline std::string classNameOf(const osg::Object& object)
+{
+    return std::string(object.libraryName()) + "::" + object.className();
+}
+
+/// The object a property reads, when it is one of type T; otherwise null, with `other` set to the class
+/// of what the file named instead ("" for nothing, or a class without a wrapper). A recycled UniqueID in
+/// a file hands back whatever object was read under it before, of any type.
+template <class T> osg::ref_ptr<T> readObjectChecked(osgDB::InputStream& is, std::string& other)
+{
+    osg::ref_ptr<osg::Object> object = is.readObject();
+    other = object.valid() ? classNameOf(*object) : std::string();
+    osg::ref_ptr<T> typed = dynamic_cast<T*>(object.get());
+    if (typed.valid()) other.clear();
+    return typed;
+}
+
+/// OSG's InputStream::readImage() returns the object a file's UniqueID names cast to osg::Image without
+/// a check (src/osgDB/InputStream.cpp): a damaged file can name the effect itself there, and any member
+/// of osg::Image called on it is undefined. Returns the image, or null with `other` set to the class of
+/// what the file named instead. The object is looked at through osg::Object only until its type is known.
+inline osg::ref_ptr<osg::Image> readImageChecked(osgDB::InputStream& is, std::string& other)
+{
+    other.clear();
+    osg::ref_ptr<osg::Image> read = is.readImage();
+    osg::Object* object = read.get();
+    if (!object) return nullptr;
+    osg::Image* image = dynamic_cast<osg::Image*>(object);
+    if (!image) other = classNameOf(*object);
+    return image;
+}
+
 // Images: written as OSG writes images (file name, or the pixels inline for
-// images that have none). One that cannot be read back is reported by the
-// property's name and the object works on without it.
+// images that have none). One that cannot be read back, or a UniqueID that
+// names an object of another type, is reported by the property's name and the
+// object works on without it.
 #define SFX_STRICT_IMAGE(CLASS, PROP, WITHOUT)                                                                         \
     bool check##PROP(const CLASS& o)                                                                                   \
     {                                                                                                                  \
@@ -321,10 +355,11 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
     bool read##PROP(osgDB::InputStream& is, CLASS& o)                                                                  \
     {                                                                                                                  \
         osg::ref_ptr<osg::Image> image;                                                                                \
+        std::string other;                                                                                             \
         /* OSG's image reader throws on sizes from the file (std::length_error, bad_alloc): one message. */            \
         try                                                                                                            \
         {                                                                                                              \
-            image = is.readImage();                                                                                    \
+            image = osgShaderFX::serializers::readImageChecked(is, other);                                             \
         }                                                                                                              \
         catch (const std::exception& e)                                                                                \
         {                                                                                                              \
@@ -332,7 +367,12 @@ template <class E> void writeEnum(osgDB::OutputStream& os, E value, const std::v
                      << "); " WITHOUT << std::endl;                                                                    \
             return true;                                                                                               \
         }                                                                                                              \
-        if (image.valid() && image->data())                                                                            \
+        if (!other.empty())                                                                                            \
+        {                                                                                                              \
+            OSG_WARN << "osgShaderFX::" << kOwner << ": property " #PROP ": the file names an " << other               \
+                     << " here, not an image; " WITHOUT << std::endl;                                                  \
+        }                                                                                                              \
+        else if (image.valid() && image->data())                                                                       \
             o.set##PROP(image.get());                                                                                  \
         else                                                                                                           \
             OSG_WARN << "osgShaderFX::" << kOwner << ": property " #PROP ": the image could not be read"               \
