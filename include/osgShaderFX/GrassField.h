@@ -245,25 +245,14 @@ public:
     /// (8 vertices per object of the largest) and one DrawArrays(GL_QUADS) of 8 x its objects, which are a
     /// run of the field's texture buffer starting at its uniform sfx_grassFirstObject.
     osg::Geometry* getTileGeometry(unsigned int i);
-    /// Seconds the last build took.
-    double getBuildSeconds() const { return _buildSeconds; }
 
     /// The wave phases at `time`: 2 pi f t + phase, wrapped to [-pi, pi) in double.
     std::vector<double> wavePhases(double simulationTime) const;
-    /// The bend angle of an object at (x, y) at `time`, in double (the exact sine): the
-    /// arcsine of the clamped sway.
-    double bendAngle(double x, double y, double simulationTime) const;
-    /// The top's offset from the root for a blade of height h bent by `angle`.
-    osg::Vec3d topOffset(double height, double angle) const;
     /// `source` (RGBA8, power-of-two sides, no mipmaps of its own) with mipmap levels whose alpha is
     /// scaled so that each keeps as near level 0's fraction of texels at or above `cutoff` as it can
     /// hold, never none: alpha-tested blades keep their coverage far away. Null for any other image.
     /// The field uses it unless blending.
     static osg::ref_ptr<osg::Image> createCoverageMipmaps(const osg::Image& source, float cutoff);
-    /// Stated maximum error of the method's sine on [-pi, pi].
-    static double sineMethodError(SineMethod method, int taylorOrder);
-    /// The method's sine, as the shader evaluates it (for a wrapped argument).
-    static double methodSine(SineMethod method, int taylorOrder, double x);
 
     /// Update: the wind's phases for this frame; cull: builds if needed and draws the tiles it sees.
     void traverse(osg::NodeVisitor& nv) override;
@@ -314,7 +303,6 @@ protected:
     bool _dirty = true;
     bool _needsUpdate = false;
     double _windTime = 0.0; ///< the simulation time of the last update, for the phases of a build
-    double _buildSeconds = 0.0;
     unsigned int _numObjects = 0;
     osg::ref_ptr<osg::Group> _content; ///< tiles and the ground quad, traversed but not a child
     osg::ref_ptr<osg::Group> _pick;    ///< pick tiles and the ground quad, for intersection visitors

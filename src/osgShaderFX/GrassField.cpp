@@ -564,9 +564,8 @@ void GrassField::rebuild()
     pick->addChild(pickGeode.get());
     _content = content;
     _pick = pick;
-    _buildSeconds = osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick());
     OSG_INFO << "osgShaderFX::GrassField: built " << n << " objects in " << _tiles.size() << " tiles in "
-             << _buildSeconds * 1000.0 << " ms" << std::endl;
+             << osg::Timer::instance()->delta_m(start, osg::Timer::instance()->tick()) << " ms" << std::endl;
 }
 
 void GrassField::build()

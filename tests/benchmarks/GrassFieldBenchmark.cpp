@@ -25,6 +25,7 @@
  * above; they must agree, or the frame times compare different work.
  */
 #include "GrassFieldProbe.h"
+#include "GrassWindReference.h"
 #include "MallocThresholds.h"
 #include "ReportTable.h"
 
@@ -216,7 +217,7 @@ osg::ref_ptr<GrassField> makeField(unsigned int count)
 }
 
 // The quads of every object, static, in one geometry (vertices placed on the CPU): upright, or with
-// each top where the field's wind puts it at simulation time `bentAt` (the CPU's wind, in double).
+// each top where the field's wind puts it at simulation time `bentAt` (the tests' reference wind, in double).
 osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject, double bentAt = -1.0)
 {
     // Sampled as the field samples it: its coverage-preserving mipmaps (plain ones let distant
@@ -242,6 +243,7 @@ osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject, d
         root->addChild(geode.get());
         one = nullptr;
     };
+    const test::GrassWindReference wind(field);
     const unsigned int n = field.getNumObjects();
     for (unsigned int i = 0; i < n; ++i)
     {
@@ -257,8 +259,8 @@ osg::ref_ptr<osg::Node> staticFloor(GrassField& field, bool oneGeodePerObject, d
         field.getObject(i, r, s);
         // Both quads share the root and the top's offset: the wind is evaluated once per object.
         const osg::Vec3 root3(r.x(), r.y(), r.z());
-        const osg::Vec3 up = bentAt < 0.0 ? osg::Vec3(0, 0, s.y())
-                                          : osg::Vec3(field.topOffset(s.y(), field.bendAngle(r.x(), r.y(), bentAt)));
+        const osg::Vec3 up =
+            bentAt < 0.0 ? osg::Vec3(0, 0, s.y()) : osg::Vec3(wind.topOffset(s.y(), r.x(), r.y(), bentAt));
         for (int q = 0; q < 2; ++q)
         {
             const osg::Vec2 axis = q == 0 ? osg::Vec2(r.w(), s.w()) : osg::Vec2(-s.w(), r.w());
@@ -338,8 +340,10 @@ int main(int argc, char** argv)
     {
         const double before = residentMiB();
         osg::ref_ptr<GrassField> field = makeField(static_cast<unsigned int>(std::atoi(argv[2])));
+        const osg::Timer_t start = osg::Timer::instance()->tick();
         field->build();
-        std::printf("%f %f\n", residentMiB() - before, field->getBuildSeconds() * 1000.0);
+        const double ms = osg::Timer::instance()->delta_m(start, osg::Timer::instance()->tick());
+        std::printf("%f %f\n", residentMiB() - before, ms);
         return 0;
     }
     bool quick = false;
@@ -536,7 +540,7 @@ int main(int argc, char** argv)
             }
             topError = std::max(topError, test::worstTopError(*fields[i], probe, t));
         }
-        const double sineError = GrassField::sineMethodError(methods[i].method, methods[i].order);
+        const double sineError = test::GrassWindReference::sineError(methods[i].method, methods[i].order);
         std::printf("%-24s %12.2e %12.2e %12.2f\n", methods[i].name, sineError, topError, median(ms[i]));
         sineTable.row({methods[i].name, test::ReportTable::number(topError), test::ReportTable::number(sineError),
                        test::ReportTable::number(median(ms[i])),

@@ -48,5 +48,35 @@ double GrassWindReference::reach() const
     return sum * _strength;
 }
 
+double GrassWindReference::sine(GrassField::SineMethod method, int order, double x)
+{
+    if (method == GrassField::NATIVE_SINE) return std::sin(x);
+    if (method == GrassField::TAYLOR)
+    {
+        // x - x^3/3! + x^5/5! - ... up to x^order/order!, each term from the factorial itself.
+        double sum = 0.0, factorial = 1.0;
+        for (int n = 1; n <= order; n += 2)
+        {
+            if (n > 1) factorial *= double((n - 1) * n);
+            sum += ((n / 2) % 2 ? -1.0 : 1.0) * std::pow(x, n) / factorial;
+        }
+        return sum;
+    }
+    const double pi = kTwoPi / 2.0, x2 = x * x;
+    return x * (pi * pi - x2) * (0.101253748130879 - 0.00653072690477553 * x2 + 0.000145281186131652 * x2 * x2);
+}
+
+double GrassWindReference::sineError(GrassField::SineMethod method, int order)
+{
+    if (method == GrassField::NATIVE_SINE) return 1e-6;
+    double worst = 0.0;
+    for (int i = 0; i <= 4000; ++i)
+    {
+        const double x = -kTwoPi / 2.0 + kTwoPi * i / 4000.0;
+        worst = std::max(worst, std::fabs(sine(method, order, x) - std::sin(x)));
+    }
+    return worst;
+}
+
 } // namespace test
 } // namespace osgShaderFX

@@ -6,8 +6,10 @@
  *     top = (d s, sqrt(1 - s^2)) h
  *
  * with d the normalised wind direction, p an object's root and h its height. The phase is taken whole
- * (not wrapped) and its sine left to std::sin, so nothing here shares code with the field's own CPU
- * mirrors (wavePhases, bendAngle, topOffset), which it checks.
+ * (not wrapped) and its sine left to std::sin, so nothing here shares code with the field's wrapped
+ * phases (GrassField::wavePhases), which it checks. The sine methods the shader may use instead are
+ * transcribed from GrassField.h's formulas (the polynomial's coefficients from GrassField.vert) for the
+ * tests' error bounds and the benchmark's error column.
  */
 #ifndef OSGSHADERFX_TESTS_GRASSWINDREFERENCE_H
 #define OSGSHADERFX_TESTS_GRASSWINDREFERENCE_H 1
@@ -37,6 +39,12 @@ public:
     osg::Vec3d topOffset(double height, double x, double y, double t) const;
     /// The sum of the waves' |amplitude| times the strength: the largest unclamped sway.
     double reach() const;
+
+    /// The sine of `method` at x in [-pi, pi], as GrassField.h states it, in double.
+    static double sine(GrassField::SineMethod method, int taylorOrder, double x);
+    /// The largest |sine(method, order, x) - sin(x)| over 4001 points of [-pi, pi] (1e-6 for the native
+    /// sine: float's on a wrapped argument).
+    static double sineError(GrassField::SineMethod method, int taylorOrder);
 
 private:
     std::vector<GrassField::Wave> _waves;

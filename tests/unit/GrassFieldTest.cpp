@@ -331,46 +331,10 @@ TEST_CASE("wave phases are 2 pi f t + phase wrapped to -pi..pi in double, also a
     }
 }
 
-TEST_CASE("the CPU wind (bendAngle, topOffset) is the documented one", "[GrassField]")
+TEST_CASE("the sine methods' stated errors hold for their formulas", "[GrassField]")
 {
-    osg::ref_ptr<GrassField> f = new GrassField;
-    f->setWindDirection(osg::Vec2(-0.6f, 2.0f)); // not unit length
-    for (float strength : {0.7f, 1.0f, 4.0f})    // 4: most objects at the clamp
-    {
-        f->setWindStrength(strength);
-        const test::GrassWindReference wind(*f);
-        unsigned int clamped = 0;
-        for (double t : {0.0, 0.45, 2.0, 1e7 + 0.3})
-        {
-            // The reference forms the whole phase 2 pi f t in double, rounded by up to 2^-53 of it (the
-            // field wraps the cycles first); four roundings per wave, times the waves' reach, and for the
-            // top times 1 / sqrt(1 - 0.985^2) near the clamp.
-            double fastest = 0.0;
-            for (const GrassField::Wave& w : f->getWaves()) fastest = std::max(fastest, double(w.frequency));
-            const double sway = 1e-12 + 4.0 * std::ldexp(2.0 * kPi * fastest * t, -53) * wind.reach();
-            const double top = sway / std::sqrt(1.0 - 0.985 * 0.985);
-            for (double x = -9.0; x <= 9.0; x += 2.25)
-                for (double y = -7.0; y <= 7.0; y += 3.5)
-                {
-                    const double s = wind.sway(x, y, t);
-                    clamped += std::fabs(s) == test::GrassWindReference::maxSway();
-                    const double angle = f->bendAngle(x, y, t);
-                    INFO("strength " << strength << ", (" << x << ", " << y << ") at t = " << t);
-                    CHECK(std::fabs(std::sin(angle) - s) <= sway);
-                    const osg::Vec3d offset = f->topOffset(0.6, angle), expected = wind.topOffset(0.6, x, y, t);
-                    CHECK((offset - expected).length() <= 0.6 * top);
-                    CHECK(offset.z() > 0.0); // never below the root
-                }
-        }
-        if (strength == 4.0f) CHECK(clamped > 50);
-    }
-    f->setWindStrength(0.0f);
-    CHECK(f->bendAngle(1.0, 2.0, 3.0) == 0.0);
-}
-
-TEST_CASE("the sine methods against their closed forms and bounds", "[GrassField]")
-{
-    // The thesis's Taylor polynomial, x - x^3/3! + ... up to x^n/n!, written here.
+    // The thesis's Taylor polynomial, x - x^3/3! + ... up to x^n/n!, by its recurrence (the reference
+    // sums each term from its factorial).
     auto taylor = [](int order, double x) {
         double sum = 0.0, term = x;
         for (int n = 1; n <= order; n += 2)
@@ -380,31 +344,28 @@ TEST_CASE("the sine methods against their closed forms and bounds", "[GrassField
         }
         return sum;
     };
+    using Wind = test::GrassWindReference;
     double worstPolynomial = 0.0, worstTaylor7 = 0.0;
     for (int i = 0; i <= 20000; ++i)
     {
         const double x = -kPi + 2.0 * kPi * i / 20000.0;
         for (int order : {1, 5, 7, 11, 15})
-            CHECK(GrassField::methodSine(GrassField::TAYLOR, order, x) == Approx(taylor(order, x)).margin(1e-14));
-        CHECK(GrassField::methodSine(GrassField::NATIVE_SINE, 7, x) == std::sin(x));
-        worstPolynomial =
-            std::max(worstPolynomial, std::fabs(GrassField::methodSine(GrassField::POLYNOMIAL, 0, x) - std::sin(x)));
+            CHECK(Wind::sine(GrassField::TAYLOR, order, x) == Approx(taylor(order, x)).margin(1e-12));
+        worstPolynomial = std::max(worstPolynomial, std::fabs(Wind::sine(GrassField::POLYNOMIAL, 0, x) - std::sin(x)));
         worstTaylor7 = std::max(worstTaylor7, std::fabs(taylor(7, x) - std::sin(x)));
     }
-    // GrassField.h states 4.0e-4 for the polynomial; the Lagrange remainder bounds Taylor's order 7
-    // by pi^9 / 9! = 0.0822, reached at the ends: 0.0752.
+    // GrassField.h states 4.0e-4 for the polynomial and 0.075 for Taylor's order 7; the Lagrange
+    // remainder bounds the latter by pi^9 / 9! = 0.0822, reached at the ends: 0.0752.
     INFO("polynomial " << worstPolynomial << ", Taylor 7 " << worstTaylor7);
     CHECK(worstPolynomial <= 4.05e-4);
     CHECK(worstPolynomial >= 3.95e-4);
+    CHECK(worstTaylor7 == Approx(0.075).margin(5e-4));
     CHECK(worstTaylor7 <= std::pow(kPi, 9) / 362880.0);
-    // The stated errors are the methods' maxima over [-pi, pi].
-    CHECK(GrassField::sineMethodError(GrassField::POLYNOMIAL, 0) == Approx(worstPolynomial).margin(1e-6));
-    CHECK(GrassField::sineMethodError(GrassField::TAYLOR, 7) == Approx(worstTaylor7).margin(1e-6));
-    // Zero at +-pi, so continuous across the wrap; Taylor jumps by twice its end error.
-    CHECK(std::fabs(GrassField::methodSine(GrassField::POLYNOMIAL, 0, kPi)) < 1e-12);
-    CHECK(std::fabs(GrassField::methodSine(GrassField::POLYNOMIAL, 0, -kPi)) < 1e-12);
-    CHECK(GrassField::methodSine(GrassField::TAYLOR, 7, kPi) - GrassField::methodSine(GrassField::TAYLOR, 7, -kPi) ==
-          Approx(2.0 * taylor(7, kPi)).margin(1e-12));
+    CHECK(Wind::sineError(GrassField::POLYNOMIAL, 0) == Approx(worstPolynomial).margin(1e-6));
+    CHECK(Wind::sineError(GrassField::TAYLOR, 7) == Approx(worstTaylor7).margin(1e-6));
+    // The polynomial is zero at +-pi, so continuous across the wrap.
+    CHECK(std::fabs(Wind::sine(GrassField::POLYNOMIAL, 0, kPi)) < 1e-12);
+    CHECK(std::fabs(Wind::sine(GrassField::POLYNOMIAL, 0, -kPi)) < 1e-12);
 }
 
 TEST_CASE("bad input: messages and safe values, never a crash", "[GrassField]")
@@ -594,6 +555,24 @@ TEST_CASE("picking sees the blades where they stand, never the shared template",
     }
 }
 
+/// How many builds `action` makes, as the fields' INFO log reports them ("GrassField: built N objects").
+int buildsDuring(const std::function<void()>& action)
+{
+    const osg::NotifySeverity level = osg::getNotifyLevel();
+    osg::setNotifyLevel(osg::INFO);
+    int builds = 0;
+    {
+        NotifyCapture capture;
+        action();
+        const std::string& text = capture.text();
+        for (std::size_t at = text.find("GrassField: built "); at != std::string::npos;
+             at = text.find("GrassField: built ", at + 1))
+            ++builds;
+    }
+    osg::setNotifyLevel(level);
+    return builds;
+}
+
 TEST_CASE("a disabled field builds nothing", "[GrassField]")
 {
     osg::ref_ptr<GrassField> f = new GrassField;
@@ -601,9 +580,11 @@ TEST_CASE("a disabled field builds nothing", "[GrassField]")
     osg::ref_ptr<osgUtil::LineSegmentIntersector> ray =
         new osgUtil::LineSegmentIntersector(osg::Vec3(1, 1, 10), osg::Vec3(1, 1, -10));
     osgUtil::IntersectionVisitor visitor(ray.get());
-    f->accept(visitor);
+    CHECK(buildsDuring([&] { f->accept(visitor); }) == 0);
     CHECK_FALSE(ray->containsIntersections()); // not even the ground quad
-    CHECK(f->getBuildSeconds() == 0.0);
+    // The count sees a build where there is one.
+    f->setEnabled(true);
+    CHECK(buildsDuring([&] { f->build(); }) == 1);
 }
 
 TEST_CASE("a still field does no per-frame work, each feature is a define", "[GrassField]")
@@ -862,12 +843,14 @@ TEST_CASE("nothing but the cull, build() or an intersection builds: not a plain 
     f->setDensity(1.0f); // 1e8 wanted, 16.8 million at most: gigabytes when osgconv built it
     osg::ref_ptr<osg::Group> root = new osg::Group;
     root->addChild(f.get());
-    CHECK(std::isfinite(root->getBound().radius()));
-    osg::NodeVisitor all(osg::NodeVisitor::TRAVERSE_ALL_CHILDREN);
-    root->accept(all);
-    const std::string written = test::writeNodeOrFail(*root, "Ascii");
+    std::string written;
+    CHECK(buildsDuring([&] {
+              CHECK(std::isfinite(root->getBound().radius()));
+              osg::NodeVisitor all(osg::NodeVisitor::TRAVERSE_ALL_CHILDREN);
+              root->accept(all);
+              written = test::writeNodeOrFail(*root, "Ascii");
+          }) == 0);
     CHECK(written.find("osgShaderFX::GrassField") != std::string::npos);
-    CHECK(f->getBuildSeconds() == 0.0);
 }
 
 TEST_CASE("integers in a file are integers, range-checked: Count and Seed without float casts",

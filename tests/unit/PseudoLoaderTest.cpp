@@ -113,6 +113,19 @@ TEST_CASE("MODEL.aniso wraps the model in an AnisotropicEffect with the options 
     REQUIRE(geode->getNumDrawables() == 1);
     CHECK(geode->getDrawable(0)->asGeometry() != nullptr);
 
+    SECTION("the caller's options come back as they were given: the strict read writes into none")
+    {
+        osg::ref_ptr<osgDB::Options> given = new osgDB::Options("Exponent=64 DiffuseColor=1,0.5,0.25,1");
+        given->setPluginStringData("mine", "1");
+        REQUIRE(osgDB::readRefNodeFile(model("sphere") + ".aniso", given.get()).valid());
+        CHECK(given->getOptionString() == "Exponent=64 DiffuseColor=1,0.5,0.25,1");
+        CHECK(given->getPluginStringData("mine") == "1");
+        for (const char* key :
+             {"osgShaderFX.StrictValues", "osgShaderFX.read.Exponent", "osgShaderFX.read.DiffuseColor"})
+            CHECK(given->getPluginStringData(key).empty());
+        CHECK(given->getPluginData("osgShaderFX.ReadRecord") == nullptr);
+    }
+
     SECTION("no options: the class's documented defaults")
     {
         osg::ref_ptr<osg::Node> plain = load(model("sphere") + ".aniso", "");

@@ -164,10 +164,12 @@ osg::ref_ptr<osg::Object> readWithProperties(const std::string& className, const
             }
     text << "}\n";
 
+    serializers::ReadRecord record;
     osg::ref_ptr<osgDB::Options> strict = new osgDB::Options;
-    strict->setPluginStringData(serializers::strictValuesOption(), "1");
+    strict->setPluginData(serializers::readRecordKey(), &record);
     std::istringstream in(text.str());
     osgDB::ReaderWriter::ReadResult result = osgt->readObject(in, strict.get());
+    strict->removePluginData(serializers::readRecordKey()); // the record lives on this stack only
     if (!result.success() || !result.getObject())
     {
         error = result.message().empty() ? "the options could not be read" : result.message();
@@ -179,17 +181,17 @@ osg::ref_ptr<osg::Object> readWithProperties(const std::string& className, const
     // Every option read, and whole: OSG skips what a property leaves unread (Exponent=1,2) without a word.
     for (const Option& o : options)
     {
-        const std::string read = strict->getPluginStringData(serializers::readTokensKey(o.name));
+        const auto read = record.tokens.find(o.name);
         const std::size_t given = std::count(o.value.begin(), o.value.end(), ',') + 1;
-        if (read.empty())
+        if (read == record.tokens.end())
         {
             error = "option " + o.name + " was not read";
             return nullptr;
         }
-        if (read != std::to_string(given))
+        if (read->second != int(given))
         {
             error = "option " + o.name + ": '" + o.value + "' is " + std::to_string(given) + " value" +
-                    (given == 1 ? "" : "s") + ", the property takes " + read;
+                    (given == 1 ? "" : "s") + ", the property takes " + std::to_string(read->second);
             return nullptr;
         }
     }

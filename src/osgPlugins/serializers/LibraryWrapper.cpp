@@ -24,7 +24,6 @@
  * USE_SERIALIZER_WRAPPER_LIBRARY(osgshaderfx); this build makes the module only.
  */
 #include <osgShaderFX/Export.h>
-#include <osgShaderFX/Version.h>
 
 #include <osgDB/ObjectWrapper>
 #include <osgDB/Registry>
@@ -34,9 +33,3 @@ USE_SERIALIZER_WRAPPER(osgShaderFX_GrassField)
 USE_SERIALIZER_WRAPPER(osgShaderFX_MorphGeometry)
 
 extern "C" OSGSHADERFX_EXPORT void wrapper_serializer_library_osgshaderfx(void) {}
-
-// Lets a test or tool confirm which build of the plugin OSG loaded.
-extern "C" OSGSHADERFX_EXPORT const char* osgdb_serializers_osgshaderfx_version()
-{
-    return OSGSHADERFX_VERSION_STRING;
-}

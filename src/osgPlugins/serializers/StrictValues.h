@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <exception>
 #include <limits>
+#include <map>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -53,19 +54,33 @@ inline void warnBadValue(const char* owner, const char* property, const std::str
              << std::endl;
 }
 
-/// The plugin string (osgDB::Options::setPluginStringData) under which a read is strict: a bad or refused
-/// value fails the whole read with the message (InputStream::throwException, which the osg2 reader returns
-/// as its error) instead of warning and keeping the default. The pseudo-loaders read their options so:
-/// options load exactly as written or not at all. Files never are.
-inline const char* strictValuesOption()
+/// A strict read: a bad or refused value fails the whole read with the message (InputStream::throwException,
+/// which the osg2 reader returns as its error) instead of warning and keeping the default, and each
+/// property records how many values it read, since OSG skips what a property leaves unread without a
+/// word. The pseudo-loaders read their options so: options load exactly as written or not at all. Files
+/// never are. The reader's owner lends one as plugin data (osgDB::Options::setPluginData) under
+/// readRecordKey() on its own options; the read writes into the record, never into the options.
+struct ReadRecord
 {
-    return "osgShaderFX.StrictValues";
+    std::map<std::string, int> tokens; ///< property name -> values read
+};
+
+inline const char* readRecordKey()
+{
+    return "osgShaderFX.ReadRecord";
+}
+
+/// The strict read's record, or null for an ordinary (lenient) read.
+inline ReadRecord* readRecord(const osgDB::InputStream& is)
+{
+    const osgDB::Options* options = is.getOptions();
+    // The record is the lender's own, mutable object; Options hands plugin data back as const only.
+    return options ? static_cast<ReadRecord*>(const_cast<void*>(options->getPluginData(readRecordKey()))) : nullptr;
 }
 
 inline bool strictValues(const osgDB::InputStream& is)
 {
-    const osgDB::Options* options = is.getOptions();
-    return options && !options->getPluginStringData(strictValuesOption()).empty();
+    return readRecord(is) != nullptr;
 }
 
 /// A bad token: a warning that keeps the default, or under strictValues() the read's error.
@@ -88,18 +103,10 @@ void checkTaken(osgDB::InputStream& is, const V& given, const V& taken, const ch
                           ": the class did not take the value as given (refused or adjusted)");
 }
 
-/// The plugin string under which a strict read records how many values `property` took.
-inline std::string readTokensKey(const std::string& property)
-{
-    return "osgShaderFX.read." + property;
-}
-
-/// Under strictValues(), records on the read's options that `property` was read as `tokens` values
-/// (under readTokensKey()): the pseudo-loaders check that every option was read, and whole, since OSG
-/// skips what a property leaves unread without a word.
+/// Under strictValues(), records that `property` was read as `tokens` values.
 inline void noteRead(osgDB::InputStream& is, const char* property, int tokens)
 {
-    if (strictValues(is)) is.getOptions()->setPluginStringData(readTokensKey(property), std::to_string(tokens));
+    if (ReadRecord* record = readRecord(is)) record->tokens[property] = tokens;
 }
 
 /// One number of type T (int, unsigned int, float, double): binary as the type itself, ASCII as a token
