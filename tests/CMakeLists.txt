@@ -68,6 +68,7 @@ add_executable(osgShaderFXUnitTests
     unit/MutantListTest.cpp
     unit/PseudoLoaderTest.cpp
     unit/SerializerPluginTest.cpp
+    unit/SerializerVersionsTest.cpp
     unit/ShaderLoaderTest.cpp
     unit/StockToolsTest.cpp
     unit/VersionTest.cpp)

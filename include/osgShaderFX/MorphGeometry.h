@@ -175,10 +175,13 @@ public:
     void setCurve(Curve curve);
     /// The curve of a driven morph.
     Curve getCurve() const { return _curve; }
-    /// Seconds of one cycle of the curve, at least 1e-6 (shorter ones are refused with a message); default 4.
+    /// Seconds of one cycle of the curve, at least getMinPeriod() (shorter ones are refused with a message);
+    /// default 4.
     void setPeriod(double seconds);
     /// Seconds of one cycle of the curve.
     double getPeriod() const { return _period; }
+    /// The shortest period setPeriod() takes: 1e-6 s.
+    static double getMinPeriod() { return 1e-6; }
 
     /// Blend normals too when targets have them; default true.
     void setMorphNormals(bool morph);

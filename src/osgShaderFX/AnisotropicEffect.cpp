@@ -5,6 +5,7 @@
 
 #include "Cycles.h"
 #include "DrawState.h"
+#include "FileVersion.h"
 #include "LightList.h"
 #include "TextureSetup.h"
 #include "Validation.h"
@@ -66,7 +67,9 @@ AnisotropicEffect::AnisotropicEffect()
       _proceduralCenter(0.0f, 0.0f, 0.0f), _ambientColor(0.05f, 0.05f, 0.05f, 1.0f),
       _diffuseColor(0.55f, 0.1f, 0.1f, 1.0f), _specularColor(0.9f, 0.85f, 0.8f, 1.0f), _exponent(32.0f),
       _firstTextureUnit(4), _lights(new detail::LightList)
-{}
+{
+    detail::recordFileVersionOnWrite();
+}
 
 AnisotropicEffect::AnisotropicEffect(const AnisotropicEffect& copy, const osg::CopyOp& copyop)
     : osg::Group(copy, copyop), _evaluation(copy._evaluation), _tableIndexing(copy._tableIndexing),

@@ -31,6 +31,8 @@ add_library(osgShaderFX SHARED
     DrawState.cpp
     Cycles.h
     DrawState.h
+    FileVersion.cpp
+    FileVersion.h
     GrassField.cpp
     GrassFieldGround.cpp
     GrassFieldGround.h

@@ -5,6 +5,7 @@
 #include <osgShaderFX/ShaderLoader.h>
 
 #include "Cycles.h"
+#include "FileVersion.h"
 #include "GrassFieldGround.h"
 #include "GrassFieldPick.h"
 #include "GrassFieldRecord.h"
@@ -81,6 +82,7 @@ GrassField::GrassField()
     quick.amplitude = 0.12f, quick.frequency = 1.25f, quick.wavelength = 2.5f, quick.phase = 1.0f;
     _waves = {slow, quick};
     updateTraversalNeed();
+    detail::recordFileVersionOnWrite();
 }
 
 GrassField::GrassField(const GrassField& c, const osg::CopyOp& copyop)

@@ -3,6 +3,7 @@
 #include <osgShaderFX/ShaderLoader.h>
 
 #include "DrawState.h"
+#include "FileVersion.h"
 #include "LightList.h"
 #include "Validation.h"
 
@@ -27,8 +28,6 @@ const int kNormalUnit = 7;
 // The largest coordinate a target, or a shape the weights reach, may have: beyond it the bound's and the
 // cull visitor's float arithmetic (squared distances, near/far) overflows and frames turn black.
 const float kMaxCoordinate = 1e15f;
-// The shortest period: below it time / period overflows (a period of 1e-320 s gave NaN weights).
-const double kMinPeriod = 1e-6;
 // The largest a displacement times its weight may move a vertex: 33 of them (the base and 32 targets)
 // stay within kMaxCoordinate.
 const float kMaxDisplacement = kMaxCoordinate / 33.0f;
@@ -50,6 +49,7 @@ MorphGeometry::MorphGeometry() : _lights(new detail::LightList)
 {
     setUseDisplayList(false);
     setUseVertexBufferObjects(true);
+    detail::recordFileVersionOnWrite();
 }
 
 MorphGeometry::MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& copyop)
@@ -57,6 +57,7 @@ MorphGeometry::MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& c
 {
     setUseDisplayList(false);
     setUseVertexBufferObjects(true);
+    detail::recordFileVersionOnWrite();
 }
 
 MorphGeometry::MorphGeometry(const MorphGeometry& copy, const osg::CopyOp& copyop)
@@ -350,9 +351,10 @@ void MorphGeometry::setCurve(Curve curve)
 
 void MorphGeometry::setPeriod(double seconds)
 {
-    if (!std::isfinite(seconds) || seconds < kMinPeriod)
+    // Shorter periods overflow time / period (a period of 1e-320 s gave NaN weights).
+    if (!std::isfinite(seconds) || seconds < getMinPeriod())
     {
-        detail::refuse(kOwner, "Period") << seconds << " must be a number of seconds of at least " << kMinPeriod
+        detail::refuse(kOwner, "Period") << seconds << " must be a number of seconds of at least " << getMinPeriod()
                                          << "; keeping " << _period << std::endl;
         return;
     }

@@ -22,12 +22,15 @@ osg::ref_ptr<osgDB::Options> optionsFor(const std::string& fileType)
 
 } // namespace
 
-std::string writeNodeToString(const osg::Node& node, const std::string& fileType)
+std::string writeNodeToString(const osg::Node& node, const std::string& fileType, const std::string& domains)
 {
     osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
     if (!rw) return std::string();
     std::stringstream out;
-    if (!rw->writeNode(node, out, optionsFor(fileType).get()).success()) return std::string();
+    osg::ref_ptr<osgDB::Options> options = optionsFor(fileType);
+    // A stream has no Registry callback to add the layout (osgShaderFX/Version.h): asked for, as users do.
+    if (!domains.empty()) options->setPluginStringData("CustomDomains", domains);
+    if (!rw->writeNode(node, out, options.get()).success()) return std::string();
     return out.str();
 }
 

@@ -3,6 +3,8 @@
 #ifndef OSGSHADERFX_TESTS_SERIALIZERROUNDTRIP_H
 #define OSGSHADERFX_TESTS_SERIALIZERROUNDTRIP_H 1
 
+#include <osgShaderFX/Version.h>
+
 #include <osg/Node>
 #include <osg/ref_ptr>
 
@@ -11,8 +13,10 @@
 namespace osgShaderFX {
 namespace test {
 
-/// `node` as OSG's osg2 plugin writes it; fileType "Ascii" (.osgt) or "Binary" (.osgb).
-std::string writeNodeToString(const osg::Node& node, const std::string& fileType);
+/// `node` as OSG's osg2 plugin writes it; fileType "Ascii" (.osgt) or "Binary" (.osgb); `domains` the
+/// options' "CustomDomains" (this build's osgShaderFX layout; "" for none, which writes version 0).
+std::string writeNodeToString(const osg::Node& node, const std::string& fileType,
+                              const std::string& domains = OSGSHADERFX_CUSTOM_DOMAINS);
 
 /// The node read back from `data`, or null.
 osg::ref_ptr<osg::Node> readNodeFromString(const std::string& data, const std::string& fileType);

@@ -21,12 +21,14 @@
 #include <osgShaderFX/AnisotropicEffect.h>
 #include <osgShaderFX/GrassField.h>
 #include <osgShaderFX/MorphGeometry.h>
+#include <osgShaderFX/Version.h>
 
 #include <osg/ComputeBoundsVisitor>
 #include <osg/Geometry>
 #include <osg/Group>
 #include <osg/NodeVisitor>
 #include <osg/Notify>
+#include <osg/Version>
 #include <osgDB/FileNameUtils>
 #include <osgDB/FileUtils>
 #include <osgDB/ObjectWrapper>
@@ -137,8 +139,11 @@ osg::ref_ptr<osg::Object> readWithProperties(const std::string& className, const
         return nullptr;
     }
     std::vector<std::string> names;
+    // A property added after the first release is registered for each layout (serializers/Versions.h):
+    // its name once, where the wrapper first has it.
     for (const auto& serializer : wrapper->getSerializerList())
-        if (serializer.valid()) names.push_back(serializer->getName());
+        if (serializer.valid() && std::find(names.begin(), names.end(), serializer->getName()) == names.end())
+            names.push_back(serializer->getName());
     for (const Option& o : options)
     {
         if (std::find(names.begin(), names.end(), o.name) == names.end())
@@ -153,7 +158,10 @@ osg::ref_ptr<osg::Object> readWithProperties(const std::string& className, const
         }
     }
     std::ostringstream text;
-    text << "#Ascii Scene\n#Version 161\n#Generator osgShaderFX pseudo-loader\n" << className << " {\n  UniqueID 1\n";
+    // The header's fields in the order OSG's reader takes them (InputStream::start).
+    text << "#Ascii Scene\n#Version " << OPENSCENEGRAPH_SOVERSION << "\n#Generator osgShaderFX pseudo-loader\n"
+         << "#CustomDomain osgShaderFX " << OSGSHADERFX_SERIALIZER_VERSION << "\n"
+         << className << " {\n  UniqueID 1\n";
     for (const std::string& name : names)
         for (const Option& o : options)
             if (o.name == name)

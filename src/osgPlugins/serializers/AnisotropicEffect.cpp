@@ -8,6 +8,7 @@
  */
 #include "LightsSerializer.h"
 #include "StrictValues.h"
+#include "Versions.h"
 
 #include <osgShaderFX/AnisotropicEffect.h>
 
@@ -65,13 +66,21 @@ SFX_STRICT_ENUM(Effect, UseChildTexture, kBools)
 SFX_STRICT_ENUM(Effect, MaterialSource, kMaterialSources)
 SFX_LIGHTS(Effect, kOwner)
 
+struct PrepareTangents : osgDB::FinishedObjectReadCallback
+{
+    void objectRead(osgDB::InputStream&, osg::Object& object) override
+    {
+        static_cast<Effect&>(object).prepareTangents();
+    }
+};
+
 } // namespace
 
 REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_AnisotropicEffect, new osgShaderFX::AnisotropicEffect,
                                osgShaderFX::AnisotropicEffect,
                                "osg::Object osg::Node osg::Group osgShaderFX::AnisotropicEffect")
 {
-    // Version 0 of the osgShaderFX domain: the first release's properties, unscoped.
+    // Version 0 of the osgShaderFX domain (Versions.h): the first release's properties, unscoped.
     ADD_USER_SERIALIZER(Evaluation);
     ADD_USER_SERIALIZER(TableIndexing);
     ADD_USER_SERIALIZER(TableResolution);
@@ -90,8 +99,16 @@ REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_AnisotropicEffect, new o
     ADD_USER_SERIALIZER(SpecularMap);
     ADD_USER_SERIALIZER(FirstTextureUnit);
     ADD_USER_SERIALIZER(Lights);
-    // Added later, still version 0: unscoped, at the end (older files simply lack them).
-    ADD_USER_SERIALIZER(Enabled);
-    ADD_USER_SERIALIZER(UseChildTexture);
-    ADD_USER_SERIALIZER(MaterialSource);
+    SFX_ADD_VERSION_0_ASCII_SERIALIZER(Enabled);
+    SFX_ADD_VERSION_0_ASCII_SERIALIZER(UseChildTexture);
+    SFX_ADD_VERSION_0_ASCII_SERIALIZER(MaterialSource);
+    {
+        UPDATE_TO_VERSION_SCOPED(1)
+        ADD_USER_SERIALIZER(Enabled);
+        ADD_USER_SERIALIZER(UseChildTexture);
+        ADD_USER_SERIALIZER(MaterialSource);
+    }
+    // The children come before the effect's own properties (osg::Group's wrapper is read first): their
+    // tangents are prepared once the whole effect is read, under the file's TangentSource.
+    wrapper->addFinishedObjectReadCallback(new PrepareTangents);
 }

@@ -6,6 +6,7 @@
  * object of its own.
  */
 #include "StrictValues.h"
+#include "Versions.h"
 
 #include <osgShaderFX/GrassField.h>
 
@@ -139,7 +140,7 @@ bool writeWaves(osgDB::OutputStream& os, const Field& f)
 REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_GrassField, new osgShaderFX::GrassField,
                                osgShaderFX::GrassField, "osg::Object osg::Node osgShaderFX::GrassField")
 {
-    // Version 0 of the osgShaderFX domain.
+    // Version 0 of the osgShaderFX domain (Versions.h).
     ADD_USER_SERIALIZER(AreaMin);
     ADD_USER_SERIALIZER(AreaMax);
     ADD_USER_SERIALIZER(GroundHeight);
@@ -163,6 +164,9 @@ REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_GrassField, new osgShade
     ADD_USER_SERIALIZER(FadeRange);
     ADD_USER_SERIALIZER(Thinning);
     ADD_USER_SERIALIZER(TileSize);
-    // Added later, still version 0: unscoped, at the end (older files simply lack them).
-    ADD_USER_SERIALIZER(Enabled);
+    SFX_ADD_VERSION_0_ASCII_SERIALIZER(Enabled);
+    {
+        UPDATE_TO_VERSION_SCOPED(1)
+        ADD_USER_SERIALIZER(Enabled);
+    }
 }

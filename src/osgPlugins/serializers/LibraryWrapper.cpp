@@ -13,11 +13,13 @@
  * so its properties are versioned in the `osgShaderFX` custom domain
  * (OSGSHADERFX_SERIALIZER_VERSION in osgShaderFX/Version.h), not by OSG's SO
  * version. Properties of the first release are unscoped; each later addition
- * goes under UPDATE_TO_VERSION_SCOPED(n).
+ * goes under UPDATE_TO_VERSION_SCOPED(n) (Versions.h has the layouts).
  *
  * The wrappers call the classes' public setters only, which validate each value
- * as it is read; OSG has no finished-read step, so the classes rebuild what they
- * derive from their properties lazily, at the first cull or an explicit build.
+ * as it is read. What must wait for the whole object (an AnisotropicEffect's
+ * tangents, whose children are read before its TangentSource) runs in a
+ * finished-read callback; the rest the classes derive lazily, at the first cull
+ * or an explicit build.
  *
  * As in OSG's own wrapper libraries, the list below and the library's symbol let
  * an application that links these sources statically pull every wrapper in with

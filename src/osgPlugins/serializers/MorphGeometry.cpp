@@ -8,12 +8,16 @@
  */
 #include "LightsSerializer.h"
 #include "StrictValues.h"
+#include "Versions.h"
 
 #include <osgShaderFX/MorphGeometry.h>
 
 #include <osgDB/InputStream>
 #include <osgDB/ObjectWrapper>
 #include <osgDB/OutputStream>
+
+#include <cmath>
+#include <cstring>
 
 namespace {
 
@@ -42,7 +46,56 @@ SFX_STRICT_ENUM(Morph, MorphNormals, kBools)
 SFX_STRICT_ENUM(Morph, Enabled, kBools)
 SFX_LIGHTS(Morph, kOwner)
 
-SFX_STRICT_NUMBER(Morph, Period, double)
+// Period: a double, but in .osgb of layout 0 (the first release) a float. Builds between the first
+// release and version 1 wrote a double without saying so: a float that is no period at all (a double's
+// low half, 0 for 7.25 s) is read on as that double, with a notice (Versions.h).
+SFX_CHECK_AGAINST_DEFAULT(Morph, Period)
+
+bool readPeriod(osgDB::InputStream& is, Morph& m)
+{
+    if (!is.isBinary() || is.getFileVersion("osgShaderFX") >= 1)
+    {
+        double value = 0.0;
+        std::string token, why;
+        noteRead(is, "Period", 1);
+        if (readNumber<double>(is, value, token, why))
+        {
+            m.setPeriod(value);
+            checkTaken(is, value, m.getPeriod(), kOwner, "Period");
+        }
+        else
+            badValue(is, kOwner, "Period", token, why);
+        return true;
+    }
+    float low = 0.0f;
+    is >> low;
+    if (std::isfinite(low) && low >= Morph::getMinPeriod())
+    {
+        m.setPeriod(low);
+        return true;
+    }
+    float high = 0.0f;
+    is >> high;
+    unsigned char bytes[8];
+    std::memcpy(bytes, &low, 4);
+    std::memcpy(bytes + 4, &high, 4);
+    double value = 0.0;
+    std::memcpy(&value, bytes, 8);
+    OSG_NOTICE << "osgShaderFX::" << kOwner << ": property Period: a binary file without a version, written "
+               << "between the first release and version 1 (a double, " << value << " s); re-save it" << std::endl;
+    m.setPeriod(value);
+    return true;
+}
+
+bool writePeriod(osgDB::OutputStream& os, const Morph& m)
+{
+    if (os.isBinary() && os.getFileVersion("osgShaderFX") < 1)
+        os << static_cast<float>(m.getPeriod());
+    else
+        writeNumber<double>(os, m.getPeriod());
+    os << std::endl;
+    return true;
+}
 
 // Targets N { Target { Name "..." Weight w Displacements <array> Normals TRUE <array> | FALSE } ... }
 const unsigned int kMaxTargetsInFile = 1024;
@@ -159,7 +212,7 @@ REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_MorphGeometry, new osgSh
                                osgShaderFX::MorphGeometry,
                                "osg::Object osg::Node osg::Drawable osg::Geometry osgShaderFX::MorphGeometry")
 {
-    // Version 0 of the osgShaderFX domain. The weight range comes before the
+    // Version 0 of the osgShaderFX domain (Versions.h). The weight range comes before the
     // targets, whose weights it clamps.
     ADD_USER_SERIALIZER(AllowWeightsOutsideUnitRange);
     ADD_USER_SERIALIZER(WeightMode);
@@ -167,7 +220,11 @@ REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_MorphGeometry, new osgSh
     ADD_USER_SERIALIZER(Period);
     ADD_USER_SERIALIZER(MorphNormals);
     ADD_USER_SERIALIZER(Targets);
-    // Added later, still version 0: unscoped, at the end (older files simply lack them).
-    ADD_USER_SERIALIZER(Enabled);
-    ADD_USER_SERIALIZER(Lights);
+    SFX_ADD_VERSION_0_ASCII_SERIALIZER(Enabled);
+    SFX_ADD_VERSION_0_ASCII_SERIALIZER(Lights);
+    {
+        UPDATE_TO_VERSION_SCOPED(1)
+        ADD_USER_SERIALIZER(Enabled);
+        ADD_USER_SERIALIZER(Lights);
+    }
 }
