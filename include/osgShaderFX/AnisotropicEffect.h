@@ -134,7 +134,7 @@ public:
     /// Texels per side of the generated table.
     int getTableResolution() const { return _tableResolution; }
 
-    /// Filtering of the table; default LINEAR.
+    /// Filtering of the table; default LINEAR (an unknown value gives a message and LINEAR).
     void setTableFilter(TableFilter filter);
     /// The table's filtering.
     TableFilter getTableFilter() const { return _tableFilter; }
@@ -289,7 +289,7 @@ protected:
     /// @cond INTERNAL
     ~AnisotropicEffect() override;
 
-    void dirtyProgram() { _programDirty = true; }
+    void dirtyState() { _stateDirty = true; }
     void dirtyTable() { _tableDirty = true; }
     void rebuild();
     void rebuildTable();
@@ -322,10 +322,10 @@ protected:
     // Derived state, rebuilt from the above; never serialized.
     OpenThreads::Mutex _rebuildMutex;
     mutable std::atomic<bool> _cycleReported{false};
-    bool _programDirty = true;
+    bool _stateDirty = true;
     bool _tableDirty = true;
     bool _tangentsDirty = true;                 ///< children or tangent properties changed since the last preparation
-    osg::ref_ptr<osg::StateSet> _compatState;   ///< pushed in cull for every context
+    osg::ref_ptr<osg::StateSet> _effectState;   ///< pushed in cull in every context, both GL modes
     osg::ref_ptr<osg::StateSet> _aliasingState; ///< pushed after it in contexts with aliasing
     osg::ref_ptr<osg::StateSet> _childTextureState; ///< pushed after it with UseChildTexture: a white texel on unit 0
     osg::ref_ptr<osg::StateSet> _textureAboveState; ///< the same without the texel, under a unit-0 texture set above

@@ -106,7 +106,7 @@ void AnisotropicEffect::setMaterialSource(MaterialSource source)
     }
     if (source == _materialSource) return;
     _materialSource = source;
-    dirtyProgram();
+    dirtyState();
 }
 
 void AnisotropicEffect::setEvaluation(Evaluation evaluation)
@@ -118,7 +118,7 @@ void AnisotropicEffect::setEvaluation(Evaluation evaluation)
     }
     if (evaluation == _evaluation) return;
     _evaluation = evaluation;
-    dirtyProgram();
+    dirtyState();
     dirtyTable();
 }
 
@@ -131,7 +131,7 @@ void AnisotropicEffect::setTableIndexing(TableIndexing indexing)
     }
     if (indexing == _tableIndexing) return;
     _tableIndexing = indexing;
-    dirtyProgram();
+    dirtyState();
     dirtyTable();
 }
 
@@ -145,7 +145,11 @@ void AnisotropicEffect::setTableResolution(int resolution)
 
 void AnisotropicEffect::setTableFilter(TableFilter filter)
 {
-    if (filter != LINEAR && filter != NEAREST) filter = LINEAR;
+    if (filter != LINEAR && filter != NEAREST)
+    {
+        detail::refuse(kOwner, "TableFilter") << int(filter) << " is unknown; using LINEAR" << std::endl;
+        filter = LINEAR;
+    }
     if (filter == _tableFilter) return;
     _tableFilter = filter;
     dirtyTable();
@@ -173,7 +177,7 @@ void AnisotropicEffect::setTangentSource(TangentSource source)
     }
     if (source == _tangentSource) return;
     _tangentSource = source;
-    dirtyProgram();
+    dirtyState();
     _tangentsDirty = true;
 }
 
@@ -190,7 +194,7 @@ void AnisotropicEffect::setTangentAttributeIndex(int index)
     if (index == _tangentAttributeIndex) return;
     _tangentAttributeIndex = index;
     _program = nullptr;
-    dirtyProgram();
+    dirtyState();
     _tangentsDirty = true;
 }
 
@@ -198,7 +202,7 @@ void AnisotropicEffect::setTangentMap(osg::Image* image)
 {
     if (image == _tangentMap) return;
     _tangentMap = image;
-    dirtyProgram();
+    dirtyState();
 }
 
 void AnisotropicEffect::setProceduralAxis(const osg::Vec3& axis)
@@ -211,7 +215,7 @@ void AnisotropicEffect::setProceduralAxis(const osg::Vec3& axis)
         return;
     }
     _proceduralAxis = axis;
-    dirtyProgram();
+    dirtyState();
 }
 
 void AnisotropicEffect::setProceduralCenter(const osg::Vec3& center)
@@ -222,28 +226,28 @@ void AnisotropicEffect::setProceduralCenter(const osg::Vec3& center)
         return;
     }
     _proceduralCenter = center;
-    dirtyProgram();
+    dirtyState();
 }
 
 void AnisotropicEffect::setAmbientColor(const osg::Vec4& color)
 {
     if (!finiteColor("AmbientColor", color)) return;
     _ambientColor = color;
-    dirtyProgram();
+    dirtyState();
 }
 
 void AnisotropicEffect::setDiffuseColor(const osg::Vec4& color)
 {
     if (!finiteColor("DiffuseColor", color)) return;
     _diffuseColor = color;
-    dirtyProgram();
+    dirtyState();
 }
 
 void AnisotropicEffect::setSpecularColor(const osg::Vec4& color)
 {
     if (!finiteColor("SpecularColor", color)) return;
     _specularColor = color;
-    dirtyProgram();
+    dirtyState();
 }
 
 void AnisotropicEffect::setExponent(float exponent)
@@ -251,7 +255,7 @@ void AnisotropicEffect::setExponent(float exponent)
     exponent = detail::inRange(kOwner, "Exponent", exponent, 0.0f, kMaxExponent, 32.0f);
     if (exponent == _exponent) return;
     _exponent = exponent;
-    dirtyProgram();
+    dirtyState();
     if (_evaluation != ANALYTIC) dirtyTable();
 }
 
@@ -259,14 +263,14 @@ void AnisotropicEffect::setDiffuseMap(osg::Image* image)
 {
     if (image == _diffuseMap) return;
     _diffuseMap = image;
-    dirtyProgram();
+    dirtyState();
 }
 
 void AnisotropicEffect::setSpecularMap(osg::Image* image)
 {
     if (image == _specularMap) return;
     _specularMap = image;
-    dirtyProgram();
+    dirtyState();
 }
 
 void AnisotropicEffect::setFirstTextureUnit(int unit)
@@ -279,7 +283,7 @@ void AnisotropicEffect::setFirstTextureUnit(int unit)
     }
     if (unit == _firstTextureUnit) return;
     _firstTextureUnit = unit;
-    dirtyProgram();
+    dirtyState();
 }
 
 void AnisotropicEffect::addLight(osg::Light* light, bool eyeSpace)
@@ -287,7 +291,7 @@ void AnisotropicEffect::addLight(osg::Light* light, bool eyeSpace)
     const bool first = _lights->empty();
     if (!_lights->add(kOwner, light, eyeSpace)) return;
     if (first) setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + 1);
-    dirtyProgram();
+    dirtyState();
 }
 
 void AnisotropicEffect::removeLights()
@@ -295,7 +299,7 @@ void AnisotropicEffect::removeLights()
     if (_lights->empty()) return;
     _lights->clear();
     setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() - 1);
-    dirtyProgram();
+    dirtyState();
 }
 
 unsigned int AnisotropicEffect::getNumLights() const
@@ -324,8 +328,8 @@ osg::Image* AnisotropicEffect::getTable()
 const osg::StateSet* AnisotropicEffect::getEffectStateSet()
 {
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
-    if (_programDirty || _tableDirty || !_compatState) rebuild();
-    return _compatState.get();
+    if (_stateDirty || _tableDirty || !_effectState) rebuild();
+    return _effectState.get();
 }
 
 void AnisotropicEffect::rebuildTable()
@@ -344,13 +348,13 @@ void AnisotropicEffect::rebuildTable()
         table = _generatedTable.get();
     }
     _tableTexture = createTexture(table, _tableFilter == NEAREST);
-    _programDirty = true; // the texture and its size go into the StateSet
+    _stateDirty = true; // the texture and its size go into the StateSet
 }
 
 void AnisotropicEffect::rebuild()
 {
     if (_tableDirty) rebuildTable();
-    _programDirty = false;
+    _stateDirty = false;
 
     if (!_program)
     {
@@ -418,7 +422,7 @@ void AnisotropicEffect::rebuild()
     ss->setDefine("SFX_ANISO_LIGHT_NUMBERS", _lights->numbers());
     // Read in aliasing mode only; mirrored from the given lights every frame (DYNAMIC then).
     _lights->addUniforms(*ss);
-    _compatState = ss;
+    _effectState = ss;
 
     osg::ref_ptr<osg::StateSet> aliasing = new osg::StateSet;
     aliasing->setDefine("SFX_ALIASING");
@@ -453,6 +457,44 @@ void AnisotropicEffect::reportCycle() const
              << "from aliased UniqueIDs in a file?); not traversed again there" << std::endl;
 }
 
+// The children: a child that is the effect or holds it is refused (a cycle); any other change leaves the
+// tangents to be prepared again (AnisotropicEffectTangents.cpp).
+bool AnisotropicEffect::closesCycle(const osg::Node* child, const char* call) const
+{
+    if (!child || !detail::isAncestorOrSelf(child, this)) return false;
+    OSG_WARN << "osgShaderFX::AnisotropicEffect '" << getName() << "': " << call << "('" << child->getName()
+             << "') refused: the node is the effect itself or holds it (a cycle)" << std::endl;
+    return true;
+}
+
+bool AnisotropicEffect::addChild(osg::Node* child)
+{
+    if (closesCycle(child, "addChild") || !osg::Group::addChild(child)) return false;
+    _tangentsDirty = true;
+    return true;
+}
+
+bool AnisotropicEffect::insertChild(unsigned int index, osg::Node* child)
+{
+    if (closesCycle(child, "insertChild") || !osg::Group::insertChild(index, child)) return false;
+    _tangentsDirty = true;
+    return true;
+}
+
+bool AnisotropicEffect::replaceChild(osg::Node* origChild, osg::Node* newChild)
+{
+    if (closesCycle(newChild, "replaceChild") || !osg::Group::replaceChild(origChild, newChild)) return false;
+    _tangentsDirty = true;
+    return true;
+}
+
+bool AnisotropicEffect::setChild(unsigned int i, osg::Node* node)
+{
+    if (closesCycle(node, "setChild") || !osg::Group::setChild(i, node)) return false;
+    _tangentsDirty = true;
+    return true;
+}
+
 void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
 {
     const detail::ReentryGuard guard(this);
@@ -484,8 +526,8 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
         // Complete now: a file's properties have all been read, every child added.
         if (_tangentsDirty) prepareTangentsLocked();
-        if (_programDirty || _tableDirty || !_compatState) rebuild();
-        state = _compatState;
+        if (_stateDirty || _tableDirty || !_effectState) rebuild();
+        state = _effectState;
         aliasing = _aliasingState;
         childTexture = _childTextureState;
         textureAbove = _textureAboveState;
@@ -513,7 +555,7 @@ void AnisotropicEffect::resizeGLObjectBuffers(unsigned int maxSize)
     osg::Group::resizeGLObjectBuffers(maxSize);
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
     for (osg::StateSet* ss :
-         {_compatState.get(), _aliasingState.get(), _childTextureState.get(), _textureAboveState.get()})
+         {_effectState.get(), _aliasingState.get(), _childTextureState.get(), _textureAboveState.get()})
         if (ss) ss->resizeGLObjectBuffers(maxSize);
     if (_program.valid()) _program->resizeGLObjectBuffers(maxSize);
 }
@@ -523,7 +565,7 @@ void AnisotropicEffect::releaseGLObjects(osg::State* state) const
     osg::Group::releaseGLObjects(state);
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(const_cast<OpenThreads::Mutex&>(_rebuildMutex));
     for (const osg::StateSet* ss :
-         {_compatState.get(), _aliasingState.get(), _childTextureState.get(), _textureAboveState.get()})
+         {_effectState.get(), _aliasingState.get(), _childTextureState.get(), _textureAboveState.get()})
         if (ss) ss->releaseGLObjects(state);
     if (_program.valid()) _program->releaseGLObjects(state);
 }

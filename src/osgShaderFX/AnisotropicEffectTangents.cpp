@@ -1,11 +1,9 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
  * AnisotropicEffect's preparation of its children, once the effect is complete (at the first cull after
  * they or a tangent property changed, or when asked): their tangents found on the geometry, generated
- * from texture coordinates, or reported, cleaned of wrong-sized arrays and non-finite entries; and
- * whether any state under the effect has a texture on unit 0. */
+ * from texture coordinates, or reported, cleaned of wrong-sized arrays and non-finite entries. */
 #include <osgShaderFX/AnisotropicEffect.h>
 
-#include "Cycles.h"
 #include "Validation.h"
 
 #include <osg/Geometry>
@@ -124,42 +122,6 @@ unsigned int AnisotropicEffect::prepareTangentsLocked()
                  << _proceduralAxis.x() << ", " << _proceduralAxis.y() << ", " << _proceduralAxis.z() << ")"
                  << std::endl;
     return visitor.geometries;
-}
-
-bool AnisotropicEffect::closesCycle(const osg::Node* child, const char* call) const
-{
-    if (!child || !detail::isAncestorOrSelf(child, this)) return false;
-    OSG_WARN << "osgShaderFX::AnisotropicEffect '" << getName() << "': " << call << "('" << child->getName()
-             << "') refused: the node is the effect itself or holds it (a cycle)" << std::endl;
-    return true;
-}
-
-bool AnisotropicEffect::addChild(osg::Node* child)
-{
-    if (closesCycle(child, "addChild") || !osg::Group::addChild(child)) return false;
-    _tangentsDirty = true;
-    return true;
-}
-
-bool AnisotropicEffect::insertChild(unsigned int index, osg::Node* child)
-{
-    if (closesCycle(child, "insertChild") || !osg::Group::insertChild(index, child)) return false;
-    _tangentsDirty = true;
-    return true;
-}
-
-bool AnisotropicEffect::replaceChild(osg::Node* origChild, osg::Node* newChild)
-{
-    if (closesCycle(newChild, "replaceChild") || !osg::Group::replaceChild(origChild, newChild)) return false;
-    _tangentsDirty = true;
-    return true;
-}
-
-bool AnisotropicEffect::setChild(unsigned int i, osg::Node* node)
-{
-    if (closesCycle(node, "setChild") || !osg::Group::setChild(i, node)) return false;
-    _tangentsDirty = true;
-    return true;
 }
 
 } // namespace osgShaderFX

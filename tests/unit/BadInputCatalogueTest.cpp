@@ -118,6 +118,12 @@ std::vector<Row> rows()
                      e->setEvaluation(Effect::Evaluation(7));
                      return e->getEvaluation() == Effect::ANALYTIC;
                  }});
+    r.push_back({"AnisotropicEffect", "`setTableFilter(TableFilter(9))`", "TableFilter 9 is unknown", "LINEAR", [] {
+                     osg::ref_ptr<Effect> e = new Effect;
+                     e->setTableFilter(Effect::NEAREST);
+                     e->setTableFilter(Effect::TableFilter(9));
+                     return e->getTableFilter() == Effect::LINEAR;
+                 }});
     r.push_back({"AnisotropicEffect", "`setDiffuseColor` with infinity", "DiffuseColor", "keeps the colour", [] {
                      osg::ref_ptr<Effect> e = new Effect;
                      e->setDiffuseColor(osg::Vec4(kInf, 0, 0, 1));
