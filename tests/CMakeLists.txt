@@ -24,6 +24,8 @@ add_library(osgShaderFXTestSupport STATIC
     support/SerializerRoundTrip.h
     support/Sha256.cpp
     support/Sha256.h
+    support/TestFiles.cpp
+    support/TestFiles.h
     support/TestMain.cpp
     support/TestShaders.cpp
     support/TestShaders.h

@@ -5,6 +5,7 @@
  * the options as written and from the shapes' closed forms (a box's faces, a flat top's height).
  */
 #include "NotifyCapture.h"
+#include "TestFiles.h"
 
 #include <osgShaderFX/AnisotropicEffect.h>
 #include <osgShaderFX/GrassField.h>
@@ -33,9 +34,7 @@ namespace {
 
 std::string outputDir()
 {
-    const std::string dir = std::string(OSGSHADERFX_TEST_OUTPUT_DIR) + "/pseudoloader";
-    osgDB::makeDirectory(dir);
-    return dir;
+    return osgShaderFX::test::outputDir("pseudoloader");
 }
 
 osg::ref_ptr<osg::Geode> shapeGeode(osg::Shape* shape)

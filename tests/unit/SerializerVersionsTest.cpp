@@ -8,6 +8,7 @@
  */
 #include "EveryProperty.h"
 #include "SerializerRoundTrip.h"
+#include "TestFiles.h"
 
 #include "DiffuseSphere.h"
 
@@ -33,18 +34,10 @@ const std::string kLayouts = std::string(OSGSHADERFX_SOURCE_DIR) + "/tests/data/
 
 std::string outputDir()
 {
-    const std::string dir = std::string(OSGSHADERFX_TEST_OUTPUT_DIR) + "/layouts";
-    osgDB::makeDirectory(dir);
-    return dir;
+    return test::outputDir("layouts");
 }
 
-std::string readText(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using test::readText;
 
 /// One object of each class, every property away from its default: what the layout files hold.
 osg::ref_ptr<osg::Group> everyClass(bool laterProperties)

@@ -9,6 +9,7 @@
  */
 #include "EveryProperty.h"
 #include "SerializerRoundTrip.h"
+#include "TestFiles.h"
 
 #include <osgShaderFX/AnisotropicEffect.h>
 #include <osgShaderFX/GrassField.h>
@@ -37,18 +38,10 @@ namespace {
 
 std::string outputDir()
 {
-    const std::string dir = std::string(OSGSHADERFX_TEST_OUTPUT_DIR) + "/stock-osgconv";
-    osgDB::makeDirectory(dir);
-    return dir;
+    return test::outputDir("stock-osgconv");
 }
 
-std::string readText(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using test::readText;
 
 /// Runs Debian's osgconv with `arguments`; its output goes to `log`. The exit status.
 int osgconv(const std::string& arguments, const std::string& log)
