@@ -26,44 +26,19 @@ namespace detail {
 class LightList;
 } // namespace detail
 
-/** Draws its children with strand-based anisotropic lighting (Banks;
- * Heidrich & Seidel): brushed metal, satin, hair, Christmas-tree ornaments.
- * From the strand tangent T, the light L and the view V:
+/** Draws its children with strand-based anisotropic lighting (Banks; Heidrich & Seidel): brushed metal,
+ * satin, hair. From the strand tangent T, the light L and the view V:
  *
  *     L.N' = sqrt(1 - (L.T)^2)
  *     V.R' = sqrt(1 - (L.T)^2) sqrt(1 - (V.T)^2) - (L.T)(V.T)
  *     I    = ambient + sum over lights ( diffuse Id L.N' + specular Is max(V.R', 0)^exponent )
  *
- * evaluated per fragment exactly (ANALYTIC, the default), per fragment from a
- * 2D table indexed by L.T and V.T or by their angles (LOOKUP_TEXTURE), or per
- * vertex from a Blinn-Phong table indexed by L.N and N.H (PER_VERTEX).
- *
- * How it differs from osgFX::AnisotropicLighting: that effect indexes its
- * table by N.H and N.L on the surface *normal* (no strand tangent at all),
- * writes only texcoord.xy from an ARB vertex program (under Mesa the lookup
- * then reads one texel: a flat dark grey), samples with GL_CLAMP, takes over
- * texture unit 0 and follows only the first graphics context. This effect
- * lights along a real tangent (a vertex attribute, generated from texture
- * coordinates, a tangent map or a procedural direction), keeps the children's
- * textures (its own use configurable units, 4..7 by default), reads every
- * light OSG applies or the lights it is given, works with attribute aliasing,
- * and keeps nothing view-dependent in shared state, so any number of views and
- * contexts see it correctly.
- *
- * Every optional feature is a shader define (SFX_ANISO_*), so a program
- * holds only what its scene uses. A static effect installs no per-frame
- * callback; only lights given for aliasing mode are mirrored each frame.
- *
- * Part of the user's scene: the effect sets its program on its own state,
- * above the children, so a child's own osg::Program still wins where it has
- * one (a GrassField under the effect keeps its shading). A MorphGeometry under
- * the effect morphs and is lit by it: the effect's vertex stage calls the morph
- * module (shaders/MorphGeometry.glsl), which the geometry switches on. The
- * texture on the children's unit 0 multiplies the diffuse colour as fixed
- * function's MODULATE would (setUseChildTexture()). The colours are the
- * effect's own (AmbientColor, DiffuseColor, SpecularColor), not the children's
- * osg::Material, unless setMaterialSource(CHILD_MATERIAL). setEnabled(false)
- * draws the children as they are, as osgFX::Effect does.
+ * evaluated per fragment exactly (ANALYTIC, the default), per fragment from a table (LOOKUP_TEXTURE) or
+ * per vertex from a Blinn-Phong table (PER_VERTEX). The children keep their unit-0 texture (it multiplies
+ * the diffuse colour) and, with CHILD_MATERIAL, their materials; a child's own program wins; a
+ * MorphGeometry below morphs and is lit by the effect. Each option is a shader define, and a static effect
+ * does no per-frame work. setEnabled(false) draws the children as they are, as osgFX::Effect does.
+ * README.md ("AnisotropicEffect") compares it with osgFX::AnisotropicLighting.
  */
 class OSGSHADERFX_EXPORT AnisotropicEffect : public osg::Group
 {

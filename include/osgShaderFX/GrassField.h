@@ -20,34 +20,13 @@
 
 namespace osgShaderFX {
 
-/** A field of grass objects (two alpha-textured quads crossing at their
- * centre, the thesis's) on a rectangle or on the upward-facing surface of a
- * ground node, whose tops sway in a sum-of-sines wind and turn yellower as
- * they bend.
- *
- * Unlike the thesis (one osg::Geode per object, sorted blending with the
- * depth test off, an unseeded rand()), the field is one draw per tile (per
- * 4096 objects of a denser one) from a template the tiles share: each object
- * is 16 bytes, one texel of one texture buffer (its root; the rotation's
- * cosine, width and height quantised in one word; the tint is a hash of its
- * index), tiles are culled with bounds
- * grown by the blade height and the largest sway, and nothing per object is
- * an OSG object. Placement comes
- * from the seed through its own generator, the same on every machine.
- * Transparency is alpha testing by default (order-independent, depth test
- * and write on); alpha-to-coverage and the thesis's sorted blending are
- * options. Wind phases are wrapped in double on the CPU, so the field sways
- * the same after 1e7 s as after 1 s.
- *
- * Intersection visitors (osgUtil::IntersectionVisitor, picking) see the
- * blades at rest, where the wind leaves their roots and which the swaying
- * tops pass through, and the ground quad; the field is built for them if no
- * frame has been drawn yet. Each drawn tile has a pick tile bounded by its
- * blades, so a ray tests the blades of the tiles it passes only; hits name
- * the pick tile as their drawable and the field in their node path. The
- * template the drawn tiles share is never intersected. The field has its own
- * program: an effect above it (an AnisotropicEffect) leaves its look as it is.
- * setEnabled(false) draws nothing and costs nothing: no build, no update.
+/** A field of grass objects (two alpha-textured quads crossing at their centre, the thesis's) on a rectangle
+ * or on the upward-facing surface of a ground node, whose tops sway in a sum-of-sines wind and turn yellower
+ * as they bend. One draw per tile from a template the tiles share, 16 bytes per object, placed from the seed
+ * alike on every machine, alpha-tested by default; wind phases are wrapped in double. Intersection visitors
+ * see the blades at rest and the ground quad, tile by tile. The field has its own program, so an effect
+ * above it leaves its look alone. setEnabled(false) draws nothing and costs nothing. README.md
+ * ("GrassField") says how it differs from the thesis's field.
  */
 class OSGSHADERFX_EXPORT GrassField : public osg::Node
 {

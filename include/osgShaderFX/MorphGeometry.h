@@ -25,39 +25,14 @@ class LightList;
 struct DrawState;
 } // namespace detail
 
-/** An osg::Geometry whose vertices move on the GPU from their own positions
- * towards up to 32 target shapes: p = p0 + sum_i w_i d_i, normals likewise
- * (renormalised). Targets are stored as displacements d_i (absolute targets
- * are converted on the way in), in texture buffers read by gl_VertexID, so
- * every primitive type, indexed or not, morphs as it is: 12 bytes per vertex
- * per target for positions, 12 more with normals.
- *
- * Weights are set (then the effect does no per-frame work at all) or driven
- * by the simulation time: t = fract(time / period), computed in double on the
- * CPU, through a curve (the thesis's smoothstep there and back by default);
- * in SEQUENCE mode the curve walks through the targets in order.
- *
- * How it differs from osgAnimation::MorphGeometry: that class's hardware path
- * loads a morphing.vert nobody ships, substitutes only the first
- * MAX_MORPHWEIGHT, crashes in init() unless sources are set, refuses meshes
- * without normals and never updates the bounding box; its software path
- * rewrites every vertex on the CPU each frame. Here nothing is rewritten per
- * frame (one weight uniform array changes), meshes without normals just skip
- * normal morphing, and the bounding box covers every shape the weights can
- * reach, so culling never pops and near/far never clips.
- *
- * Part of the user's scene. The morph itself is a module of the vertex stage
- * (shaders/MorphGeometry.glsl: sfx_morph(vertex, normal)), switched on by the
- * SFX_MORPH define the geometry sets. Where a program above the geometry is in
- * effect (an AnisotropicEffect, or the user's own osg::Program composed with
- * the module by createShader()), that program draws it and morphs it: no
- * shader is written for the pair. Where none is, the geometry draws with its
- * own program, which lights it as OSG's fixed function would (per vertex, from
- * the osg::Material, colours, two-sided LightModel, lights and unit-0 texture
- * it is drawn with; TexEnv taken as MODULATE, no fog), so a morph looks like
- * the model it was made from. Intersection visitors see the shape at the
- * current weights. setEnabled(false) draws the base shape with the user's
- * shading, as a plain osg::Geometry.
+/** An osg::Geometry whose vertices move on the GPU from their own positions towards up to 32 target shapes:
+ * p = p0 + sum_i w_i d_i, normals likewise (renormalised), every primitive type as it is. Weights are set
+ * (no per-frame work) or driven by the simulation time through a curve, t = fract(time / period) in double.
+ * A program above it (an AnisotropicEffect, or the user's own composed with the morph module by
+ * createShader()) draws and morphs it; otherwise its own program lights it as fixed function would. The
+ * bound covers every shape the weights can reach; intersection visitors see the current shape.
+ * setEnabled(false) draws the base shape as a plain osg::Geometry. README.md ("MorphGeometry") compares it
+ * with osgAnimation::MorphGeometry.
  */
 class OSGSHADERFX_EXPORT MorphGeometry : public osg::Geometry
 {
