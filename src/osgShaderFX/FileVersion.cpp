@@ -82,9 +82,9 @@ private:
         {
             // OSG 3.6.5's OutputStream takes one "name:N" only: of two, it gives the first name the second's
             // number and drops the second name (its split appends to the list it is given).
-            OSG_NOTICE << "osgShaderFX: the writer's CustomDomains '" << domains << "' name another domain, and "
-                       << "OSG reads one only; osgShaderFX objects are written in layout 0 (README, File versions)"
-                       << std::endl;
+            OSG_WARN << "osgShaderFX: the writer's CustomDomains '" << domains << "' name another domain, and "
+                     << "OSG reads one only; osgShaderFX objects are written in layout 0 (README, File versions)"
+                     << std::endl;
             return options;
         }
         osg::ref_ptr<osgDB::Options> copy = options ? options->cloneOptions() : new osgDB::Options;

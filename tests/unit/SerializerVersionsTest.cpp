@@ -7,6 +7,7 @@
  * lacks set back to the class's documented defaults.
  */
 #include "EveryProperty.h"
+#include "NotifyCapture.h"
 #include "SerializerRoundTrip.h"
 #include "TestFiles.h"
 
@@ -138,7 +139,11 @@ TEST_CASE("files written through osgDB say their layout and keep every property,
         const std::string path = outputDir() + "/written-v0.osgb";
         osg::ref_ptr<osgDB::Options> v0 = new osgDB::Options;
         v0->setPluginStringData("CustomDomains", "osgShaderFX:0");
-        REQUIRE(osgDB::writeNodeFile(*everyClass(true), path, v0.get()));
+        {
+            test::NotifyCapture capture;
+            REQUIRE(osgDB::writeNodeFile(*everyClass(true), path, v0.get()));
+            CHECK_FALSE(capture.contains("another domain")); // ours, asked for: nothing to tell
+        }
         osg::ref_ptr<osg::Node> back = osgDB::readRefNodeFile(path);
         REQUIRE(back.valid());
         CHECK(test::writeNodeOrFail(*back, "Ascii") == test::writeNodeOrFail(*everyClass(false), "Ascii"));
@@ -149,7 +154,11 @@ TEST_CASE("files written through osgDB say their layout and keep every property,
         const std::string path = outputDir() + "/written-other-domain.osgt";
         osg::ref_ptr<osgDB::Options> other = new osgDB::Options;
         other->setPluginStringData("CustomDomains", "someoneElse:3");
-        REQUIRE(osgDB::writeNodeFile(*everyClass(true), path, other.get()));
+        {
+            test::NotifyCapture capture;
+            REQUIRE(osgDB::writeNodeFile(*everyClass(true), path, other.get()));
+            CHECK(capture.contains("name another domain"));
+        }
         const std::string text = readText(path);
         CHECK(text.find("#CustomDomain someoneElse 3") != std::string::npos);
         CHECK(text.find("#CustomDomain osgShaderFX") == std::string::npos);

@@ -48,7 +48,7 @@ SFX_LIGHTS(Morph, kOwner)
 
 // Period: a double, but in .osgb of layout 0 (the first release) a float. Builds between the first
 // release and version 1 wrote a double without saying so: a float that is no period at all (a double's
-// low half, 0 for 7.25 s) is read on as that double, with a notice (Versions.h).
+// low half, 0 for 7.25 s) is read on as that double, with a warning (Versions.h).
 SFX_CHECK_AGAINST_DEFAULT(Morph, Period)
 
 bool readPeriod(osgDB::InputStream& is, Morph& m)
@@ -81,8 +81,8 @@ bool readPeriod(osgDB::InputStream& is, Morph& m)
     std::memcpy(bytes + 4, &high, 4);
     double value = 0.0;
     std::memcpy(&value, bytes, 8);
-    OSG_NOTICE << "osgShaderFX::" << kOwner << ": property Period: a binary file without a version, written "
-               << "between the first release and version 1 (a double, " << value << " s); re-save it" << std::endl;
+    OSG_WARN << "osgShaderFX::" << kOwner << ": property Period: a binary file without a version, written "
+             << "between the first release and version 1 (a double, " << value << " s); re-save it" << std::endl;
     m.setPeriod(value);
     return true;
 }
