@@ -26,6 +26,8 @@ add_library(osgShaderFXTestSupport STATIC
     support/Sha256.h
     support/TestFiles.cpp
     support/TestFiles.h
+    support/TestGeometry.cpp
+    support/TestGeometry.h
     support/TestMain.cpp
     support/TestShaders.cpp
     support/TestShaders.h
@@ -64,6 +66,7 @@ add_executable(osgShaderFXUnitTests
     unit/AnisotropicEffectTest.cpp
     unit/BadInputCatalogueTest.cpp
     unit/GoldenVersionsTest.cpp
+    unit/GrassFieldReliabilityTest.cpp
     unit/GrassFieldTest.cpp
     unit/MorphGeometryTest.cpp
     unit/ImageCompareTest.cpp

@@ -144,8 +144,11 @@ TEST_CASE("files written through osgDB say their layout and keep every property,
             REQUIRE(osgDB::writeNodeFile(*everyClass(true), path, v0.get()));
             CHECK_FALSE(capture.contains("another domain")); // ours, asked for: nothing to tell
         }
+        test::NotifyCapture capture;
         osg::ref_ptr<osg::Node> back = osgDB::readRefNodeFile(path);
         REQUIRE(back.valid());
+        // The morph's Period as the first release wrote it (a float), not the double of the builds after it.
+        CHECK_FALSE(capture.contains("property Period"));
         CHECK(test::writeNodeOrFail(*back, "Ascii") == test::writeNodeOrFail(*everyClass(false), "Ascii"));
     }
     SECTION("a writer that names another domain keeps it, and our objects are written in layout 0")
