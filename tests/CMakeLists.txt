@@ -152,6 +152,7 @@ add_executable(osgShaderFXRenderTests
     render/CompositionRenderTest.cpp
     render/DiffuseSphereRenderTest.cpp
     render/GrassFieldRenderTest.cpp
+    render/MorphGeometryLookRenderTest.cpp
     render/MorphGeometryRenderTest.cpp
     render/OffscreenRendererTest.cpp
     render/RenderToolTest.cpp
