@@ -215,9 +215,9 @@ public:
     /// wrong-sized one dropped, non-finite entries zeroed), and with AUTOMATIC one is generated from
     /// texture coordinate 0 where a geometry has none, and added to that geometry (the user's geometry
     /// then holds it, as osgUtil::TangentSpaceGenerator's users expect). Runs by itself once the effect
-    /// is complete, at the first cull after a child or a tangent property changed (never while a file
-    /// is still being read); call it after changing a child's arrays, or before intersecting. Returns
-    /// the geometries seen.
+    /// is complete: when a file's effect has been read whole, and at the first cull after a child or a
+    /// tangent property changed (never while a file is still being read); call it after changing a
+    /// child's arrays, or before intersecting. Returns the geometries seen.
     unsigned int prepareTangents();
 
     /// The table the effect samples (generated or the user's), built lazily;
