@@ -82,7 +82,8 @@ bool readPeriod(osgDB::InputStream& is, Morph& m)
     double value = 0.0;
     std::memcpy(&value, bytes, 8);
     OSG_WARN << "osgShaderFX::" << kOwner << ": property Period: a binary file without a version, written "
-             << "between the first release and version 1 (a double, " << value << " s); re-save it" << std::endl;
+             << "between the first release and version 1 (a double, " << value << " s); convert it to .osgt with the "
+             << "build that wrote it" << std::endl;
     m.setPeriod(value);
     return true;
 }
