@@ -29,7 +29,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
     > "$build/fuzz-$harness.log" 2>&1
 status=$?
 # Fork mode prints "#N: cov: ..." status lines, N the executions so far.
-executions=$(grep -oE '^#[0-9]+: cov' "$build/fuzz-$harness.log" | tail -1 | grep -oE '[0-9]+')
+executions=$(grep -aoE '^#[0-9]+: cov' "$build/fuzz-$harness.log" | tail -1 | grep -oE '[0-9]+')
 echo "fuzz: $harness, ${seconds} s, ${executions:-?} executions, corpus $(ls "$corpus" | wc -l) inputs, libFuzzer exit $status"
 
 ours=0
