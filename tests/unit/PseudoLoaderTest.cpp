@@ -7,6 +7,9 @@
 #include "NotifyCapture.h"
 #include "TestFiles.h"
 
+// The strict read's record, shared by the serializer plugin and the pseudo-loaders (not installed).
+#include "../../src/osgPlugins/serializers/StrictValues.h"
+
 #include <osgShaderFX/AnisotropicEffect.h>
 #include <osgShaderFX/GrassField.h>
 #include <osgShaderFX/MorphGeometry.h>
@@ -18,11 +21,14 @@
 #include <osg/ShapeDrawable>
 #include <osgDB/FileUtils>
 #include <osgDB/ReadFile>
+#include <osgDB/Registry>
 #include <osgDB/WriteFile>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 
 using osgShaderFX::AnisotropicEffect;
@@ -133,6 +139,32 @@ TEST_CASE("MODEL.aniso wraps the model in an AnisotropicEffect with the options 
         CHECK(e->getEvaluation() == AnisotropicEffect::ANALYTIC);
         CHECK(e->getExponent() == 32.0f);
     }
+}
+
+TEST_CASE("a strict read counts what each property read into the lent record, never into the options", "[PseudoLoader]")
+{
+    // The section above cannot fail for this: the pseudo-loader reads with options of its own. Here the
+    // serializer plugin reads with options this test lends, as the pseudo-loader does.
+    osgShaderFX::serializers::ReadRecord record;
+    osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
+    options->setPluginStringData("fileType", "Ascii");
+    options->setPluginData(osgShaderFX::serializers::readRecordKey(), &record);
+    std::istringstream in("#Ascii Scene\n#Version 161\n#Generator OpenSceneGraph 3.6.5\n"
+                          "osgShaderFX::AnisotropicEffect {\n  UniqueID 1\n  DiffuseColor 1 0.5 0.25 1\n"
+                          "  Exponent 64\n}\n"); // the wrapper's order
+    osgDB::ReaderWriter* osgt = osgDB::Registry::instance()->getReaderWriterForExtension("osgt");
+    REQUIRE(osgt != nullptr);
+    osg::ref_ptr<osg::Object> read = osgt->readObject(in, options.get()).getObject();
+    options->removePluginData(osgShaderFX::serializers::readRecordKey());
+    auto* effect = dynamic_cast<AnisotropicEffect*>(read.get());
+    REQUIRE(effect != nullptr);
+    CHECK(effect->getExponent() == 64.0f);
+    CHECK(effect->getDiffuseColor() == osg::Vec4(1.0f, 0.5f, 0.25f, 1.0f));
+    CHECK(record.tokens == std::map<std::string, int>{{"DiffuseColor", 4}, {"Exponent", 1}});
+    // What the reads once wrote into the options (1cb265e): nothing of it now.
+    for (const char* key : {"osgShaderFX.read.Exponent", "osgShaderFX.read.DiffuseColor"})
+        CHECK(options->getPluginStringData(key).empty());
+    CHECK(options->getPluginStringData("fileType") == "Ascii");
 }
 
 TEST_CASE("a pseudo-loader's bad option, value or model gives one message and loads nothing", "[PseudoLoader]")

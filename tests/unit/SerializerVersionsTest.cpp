@@ -65,6 +65,21 @@ osg::ref_ptr<osg::Group> everyClass(bool laterProperties)
     return root;
 }
 
+osg::ref_ptr<osgDB::Options> withDomains(const std::string& domains)
+{
+    osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
+    options->setPluginStringData("CustomDomains", domains);
+    return options;
+}
+
+/// What osg::notify printed while the every-property scene was written to `path` with `options`.
+std::string writtenSays(const std::string& path, const osgDB::Options& options)
+{
+    test::NotifyCapture capture;
+    REQUIRE(osgDB::writeNodeFile(*everyClass(true), path, &options));
+    return capture.text();
+}
+
 struct Layout
 {
     const char* file;
@@ -137,13 +152,8 @@ TEST_CASE("files written through osgDB say their layout and keep every property,
     SECTION("a writer that names version 0 gets the first release's layout, and says nothing")
     {
         const std::string path = outputDir() + "/written-v0.osgb";
-        osg::ref_ptr<osgDB::Options> v0 = new osgDB::Options;
-        v0->setPluginStringData("CustomDomains", "osgShaderFX:0");
-        {
-            test::NotifyCapture capture;
-            REQUIRE(osgDB::writeNodeFile(*everyClass(true), path, v0.get()));
-            CHECK_FALSE(capture.contains("another domain")); // ours, asked for: nothing to tell
-        }
+        osg::ref_ptr<osgDB::Options> v0 = withDomains("osgShaderFX:0");
+        CHECK(writtenSays(path, *v0).find("another domain") == std::string::npos); // asked for: nothing to tell
         test::NotifyCapture capture;
         osg::ref_ptr<osg::Node> back = osgDB::readRefNodeFile(path);
         REQUIRE(back.valid());
@@ -155,13 +165,8 @@ TEST_CASE("files written through osgDB say their layout and keep every property,
     {
         // OSG 3.6.5 reads one "name:N" only (FileVersion.cpp): two would corrupt both.
         const std::string path = outputDir() + "/written-other-domain.osgt";
-        osg::ref_ptr<osgDB::Options> other = new osgDB::Options;
-        other->setPluginStringData("CustomDomains", "someoneElse:3");
-        {
-            test::NotifyCapture capture;
-            REQUIRE(osgDB::writeNodeFile(*everyClass(true), path, other.get()));
-            CHECK(capture.contains("name another domain"));
-        }
+        osg::ref_ptr<osgDB::Options> other = withDomains("someoneElse:3");
+        CHECK(writtenSays(path, *other).find("name another domain") != std::string::npos);
         const std::string text = readText(path);
         CHECK(text.find("#CustomDomain someoneElse 3") != std::string::npos);
         CHECK(text.find("#CustomDomain osgShaderFX") == std::string::npos);
