@@ -24,42 +24,46 @@ set(OSGSHADERFX_SHADERS
 configure_file("${PROJECT_SOURCE_DIR}/include/osgShaderFX/Version.h.in"
                "${PROJECT_BINARY_DIR}/include/osgShaderFX/Version.h" @ONLY)
 
+# By area: kit/ holds what every effect shares, each effect's folder its own maths and data (the
+# folder, like its files, named by the effect's base name).
 add_library(osgShaderFX SHARED
-    AnisotropicEffect.cpp
-    AnisotropicEffectTable.cpp
-    AnisotropicEffectTangents.cpp
-    DrawState.cpp
-    Cycles.h
-    DrawState.h
-    FileVersion.cpp
-    FileVersion.h
-    GrassField.cpp
-    GrassFieldGround.cpp
-    GrassFieldGround.h
-    GrassFieldPick.cpp
-    GrassFieldPick.h
-    GrassFieldPlacement.cpp
-    GrassFieldRandom.h
-    GrassFieldRecord.h
-    GrassFieldTextures.cpp
-    GrassFieldTextures.h
-    GrassFieldTiles.h
-    GrassFieldWind.cpp
-    LightList.cpp
-    LightList.h
-    MorphGeometry.cpp
-    MorphGeometryBuilder.cpp
-    PopulatedArray.h
-    ShaderLoader.cpp
-    TextureSetup.h
-    Validation.h
-    Version.cpp
+    kit/Cycles.h
+    kit/DrawState.cpp
+    kit/DrawState.h
+    kit/FileVersion.cpp
+    kit/FileVersion.h
+    kit/LightList.cpp
+    kit/LightList.h
+    kit/PopulatedArray.h
+    kit/ShaderLoader.cpp
+    kit/TextureSetup.h
+    kit/Validation.h
+    kit/Version.cpp
+    AnisotropicEffect/AnisotropicEffect.cpp
+    AnisotropicEffect/AnisotropicEffectTable.cpp
+    AnisotropicEffect/AnisotropicEffectTangents.cpp
+    GrassField/GrassField.cpp
+    GrassField/GrassFieldGround.cpp
+    GrassField/GrassFieldGround.h
+    GrassField/GrassFieldPick.cpp
+    GrassField/GrassFieldPick.h
+    GrassField/GrassFieldPlacement.cpp
+    GrassField/GrassFieldRandom.h
+    GrassField/GrassFieldRecord.h
+    GrassField/GrassFieldTextures.cpp
+    GrassField/GrassFieldTextures.h
+    GrassField/GrassFieldTiles.h
+    GrassField/GrassFieldWind.cpp
+    MorphGeometry/MorphGeometry.cpp
+    MorphGeometry/MorphGeometryBuilder.cpp
     ${OSGSHADERFX_PUBLIC_HEADERS})
 add_library(osgShaderFX::osgShaderFX ALIAS osgShaderFX)
 osgshaderfx_embed_shaders(osgShaderFX
     FUNCTION osgShaderFX::detail::findLibraryShader
     FILES ${OSGSHADERFX_SHADERS})
 
+# The internal headers by area: "kit/Validation.h", "GrassField/GrassFieldTiles.h".
+target_include_directories(osgShaderFX PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_include_directories(osgShaderFX PUBLIC
     "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
     "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>"

@@ -5,7 +5,7 @@
 
 #include "GrassFieldRandom.h"
 #include "GrassFieldTextures.h"
-#include "TextureSetup.h"
+#include "kit/TextureSetup.h"
 
 #include <osg/Math>
 

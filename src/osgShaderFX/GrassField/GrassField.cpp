@@ -4,15 +4,15 @@
 #include <osgShaderFX/GrassField.h>
 #include <osgShaderFX/ShaderLoader.h>
 
-#include "Cycles.h"
-#include "FileVersion.h"
+#include "kit/Cycles.h"
+#include "kit/FileVersion.h"
 #include "GrassFieldGround.h"
 #include "GrassFieldPick.h"
 #include "GrassFieldRecord.h"
 #include "GrassFieldTextures.h"
 #include "GrassFieldTiles.h"
-#include "PopulatedArray.h"
-#include "Validation.h"
+#include "kit/PopulatedArray.h"
+#include "kit/Validation.h"
 
 #include <osg/BlendFunc>
 #include <osg/ComputeBoundsVisitor>

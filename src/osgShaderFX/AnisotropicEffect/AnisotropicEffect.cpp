@@ -3,12 +3,12 @@
 #include <osgShaderFX/AnisotropicEffect.h>
 #include <osgShaderFX/ShaderLoader.h>
 
-#include "Cycles.h"
-#include "DrawState.h"
-#include "FileVersion.h"
-#include "LightList.h"
-#include "TextureSetup.h"
-#include "Validation.h"
+#include "kit/Cycles.h"
+#include "kit/DrawState.h"
+#include "kit/FileVersion.h"
+#include "kit/LightList.h"
+#include "kit/TextureSetup.h"
+#include "kit/Validation.h"
 
 #include <osg/Geometry>
 #include <osg/Math>

@@ -4,7 +4,7 @@
  * from texture coordinates, or reported, cleaned of wrong-sized arrays and non-finite entries. */
 #include <osgShaderFX/AnisotropicEffect.h>
 
-#include "Validation.h"
+#include "kit/Validation.h"
 
 #include <osg/Geometry>
 #include <osg/NodeVisitor>

@@ -2,10 +2,10 @@
 #include <osgShaderFX/MorphGeometry.h>
 #include <osgShaderFX/ShaderLoader.h>
 
-#include "DrawState.h"
-#include "FileVersion.h"
-#include "LightList.h"
-#include "Validation.h"
+#include "kit/DrawState.h"
+#include "kit/FileVersion.h"
+#include "kit/LightList.h"
+#include "kit/Validation.h"
 
 #include <osg/KdTree>
 #include <osg/Notify>
