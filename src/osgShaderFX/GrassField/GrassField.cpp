@@ -4,13 +4,13 @@
 #include <osgShaderFX/GrassField.h>
 #include <osgShaderFX/ShaderLoader.h>
 
-#include "kit/Cycles.h"
-#include "kit/FileVersion.h"
 #include "GrassFieldGround.h"
 #include "GrassFieldPick.h"
 #include "GrassFieldRecord.h"
 #include "GrassFieldTextures.h"
 #include "GrassFieldTiles.h"
+#include "kit/Cycles.h"
+#include "kit/FileVersion.h"
 #include "kit/PopulatedArray.h"
 #include "kit/Validation.h"
 
