@@ -65,6 +65,7 @@ set(OSGSHADERFX_TEST_ENVIRONMENT
 add_executable(osgShaderFXUnitTests
     unit/AnisotropicEffectTest.cpp
     unit/BadInputCatalogueTest.cpp
+    unit/EffectLightsTest.cpp
     unit/GoldenVersionsTest.cpp
     unit/GrassFieldReliabilityTest.cpp
     unit/GrassFieldTest.cpp

@@ -2,6 +2,7 @@
 #ifndef OSGSHADERFX_ANISOTROPICEFFECT_H
 #define OSGSHADERFX_ANISOTROPICEFFECT_H 1
 
+#include <osgShaderFX/EffectLights.h>
 #include <osgShaderFX/Export.h>
 
 #include <osg/Group>
@@ -16,14 +17,12 @@
 #include <OpenThreads/Mutex>
 
 #include <atomic>
-
-#include <memory>
 #include <vector>
 
 namespace osgShaderFX {
 
 namespace detail {
-class LightList;
+using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
 } // namespace detail
 
 /** Draws its children with strand-based anisotropic lighting (Banks; Heidrich & Seidel): brushed metal,
@@ -40,7 +39,7 @@ class LightList;
  * does no per-frame work. setEnabled(false) draws the children as they are, as osgFX::Effect does.
  * README.md ("AnisotropicEffect") compares it with osgFX::AnisotropicLighting.
  */
-class OSGSHADERFX_EXPORT AnisotropicEffect : public osg::Group
+class OSGSHADERFX_EXPORT AnisotropicEffect : public osg::Group, public EffectLights
 {
 public:
     /// How the strand model is evaluated.
@@ -193,22 +192,8 @@ public:
     /// The first of the effect's four texture units.
     int getFirstTextureUnit() const { return _firstTextureUnit; }
 
-    /// The lights summed, 1..8. In compatibility mode the effect reads
-    /// gl_LightSource[n] for each light's number n: whatever OSG applied as
-    /// light n (osgviewer's headlight is light 0). In aliasing mode, where
-    /// there is no gl_LightSource, it reads these lights' diffuse, specular
-    /// and position through its own uniforms, refreshed each frame (positions
-    /// are world space, or eye space when `eyeSpace`). With none given the
-    /// effect uses light 0 with osgViewer's headlight values.
-    void addLight(osg::Light* light, bool eyeSpace = false);
-    /// Forgets the given lights: light 0 (osgViewer's headlight values in aliasing mode) again.
-    void removeLights();
-    /// The number of lights given with addLight().
-    unsigned int getNumLights() const;
-    /// Light i as given, or null.
-    osg::Light* getLight(unsigned int i) const;
-    /// Whether light i's position was given in eye space.
-    bool isLightInEyeSpace(unsigned int i) const;
+    // The lights (EffectLights): summed, 1..8; in compatibility mode gl_LightSource[n] for each given
+    // light's number n (osgviewer's headlight is light 0), in aliasing mode the given lights' values.
 
     /// Finds the tangents of every child geometry under the effect's TangentSource: with AUTOMATIC (or
     /// TANGENT_ATTRIBUTE), a tangent array at TangentAttributeIndex that is usable is kept (a
@@ -270,7 +255,8 @@ protected:
     void rebuildTable();
     unsigned int prepareTangentsLocked();
     bool closesCycle(const osg::Node* child, const char* call) const;
-    void reportCycle() const;
+    void lightsChanged(bool hadLights) override;
+    detail::GLObjectList glObjects() const;
 
     Evaluation _evaluation;
     TableIndexing _tableIndexing;
@@ -292,10 +278,9 @@ protected:
     bool _enabled = true;
     bool _useChildTexture = true;
     MaterialSource _materialSource = EFFECT_MATERIAL;
-    std::unique_ptr<detail::LightList> _lights;
 
     // Derived state, rebuilt from the above; never serialized.
-    OpenThreads::Mutex _rebuildMutex;
+    mutable OpenThreads::Mutex _rebuildMutex;
     mutable std::atomic<bool> _cycleReported{false};
     bool _stateDirty = true;
     bool _tableDirty = true;

@@ -15,10 +15,15 @@
 
 #include <OpenThreads/Mutex>
 
+#include <atomic>
 #include <functional>
 #include <vector>
 
 namespace osgShaderFX {
+
+namespace detail {
+using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
+} // namespace detail
 
 /** A field of grass objects (two alpha-textured quads crossing at their centre, the thesis's) on a rectangle
  * or on the upward-facing surface of a ground node, whose tops sway in a sum-of-sines wind and turn yellower
@@ -253,6 +258,7 @@ protected:
     osg::Vec3 objectRoot(unsigned int i) const;
     void updateWind(double simulationTime);
     void updateTraversalNeed();
+    detail::GLObjectList glObjects() const;
 
     osg::Vec2 _areaMin, _areaMax;
     float _groundHeight;
@@ -278,7 +284,8 @@ protected:
     bool _enabled = true;
 
     // Derived, rebuilt from the above; never serialized.
-    OpenThreads::Mutex _mutex;
+    mutable OpenThreads::Mutex _mutex;
+    mutable std::atomic<bool> _cycleReported{false};
     bool _dirty = true;
     bool _needsUpdate = false;
     double _windTime = 0.0; ///< the simulation time of the last update, for the phases of a build

@@ -2,6 +2,7 @@
 #ifndef OSGSHADERFX_MORPHGEOMETRY_H
 #define OSGSHADERFX_MORPHGEOMETRY_H 1
 
+#include <osgShaderFX/EffectLights.h>
 #include <osgShaderFX/Export.h>
 
 #include <osg/Geometry>
@@ -14,15 +15,14 @@
 
 #include <functional>
 #include <map>
-#include <memory>
 #include <string>
 #include <vector>
 
 namespace osgShaderFX {
 
 namespace detail {
-class LightList;
 struct DrawState;
+using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
 } // namespace detail
 
 /** An osg::Geometry whose vertices move on the GPU from their own positions towards up to 32 target shapes:
@@ -34,7 +34,7 @@ struct DrawState;
  * setEnabled(false) draws the base shape as a plain osg::Geometry. README.md ("MorphGeometry") compares it
  * with osgAnimation::MorphGeometry.
  */
-class OSGSHADERFX_EXPORT MorphGeometry : public osg::Geometry
+class OSGSHADERFX_EXPORT MorphGeometry : public osg::Geometry, public EffectLights
 {
 public:
     /// How a target's arrays are given to addTarget().
@@ -86,18 +86,8 @@ public:
     /// Whether the morph is on.
     bool getEnabled() const { return _enabled; }
 
-    /// The lights the geometry's own look reads in aliasing mode, where there is no gl_LightSource (in
-    /// compatibility mode it reads every light OSG applies): 1..8, world space or eye space when
-    /// `eyeSpace`, refreshed each frame. With none given: osgViewer's headlight values.
-    void addLight(osg::Light* light, bool eyeSpace = false);
-    /// Forgets the given lights.
-    void removeLights();
-    /// The number of lights given with addLight().
-    unsigned int getNumLights() const;
-    /// Light i as given, or null.
-    osg::Light* getLight(unsigned int i) const;
-    /// Whether light i's position was given in eye space.
-    bool isLightInEyeSpace(unsigned int i) const;
+    // The lights (EffectLights) are those the geometry's own look reads in aliasing mode; in compatibility
+    // mode it reads every light OSG applies.
 
     /// The most targets at once.
     static unsigned int getMaxNumTargets() { return 32; }
@@ -217,6 +207,8 @@ protected:
     void updateTraversalNeed();
     void dropBaseKdTree();
     osg::StateSet* lookState(const detail::DrawState& state, bool aliasing);
+    void lightsChanged(bool hadLights) override;
+    detail::GLObjectList glObjects() const;
 
     std::vector<Target> _targets;
     bool _allowOutside = false;
@@ -225,10 +217,9 @@ protected:
     double _period = 4.0;
     bool _morphNormals = true;
     bool _enabled = true;
-    std::unique_ptr<detail::LightList> _lights;
 
     // Derived, rebuilt from the above; never serialized.
-    OpenThreads::Mutex _mutex;
+    mutable OpenThreads::Mutex _mutex;
     bool _dirty = true;
     bool _needsUpdate = false;
     double _lastTime = 0.0;                                    ///< the simulation time of the last update

@@ -1,6 +1,7 @@
 # libosgShaderFX: the NodeKit itself. Depends on OpenSceneGraph only.
 set(OSGSHADERFX_PUBLIC_HEADERS
     "${PROJECT_SOURCE_DIR}/include/osgShaderFX/AnisotropicEffect.h"
+    "${PROJECT_SOURCE_DIR}/include/osgShaderFX/EffectLights.h"
     "${PROJECT_SOURCE_DIR}/include/osgShaderFX/Export.h"
     "${PROJECT_SOURCE_DIR}/include/osgShaderFX/GrassField.h"
     "${PROJECT_SOURCE_DIR}/include/osgShaderFX/MorphGeometry.h"
@@ -30,12 +31,15 @@ add_library(osgShaderFX SHARED
     kit/Cycles.h
     kit/DrawState.cpp
     kit/DrawState.h
+    kit/EffectLights.cpp
     kit/FileVersion.cpp
     kit/FileVersion.h
+    kit/GLObjects.h
     kit/LightList.cpp
     kit/LightList.h
     kit/PopulatedArray.h
     kit/ShaderLoader.cpp
+    kit/StatePush.h
     kit/TextureSetup.h
     kit/Validation.h
     kit/Version.cpp

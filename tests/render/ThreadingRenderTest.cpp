@@ -15,7 +15,11 @@
 #include <osgShaderFX/GrassField.h>
 #include <osgShaderFX/MorphGeometry.h>
 
+#include <osg/Texture>
+
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 
 using namespace osgShaderFX;
 using offscreen::GLMode;
@@ -23,10 +27,57 @@ using offscreen::Threading;
 
 namespace {
 
-// The three effects side by side; everything in it changes from frame to frame.
+// The textures each effect made itself, in the StateSets it pushes (reached only through the effect, so
+// released and resized only when the effect forwards OSG's calls to them).
+class EffectTextures : public osg::NodeVisitor
+{
+public:
+    EffectTextures() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+    void apply(osg::Group& group) override
+    {
+        if (AnisotropicEffect* effect = dynamic_cast<AnisotropicEffect*>(&group))
+        {
+            effects.push_back(effect);
+            add(effect->getEffectStateSet());
+        }
+        traverse(group);
+    }
+    void apply(osg::Node& node) override
+    {
+        if (GrassField* field = dynamic_cast<GrassField*>(&node))
+            if (field->getNumTiles() > 0) add(field->getTileGeometry(0)->getParent(0)->getStateSet());
+        traverse(node);
+    }
+    void apply(osg::Drawable& drawable) override
+    {
+        if (MorphGeometry* morph = dynamic_cast<MorphGeometry*>(&drawable)) add(morph->getMorphStateSet());
+    }
+    void add(const osg::StateSet* ss)
+    {
+        if (!ss) return;
+        for (unsigned int unit = 0; unit < ss->getTextureAttributeList().size(); ++unit)
+            if (const osg::Texture* t =
+                    dynamic_cast<const osg::Texture*>(ss->getTextureAttribute(unit, osg::StateAttribute::TEXTURE)))
+                textures.push_back(t);
+    }
+    std::vector<AnisotropicEffect*> effects;
+    std::vector<osg::ref_ptr<const osg::Texture>> textures;
+};
+
+// The three effects side by side; everything in it changes from frame to frame. The ornament has a
+// diffuse map, a texture of the effect's own.
 osg::ref_ptr<osg::Group> animatedScene()
 {
-    return scenes::createAllEffectsScene(1500);
+    osg::ref_ptr<osg::Group> scene = scenes::createAllEffectsScene(1500);
+    EffectTextures found;
+    scene->accept(found);
+    osg::ref_ptr<osg::Image> map = new osg::Image;
+    map->allocateImage(2, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+    // One colour: the frames stay bit-identical whichever context filters it.
+    for (unsigned int i = 0; i < 16; i += 4)
+        map->data()[i] = 220, map->data()[i + 1] = 235, map->data()[i + 2] = 255, map->data()[i + 3] = 255;
+    for (AnisotropicEffect* effect : found.effects) effect->setDiffuseMap(map.get());
+    return scene;
 }
 
 offscreen::RenderSettings settings(GLMode mode)
@@ -114,10 +165,27 @@ TEST_CASE("two OSMesa contexts draw one scene, its GL objects released and resiz
             s.betweenFrames = [&](unsigned int frame, const std::vector<osg::State*>& states) {
                 ++calls;
                 REQUIRE(states.size() == 2);
-                CHECK(states[0]->getContextID() != states[1]->getContextID());
-                if (frame == 0) scene->resizeGLObjectBuffers(8);    // room for more contexts, kept working
-                if (frame == 1) scene->releaseGLObjects(states[1]); // context 1 builds everything again
-                if (frame == 2) scene->releaseGLObjects(nullptr);   // both do
+                const unsigned int first = states[0]->getContextID(), second = states[1]->getContextID();
+                CHECK(first != second);
+                if (frame == 0) scene->resizeGLObjectBuffers(8); // room for more contexts, kept working
+                if (frame == 1)
+                {
+                    // The effects' own textures (a table or map, the morph's buffers, the field's objects
+                    // and blades): made in both contexts, released in the second only.
+                    EffectTextures made;
+                    scene->accept(made);
+                    CHECK(made.textures.size() >= 5);
+                    for (const osg::Texture* t : made.textures)
+                        CHECK((t->getTextureObject(first) && t->getTextureObject(second)));
+                    scene->releaseGLObjects(states[1]); // context 1 builds everything again
+                    for (const osg::Texture* t : made.textures)
+                    {
+                        INFO(t->className() << " '" << t->getName() << "'");
+                        CHECK(t->getTextureObject(first) != nullptr);
+                        CHECK(t->getTextureObject(second) == nullptr);
+                    }
+                }
+                if (frame == 2) scene->releaseGLObjects(nullptr); // both do
             };
             osg::ref_ptr<osg::Image> image = test::renderOrFail(scene.get(), s);
             CHECK(calls == 4);

@@ -175,6 +175,12 @@ TEST_CASE("a ground node that is the field or holds it is refused, a cycle made 
     osgUtil::IntersectionVisitor visitor(ray.get());
     ground->accept(visitor);
     CHECK(ray->containsIntersections());
+    // One message for the field, however many bounds, builds and traversals met the cycle.
+    std::size_t messages = 0;
+    for (std::size_t at = capture.text().find("reached again from below itself"); at != std::string::npos;
+         at = capture.text().find("reached again from below itself", at + 1))
+        ++messages;
+    CHECK(messages == 1);
     ground->removeChild(g.get());
 }
 

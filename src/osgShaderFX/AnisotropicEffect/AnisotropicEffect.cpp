@@ -6,7 +6,9 @@
 #include "kit/Cycles.h"
 #include "kit/DrawState.h"
 #include "kit/FileVersion.h"
+#include "kit/GLObjects.h"
 #include "kit/LightList.h"
+#include "kit/StatePush.h"
 #include "kit/TextureSetup.h"
 #include "kit/Validation.h"
 
@@ -62,27 +64,27 @@ bool finiteColor(const char* property, const osg::Vec4& color)
 } // namespace
 
 AnisotropicEffect::AnisotropicEffect()
-    : _evaluation(ANALYTIC), _tableIndexing(ANGLE), _tableResolution(256), _tableFilter(LINEAR),
+    : EffectLights(kOwner), _evaluation(ANALYTIC), _tableIndexing(ANGLE), _tableResolution(256), _tableFilter(LINEAR),
       _tangentSource(AUTOMATIC), _tangentAttributeIndex(6), _proceduralAxis(0.0f, 0.0f, 1.0f),
       _proceduralCenter(0.0f, 0.0f, 0.0f), _ambientColor(0.05f, 0.05f, 0.05f, 1.0f),
       _diffuseColor(0.55f, 0.1f, 0.1f, 1.0f), _specularColor(0.9f, 0.85f, 0.8f, 1.0f), _exponent(32.0f),
-      _firstTextureUnit(4), _lights(new detail::LightList)
+      _firstTextureUnit(4)
 {
     detail::recordFileVersionOnWrite();
 }
 
 AnisotropicEffect::AnisotropicEffect(const AnisotropicEffect& copy, const osg::CopyOp& copyop)
-    : osg::Group(copy, copyop), _evaluation(copy._evaluation), _tableIndexing(copy._tableIndexing),
+    : osg::Group(copy, copyop), EffectLights(copy), _evaluation(copy._evaluation), _tableIndexing(copy._tableIndexing),
       _tableResolution(copy._tableResolution), _tableFilter(copy._tableFilter), _lookupImage(copy._lookupImage),
       _tangentSource(copy._tangentSource), _tangentAttributeIndex(copy._tangentAttributeIndex),
       _tangentMap(copy._tangentMap), _proceduralAxis(copy._proceduralAxis), _proceduralCenter(copy._proceduralCenter),
       _ambientColor(copy._ambientColor), _diffuseColor(copy._diffuseColor), _specularColor(copy._specularColor),
       _exponent(copy._exponent), _diffuseMap(copy._diffuseMap), _specularMap(copy._specularMap),
       _firstTextureUnit(copy._firstTextureUnit), _enabled(copy._enabled), _useChildTexture(copy._useChildTexture),
-      _materialSource(copy._materialSource), _lights(new detail::LightList(*copy._lights))
+      _materialSource(copy._materialSource)
 {
     // Derived state is rebuilt for the copy on its first cull.
-    if (!_lights->empty()) setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + 1);
+    if (getNumLights() > 0) setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + 1);
 }
 
 AnisotropicEffect::~AnisotropicEffect() {}
@@ -286,35 +288,13 @@ void AnisotropicEffect::setFirstTextureUnit(int unit)
     dirtyState();
 }
 
-void AnisotropicEffect::addLight(osg::Light* light, bool eyeSpace)
+void AnisotropicEffect::lightsChanged(bool hadLights)
 {
-    const bool first = _lights->empty();
-    if (!_lights->add(kOwner, light, eyeSpace)) return;
-    if (first) setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + 1);
+    // The given lights' uniforms are copied in each update traversal.
+    const bool hasLights = getNumLights() > 0;
+    if (hasLights != hadLights)
+        setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + (hasLights ? 1 : -1));
     dirtyState();
-}
-
-void AnisotropicEffect::removeLights()
-{
-    if (_lights->empty()) return;
-    _lights->clear();
-    setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() - 1);
-    dirtyState();
-}
-
-unsigned int AnisotropicEffect::getNumLights() const
-{
-    return _lights->size();
-}
-
-osg::Light* AnisotropicEffect::getLight(unsigned int i) const
-{
-    return _lights->light(i);
-}
-
-bool AnisotropicEffect::isLightInEyeSpace(unsigned int i) const
-{
-    return _lights->eyeSpace(i);
 }
 
 osg::Image* AnisotropicEffect::getTable()
@@ -418,10 +398,10 @@ void AnisotropicEffect::rebuild()
     }
 
     if (_materialSource == CHILD_MATERIAL) ss->setDefine("SFX_ANISO_CHILD_MATERIAL");
-    ss->setDefine("SFX_ANISO_LIGHT_COUNT", std::to_string(_lights->count()));
-    ss->setDefine("SFX_ANISO_LIGHT_NUMBERS", _lights->numbers());
+    ss->setDefine("SFX_ANISO_LIGHT_COUNT", std::to_string(lightList().count()));
+    ss->setDefine("SFX_ANISO_LIGHT_NUMBERS", lightList().numbers());
     // Read in aliasing mode only; mirrored from the given lights every frame (DYNAMIC then).
-    _lights->addUniforms(*ss);
+    lightList().addUniforms(*ss);
     _effectState = ss;
 
     osg::ref_ptr<osg::StateSet> aliasing = new osg::StateSet;
@@ -442,19 +422,9 @@ void AnisotropicEffect::rebuild()
 osg::BoundingSphere AnisotropicEffect::computeBound() const
 {
     const detail::ReentryGuard guard(this);
-    if (guard.reentered())
-    {
-        reportCycle();
-        return osg::BoundingSphere();
-    }
-    return osg::Group::computeBound();
-}
-
-void AnisotropicEffect::reportCycle() const
-{
-    if (_cycleReported.exchange(true)) return;
-    OSG_WARN << "osgShaderFX::AnisotropicEffect '" << getName() << "': reached again from below itself (a cycle, "
-             << "from aliased UniqueIDs in a file?); not traversed again there" << std::endl;
+    if (!guard.reentered()) return osg::Group::computeBound();
+    detail::warnCycleOnce(_cycleReported, kOwner, getName(), "not traversed again there");
+    return osg::BoundingSphere();
 }
 
 // The children: a child that is the effect or holds it is refused (a cycle); any other change leaves the
@@ -498,20 +468,16 @@ bool AnisotropicEffect::setChild(unsigned int i, osg::Node* node)
 void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
 {
     const detail::ReentryGuard guard(this);
-    if (guard.reentered())
-    {
-        reportCycle();
-        return;
-    }
+    if (guard.reentered()) return detail::warnCycleOnce(_cycleReported, kOwner, getName(), "not traversed again there");
     if (!_enabled)
     {
         osg::Group::traverse(nv); // the children as they are
         return;
     }
-    if (nv.getVisitorType() == osg::NodeVisitor::UPDATE_VISITOR && !_lights->empty())
+    if (nv.getVisitorType() == osg::NodeVisitor::UPDATE_VISITOR && getNumLights() > 0)
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
-        _lights->update();
+        lightList().update();
     }
 
     osgUtil::CullVisitor* cv = nv.asCullVisitor();
@@ -532,42 +498,34 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
         childTexture = _childTextureState;
         textureAbove = _textureAboveState;
     }
-    // Decided per cull from the context's own State: one effect serves
-    // contexts with and without attribute aliasing at once.
-    const osg::State* glState = cv->getState();
-    const bool useAliasing = glState && glState->getUseVertexAttributeAliasing();
     // The texture on unit 0 the children are drawn with, theirs or one set above: a white texel
     // stands in where there is none. Whether a child has one can change with any StateSet under the
     // effect, unseen, so the fetch is left out only by setUseChildTexture(false).
     const bool texture = _useChildTexture;
     if (texture && detail::currentDrawState(*cv, nullptr).texture0) childTexture = textureAbove;
-    cv->pushStateSet(state.get());
-    if (useAliasing) cv->pushStateSet(aliasing.get());
-    if (texture) cv->pushStateSet(childTexture.get());
+    detail::ScopedStatePush push(*cv);
+    push.pushVariant(state.get(), aliasing.get());
+    if (texture) push.push(childTexture.get());
     osg::Group::traverse(nv);
-    if (texture) cv->popStateSet();
-    if (useAliasing) cv->popStateSet();
-    cv->popStateSet();
+}
+
+detail::GLObjectList AnisotropicEffect::glObjects() const
+{
+    OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
+    return detail::glObjectList(_effectState.get(), _aliasingState.get(), _childTextureState.get(),
+                                _textureAboveState.get(), _program.get());
 }
 
 void AnisotropicEffect::resizeGLObjectBuffers(unsigned int maxSize)
 {
     osg::Group::resizeGLObjectBuffers(maxSize);
-    OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
-    for (osg::StateSet* ss :
-         {_effectState.get(), _aliasingState.get(), _childTextureState.get(), _textureAboveState.get()})
-        if (ss) ss->resizeGLObjectBuffers(maxSize);
-    if (_program.valid()) _program->resizeGLObjectBuffers(maxSize);
+    detail::resizeGLObjects(glObjects(), maxSize);
 }
 
 void AnisotropicEffect::releaseGLObjects(osg::State* state) const
 {
     osg::Group::releaseGLObjects(state);
-    OpenThreads::ScopedLock<OpenThreads::Mutex> lock(const_cast<OpenThreads::Mutex&>(_rebuildMutex));
-    for (const osg::StateSet* ss :
-         {_effectState.get(), _aliasingState.get(), _childTextureState.get(), _textureAboveState.get()})
-        if (ss) ss->releaseGLObjects(state);
-    if (_program.valid()) _program->releaseGLObjects(state);
+    detail::releaseGLObjects(glObjects(), state);
 }
 
 } // namespace osgShaderFX

@@ -11,6 +11,7 @@
 #include "GrassFieldTiles.h"
 #include "kit/Cycles.h"
 #include "kit/FileVersion.h"
+#include "kit/GLObjects.h"
 #include "kit/PopulatedArray.h"
 #include "kit/Validation.h"
 
@@ -622,8 +623,7 @@ osg::BoundingSphere GrassField::computeBound() const
     const detail::ReentryGuard guard(this);
     if (guard.reentered())
     {
-        OSG_WARN << "osgShaderFX::GrassField '" << getName() << "': its bound depends on itself (a cycle through "
-                 << "its ground node); using its rectangle" << std::endl;
+        detail::warnCycleOnce(_cycleReported, kOwner, getName(), "its bound is its rectangle there");
         const osg::Vec2 centre = (_areaMin + _areaMax) * 0.5f;
         return osg::BoundingSphere(osg::Vec3(centre, _groundHeight), (_areaMax - _areaMin).length() * 0.5f);
     }
@@ -657,12 +657,7 @@ void GrassField::traverse(osg::NodeVisitor& nv)
 {
     if (!_enabled) return;
     const detail::ReentryGuard guard(this);
-    if (guard.reentered())
-    {
-        OSG_WARN << "osgShaderFX::GrassField '" << getName() << "': traversed from inside itself (a cycle through "
-                 << "its ground node?); not traversed again" << std::endl;
-        return;
-    }
+    if (guard.reentered()) return detail::warnCycleOnce(_cycleReported, kOwner, getName(), "not traversed again there");
     if (nv.getVisitorType() == osg::NodeVisitor::INTERSECTION_VISITOR)
     {
         // The blades where they stand, built now if no frame was drawn yet; never the template.
@@ -699,19 +694,22 @@ void GrassField::traverse(osg::NodeVisitor& nv)
     if (content.valid()) content->accept(nv);
 }
 
+detail::GLObjectList GrassField::glObjects() const
+{
+    OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
+    return detail::glObjectList(_content.get(), _pick.get());
+}
+
 void GrassField::resizeGLObjectBuffers(unsigned int maxSize)
 {
     osg::Node::resizeGLObjectBuffers(maxSize);
-    OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
-    if (_content.valid()) _content->resizeGLObjectBuffers(maxSize);
-    if (_pick.valid()) _pick->resizeGLObjectBuffers(maxSize);
+    detail::resizeGLObjects(glObjects(), maxSize);
 }
 
 void GrassField::releaseGLObjects(osg::State* state) const
 {
     osg::Node::releaseGLObjects(state);
-    OpenThreads::ScopedLock<OpenThreads::Mutex> lock(const_cast<OpenThreads::Mutex&>(_mutex));
-    if (_content.valid()) _content->releaseGLObjects(state);
+    detail::releaseGLObjects(glObjects(), state);
 }
 
 } // namespace osgShaderFX

@@ -4,7 +4,9 @@
 
 #include "kit/DrawState.h"
 #include "kit/FileVersion.h"
+#include "kit/GLObjects.h"
 #include "kit/LightList.h"
+#include "kit/StatePush.h"
 #include "kit/Validation.h"
 
 #include <osg/KdTree>
@@ -45,7 +47,7 @@ std::string describe(unsigned int index, const std::string& name)
 
 } // namespace
 
-MorphGeometry::MorphGeometry() : _lights(new detail::LightList)
+MorphGeometry::MorphGeometry() : EffectLights(kOwner)
 {
     setUseDisplayList(false);
     setUseVertexBufferObjects(true);
@@ -53,7 +55,7 @@ MorphGeometry::MorphGeometry() : _lights(new detail::LightList)
 }
 
 MorphGeometry::MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& copyop)
-    : osg::Geometry(geometry, copyop), _lights(new detail::LightList)
+    : osg::Geometry(geometry, copyop), EffectLights(kOwner)
 {
     setUseDisplayList(false);
     setUseVertexBufferObjects(true);
@@ -61,9 +63,9 @@ MorphGeometry::MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& c
 }
 
 MorphGeometry::MorphGeometry(const MorphGeometry& copy, const osg::CopyOp& copyop)
-    : osg::Geometry(copy, copyop), _targets(copy._targets), _allowOutside(copy._allowOutside),
+    : osg::Geometry(copy, copyop), EffectLights(copy), _targets(copy._targets), _allowOutside(copy._allowOutside),
       _weightMode(copy._weightMode), _curve(copy._curve), _period(copy._period), _morphNormals(copy._morphNormals),
-      _enabled(copy._enabled), _lights(new detail::LightList(*copy._lights))
+      _enabled(copy._enabled)
 {
     updateTraversalNeed();
 }
@@ -75,33 +77,10 @@ void MorphGeometry::setEnabled(bool enabled)
     _enabled = enabled;
 }
 
-void MorphGeometry::addLight(osg::Light* light, bool eyeSpace)
+void MorphGeometry::lightsChanged(bool)
 {
-    if (!_lights->add(kOwner, light, eyeSpace)) return;
     _dirty = true;
     updateTraversalNeed();
-}
-
-void MorphGeometry::removeLights()
-{
-    _lights->clear();
-    _dirty = true;
-    updateTraversalNeed();
-}
-
-unsigned int MorphGeometry::getNumLights() const
-{
-    return _lights->size();
-}
-
-osg::Light* MorphGeometry::getLight(unsigned int i) const
-{
-    return _lights->light(i);
-}
-
-bool MorphGeometry::isLightInEyeSpace(unsigned int i) const
-{
-    return _lights->eyeSpace(i);
 }
 
 int MorphGeometry::addTarget(const osg::Vec3Array* positions, const osg::Vec3Array* normals, TargetType type,
@@ -461,7 +440,7 @@ osg::BoundingBox MorphGeometry::computeBoundingBox() const
 void MorphGeometry::updateTraversalNeed()
 {
     // A driven morph's weights and the given lights' uniforms change each frame.
-    const bool needs = _weightMode != STATIC || !_lights->empty();
+    const bool needs = _weightMode != STATIC || getNumLights() > 0;
     if (needs == _needsUpdate) return;
     _needsUpdate = needs;
     // Update traversal reaches accept() without an update callback (which
@@ -542,7 +521,7 @@ void MorphGeometry::rebuild()
     }
     osg::ref_ptr<osg::StateSet> aliasing = new osg::StateSet;
     aliasing->setDefine("SFX_ALIASING");
-    _lights->addUniforms(*aliasing);
+    lightList().addUniforms(*aliasing);
     _aliasingState = aliasing;
 }
 
@@ -560,7 +539,7 @@ osg::StateSet* MorphGeometry::lookState(const detail::DrawState& d, bool aliasin
     std::string numbers;
     unsigned int lights = 0;
     if (aliasing)
-        numbers = _lights->numbers(), lights = _lights->count();
+        numbers = lightList().numbers(), lights = lightList().count();
     else
         for (int i = 0; i < 8; ++i)
             if (d.lights & (1u << i)) numbers += (lights++ ? ", " : "") + std::to_string(i);
@@ -654,7 +633,7 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
         // FrameStamp's simulation time is a double: the phase is wrapped before any float.
         _lastTime = nv.getFrameStamp()->getSimulationTime();
         if (_weightMode != STATIC) updateWeightUniform(effectiveWeights(_lastTime));
-        _lights->update();
+        lightList().update();
     }
     dropBaseKdTree();
     osgUtil::CullVisitor* cv = nv.asCullVisitor();
@@ -663,8 +642,7 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
         osg::ref_ptr<osg::StateSet> module, aliasing, look;
         // What the geometry is drawn with: a program above it (an effect's, the user's) takes it over.
         const detail::DrawState drawn = detail::currentDrawState(*cv, getStateSet());
-        const osg::State* glState = cv->getState();
-        const bool useAliasing = glState && glState->getUseVertexAttributeAliasing();
+        const bool useAliasing = detail::usesAliasing(*cv);
         {
             OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
             if (_dirty || !_state) rebuild();
@@ -677,13 +655,11 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
                 look = lookState(drawn, useAliasing);
             }
         }
-        cv->pushStateSet(module.get());
-        if (aliasing) cv->pushStateSet(aliasing.get());
-        if (look) cv->pushStateSet(look.get());
+        detail::ScopedStatePush push(*cv);
+        push.push(module.get());
+        push.push(aliasing.get());
+        push.push(look.get());
         nv.apply(*this);
-        if (look) cv->popStateSet();
-        if (aliasing) cv->popStateSet();
-        cv->popStateSet();
     }
     else
     {
@@ -719,24 +695,24 @@ void MorphGeometry::accept(osg::PrimitiveFunctor& functor) const
     for (unsigned int i = 0; i < getNumPrimitiveSets(); ++i) getPrimitiveSet(i)->accept(functor);
 }
 
+detail::GLObjectList MorphGeometry::glObjects() const
+{
+    OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
+    detail::GLObjectList list = detail::glObjectList(_state.get(), _aliasingState.get(), _program.get());
+    for (const auto& look : _looks) detail::addGLObject(list, look.second.get());
+    return list;
+}
+
 void MorphGeometry::resizeGLObjectBuffers(unsigned int maxSize)
 {
     osg::Geometry::resizeGLObjectBuffers(maxSize);
-    OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
-    if (_state.valid()) _state->resizeGLObjectBuffers(maxSize);
-    if (_aliasingState.valid()) _aliasingState->resizeGLObjectBuffers(maxSize);
-    if (_program.valid()) _program->resizeGLObjectBuffers(maxSize);
-    for (auto& look : _looks) look.second->resizeGLObjectBuffers(maxSize);
+    detail::resizeGLObjects(glObjects(), maxSize);
 }
 
 void MorphGeometry::releaseGLObjects(osg::State* state) const
 {
     osg::Geometry::releaseGLObjects(state);
-    OpenThreads::ScopedLock<OpenThreads::Mutex> lock(const_cast<OpenThreads::Mutex&>(_mutex));
-    if (_state.valid()) _state->releaseGLObjects(state);
-    if (_aliasingState.valid()) _aliasingState->releaseGLObjects(state);
-    if (_program.valid()) _program->releaseGLObjects(state);
-    for (const auto& look : _looks) look.second->releaseGLObjects(state);
+    detail::releaseGLObjects(glObjects(), state);
 }
 
 } // namespace osgShaderFX

@@ -11,8 +11,12 @@
 
 #include <osg/Node>
 
+#include <osg/Notify>
+
 #include <algorithm>
+#include <atomic>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace osgShaderFX {
@@ -65,6 +69,16 @@ private:
     const void* _object;
     bool _reentered;
 };
+
+/// The warning of a cycle met behind a setter's back, once per object however many traversals meet it
+/// (`warned` is the object's own flag): "osgShaderFX::<owner> '<name>': reached again from below itself
+/// (a cycle, from aliased UniqueIDs in a file?); <outcome>".
+inline void warnCycleOnce(std::atomic<bool>& warned, const char* owner, const std::string& name, const char* outcome)
+{
+    if (warned.exchange(true)) return;
+    OSG_WARN << "osgShaderFX::" << owner << " '" << name << "': reached again from below itself (a cycle, from "
+             << "aliased UniqueIDs in a file?); " << outcome << std::endl;
+}
 
 } // namespace detail
 } // namespace osgShaderFX
