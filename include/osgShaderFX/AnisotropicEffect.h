@@ -16,12 +16,15 @@
 
 #include <OpenThreads/Mutex>
 
+#include <array>
 #include <atomic>
+#include <memory>
 #include <vector>
 
 namespace osgShaderFX {
 
 namespace detail {
+struct TextureUnitUse;
 using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
 } // namespace detail
 
@@ -186,10 +189,10 @@ public:
     /// Where the material comes from.
     MaterialSource getMaterialSource() const { return _materialSource; }
 
-    /// First of the four texture units the effect uses (table, diffuse map,
-    /// specular map, tangent map, in that order); default 4, so children keep 0..3.
+    /// The first unit tried for the effect's textures (table, diffuse, specular, tangent map: those it has,
+    /// in that order), default 4; units a StateSet above or a child's own takes are skipped (README.md).
     void setFirstTextureUnit(int unit);
-    /// The first of the effect's four texture units.
+    /// The first unit tried for the effect's textures.
     int getFirstTextureUnit() const { return _firstTextureUnit; }
 
     // The lights (EffectLights): summed, 1..8; in compatibility mode gl_LightSource[n] for each given
@@ -255,6 +258,7 @@ protected:
     void rebuildTable();
     unsigned int prepareTangentsLocked();
     bool closesCycle(const osg::Node* child, const char* call) const;
+    std::array<int, 4> assignUnits() const;
     void lightsChanged(bool hadLights) override;
     detail::GLObjectList glObjects() const;
 
@@ -292,6 +296,10 @@ protected:
     osg::ref_ptr<osg::Program> _program;
     osg::ref_ptr<osg::Image> _generatedTable;
     osg::ref_ptr<osg::Texture2D> _tableTexture;
+    std::unique_ptr<detail::TextureUnitUse> _childUnits; ///< the units the children's own StateSets take
+    std::unique_ptr<detail::TextureUnitUse> _takenUnits; ///< those and the state's above at the last cull
+    std::array<int, 4> _units{{-1, -1, -1, -1}};         ///< table, diffuse, specular, tangent map; -1: none
+    mutable std::atomic<bool> _unitsRefused{false};
     /// @endcond
 };
 

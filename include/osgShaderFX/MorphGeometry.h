@@ -13,6 +13,7 @@
 
 #include <OpenThreads/Mutex>
 
+#include <atomic>
 #include <functional>
 #include <map>
 #include <string>
@@ -22,6 +23,7 @@ namespace osgShaderFX {
 
 namespace detail {
 struct DrawState;
+struct TextureUnitUse;
 using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
 } // namespace detail
 
@@ -207,6 +209,7 @@ protected:
     void updateTraversalNeed();
     void dropBaseKdTree();
     osg::StateSet* lookState(const detail::DrawState& state, bool aliasing);
+    osg::StateSet* moduleFor(const detail::TextureUnitUse& used);
     void lightsChanged(bool hadLights) override;
     detail::GLObjectList glObjects() const;
 
@@ -227,6 +230,8 @@ protected:
     osg::ref_ptr<osg::StateSet> _aliasingState;                ///< SFX_ALIASING and the lights' uniforms
     osg::ref_ptr<osg::Program> _program;                       ///< the geometry's own look
     std::map<std::string, osg::ref_ptr<osg::StateSet>> _looks; ///< the look per state it is drawn in
+    std::map<int, osg::ref_ptr<osg::StateSet>> _unitStates;    ///< the module's state on other texture units
+    std::atomic<bool> _unitsRefused{false};
     osg::ref_ptr<osg::Uniform> _weights;
     osg::ref_ptr<osg::TextureBuffer> _positionBuffer, _normalBuffer;
     mutable OpenThreads::Mutex _pickMutex;

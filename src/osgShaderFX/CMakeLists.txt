@@ -41,6 +41,8 @@ add_library(osgShaderFX SHARED
     kit/ShaderLoader.cpp
     kit/StatePush.h
     kit/TextureSetup.h
+    kit/TextureUnits.cpp
+    kit/TextureUnits.h
     kit/Validation.h
     kit/Version.cpp
     AnisotropicEffect/AnisotropicEffect.cpp

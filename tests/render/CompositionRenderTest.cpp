@@ -8,6 +8,7 @@
  */
 #include "DiffuseSphere.h"
 #include "ImageCompare.h"
+#include "NotifyCapture.h"
 #include "RenderHelpers.h"
 
 #include <offscreen/OffscreenRenderer.h>
@@ -25,6 +26,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <string>
 
 using namespace osgShaderFX;
 using offscreen::GLMode;
@@ -373,4 +376,184 @@ TEST_CASE("CHILD_MATERIAL lights with the child's osg::Material", "[render][comp
     osg::ref_ptr<AnisotropicEffect> defaults = proceduralEffect();
     defaults->addChild(holding(p.target.get()));
     CHECK(test::coveredMeanDifference(*test::renderOrFail(defaults.get(), view(mode)), *fromEffect, covered) > 5.0);
+}
+
+namespace {
+
+// An effect with every texture it can have: the table, the diffuse, specular and tangent maps (four
+// units from FirstTextureUnit 4, where a morph's buffers would be on 6 and 7).
+osg::ref_ptr<AnisotropicEffect> everyMapEffect()
+{
+    osg::ref_ptr<AnisotropicEffect> effect = new AnisotropicEffect;
+    effect->setEvaluation(AnisotropicEffect::LOOKUP_TEXTURE);
+    effect->setExponent(24.0f);
+    osg::ref_ptr<osg::Image> diffuse = new osg::Image, specular = new osg::Image, tangents = new osg::Image;
+    for (osg::Image* image : {diffuse.get(), specular.get(), tangents.get()})
+        image->allocateImage(4, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x)
+        {
+            unsigned char* d = diffuse->data(x, y);
+            d[0] = 255, d[1] = static_cast<unsigned char>(120 + 40 * x), d[2] = static_cast<unsigned char>(90 + 50 * y);
+            d[3] = 255;
+            unsigned char* s = specular->data(x, y);
+            s[0] = s[1] = s[2] = 255, s[3] = static_cast<unsigned char>(255 - 40 * ((x + y) % 3));
+            unsigned char* t = tangents->data(x, y); // object-space directions in the xy plane, tilted a little
+            t[0] = static_cast<unsigned char>(128 + 100 * std::cos(0.4 * (x + 4 * y))),
+            t[1] = static_cast<unsigned char>(128 + 100 * std::sin(0.4 * (x + 4 * y))), t[2] = 150, t[3] = 255;
+        }
+    effect->setDiffuseMap(diffuse.get());
+    effect->setSpecularMap(specular.get());
+    effect->setTangentSource(AnisotropicEffect::TANGENT_MAP);
+    effect->setTangentMap(tangents.get());
+    return effect;
+}
+
+} // namespace
+
+TEST_CASE("every AnisotropicEffect map above a morph with normals: no texture unit shared, the static target's "
+          "frame",
+          "[render][composition][units]")
+{
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    INFO(modeName(mode) << " mode");
+    MorphPair p = morphPair();
+    osg::ref_ptr<AnisotropicEffect> effect = everyMapEffect();
+    effect->addChild(holding(p.target.get()));
+    osg::ref_ptr<osg::Image> reference = test::renderOrFail(effect.get(), view(mode));
+    effect->removeChildren(0, effect->getNumChildren());
+    effect->addChild(holding(p.morph.get()));
+    osg::ref_ptr<osg::Image> composed = test::renderOrFail(effect.get(), view(mode));
+    int covered = 0;
+    const double mean = test::coveredMeanDifference(*composed, *reference, covered);
+    INFO("morph under every map against the static ellipsoid under them: mean " << mean << "/255 over " << covered
+                                                                                << " pixels");
+    CHECK(covered > 1500); // the frame was black where the buffers and the maps shared units 6 and 7
+    CHECK(mean <= 3.0);
+    // Not by chance: the sphere itself under the effect differs.
+    effect->removeChildren(0, effect->getNumChildren());
+    effect->addChild(holding(p.base.get()));
+    CHECK(test::coveredMeanDifference(*test::renderOrFail(effect.get(), view(mode)), *reference, covered) > 5.0);
+}
+
+TEST_CASE("a child's own texture on the effect's units moves the effect's textures past it",
+          "[render][composition][units]")
+{
+    // The child carries a texture of its own on unit 4 (FirstTextureUnit), which it does not draw with (no
+    // texture mode): the lower StateSet would win there, and the effect read it as its table.
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    INFO(modeName(mode) << " mode");
+    MorphPair p = morphPair();
+    osg::ref_ptr<AnisotropicEffect> effect = everyMapEffect();
+    effect->addChild(holding(p.target.get()));
+    osg::ref_ptr<osg::Image> reference = test::renderOrFail(effect.get(), view(mode));
+    osg::ref_ptr<osg::Geode> child = holding(p.target.get());
+    child->getOrCreateStateSet()->setTextureAttribute(4, checkerTexture().get());
+    effect->removeChildren(0, effect->getNumChildren());
+    effect->addChild(child.get());
+    osg::ref_ptr<osg::Image> moved = test::renderOrFail(effect.get(), view(mode));
+    int covered = 0;
+    const double mean = test::coveredMeanDifference(*moved, *reference, covered);
+    INFO("mean " << mean << "/255 over " << covered << " pixels");
+    CHECK(covered > 1500);
+    CHECK(mean <= 0.5);
+    const osg::StateSet* ss = effect->getEffectStateSet();
+    CHECK(ss->getTextureAttribute(4, osg::StateAttribute::TEXTURE) == nullptr);
+}
+
+TEST_CASE("a morph with every texture unit taken above it says so once, naming who took them, and draws its base "
+          "shape",
+          "[render][composition][units]")
+{
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    INFO(modeName(mode) << " mode");
+    MorphPair p = morphPair();
+    osg::ref_ptr<osg::Group> crowded = new osg::Group;
+    crowded->getOrCreateStateSet()->setName("every unit");
+    for (unsigned int unit = 1; unit < 32; ++unit)
+        crowded->getOrCreateStateSet()->setTextureAttribute(unit, checkerTexture().get());
+    crowded->addChild(holding(p.morph.get()));
+    test::NotifyCapture capture;
+    osg::ref_ptr<osg::Image> refused = test::renderOrFail(crowded.get(), view(mode));
+    const std::string says = "MorphGeometry '': no free texture unit for its two displacement buffers";
+    const std::size_t first = capture.text().find(says);
+    CHECK(first != std::string::npos);
+    CHECK(capture.text().find(says, first + 1) == std::string::npos); // once, not once a frame
+    CHECK(capture.contains("unit 6 (by 'every unit')"));
+    // The base shape, as the morph draws it at weight 0.
+    p.morph->setWeight(0, 0.0f);
+    osg::ref_ptr<osg::Image> base = test::renderOrFail(holding(p.morph.get()).get(), view(mode));
+    int covered = 0;
+    const double mean = test::coveredMeanDifference(*refused, *base, covered);
+    INFO("mean " << mean << "/255 over " << covered << " pixels");
+    CHECK(covered > 1500);
+    CHECK(mean <= 0.5);
+}
+
+namespace {
+
+// The mean colour of the pixels that are not the black background.
+osg::Vec3 coveredMean(const osg::Image& image, int& covered)
+{
+    osg::Vec3 sum;
+    covered = 0;
+    for (int y = 0; y < image.t(); ++y)
+        for (int x = 0; x < image.s(); ++x)
+        {
+            const osg::Vec4 p = test::pixelAt(image, x, y);
+            if (p.r() + p.g() + p.b() == 0.0f) continue;
+            sum += osg::Vec3(p.r(), p.g(), p.b());
+            ++covered;
+        }
+    return covered ? sum / float(covered) : sum;
+}
+
+} // namespace
+
+TEST_CASE("the lights given to a lit class light it in aliasing mode, compatibility mode reads gl_LightSource",
+          "[render][composition][lights]")
+{
+    // A red light 3 given to the class and never put into the scene. Aliasing mode has no gl_LightSource: the
+    // class's aliasing variant (pushed in such a context only) reads the given light's uniforms. Compatibility
+    // mode reads gl_LightSource, where OSG applied only the viewer's white headlight (light 0).
+    struct Lit
+    {
+        const char* name;
+        std::function<osg::ref_ptr<osg::Node>(osg::Light*)> make;
+    };
+    const Lit classes[] = {{"AnisotropicEffect",
+                            [](osg::Light* light) {
+                                osg::ref_ptr<AnisotropicEffect> effect = proceduralEffect();
+                                effect->addLight(light);
+                                effect->addChild(holding(morphPair().target.get()));
+                                return osg::ref_ptr<osg::Node>(effect);
+                            }},
+                           {"MorphGeometry", [](osg::Light* light) {
+                                MorphPair p = morphPair();
+                                p.morph->addLight(light);
+                                return osg::ref_ptr<osg::Node>(holding(p.morph.get()));
+                            }}};
+    for (const Lit& c : classes)
+    {
+        INFO(c.name);
+        osg::ref_ptr<osg::Light> red = new osg::Light(3);
+        red->setPosition(osg::Vec4(3.0f, -4.0f, 2.0f, 0.0f));
+        red->setAmbient(osg::Vec4(0, 0, 0, 1));
+        red->setDiffuse(osg::Vec4(1, 0, 0, 1));
+        red->setSpecular(osg::Vec4(0, 0, 0, 1));
+        int covered = 0;
+        const osg::Vec3 aliasing =
+            coveredMean(*test::renderOrFail(c.make(red.get()).get(), view(GLMode::Aliasing)), covered);
+        INFO("aliasing mode: mean colour " << aliasing.x() << " " << aliasing.y() << " " << aliasing.z() << " over "
+                                           << covered << " pixels");
+        CHECK(covered > 1500);
+        CHECK(aliasing.x() > 0.1f);
+        CHECK(aliasing.y() < 0.25f * aliasing.x()); // red: the given light alone
+        const osg::Vec3 compatibility =
+            coveredMean(*test::renderOrFail(c.make(red.get()).get(), view(GLMode::Compatibility)), covered);
+        INFO("compatibility mode: mean colour " << compatibility.x() << " " << compatibility.y() << " "
+                                                << compatibility.z());
+        // Not the given light's red: the headlight (the morph's look) or an unlit light 3 (the effect).
+        CHECK(std::fabs(compatibility.x() - aliasing.x()) * 255.0f > 10.0f);
+    }
 }

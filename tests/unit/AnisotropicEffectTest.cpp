@@ -311,8 +311,16 @@ TEST_CASE("each feature is a define, and only what the scene uses", "[Anisotropi
         const osg::StateSet::TextureAttributeList& units = ss->getTextureAttributeList();
         for (unsigned int u = 0; u < units.size() && u < unsigned(e->getFirstTextureUnit()); ++u)
             CHECK(units[u].empty());
+        // One unit per texture the scene needs, the table (if any) on FirstTextureUnit, the maps after it.
         const bool table = e->getEvaluation() != AnisotropicEffect::ANALYTIC;
-        CHECK((ss->getTextureAttribute(e->getFirstTextureUnit(), osg::StateAttribute::TEXTURE) != nullptr) == table);
+        const unsigned int wanted =
+            unsigned(table) + unsigned(e->getDiffuseMap() != nullptr) + unsigned(e->getSpecularMap() != nullptr) +
+            unsigned(e->getTangentSource() == AnisotropicEffect::TANGENT_MAP && e->getTangentMap() != nullptr);
+        unsigned int textures = 0;
+        for (unsigned int u = 0; u < units.size(); ++u)
+            if (ss->getTextureAttribute(u, osg::StateAttribute::TEXTURE)) ++textures;
+        CHECK(textures == wanted);
+        if (table) CHECK(ss->getTextureAttribute(e->getFirstTextureUnit(), osg::StateAttribute::TEXTURE) != nullptr);
         CHECK((e->getTable() != nullptr) == table);
     }
 

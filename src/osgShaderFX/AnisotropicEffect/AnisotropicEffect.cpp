@@ -10,6 +10,7 @@
 #include "kit/LightList.h"
 #include "kit/StatePush.h"
 #include "kit/TextureSetup.h"
+#include "kit/TextureUnits.h"
 #include "kit/Validation.h"
 
 #include <osg/Geometry>
@@ -68,7 +69,7 @@ AnisotropicEffect::AnisotropicEffect()
       _tangentSource(AUTOMATIC), _tangentAttributeIndex(6), _proceduralAxis(0.0f, 0.0f, 1.0f),
       _proceduralCenter(0.0f, 0.0f, 0.0f), _ambientColor(0.05f, 0.05f, 0.05f, 1.0f),
       _diffuseColor(0.55f, 0.1f, 0.1f, 1.0f), _specularColor(0.9f, 0.85f, 0.8f, 1.0f), _exponent(32.0f),
-      _firstTextureUnit(4)
+      _firstTextureUnit(4), _childUnits(new detail::TextureUnitUse), _takenUnits(new detail::TextureUnitUse)
 {
     detail::recordFileVersionOnWrite();
 }
@@ -81,7 +82,8 @@ AnisotropicEffect::AnisotropicEffect(const AnisotropicEffect& copy, const osg::C
       _ambientColor(copy._ambientColor), _diffuseColor(copy._diffuseColor), _specularColor(copy._specularColor),
       _exponent(copy._exponent), _diffuseMap(copy._diffuseMap), _specularMap(copy._specularMap),
       _firstTextureUnit(copy._firstTextureUnit), _enabled(copy._enabled), _useChildTexture(copy._useChildTexture),
-      _materialSource(copy._materialSource)
+      _materialSource(copy._materialSource), _childUnits(new detail::TextureUnitUse),
+      _takenUnits(new detail::TextureUnitUse)
 {
     // Derived state is rebuilt for the copy on its first cull.
     if (getNumLights() > 0) setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + 1);
@@ -331,6 +333,28 @@ void AnisotropicEffect::rebuildTable()
     _stateDirty = true; // the texture and its size go into the StateSet
 }
 
+std::array<int, 4> AnisotropicEffect::assignUnits() const
+{
+    // The textures the state holds, in this order: the table, the diffuse, specular and tangent maps.
+    const bool wanted[4] = {_evaluation != ANALYTIC, _diffuseMap.valid(), _specularMap.valid(),
+                            _tangentSource == TANGENT_MAP && _tangentMap.valid()};
+    const unsigned int count = unsigned(std::count(wanted, wanted + 4, true));
+    std::vector<int> units;
+    if (!detail::allocateTextureUnits(*_takenUnits, unsigned(_firstTextureUnit), count, units))
+    {
+        if (!_unitsRefused.exchange(true))
+            OSG_WARN << "osgShaderFX::AnisotropicEffect '" << getName() << "': needs " << count
+                     << " texture units from FirstTextureUnit " << _firstTextureUnit << " and finds too few free; "
+                     << "using " << _firstTextureUnit
+                     << " on, which the lower StateSets override. Taken: " << _takenUnits->describe(1) << std::endl;
+        for (unsigned int i = 0; i < count; ++i) units.push_back(_firstTextureUnit + int(i));
+    }
+    std::array<int, 4> assigned{{-1, -1, -1, -1}};
+    for (unsigned int slot = 0, next = 0; slot < 4; ++slot)
+        if (wanted[slot]) assigned[slot] = units[next++];
+    return assigned;
+}
+
 void AnisotropicEffect::rebuild()
 {
     if (_tableDirty) rebuildTable();
@@ -360,33 +384,33 @@ void AnisotropicEffect::rebuild()
     ss->addUniform(new osg::Uniform("sfx_proceduralAxis", _proceduralAxis));
     ss->addUniform(new osg::Uniform("sfx_proceduralCenter", _proceduralCenter));
 
-    const int unit = _firstTextureUnit;
+    _units = assignUnits();
     if (_evaluation == LOOKUP_TEXTURE) ss->setDefine("SFX_ANISO_LOOKUP");
     if (_evaluation == PER_VERTEX) ss->setDefine("SFX_ANISO_PER_VERTEX");
     if (_evaluation == LOOKUP_TEXTURE && _tableIndexing == ANGLE) ss->setDefine("SFX_ANISO_ANGLE");
     if (_evaluation != ANALYTIC && _tableTexture.valid())
     {
-        ss->setTextureAttribute(unit, _tableTexture.get());
-        ss->addUniform(new osg::Uniform("sfx_table", unit));
+        ss->setTextureAttribute(_units[0], _tableTexture.get());
+        ss->addUniform(new osg::Uniform("sfx_table", _units[0]));
         ss->addUniform(new osg::Uniform("sfx_tableSize", float(_tableTexture->getImage()->s())));
     }
     if (_diffuseMap.valid())
     {
         ss->setDefine("SFX_ANISO_DIFFUSE_MAP");
-        ss->setTextureAttribute(unit + 1, createMapTexture(_diffuseMap.get()).get());
-        ss->addUniform(new osg::Uniform("sfx_diffuseMap", unit + 1));
+        ss->setTextureAttribute(_units[1], createMapTexture(_diffuseMap.get()).get());
+        ss->addUniform(new osg::Uniform("sfx_diffuseMap", _units[1]));
     }
     if (_specularMap.valid())
     {
         ss->setDefine("SFX_ANISO_SPECULAR_MAP");
-        ss->setTextureAttribute(unit + 2, createMapTexture(_specularMap.get()).get());
-        ss->addUniform(new osg::Uniform("sfx_specularMap", unit + 2));
+        ss->setTextureAttribute(_units[2], createMapTexture(_specularMap.get()).get());
+        ss->addUniform(new osg::Uniform("sfx_specularMap", _units[2]));
     }
     if (_tangentSource == TANGENT_MAP && _tangentMap.valid())
     {
         ss->setDefine("SFX_ANISO_TANGENT_MAP");
-        ss->setTextureAttribute(unit + 3, createTexture(_tangentMap.get(), false).get());
-        ss->addUniform(new osg::Uniform("sfx_tangentMap", unit + 3));
+        ss->setTextureAttribute(_units[3], createTexture(_tangentMap.get(), false).get());
+        ss->addUniform(new osg::Uniform("sfx_tangentMap", _units[3]));
     }
     else if (_tangentSource == PROCEDURAL || _tangentSource == TANGENT_MAP)
     {
@@ -488,10 +512,19 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
     }
 
     osg::ref_ptr<osg::StateSet> state, aliasing, childTexture, textureAbove;
+    const detail::DrawState above = detail::currentDrawState(*cv, nullptr);
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
         // Complete now: a file's properties have all been read, every child added.
         if (_tangentsDirty) prepareTangentsLocked();
+        // The units the children's and the state above's textures take: the effect's own avoid them.
+        detail::TextureUnitUse taken = *_childUnits;
+        taken.add(above.textureUnits);
+        if (taken.mask != _takenUnits->mask)
+        {
+            *_takenUnits = taken;
+            if (_effectState.valid() && assignUnits() != _units) dirtyState();
+        }
         if (_stateDirty || _tableDirty || !_effectState) rebuild();
         state = _effectState;
         aliasing = _aliasingState;
@@ -502,7 +535,7 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
     // stands in where there is none. Whether a child has one can change with any StateSet under the
     // effect, unseen, so the fetch is left out only by setUseChildTexture(false).
     const bool texture = _useChildTexture;
-    if (texture && detail::currentDrawState(*cv, nullptr).texture0) childTexture = textureAbove;
+    if (texture && above.texture0) childTexture = textureAbove;
     detail::ScopedStatePush push(*cv);
     push.pushVariant(state.get(), aliasing.get());
     if (texture) push.push(childTexture.get());

@@ -4,6 +4,7 @@
  * from texture coordinates, or reported, cleaned of wrong-sized arrays and non-finite entries. */
 #include <osgShaderFX/AnisotropicEffect.h>
 
+#include "kit/TextureUnits.h"
 #include "kit/Validation.h"
 
 #include <osg/Geometry>
@@ -26,8 +27,15 @@ public:
         : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), _index(index), _attributes(attributes), _generate(generate)
     {}
 
+    void apply(osg::Node& node) override
+    {
+        units.add(node.getStateSet());
+        traverse(node);
+    }
+
     void apply(osg::Geometry& geometry) override
     {
+        units.add(geometry.getStateSet());
         ++geometries;
         if (!_attributes) return;
         bool changed = false;
@@ -68,6 +76,7 @@ public:
     }
 
     unsigned int geometries = 0, withTangents = 0, generatedFor = 0, without = 0;
+    detail::TextureUnitUse units; ///< the units the children's own StateSets set textures on
 
 private:
     template <class A> unsigned int zero(A& array)
@@ -110,6 +119,7 @@ unsigned int AnisotropicEffect::prepareTangentsLocked()
     TangentVisitor visitor(static_cast<unsigned int>(_tangentAttributeIndex), attributes, _tangentSource == AUTOMATIC);
     for (unsigned int i = 0; i < getNumChildren(); ++i)
         if (getChild(i)) getChild(i)->accept(visitor);
+    *_childUnits = visitor.units;
     // Normal operation, not for the user to act on: information only.
     if (visitor.generatedFor > 0)
         OSG_INFO << "osgShaderFX::AnisotropicEffect '" << getName()

@@ -7,6 +7,7 @@
 #include "kit/GLObjects.h"
 #include "kit/LightList.h"
 #include "kit/StatePush.h"
+#include "kit/TextureUnits.h"
 #include "kit/Validation.h"
 
 #include <osg/KdTree>
@@ -285,6 +286,7 @@ void MorphGeometry::replaceWeightUniform()
     updateWeightUniform(effectiveWeights(0.0));
     next->addUniform(_weights.get());
     _state = next;
+    _unitStates.clear(); // made from the state before
 }
 
 void MorphGeometry::dropBaseKdTree()
@@ -460,6 +462,7 @@ void MorphGeometry::rebuild()
     dropMismatchedTargets();
     _dirty = false;
     _looks.clear();
+    _unitStates.clear();
     const unsigned int count = getVertexArray() ? getVertexArray()->getNumElements() : 0;
     const unsigned int targets = getNumTargets();
 
@@ -646,7 +649,7 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
         {
             OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
             if (_dirty || !_state) rebuild();
-            module = _state;
+            module = moduleFor(drawn.textureUnits);
             // The look's lights and material: not pushed under a program above, whose own light
             // uniforms (an AnisotropicEffect's, of the same names) they would hide.
             if (!drawn.program)
@@ -666,6 +669,42 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
         nv.apply(*this);
     }
     nv.popFromNodePath();
+}
+
+osg::StateSet* MorphGeometry::moduleFor(const detail::TextureUnitUse& used)
+{
+    // Units 6 and 7 unless the state above (another effect's maps, the user's textures) or the geometry's
+    // own StateSet has a texture there: the lower one would win and the morph read it as displacements.
+    const unsigned int needed = _normalBuffer.valid() ? 2u : 1u;
+    if (!used.taken(kPositionUnit) && (needed == 1 || !used.taken(kNormalUnit))) return _state.get();
+    std::vector<int> units;
+    if (!detail::allocateTextureUnits(used, kPositionUnit, needed, units))
+    {
+        if (!_unitsRefused.exchange(true))
+            OSG_WARN << "osgShaderFX::MorphGeometry '" << getName() << "': no free texture unit for its "
+                     << (needed == 1 ? "displacement buffer" : "two displacement buffers") << "; drawn at its base "
+                     << "shape. Taken: " << used.describe(1) << std::endl;
+        return nullptr;
+    }
+    const int key = units[0] * int(detail::kMaxTextureUnits) + (needed == 2 ? units[1] : 0);
+    auto found = _unitStates.find(key);
+    if (found != _unitStates.end()) return found->second.get();
+    OSG_INFO << "osgShaderFX::MorphGeometry '" << getName() << "': displacements on texture unit " << units[0]
+             << (needed == 2 ? " and normals on " + std::to_string(units[1]) : std::string()) << ", since "
+             << used.describe(kPositionUnit) << std::endl;
+    // The module's state with its buffers moved: the same uniforms (the weights shared) and defines.
+    osg::ref_ptr<osg::StateSet> ss = new osg::StateSet(*_state, osg::CopyOp::SHALLOW_COPY);
+    ss->removeTextureAttribute(kPositionUnit, osg::StateAttribute::TEXTURE);
+    ss->setTextureAttribute(units[0], _positionBuffer.get());
+    ss->addUniform(new osg::Uniform("sfx_morphPositions", units[0]));
+    if (needed == 2)
+    {
+        ss->removeTextureAttribute(kNormalUnit, osg::StateAttribute::TEXTURE);
+        ss->setTextureAttribute(units[1], _normalBuffer.get());
+        ss->addUniform(new osg::Uniform("sfx_morphNormals", units[1]));
+    }
+    _unitStates[key] = ss;
+    return ss.get();
 }
 
 void MorphGeometry::accept(osg::PrimitiveFunctor& functor) const
@@ -700,6 +739,7 @@ detail::GLObjectList MorphGeometry::glObjects() const
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
     detail::GLObjectList list = detail::glObjectList(_state.get(), _aliasingState.get(), _program.get());
     for (const auto& look : _looks) detail::addGLObject(list, look.second.get());
+    for (const auto& moved : _unitStates) detail::addGLObject(list, moved.second.get());
     return list;
 }
 

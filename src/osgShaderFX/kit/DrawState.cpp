@@ -64,6 +64,7 @@ DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
         texture.apply(ss->getTextureAttributePair(0, osg::StateAttribute::TEXTURE));
     }
     DrawState state;
+    for (const osg::StateSet* ss : chain) state.textureUnits.add(ss);
     state.program = dynamic_cast<const osg::Program*>(program.attribute);
     state.lighting = lighting.on();
     for (int i = 0; i < 8; ++i)

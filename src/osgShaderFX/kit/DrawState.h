@@ -9,6 +9,8 @@
 #ifndef OSGSHADERFX_DRAWSTATE_H
 #define OSGSHADERFX_DRAWSTATE_H 1
 
+#include "TextureUnits.h"
+
 #include <osg/LightModel>
 #include <osg/Material>
 #include <osg/Program>
@@ -28,6 +30,7 @@ struct DrawState
     const osg::LightModel* lightModel = nullptr;
     const osg::StateAttribute* texture0 = nullptr; ///< the texture on unit 0, or null
     bool texture2D = false;                        ///< GL_TEXTURE_2D on unit 0
+    TextureUnitUse textureUnits;                   ///< every unit a StateSet of the chain sets a texture on
 };
 
 /// The state at the cull visitor's current point, then `own` (a drawable's StateSet, which the visitor
