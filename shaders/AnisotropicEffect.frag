@@ -3,7 +3,8 @@
 // per-vertex lookup coordinates. Uniforms: sfx_ambient, sfx_diffuse, sfx_specular (k_a I_a, k_d, k_s, or
 // gl_FrontMaterial with SFX_ANISO_CHILD_MATERIAL), sfx_exponent, sfx_table, sfx_tableSize, sfx_diffuseMap,
 // sfx_specularMap, sfx_tangentMap, sfx_childTexture (unit 0: the children's texture, white where none).
-// Outputs: gl_FragColor = ambient + sum over lights (k_d I_d L.N' + k_s I_s max(V.R', 0)^n), alpha of k_d.
+// Outputs: gl_FragColor = ambient + sum over lights (k_d I_d L.N' + k_s I_s max(V.R', 0)^n), alpha of k_d,
+// fogged (after Fog.glsl).
 uniform vec4 sfx_ambient;
 uniform vec4 sfx_diffuse;
 uniform vec4 sfx_specular;
@@ -135,5 +136,5 @@ void main()
         color += kd.rgb * sfx_anisoLightDiffuse(i) * diffuseTerm + ks * sfx_anisoLightSpecular(i) * specularTerm;
     }
 #endif
-    gl_FragColor = vec4(color, kd.a);
+    gl_FragColor = sfx_fog(vec4(color, kd.a)); // Fog.glsl: the scene's fog last
 }

@@ -84,5 +84,8 @@ void main()
     sfx_objectToEye2 = objectToEye[2];
 #endif
 #endif
+#ifdef SFX_FOG
+    sfx_fogCoord = sfx_fogCoordinateOf(eyePosition);
+#endif
     gl_Position = sfx_ModelViewProjectionMatrix * vertex;
 }

@@ -138,6 +138,9 @@ void main()
     gl_PointSize = 1.0;
 #else
     gl_Position = sfx_ModelViewProjectionMatrix * vec4(position, 1.0);
+#ifdef SFX_FOG
+    sfx_fogCoord = sfx_fogCoordinateOf((sfx_ModelViewMatrix * vec4(position, 1.0)).xyz);
+#endif
 #if defined(SFX_GRASS_FADE) && defined(SFX_GRASS_THINNING)
     if (dropped) gl_Position = vec4(0.0, 0.0, 2.0, 1.0); // beyond the far plane: clipped whole
 #endif

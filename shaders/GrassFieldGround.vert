@@ -5,5 +5,9 @@ out vec2 sfx_groundTexCoord;
 void main()
 {
     sfx_groundTexCoord = sfx_MultiTexCoord0.xy;
+#ifdef SFX_FOG
+    vec4 eye = sfx_ModelViewMatrix * sfx_Vertex;
+    sfx_fogCoord = sfx_fogCoordinateOf(eye.xyz / eye.w);
+#endif
     gl_Position = sfx_ModelViewProjectionMatrix * sfx_Vertex;
 }

@@ -1,6 +1,7 @@
 // Stage: fragment, osgShaderFX::MorphGeometry's own look: the lit colour of the side facing the eye,
 // times the texture on unit 0 as TexEnv MODULATE has it.
 // Inputs: sfx_frontColor, sfx_backColor (two-sided), sfx_texCoord. Uniforms: sfx_morphTexture (unit 0).
+// After Fog.glsl: the scene's fog last, as fixed function applies it.
 // Outputs: gl_FragColor; SFX_MORPH_DEBUG_POSITIONS or _NORMALS (tests only): the vertex stage's value, unclamped.
 #pragma import_defines(SFX_MORPH_TWO_SIDED, SFX_MORPH_TEXTURE, SFX_MORPH_DEBUG_POSITIONS, SFX_MORPH_DEBUG_NORMALS)
 
@@ -29,6 +30,6 @@ void main()
 #ifdef SFX_MORPH_TEXTURE
     color *= texture(sfx_morphTexture, sfx_texCoord);
 #endif
-    gl_FragColor = color;
+    gl_FragColor = sfx_fog(color);
 #endif
 }

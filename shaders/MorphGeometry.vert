@@ -180,6 +180,9 @@ void main()
     vec3 p = eye.xyz / eye.w;
     vec3 n = sfx_safeNormalize(sfx_NormalMatrix * normal);
     sfx_frontColor = sfx_morphShade(0, p, n, color);
+#ifdef SFX_FOG
+    sfx_fogCoord = sfx_fogCoordinateOf(p);
+#endif
 #ifdef SFX_MORPH_TWO_SIDED
     sfx_backColor = sfx_morphShade(1, p, -n, color);
 #endif

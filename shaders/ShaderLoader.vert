@@ -18,3 +18,25 @@
 #define sfx_ProjectionMatrix gl_ProjectionMatrix
 #define sfx_ModelViewProjectionMatrix gl_ModelViewProjectionMatrix
 #define sfx_NormalMatrix gl_NormalMatrix
+#define sfx_FogCoord gl_FogCoord
+
+// The fog coordinate of a vertex at eye-space point p (OpenGL 2.1, section 3.10), for Fog.glsl: the
+// eye-plane z, whose absolute value Fog.glsl takes per fragment (z is linear across a triangle, so it
+// interpolates and clips exactly where |z| would not: a ground reaching behind the eye), the distance |p|
+// under osg::Fog's setUseRadialFog (SFX_FOG_RADIAL), or the vertex's own fog coordinate under its
+// FOG_COORDINATE source (SFX_FOG_COORDINATE). Under SFX_FOG (src/osgShaderFX/kit/Fog.h) an effect's
+// vertex stage writes it to sfx_fogCoord.
+#pragma import_defines(SFX_FOG, SFX_FOG_COORDINATE, SFX_FOG_RADIAL)
+#ifdef SFX_FOG
+out float sfx_fogCoord;
+#endif
+float sfx_fogCoordinateOf(vec3 p)
+{
+#if defined(SFX_FOG_COORDINATE)
+    return sfx_FogCoord;
+#elif defined(SFX_FOG_RADIAL)
+    return length(p);
+#else
+    return p.z;
+#endif
+}

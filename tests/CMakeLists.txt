@@ -151,6 +151,7 @@ add_executable(osgShaderFXRenderTests
     render/AnisotropicEffectPathsRenderTest.cpp
     render/AnisotropicEffectRenderTest.cpp
     render/CompositionRenderTest.cpp
+    render/FogRenderTest.cpp
     render/DiffuseSphereRenderTest.cpp
     render/GrassFieldRenderTest.cpp
     render/MorphGeometryLookRenderTest.cpp

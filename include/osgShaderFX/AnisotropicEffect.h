@@ -25,6 +25,7 @@ namespace osgShaderFX {
 
 namespace detail {
 struct TextureUnitUse;
+class FogStates;
 using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
 } // namespace detail
 
@@ -300,6 +301,7 @@ protected:
     std::unique_ptr<detail::TextureUnitUse> _takenUnits; ///< those and the state's above at the last cull
     std::array<int, 4> _units{{-1, -1, -1, -1}};         ///< table, diffuse, specular, tangent map; -1: none
     mutable std::atomic<bool> _unitsRefused{false};
+    std::unique_ptr<detail::FogStates> _fog; ///< the scene's fog above the effect
     /// @endcond
 };
 

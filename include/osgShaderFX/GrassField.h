@@ -17,11 +17,13 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace osgShaderFX {
 
 namespace detail {
+class FogStates;
 using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
 } // namespace detail
 
@@ -295,6 +297,7 @@ protected:
     std::vector<osg::ref_ptr<osg::Geometry>> _tiles;
     osg::ref_ptr<osg::Vec4uiArray> _objects; ///< one RGBA32UI texel per object, sorted by tile
     osg::ref_ptr<osg::Uniform> _phases;
+    std::unique_ptr<detail::FogStates> _fog; ///< the scene's fog above the field
     /// @endcond
 };
 

@@ -16,6 +16,7 @@
 #include <atomic>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ namespace osgShaderFX {
 namespace detail {
 struct DrawState;
 struct TextureUnitUse;
+class FogStates;
 using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
 } // namespace detail
 
@@ -232,6 +234,7 @@ protected:
     std::map<std::string, osg::ref_ptr<osg::StateSet>> _looks; ///< the look per state it is drawn in
     std::map<int, osg::ref_ptr<osg::StateSet>> _unitStates;    ///< the module's state on other texture units
     std::atomic<bool> _unitsRefused{false};
+    std::unique_ptr<detail::FogStates> _fog; ///< the scene's fog for the look
     osg::ref_ptr<osg::Uniform> _weights;
     osg::ref_ptr<osg::TextureBuffer> _positionBuffer, _normalBuffer;
     mutable OpenThreads::Mutex _pickMutex;

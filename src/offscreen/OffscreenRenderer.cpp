@@ -176,6 +176,13 @@ std::string glString(GLenum name)
 
 } // namespace
 
+double eyeDepth(double depth, const osg::Matrixd& projection)
+{
+    // clip = eye * P (row vectors): z_c = z_e P(2,2) + P(3,2), w_c = -z_e; z_ndc = 2 depth - 1 = z_c / w_c.
+    const double ndc = 2.0 * depth - 1.0;
+    return std::fabs(projection(3, 2) / (-ndc - projection(2, 2)));
+}
+
 CameraView frameBound(const osg::BoundingSphere& bound, double fovyDegrees, double aspect)
 {
     const osg::Vec3d center = bound.valid() ? osg::Vec3d(bound.center()) : osg::Vec3d();
@@ -211,6 +218,13 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const Rende
         return nullptr;
     }
     const int totalWidth = width * views;
+    _depth = nullptr;
+    if (settings.readDepth && (views > 1 || floatTarget || settings.threading != Threading::SingleThreaded ||
+                               settings.compositeViewer || settings.contexts != 1))
+    {
+        _error = "readDepth needs one context, one view, RGBA8 and SingleThreaded";
+        return nullptr;
+    }
     if (settings.threading != Threading::SingleThreaded || settings.compositeViewer || settings.contexts != 1)
     {
         if (floatTarget || settings.contexts < 1 || settings.contexts > 2 || (settings.contexts == 2 && views < 2))
@@ -250,6 +264,7 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const Rende
 
         const osg::BoundingSphere bound = scene->getBound();
         setUpCamera(*camera, settings, viewOf(settings, bound, 0), bound, 0, width, height);
+        if (settings.readDepth) camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
         for (int v = 1; v < views; ++v)
         {
             // ABSOLUTE_RF: the slave keeps its own view and projection.
@@ -281,6 +296,13 @@ osg::ref_ptr<osg::Image> OffscreenRenderer::render(osg::Node* scene, const Rende
         {
             // OSMesa keeps rows bottom-up (OSMESA_Y_UP defaults to true), as osg::Image does.
             std::memcpy(image->data(), context.pixels(), image->getTotalSizeInBytes());
+        }
+        if (settings.readDepth)
+        {
+            _depth = new osg::Image;
+            _depth->allocateImage(width, height, 1, GL_DEPTH_COMPONENT, GL_FLOAT);
+            glPixelStorei(GL_PACK_ALIGNMENT, 1);
+            glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, _depth->data());
         }
 
         // Leave no GL object of this context behind in the scene: the next

@@ -104,7 +104,15 @@ struct RenderSettings
     osg::Vec4 clearColor = osg::Vec4(0.0f, 0.0f, 0.0f, 1.0f);
     /// osgViewer's headlight (light 0 at the eye), as osgviewer has it.
     bool headlight = true;
+    /// Reads the depth buffer of the frame read back into depth() (one context, one view, RGBA8, single
+    /// threaded), the camera's near and far planes kept as set (no near/far computed from the scene), so
+    /// that projectionMatrix() turns a depth into an eye-space distance (eyeDepth()).
+    bool readDepth = false;
 };
+
+/// The eye-space distance |z_e| of window depth `depth` (0..1) under the perspective `projection` (OSG's
+/// row-vector convention, as OffscreenRenderer::projectionMatrix() gives it).
+double eyeDepth(double depth, const osg::Matrixd& projection);
 
 /// The camera osgviewer's home position would take, fitted to a field of
 /// view: looking along +y at the bound's centre, z up, far enough that the
@@ -128,6 +136,9 @@ public:
     /// View and projection matrices of the last frame rendered (OSG's row-vector convention).
     const osg::Matrixd& viewMatrix() const { return _viewMatrix; }
     const osg::Matrixd& projectionMatrix() const { return _projectionMatrix; }
+    /// With RenderSettings::readDepth, the last render's window depths (GL_DEPTH_COMPONENT, GL_FLOAT,
+    /// bottom row first; 1 where nothing was drawn), else null.
+    const osg::Image* depth() const { return _depth.get(); }
     /// Wall time of each frame of the last render (of its last 2048 to 4096 frames in a longer
     /// one), seconds, up to a glFinish() after the frame (the first frames include program compilation).
     const std::vector<double>& frameSeconds() const { return _frameSeconds; }
@@ -146,6 +157,7 @@ private:
     std::string _glDescription;
     osg::Matrixd _viewMatrix;
     osg::Matrixd _projectionMatrix;
+    osg::ref_ptr<osg::Image> _depth;
     std::vector<double> _frameSeconds;
     std::vector<double> _frameCpuSeconds;
 };

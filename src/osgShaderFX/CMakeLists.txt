@@ -12,6 +12,7 @@ set(OSGSHADERFX_SHADERS
     "${PROJECT_SOURCE_DIR}/shaders/AnisotropicEffect.glsl"
     "${PROJECT_SOURCE_DIR}/shaders/AnisotropicEffect.vert"
     "${PROJECT_SOURCE_DIR}/shaders/AnisotropicEffect.frag"
+    "${PROJECT_SOURCE_DIR}/shaders/Fog.glsl"
     "${PROJECT_SOURCE_DIR}/shaders/GrassField.vert"
     "${PROJECT_SOURCE_DIR}/shaders/GrassField.frag"
     "${PROJECT_SOURCE_DIR}/shaders/GrassFieldGround.vert"
@@ -34,6 +35,8 @@ add_library(osgShaderFX SHARED
     kit/EffectLights.cpp
     kit/FileVersion.cpp
     kit/FileVersion.h
+    kit/Fog.cpp
+    kit/Fog.h
     kit/GLObjects.h
     kit/LightList.cpp
     kit/LightList.h

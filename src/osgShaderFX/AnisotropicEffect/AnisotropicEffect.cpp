@@ -6,6 +6,7 @@
 #include "kit/Cycles.h"
 #include "kit/DrawState.h"
 #include "kit/FileVersion.h"
+#include "kit/Fog.h"
 #include "kit/GLObjects.h"
 #include "kit/LightList.h"
 #include "kit/StatePush.h"
@@ -69,7 +70,8 @@ AnisotropicEffect::AnisotropicEffect()
       _tangentSource(AUTOMATIC), _tangentAttributeIndex(6), _proceduralAxis(0.0f, 0.0f, 1.0f),
       _proceduralCenter(0.0f, 0.0f, 0.0f), _ambientColor(0.05f, 0.05f, 0.05f, 1.0f),
       _diffuseColor(0.55f, 0.1f, 0.1f, 1.0f), _specularColor(0.9f, 0.85f, 0.8f, 1.0f), _exponent(32.0f),
-      _firstTextureUnit(4), _childUnits(new detail::TextureUnitUse), _takenUnits(new detail::TextureUnitUse)
+      _firstTextureUnit(4), _childUnits(new detail::TextureUnitUse), _takenUnits(new detail::TextureUnitUse),
+      _fog(new detail::FogStates)
 {
     detail::recordFileVersionOnWrite();
 }
@@ -83,7 +85,7 @@ AnisotropicEffect::AnisotropicEffect(const AnisotropicEffect& copy, const osg::C
       _exponent(copy._exponent), _diffuseMap(copy._diffuseMap), _specularMap(copy._specularMap),
       _firstTextureUnit(copy._firstTextureUnit), _enabled(copy._enabled), _useChildTexture(copy._useChildTexture),
       _materialSource(copy._materialSource), _childUnits(new detail::TextureUnitUse),
-      _takenUnits(new detail::TextureUnitUse)
+      _takenUnits(new detail::TextureUnitUse), _fog(new detail::FogStates)
 {
     // Derived state is rebuilt for the copy on its first cull.
     if (getNumLights() > 0) setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + 1);
@@ -369,7 +371,8 @@ void AnisotropicEffect::rebuild()
                                             {"MorphGeometry.glsl", "AnisotropicEffect.glsl", "AnisotropicEffect.vert"})
                                 .get());
         _program->addShader(
-            loadShaderFiles(osg::Shader::FRAGMENT, {"AnisotropicEffect.glsl", "AnisotropicEffect.frag"}).get());
+            loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "AnisotropicEffect.glsl", "AnisotropicEffect.frag"})
+                .get());
         _program->addBindAttribLocation("sfx_Tangent", static_cast<GLuint>(_tangentAttributeIndex));
     }
 
@@ -511,7 +514,7 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
         return;
     }
 
-    osg::ref_ptr<osg::StateSet> state, aliasing, childTexture, textureAbove;
+    osg::ref_ptr<osg::StateSet> state, aliasing, childTexture, textureAbove, fog;
     const detail::DrawState above = detail::currentDrawState(*cv, nullptr);
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
@@ -530,6 +533,7 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
         aliasing = _aliasingState;
         childTexture = _childTextureState;
         textureAbove = _textureAboveState;
+        fog = _fog->stateFor(above, detail::usesAliasing(*cv));
     }
     // The texture on unit 0 the children are drawn with, theirs or one set above: a white texel
     // stands in where there is none. Whether a child has one can change with any StateSet under the
@@ -539,6 +543,7 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
     detail::ScopedStatePush push(*cv);
     push.pushVariant(state.get(), aliasing.get());
     if (texture) push.push(childTexture.get());
+    push.push(fog.get());
     osg::Group::traverse(nv);
 }
 

@@ -10,9 +10,12 @@
 #include "GrassFieldTextures.h"
 #include "GrassFieldTiles.h"
 #include "kit/Cycles.h"
+#include "kit/DrawState.h"
 #include "kit/FileVersion.h"
+#include "kit/Fog.h"
 #include "kit/GLObjects.h"
 #include "kit/PopulatedArray.h"
+#include "kit/StatePush.h"
 #include "kit/Validation.h"
 
 #include <osg/BlendFunc>
@@ -75,7 +78,8 @@ GrassField::GrassField()
     : _areaMin(-10.0f, -10.0f), _areaMax(10.0f, 10.0f), _groundHeight(0.0f), _count(2000), _density(0.0f), _seed(1),
       _widthRange(0.3f, 0.5f), _heightRange(0.4f, 0.7f), _randomRotation(true), _groundMode(GROUND_AUTO),
       _colorShift(0.6f), _windDirection(1.0f, 0.3f), _windStrength(1.0f), _sineMethod(POLYNOMIAL), _taylorOrder(7),
-      _transparency(ALPHA_TEST), _alphaCutoff(0.5f), _fadeRange(0.0f, 0.0f), _tileSize(8.0f)
+      _transparency(ALPHA_TEST), _alphaCutoff(0.5f), _fadeRange(0.0f, 0.0f), _tileSize(8.0f),
+      _fog(new detail::FogStates)
 {
     Wave slow, quick;
     // Frequencies exact in float (dyadic), so whole numbers of cycles fit in round times.
@@ -93,7 +97,7 @@ GrassField::GrassField(const GrassField& c, const osg::CopyOp& copyop)
       _grassImage(c._grassImage), _colorShift(c._colorShift), _windDirection(c._windDirection),
       _windStrength(c._windStrength), _waves(c._waves), _sineMethod(c._sineMethod), _taylorOrder(c._taylorOrder),
       _transparency(c._transparency), _alphaCutoff(c._alphaCutoff), _fadeRange(c._fadeRange), _thinning(c._thinning),
-      _tileSize(c._tileSize), _enabled(c._enabled)
+      _tileSize(c._tileSize), _enabled(c._enabled), _fog(new detail::FogStates)
 {
     updateTraversalNeed();
 }
@@ -498,7 +502,7 @@ void GrassField::rebuild()
     osg::ref_ptr<osg::Program> program = new osg::Program;
     program->setName("osgShaderFX::GrassField");
     program->addShader(loadShader(osg::Shader::VERTEX, "GrassField.vert").get());
-    program->addShader(loadShader(osg::Shader::FRAGMENT, "GrassField.frag").get());
+    program->addShader(loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "GrassField.frag"}).get());
     ss->setAttributeAndModes(program.get());
     osg::ref_ptr<osg::TextureBuffer> objectBuffer = new osg::TextureBuffer(_objects.get());
     objectBuffer->setInternalFormat(GL_RGBA32UI_EXT);
@@ -678,20 +682,28 @@ void GrassField::traverse(osg::NodeVisitor& nv)
         updateWind(_windTime);
     }
     osg::ref_ptr<osg::Group> content;
+    osg::ref_ptr<osg::StateSet> fog;
     // Built for the cull only (or build(), or an intersection above): a converter's or optimiser's visitor,
     // or a bound asked for, never pays for a million blades.
-    if (nv.asCullVisitor())
+    osgUtil::CullVisitor* cv = nv.asCullVisitor();
+    if (cv)
     {
+        const detail::DrawState above = detail::currentDrawState(*cv, nullptr);
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
         if (_dirty || !_content) rebuild();
         content = _content;
+        fog = _fog->stateFor(above, detail::usesAliasing(*cv));
     }
     else
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
         content = _content;
     }
-    if (content.valid()) content->accept(nv);
+    if (!content.valid()) return;
+    if (!fog) return content->accept(nv);
+    detail::ScopedStatePush push(*cv);
+    push.push(fog.get());
+    content->accept(nv);
 }
 
 detail::GLObjectList GrassField::glObjects() const

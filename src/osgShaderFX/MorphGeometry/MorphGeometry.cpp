@@ -4,6 +4,7 @@
 
 #include "kit/DrawState.h"
 #include "kit/FileVersion.h"
+#include "kit/Fog.h"
 #include "kit/GLObjects.h"
 #include "kit/LightList.h"
 #include "kit/StatePush.h"
@@ -48,7 +49,7 @@ std::string describe(unsigned int index, const std::string& name)
 
 } // namespace
 
-MorphGeometry::MorphGeometry() : EffectLights(kOwner)
+MorphGeometry::MorphGeometry() : EffectLights(kOwner), _fog(new detail::FogStates)
 {
     setUseDisplayList(false);
     setUseVertexBufferObjects(true);
@@ -56,7 +57,7 @@ MorphGeometry::MorphGeometry() : EffectLights(kOwner)
 }
 
 MorphGeometry::MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& copyop)
-    : osg::Geometry(geometry, copyop), EffectLights(kOwner)
+    : osg::Geometry(geometry, copyop), EffectLights(kOwner), _fog(new detail::FogStates)
 {
     setUseDisplayList(false);
     setUseVertexBufferObjects(true);
@@ -66,7 +67,7 @@ MorphGeometry::MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& c
 MorphGeometry::MorphGeometry(const MorphGeometry& copy, const osg::CopyOp& copyop)
     : osg::Geometry(copy, copyop), EffectLights(copy), _targets(copy._targets), _allowOutside(copy._allowOutside),
       _weightMode(copy._weightMode), _curve(copy._curve), _period(copy._period), _morphNormals(copy._morphNormals),
-      _enabled(copy._enabled)
+      _enabled(copy._enabled), _fog(new detail::FogStates)
 {
     updateTraversalNeed();
 }
@@ -520,7 +521,7 @@ void MorphGeometry::rebuild()
         _program = new osg::Program;
         _program->setName("osgShaderFX::MorphGeometry");
         _program->addShader(loadShaderFiles(osg::Shader::VERTEX, {"MorphGeometry.glsl", "MorphGeometry.vert"}).get());
-        _program->addShader(loadShader(osg::Shader::FRAGMENT, "MorphGeometry.frag").get());
+        _program->addShader(loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "MorphGeometry.frag"}).get());
     }
     osg::ref_ptr<osg::StateSet> aliasing = new osg::StateSet;
     aliasing->setDefine("SFX_ALIASING");
@@ -642,7 +643,7 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
     osgUtil::CullVisitor* cv = nv.asCullVisitor();
     if (cv && _enabled)
     {
-        osg::ref_ptr<osg::StateSet> module, aliasing, look;
+        osg::ref_ptr<osg::StateSet> module, aliasing, look, fog;
         // What the geometry is drawn with: a program above it (an effect's, the user's) takes it over.
         const detail::DrawState drawn = detail::currentDrawState(*cv, getStateSet());
         const bool useAliasing = detail::usesAliasing(*cv);
@@ -656,12 +657,14 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
             {
                 if (useAliasing) aliasing = _aliasingState;
                 look = lookState(drawn, useAliasing);
+                fog = _fog->stateFor(drawn, useAliasing);
             }
         }
         detail::ScopedStatePush push(*cv);
         push.push(module.get());
         push.push(aliasing.get());
         push.push(look.get());
+        push.push(fog.get());
         nv.apply(*this);
     }
     else

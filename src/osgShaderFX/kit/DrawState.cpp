@@ -51,13 +51,15 @@ DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
     std::reverse(chain.begin(), chain.end()); // the root first
     if (own) chain.push_back(own);
 
-    ModeSlot lighting, lights[8], texture2D;
-    AttributeSlot program, material, lightModel, texture;
+    ModeSlot lighting, lights[8], texture2D, fog;
+    AttributeSlot program, material, lightModel, texture, fogAttribute;
     for (const osg::StateSet* ss : chain)
     {
         lighting.apply(ss->getMode(GL_LIGHTING));
         for (int i = 0; i < 8; ++i) lights[i].apply(ss->getMode(GLenum(GL_LIGHT0 + i)));
         texture2D.apply(ss->getTextureMode(0, GL_TEXTURE_2D));
+        fog.apply(ss->getMode(GL_FOG));
+        fogAttribute.apply(ss->getAttributePair(osg::StateAttribute::FOG));
         program.apply(ss->getAttributePair(osg::StateAttribute::PROGRAM));
         material.apply(ss->getAttributePair(osg::StateAttribute::MATERIAL));
         lightModel.apply(ss->getAttributePair(osg::StateAttribute::LIGHTMODEL));
@@ -73,6 +75,8 @@ DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
     state.lightModel = dynamic_cast<const osg::LightModel*>(lightModel.attribute);
     state.texture0 = texture.attribute;
     state.texture2D = texture2D.on();
+    state.fog = fog.on();
+    state.fogAttribute = dynamic_cast<const osg::Fog*>(fogAttribute.attribute);
     return state;
 }
 

@@ -11,6 +11,7 @@
 
 #include "TextureUnits.h"
 
+#include <osg/Fog>
 #include <osg/LightModel>
 #include <osg/Material>
 #include <osg/Program>
@@ -30,6 +31,8 @@ struct DrawState
     const osg::LightModel* lightModel = nullptr;
     const osg::StateAttribute* texture0 = nullptr; ///< the texture on unit 0, or null
     bool texture2D = false;                        ///< GL_TEXTURE_2D on unit 0
+    bool fog = false;                              ///< GL_FOG
+    const osg::Fog* fogAttribute = nullptr;        ///< the osg::Fog in effect, or null (OpenGL's defaults)
     TextureUnitUse textureUnits;                   ///< every unit a StateSet of the chain sets a texture on
 };
 
