@@ -90,6 +90,20 @@ osg::ref_ptr<osg::Geode> holding(osg::Drawable* drawable)
     return geode;
 }
 
+// The morph under `effect` against the static target under it: the mean difference over the pixels either
+// covers; `reference` is the target's frame. The effect holds the morph afterwards.
+double morphAgainstTarget(AnisotropicEffect& effect, const MorphPair& p, GLMode mode,
+                          osg::ref_ptr<osg::Image>& reference, int& covered)
+{
+    effect.removeChildren(0, effect.getNumChildren());
+    effect.addChild(holding(p.target.get()));
+    reference = test::renderOrFail(&effect, view(mode));
+    effect.removeChildren(0, effect.getNumChildren());
+    effect.addChild(holding(p.morph.get()));
+    osg::ref_ptr<osg::Image> composed = test::renderOrFail(&effect, view(mode));
+    return test::coveredMeanDifference(*composed, *reference, covered);
+}
+
 // An effect whose strand tangents circle z through the origin, computed from the (morphed) vertex, so
 // the morph and the static target get the same tangents.
 osg::ref_ptr<AnisotropicEffect> proceduralEffect()
@@ -176,14 +190,9 @@ TEST_CASE("a morph under an AnisotropicEffect draws as its target shape under th
     INFO(modeName(mode) << " mode");
     MorphPair p = morphPair();
     osg::ref_ptr<AnisotropicEffect> effect = proceduralEffect();
-
-    effect->addChild(holding(p.target.get()));
-    osg::ref_ptr<osg::Image> reference = test::renderOrFail(effect.get(), view(mode));
-    effect->removeChildren(0, effect->getNumChildren());
-    effect->addChild(holding(p.morph.get()));
-    osg::ref_ptr<osg::Image> composed = test::renderOrFail(effect.get(), view(mode));
+    osg::ref_ptr<osg::Image> reference;
     int covered = 0;
-    const double mean = test::coveredMeanDifference(*composed, *reference, covered);
+    const double mean = morphAgainstTarget(*effect, p, mode, reference, covered);
     INFO("morph under the effect against the static ellipsoid under it: mean " << mean << "/255 over " << covered
                                                                                << " pixels");
     CHECK(covered > 1500);
@@ -419,13 +428,9 @@ TEST_CASE("every AnisotropicEffect map above a morph with normals: no texture un
     INFO(modeName(mode) << " mode");
     MorphPair p = morphPair();
     osg::ref_ptr<AnisotropicEffect> effect = everyMapEffect();
-    effect->addChild(holding(p.target.get()));
-    osg::ref_ptr<osg::Image> reference = test::renderOrFail(effect.get(), view(mode));
-    effect->removeChildren(0, effect->getNumChildren());
-    effect->addChild(holding(p.morph.get()));
-    osg::ref_ptr<osg::Image> composed = test::renderOrFail(effect.get(), view(mode));
+    osg::ref_ptr<osg::Image> reference;
     int covered = 0;
-    const double mean = test::coveredMeanDifference(*composed, *reference, covered);
+    const double mean = morphAgainstTarget(*effect, p, mode, reference, covered);
     INFO("morph under every map against the static ellipsoid under them: mean " << mean << "/255 over " << covered
                                                                                 << " pixels");
     CHECK(covered > 1500); // the frame was black where the buffers and the maps shared units 6 and 7

@@ -140,12 +140,7 @@ osg::ref_ptr<osg::Geode> litSphere(bool morph, bool fogCoordinates)
         away->push_back(p * 1.6f + osg::Vec3(0.4f, 0, 0));
     REQUIRE(m->addTarget(away.get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f) == 0);
     // Aliasing mode has no gl_LightSource: the morph is given osgViewer's headlight.
-    osg::ref_ptr<osg::Light> headlight = new osg::Light(0);
-    headlight->setPosition(osg::Vec4(0, 0, 1, 0));
-    headlight->setDiffuse(osg::Vec4(0.8f, 0.8f, 0.8f, 1));
-    headlight->setSpecular(osg::Vec4(1, 1, 1, 1));
-    headlight->setAmbient(osg::Vec4(0, 0, 0, 1));
-    m->addLight(headlight.get(), true);
+    m->addLight(test::osgViewerHeadlight().get(), true);
     geode->addDrawable(m.get());
     return geode;
 }

@@ -202,12 +202,7 @@ TEST_CASE("at weight 0 a morph renders as OSG's fixed function renders the model
             away->push_back(p * 1.7f + osg::Vec3(0.3f, 0, 0));
         REQUIRE(morph->addTarget(away.get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f) == 0);
         // Aliasing mode has no gl_LightSource: the morph is given the scene's lights.
-        osg::ref_ptr<osg::Light> headlight = new osg::Light(0);
-        headlight->setPosition(osg::Vec4(0, 0, 1, 0));
-        headlight->setDiffuse(osg::Vec4(0.8f, 0.8f, 0.8f, 1));
-        headlight->setSpecular(osg::Vec4(1, 1, 1, 1));
-        headlight->setAmbient(osg::Vec4(0, 0, 0, 1));
-        morph->addLight(headlight.get(), true);
+        morph->addLight(test::osgViewerHeadlight().get(), true);
         morph->addLight(scene.light.get(), false);
         osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), lookView(mode, c.eye));
         int covered = 0;
@@ -246,11 +241,7 @@ TEST_CASE("an OVERRIDE material above the model is the one a morph lights with",
     const osg::Vec3d eye(0.5, -4.5, 0.8);
     osg::ref_ptr<osg::Image> reference = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, eye));
     osg::ref_ptr<MorphGeometry> morph = new MorphGeometry(*model, osg::CopyOp::DEEP_COPY_ARRAYS);
-    osg::ref_ptr<osg::Light> headlight = new osg::Light(0);
-    headlight->setPosition(osg::Vec4(0, 0, 1, 0));
-    headlight->setDiffuse(osg::Vec4(0.8f, 0.8f, 0.8f, 1));
-    headlight->setSpecular(osg::Vec4(1, 1, 1, 1));
-    headlight->setAmbient(osg::Vec4(0, 0, 0, 1));
+    osg::ref_ptr<osg::Light> headlight = test::osgViewerHeadlight();
     morph->addLight(headlight.get(), true);
     morph->addLight(scene.light.get(), false);
     osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), lookView(mode, eye));
@@ -288,11 +279,7 @@ TEST_CASE("at weight 1 a morph draws as the target shape drawn by fixed function
     REQUIRE(morph->addTarget(static_cast<osg::Vec3Array*>(target->getVertexArray()),
                              static_cast<osg::Vec3Array*>(target->getNormalArray()), MorphGeometry::ABSOLUTE,
                              1.0f) == 0);
-    osg::ref_ptr<osg::Light> headlight = new osg::Light(0);
-    headlight->setPosition(osg::Vec4(0, 0, 1, 0));
-    headlight->setDiffuse(osg::Vec4(0.8f, 0.8f, 0.8f, 1));
-    headlight->setSpecular(osg::Vec4(1, 1, 1, 1));
-    headlight->setAmbient(osg::Vec4(0, 0, 0, 1));
+    osg::ref_ptr<osg::Light> headlight = test::osgViewerHeadlight();
     morph->addLight(headlight.get(), true);
     morph->addLight(scene.light.get(), false);
     osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), lookView(mode, eye));

@@ -39,5 +39,15 @@ void checkRoundTripsDrawTheSame(osg::Node& scene, const offscreen::RenderSetting
     }
 }
 
+osg::ref_ptr<osg::Light> osgViewerHeadlight()
+{
+    osg::ref_ptr<osg::Light> headlight = new osg::Light(0);
+    headlight->setPosition(osg::Vec4(0, 0, 1, 0));
+    headlight->setDiffuse(osg::Vec4(0.8f, 0.8f, 0.8f, 1));
+    headlight->setSpecular(osg::Vec4(1, 1, 1, 1));
+    headlight->setAmbient(osg::Vec4(0, 0, 0, 1));
+    return headlight;
+}
+
 } // namespace test
 } // namespace osgShaderFX

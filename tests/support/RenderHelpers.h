@@ -4,6 +4,8 @@
 
 #include <offscreen/OffscreenRenderer.h>
 
+#include <osg/Light>
+
 namespace osgShaderFX {
 namespace test {
 
@@ -13,6 +15,10 @@ osg::ref_ptr<osg::Image> renderOrFail(osg::Node* scene, const offscreen::RenderS
 /// Writes `scene` to .osgt and to .osgb, reads each back and renders it beside the original: the frames
 /// must be identical (CHECK), so that nothing a file keeps is lost or changed on the way.
 void checkRoundTripsDrawTheSame(osg::Node& scene, const offscreen::RenderSettings& settings);
+
+/// osgViewer's headlight as osg::View::setLightingMode(HEADLIGHT) makes it (light 0, eye-space (0, 0, 1, 0),
+/// diffuse 0.8, specular 1, no ambient): what a lit class is given to read in aliasing mode, with eyeSpace.
+osg::ref_ptr<osg::Light> osgViewerHeadlight();
 
 } // namespace test
 } // namespace osgShaderFX

@@ -554,16 +554,6 @@ detail::GLObjectList AnisotropicEffect::glObjects() const
                                 _textureAboveState.get(), _program.get());
 }
 
-void AnisotropicEffect::resizeGLObjectBuffers(unsigned int maxSize)
-{
-    osg::Group::resizeGLObjectBuffers(maxSize);
-    detail::resizeGLObjects(glObjects(), maxSize);
-}
-
-void AnisotropicEffect::releaseGLObjects(osg::State* state) const
-{
-    osg::Group::releaseGLObjects(state);
-    detail::releaseGLObjects(glObjects(), state);
-}
+SFX_FORWARD_GL_OBJECTS(AnisotropicEffect, osg::Group)
 
 } // namespace osgShaderFX

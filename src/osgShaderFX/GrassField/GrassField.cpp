@@ -712,16 +712,6 @@ detail::GLObjectList GrassField::glObjects() const
     return detail::glObjectList(_content.get(), _pick.get());
 }
 
-void GrassField::resizeGLObjectBuffers(unsigned int maxSize)
-{
-    osg::Node::resizeGLObjectBuffers(maxSize);
-    detail::resizeGLObjects(glObjects(), maxSize);
-}
-
-void GrassField::releaseGLObjects(osg::State* state) const
-{
-    osg::Node::releaseGLObjects(state);
-    detail::releaseGLObjects(glObjects(), state);
-}
+SFX_FORWARD_GL_OBJECTS(GrassField, osg::Node)
 
 } // namespace osgShaderFX

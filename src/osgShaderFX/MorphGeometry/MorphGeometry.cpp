@@ -746,16 +746,6 @@ detail::GLObjectList MorphGeometry::glObjects() const
     return list;
 }
 
-void MorphGeometry::resizeGLObjectBuffers(unsigned int maxSize)
-{
-    osg::Geometry::resizeGLObjectBuffers(maxSize);
-    detail::resizeGLObjects(glObjects(), maxSize);
-}
-
-void MorphGeometry::releaseGLObjects(osg::State* state) const
-{
-    osg::Geometry::releaseGLObjects(state);
-    detail::releaseGLObjects(glObjects(), state);
-}
+SFX_FORWARD_GL_OBJECTS(MorphGeometry, osg::Geometry)
 
 } // namespace osgShaderFX

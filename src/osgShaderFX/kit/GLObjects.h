@@ -46,4 +46,18 @@ inline void releaseGLObjects(const GLObjectList& list, osg::State* state)
 } // namespace detail
 } // namespace osgShaderFX
 
+/// The two overrides of an effect CLASS derived from the OSG class BASE: BASE's own forwarding, then the list
+/// the class's `detail::GLObjectList glObjects() const` gives.
+#define SFX_FORWARD_GL_OBJECTS(CLASS, BASE)                                                                            \
+    void CLASS::resizeGLObjectBuffers(unsigned int maxSize)                                                            \
+    {                                                                                                                  \
+        BASE::resizeGLObjectBuffers(maxSize);                                                                          \
+        osgShaderFX::detail::resizeGLObjects(glObjects(), maxSize);                                                    \
+    }                                                                                                                  \
+    void CLASS::releaseGLObjects(osg::State* state) const                                                              \
+    {                                                                                                                  \
+        BASE::releaseGLObjects(state);                                                                                 \
+        osgShaderFX::detail::releaseGLObjects(glObjects(), state);                                                     \
+    }
+
 #endif
