@@ -187,10 +187,11 @@ void main()
     sfx_backColor = sfx_morphShade(1, p, -n, color);
 #endif
 #ifdef SFX_MORPH_TEXTURE
+    // Generated under an osg::TexGen on unit 0 (the prelude's sfx_texCoord0Of).
 #ifdef SFX_ALIASING
-    sfx_texCoord = sfx_MultiTexCoord0.xy;
+    sfx_texCoord = sfx_texCoord0Of(vertex, p, n).xy;
 #else
-    vec4 texCoord = gl_TextureMatrix[0] * sfx_MultiTexCoord0;
+    vec4 texCoord = gl_TextureMatrix[0] * sfx_texCoord0Of(vertex, p, n);
     sfx_texCoord = texCoord.xy / texCoord.w;
 #endif
 #endif

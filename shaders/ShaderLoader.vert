@@ -20,6 +20,36 @@
 #define sfx_NormalMatrix gl_NormalMatrix
 #define sfx_FogCoord gl_FogCoord
 
+// Texture coordinate 0 of a vertex (object-space `vertex`, eye-space position p and unit normal n) as fixed
+// function makes it under the osg::TexGen on unit 0 (OpenGL 2.1, section 2.11.4), before the texture matrix:
+// SFX_TEXGEN 1 OBJECT_LINEAR, 2 EYE_LINEAR (the planes as OSG applied them, gl_ObjectPlane and gl_EyePlane,
+// in both GL modes: OSG's GL2 build applies TexGen through glTexGen, and a GL3 build has no TexGen), 3
+// SPHERE_MAP, 4 NORMAL_MAP, 5 REFLECTION_MAP; without it the vertex's own coordinate.
+#pragma import_defines(SFX_TEXGEN)
+vec4 sfx_texCoord0Of(vec4 vertex, vec3 p, vec3 n)
+{
+#if !defined(SFX_TEXGEN)
+    return sfx_MultiTexCoord0;
+#elif SFX_TEXGEN == 1
+    return vec4(dot(gl_ObjectPlaneS[0], vertex), dot(gl_ObjectPlaneT[0], vertex), dot(gl_ObjectPlaneR[0], vertex),
+                dot(gl_ObjectPlaneQ[0], vertex));
+#elif SFX_TEXGEN == 2
+    vec4 e = vec4(p, 1.0);
+    return vec4(dot(gl_EyePlaneS[0], e), dot(gl_EyePlaneT[0], e), dot(gl_EyePlaneR[0], e), dot(gl_EyePlaneQ[0], e));
+#else
+    vec3 r = reflect(sfx_safeNormalize(p), n);
+#if SFX_TEXGEN == 3
+    // Only s and t are generated; r and q stay the vertex's own.
+    float m = 2.0 * sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0));
+    return vec4(r.x / max(m, 1e-30) + 0.5, r.y / max(m, 1e-30) + 0.5, sfx_MultiTexCoord0.zw);
+#elif SFX_TEXGEN == 4
+    return vec4(n, sfx_MultiTexCoord0.w);
+#else
+    return vec4(r, sfx_MultiTexCoord0.w);
+#endif
+#endif
+}
+
 // The fog coordinate of a vertex at eye-space point p (OpenGL 2.1, section 3.10), for Fog.glsl: the
 // eye-plane z, whose absolute value Fog.glsl takes per fragment (z is linear across a triangle, so it
 // interpolates and clips exactly where |z| would not: a ground reaching behind the eye), the distance |p|

@@ -204,6 +204,13 @@ TEST_CASE("a morph at weight 0 under each fog draws as OSG's fixed function draw
             INFO("mean difference " << mean << "/255 over " << covered << " pixels");
             CHECK(covered > 2000);
             CHECK(mean <= 3.0);
+            // Drawn by the morph's program (fixed function would match too, had it failed): at weight 1 it grows.
+            osg::ref_ptr<osg::Geode> grown = litSphere(true, coordinates);
+            static_cast<MorphGeometry*>(grown->getDrawable(0))->setWeight(0, 1.0f);
+            int grownCovered = 0;
+            test::coveredMeanDifference(*test::renderOrFail(under(grown.get(), fog.get()).get(), view(mode, eye)),
+                                        *reference, grownCovered);
+            CHECK(grownCovered > covered + 1000);
             // Not by chance: the fog changes the frame.
             osg::ref_ptr<osg::Image> clear = test::renderOrFail(
                 under(litSphere(false, coordinates).get(), nullptr).get(), view(GLMode::Compatibility, eye));

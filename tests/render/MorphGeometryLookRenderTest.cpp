@@ -18,6 +18,7 @@
 #include <osg/LightModel>
 #include <osg/LightSource>
 #include <osg/Material>
+#include <osg/TexGen>
 #include <osg/Texture2D>
 #include <osgDB/ReadFile>
 
@@ -329,4 +330,60 @@ TEST_CASE("a morph with every property changed draws the same frame after .osgt 
     m->setWeightMode(MorphGeometry::STATIC);
     m->setMorphNormals(false);
     test::checkRoundTripsDrawTheSame(*geode, settings);
+}
+
+TEST_CASE("under each osg::TexGen on unit 0 a morph at weight 0 textures the model as fixed function does",
+          "[render][MorphGeometry][texgen]")
+{
+    // A sphere without texture coordinates (as OSG's cow.osgt: a sphere-mapped environment) under the look
+    // scene's checker, its coordinates generated in each mode; OBJECT_LINEAR and EYE_LINEAR with planes of
+    // their own. Before, the morph sampled the checker at the coordinates the model does not have.
+    struct Case
+    {
+        const char* name;
+        osg::TexGen::Mode mode;
+    };
+    const Case cases[] = {{"SPHERE_MAP", osg::TexGen::SPHERE_MAP},
+                          {"OBJECT_LINEAR", osg::TexGen::OBJECT_LINEAR},
+                          {"EYE_LINEAR", osg::TexGen::EYE_LINEAR},
+                          {"NORMAL_MAP", osg::TexGen::NORMAL_MAP},
+                          {"REFLECTION_MAP", osg::TexGen::REFLECTION_MAP}};
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    const osg::Vec3d eye(2.5, -3.5, 1.5);
+    for (const Case& c : cases)
+    {
+        INFO(c.name << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing") << " mode");
+        LookScene scene = lookScene(osg::Material::OFF, false);
+        osg::ref_ptr<osg::TexGen> texGen = new osg::TexGen;
+        texGen->setMode(c.mode);
+        texGen->setPlane(osg::TexGen::S, osg::Plane(0.4, 0.1, 0.0, 0.5));
+        texGen->setPlane(osg::TexGen::T, osg::Plane(0.0, 0.2, 0.45, 0.5));
+        scene.holder->getOrCreateStateSet()->setTextureAttributeAndModes(0, texGen.get());
+        osg::ref_ptr<osg::Geometry> model = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24);
+        model->setTexCoordArray(0, nullptr);
+        osg::ref_ptr<osg::Image> reference = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, eye));
+        osg::ref_ptr<MorphGeometry> morph = new MorphGeometry(*model, osg::CopyOp::DEEP_COPY_ARRAYS);
+        osg::ref_ptr<osg::Vec3Array> away = new osg::Vec3Array;
+        for (const osg::Vec3& p : *static_cast<const osg::Vec3Array*>(model->getVertexArray()))
+            away->push_back(p * 1.7f);
+        REQUIRE(morph->addTarget(away.get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f) == 0);
+        morph->addLight(test::osgViewerHeadlight().get(), true);
+        morph->addLight(scene.light.get(), false);
+        osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), lookView(mode, eye));
+        int covered = 0;
+        const double mean = test::coveredMeanDifference(*morphed, *reference, covered);
+        INFO("mean difference " << mean << "/255 over " << covered << " pixels");
+        CHECK(covered > 1500);
+        CHECK(mean <= 3.0);
+        // Drawn by the morph's program (fixed function would match too, had it failed): at weight 1 it grows.
+        morph->setWeight(0, 1.0f);
+        int grown = 0;
+        CHECK(test::coveredMeanDifference(*renderInLook(scene, morph.get(), lookView(mode, eye)), *reference, grown) >
+              5.0);
+        CHECK(grown > covered + 1000);
+        // Not by chance: the checker varies over the sphere (the same sphere without the TexGen is one colour).
+        scene.holder->getOrCreateStateSet()->removeTextureAttribute(0, texGen.get());
+        osg::ref_ptr<osg::Image> untextured = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, eye));
+        CHECK(test::coveredMeanDifference(*untextured, *reference, covered) > 5.0);
+    }
 }

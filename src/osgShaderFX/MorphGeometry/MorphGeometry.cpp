@@ -549,7 +549,31 @@ osg::StateSet* MorphGeometry::lookState(const detail::DrawState& d, bool aliasin
             if (d.lights & (1u << i)) numbers += (lights++ ? ", " : "") + std::to_string(i);
 
     std::ostringstream key;
-    key << d.lighting << ' ' << numbers << ' ' << colorMode << ' ' << twoSided << ' ' << texture << ' ' << aliasing;
+    // The texture coordinates generated under an osg::TexGen on unit 0: its mode as the prelude numbers it.
+    int texGen = 0;
+    if (texture && d.texGen0)
+    {
+        switch (d.texGen0->getMode())
+        {
+        case osg::TexGen::OBJECT_LINEAR:
+            texGen = 1;
+            break;
+        case osg::TexGen::EYE_LINEAR:
+            texGen = 2;
+            break;
+        case osg::TexGen::SPHERE_MAP:
+            texGen = 3;
+            break;
+        case osg::TexGen::NORMAL_MAP:
+            texGen = 4;
+            break;
+        case osg::TexGen::REFLECTION_MAP:
+            texGen = 5;
+            break;
+        }
+    }
+    key << d.lighting << ' ' << numbers << ' ' << colorMode << ' ' << twoSided << ' ' << texture << ' ' << texGen << ' '
+        << aliasing;
     if (aliasing && d.lighting)
         for (osg::Material::Face face : {osg::Material::FRONT, osg::Material::BACK})
             key << ' ' << m->getEmission(face) << m->getAmbient(face) << m->getDiffuse(face) << m->getSpecular(face)
@@ -591,6 +615,7 @@ osg::StateSet* MorphGeometry::lookState(const detail::DrawState& d, bool aliasin
     if (texture)
     {
         ss->setDefine("SFX_MORPH_TEXTURE");
+        if (texGen) ss->setDefine("SFX_TEXGEN", std::to_string(texGen));
         ss->addUniform(new osg::Uniform("sfx_morphTexture", 0));
     }
     if (aliasing && d.lighting)

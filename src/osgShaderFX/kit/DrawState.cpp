@@ -51,14 +51,16 @@ DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
     std::reverse(chain.begin(), chain.end()); // the root first
     if (own) chain.push_back(own);
 
-    ModeSlot lighting, lights[8], texture2D, fog;
-    AttributeSlot program, material, lightModel, texture, fogAttribute;
+    ModeSlot lighting, lights[8], texture2D, fog, texGenS;
+    AttributeSlot program, material, lightModel, texture, fogAttribute, texGen;
     for (const osg::StateSet* ss : chain)
     {
         lighting.apply(ss->getMode(GL_LIGHTING));
         for (int i = 0; i < 8; ++i) lights[i].apply(ss->getMode(GLenum(GL_LIGHT0 + i)));
         texture2D.apply(ss->getTextureMode(0, GL_TEXTURE_2D));
         fog.apply(ss->getMode(GL_FOG));
+        texGenS.apply(ss->getTextureMode(0, GL_TEXTURE_GEN_S));
+        texGen.apply(ss->getTextureAttributePair(0, osg::StateAttribute::TEXGEN));
         fogAttribute.apply(ss->getAttributePair(osg::StateAttribute::FOG));
         program.apply(ss->getAttributePair(osg::StateAttribute::PROGRAM));
         material.apply(ss->getAttributePair(osg::StateAttribute::MATERIAL));
@@ -76,6 +78,7 @@ DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
     state.texture0 = texture.attribute;
     state.texture2D = texture2D.on();
     state.fog = fog.on();
+    if (texGenS.on()) state.texGen0 = dynamic_cast<const osg::TexGen*>(texGen.attribute);
     state.fogAttribute = dynamic_cast<const osg::Fog*>(fogAttribute.attribute);
     return state;
 }

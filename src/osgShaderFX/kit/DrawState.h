@@ -16,6 +16,7 @@
 #include <osg/Material>
 #include <osg/Program>
 #include <osg/StateSet>
+#include <osg/TexGen>
 #include <osg/Texture>
 #include <osgUtil/CullVisitor>
 
@@ -31,6 +32,7 @@ struct DrawState
     const osg::LightModel* lightModel = nullptr;
     const osg::StateAttribute* texture0 = nullptr; ///< the texture on unit 0, or null
     bool texture2D = false;                        ///< GL_TEXTURE_2D on unit 0
+    const osg::TexGen* texGen0 = nullptr;          ///< the osg::TexGen on unit 0 while GL_TEXTURE_GEN_S is on there
     bool fog = false;                              ///< GL_FOG
     const osg::Fog* fogAttribute = nullptr;        ///< the osg::Fog in effect, or null (OpenGL's defaults)
     TextureUnitUse textureUnits;                   ///< every unit a StateSet of the chain sets a texture on
