@@ -2,6 +2,7 @@
 #ifndef OSGSHADERFX_ANISOTROPICEFFECT_H
 #define OSGSHADERFX_ANISOTROPICEFFECT_H 1
 
+#include <osgShaderFX/AnisotropicEffectProperties.h>
 #include <osgShaderFX/EffectLights.h>
 #include <osgShaderFX/Export.h>
 
@@ -89,33 +90,16 @@ public:
     AnisotropicEffect(const AnisotropicEffect& copy, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
     META_Node(osgShaderFX, AnisotropicEffect);
 
-    /// Draws the children with the effect (default true); false draws them as they are.
-    void setEnabled(bool enabled);
-    /// Whether the effect is on.
-    bool getEnabled() const { return _enabled; }
-
-    /// Evaluation mode; default ANALYTIC.
-    void setEvaluation(Evaluation evaluation);
-    /// The evaluation mode.
-    Evaluation getEvaluation() const { return _evaluation; }
-
-    /// Addressing of the LOOKUP_TEXTURE table; default ANGLE. PER_VERTEX tables are always dot-product indexed.
-    void setTableIndexing(TableIndexing indexing);
-    /// The table's addressing.
-    TableIndexing getTableIndexing() const { return _tableIndexing; }
+    // The value properties, made from AnisotropicEffectProperties.h (a row each: name, type, default, range,
+    // unit, what it does): setEvaluation(), getEvaluation() and so on for Evaluation, TableIndexing,
+    // TableResolution, TableFilter, TangentSource, ProceduralCenter, AmbientColor, DiffuseColor,
+    // SpecularColor, Exponent, FirstTextureUnit, Enabled (false draws the children as they are),
+    // UseChildTexture (one texture fetch per fragment: switch it off where no child has a texture) and
+    // MaterialSource (CHILD_MATERIAL reads gl_FrontMaterial; Exponent stays the effect's).
+    OSGSHADERFX_ANISOTROPICEFFECT_PROPERTIES(OSGSHADERFX_PROPERTY_ACCESSORS)
 
     /// The most texels per side of a generated table.
     static int getMaxTableResolution() { return 4096; }
-
-    /// Texels per side of the generated table, 1..getMaxTableResolution(); default 256.
-    void setTableResolution(int resolution);
-    /// Texels per side of the generated table.
-    int getTableResolution() const { return _tableResolution; }
-
-    /// Filtering of the table; default LINEAR (an unknown value gives a message and LINEAR).
-    void setTableFilter(TableFilter filter);
-    /// The table's filtering.
-    TableFilter getTableFilter() const { return _tableFilter; }
 
     /// A user table replacing the generated one (osgFX compatibility): RGB
     /// diffuse term, A specular term, addressed as getTableIndexing() says
@@ -124,47 +108,20 @@ public:
     /// The user's table, or null.
     osg::Image* getLookupImage() const { return _lookupImage.get(); }
 
-    /// Tangent source; default AUTOMATIC.
-    void setTangentSource(TangentSource source);
-    /// Where the strand tangent comes from.
-    TangentSource getTangentSource() const { return _tangentSource; }
-
     /// Generic vertex attribute holding tangents; default 6 (free in both OSG modes).
     void setTangentAttributeIndex(int index);
     /// The generic vertex attribute read as the tangent.
-    int getTangentAttributeIndex() const { return _tangentAttributeIndex; }
+    int getTangentAttributeIndex() const { return _properties.TangentAttributeIndex; }
 
     /// The tangent map for TANGENT_MAP.
     void setTangentMap(osg::Image* image);
     /// The tangent map, or null.
     osg::Image* getTangentMap() const { return _tangentMap.get(); }
 
-    /// Axis and point of PROCEDURAL tangents, object space; default +z through the origin.
+    /// Axis of PROCEDURAL tangents, object space, not zero; default +z.
     void setProceduralAxis(const osg::Vec3& axis);
     /// The axis procedural tangents circle.
-    const osg::Vec3& getProceduralAxis() const { return _proceduralAxis; }
-    /// A point on that axis, object space; default the origin.
-    void setProceduralCenter(const osg::Vec3& center);
-    /// The point the procedural axis passes through.
-    const osg::Vec3& getProceduralCenter() const { return _proceduralCenter; }
-
-    /// k_a I_a, added once; default (0.05, 0.05, 0.05, 1).
-    void setAmbientColor(const osg::Vec4& color);
-    /// The ambient term.
-    const osg::Vec4& getAmbientColor() const { return _ambientColor; }
-    /// k_d; default (0.55, 0.1, 0.1, 1).
-    void setDiffuseColor(const osg::Vec4& color);
-    /// The diffuse colour k_d (its alpha is the fragments').
-    const osg::Vec4& getDiffuseColor() const { return _diffuseColor; }
-    /// k_s; default (0.9, 0.85, 0.8, 1).
-    void setSpecularColor(const osg::Vec4& color);
-    /// The specular colour k_s.
-    const osg::Vec4& getSpecularColor() const { return _specularColor; }
-    /// Specular exponent n, 0..10000; default 32.
-    void setExponent(float exponent);
-    /// The specular exponent.
-    float getExponent() const { return _exponent; }
-
+    const osg::Vec3& getProceduralAxis() const { return _properties.ProceduralAxis; }
     /// Optional texture multiplying the diffuse colour (texture coordinate 0); default none.
     void setDiffuseMap(osg::Image* image);
     /// The diffuse map, or null.
@@ -173,28 +130,6 @@ public:
     void setSpecularMap(osg::Image* image);
     /// The specular map, or null.
     osg::Image* getSpecularMap() const { return _specularMap.get(); }
-
-    /// Whether the texture on the children's unit 0 (at texture coordinate 0) multiplies k_d, as fixed
-    /// function's MODULATE would; default true. Children without one are unchanged (a white texel stands
-    /// in). DiffuseMap multiplies as well. Costs one texture fetch per fragment: switch it off where no
-    /// child has a texture.
-    void setUseChildTexture(bool use);
-    /// Whether the children's unit-0 texture multiplies k_d.
-    bool getUseChildTexture() const { return _useChildTexture; }
-
-    /// Where k_a, k_d and k_s come from; default EFFECT_MATERIAL. CHILD_MATERIAL reads what OSG applied
-    /// for the children's osg::Material through gl_FrontMaterial (diffuse, specular; emission plus
-    /// ambient times the scene's ambient for k_a), which needs the compatibility profile osgShaderFX
-    /// requires anyway; Exponent stays the effect's (the strand model's n is no Phong shininess).
-    void setMaterialSource(MaterialSource source);
-    /// Where the material comes from.
-    MaterialSource getMaterialSource() const { return _materialSource; }
-
-    /// The first unit tried for the effect's textures (table, diffuse, specular, tangent map: those it has,
-    /// in that order), default 4; units a StateSet above or a child's own takes are skipped (README.md).
-    void setFirstTextureUnit(int unit);
-    /// The first unit tried for the effect's textures.
-    int getFirstTextureUnit() const { return _firstTextureUnit; }
 
     // The lights (EffectLights): summed, 1..8; in compatibility mode gl_LightSource[n] for each given
     // light's number n (osgviewer's headlight is light 0), in aliasing mode the given lights' values.
@@ -260,29 +195,18 @@ protected:
     unsigned int prepareTangentsLocked();
     bool closesCycle(const osg::Node* child, const char* call) const;
     std::array<int, 4> assignUnits() const;
+    void propertyChanged(unsigned int rebuilds);
     void lightsChanged(bool hadLights) override;
     detail::GLObjectList glObjects() const;
 
-    Evaluation _evaluation;
-    TableIndexing _tableIndexing;
-    int _tableResolution;
-    TableFilter _tableFilter;
+    struct Properties
+    {
+        OSGSHADERFX_ANISOTROPICEFFECT_PROPERTIES(OSGSHADERFX_PROPERTY_MEMBER)
+    } _properties; ///< the values of the table's rows
     osg::ref_ptr<osg::Image> _lookupImage;
-    TangentSource _tangentSource;
-    int _tangentAttributeIndex;
     osg::ref_ptr<osg::Image> _tangentMap;
-    osg::Vec3 _proceduralAxis;
-    osg::Vec3 _proceduralCenter;
-    osg::Vec4 _ambientColor;
-    osg::Vec4 _diffuseColor;
-    osg::Vec4 _specularColor;
-    float _exponent;
     osg::ref_ptr<osg::Image> _diffuseMap;
     osg::ref_ptr<osg::Image> _specularMap;
-    int _firstTextureUnit;
-    bool _enabled = true;
-    bool _useChildTexture = true;
-    MaterialSource _materialSource = EFFECT_MATERIAL;
 
     // Derived state, rebuilt from the above; never serialized.
     mutable OpenThreads::Mutex _rebuildMutex;

@@ -118,7 +118,7 @@ std::vector<Row> rows()
                      e->setEvaluation(Effect::Evaluation(7));
                      return e->getEvaluation() == Effect::ANALYTIC;
                  }});
-    r.push_back({"AnisotropicEffect", "`setTableFilter(TableFilter(9))`", "TableFilter 9 is unknown", "LINEAR", [] {
+    r.push_back({"AnisotropicEffect", "`setTableFilter(TableFilter(9))`", "TableFilter 9 is not one of its values", "LINEAR", [] {
                      osg::ref_ptr<Effect> e = new Effect;
                      e->setTableFilter(Effect::NEAREST);
                      e->setTableFilter(Effect::TableFilter(9));

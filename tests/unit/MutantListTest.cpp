@@ -109,7 +109,8 @@ TEST_CASE("every mutant names a file and text that occurs in it exactly once", "
     CHECK(errors.empty());
     // The issue's floor, and mutants in each part: shaders, library, serializers and test support.
     CHECK(mutants.size() >= 40);
-    for (const char* part : {"shaders/", "src/osgShaderFX/", "src/osgPlugins/serializers/", "tests/support/"})
+    for (const char* part :
+         {"shaders/", "include/osgShaderFX/", "src/osgShaderFX/", "src/osgPlugins/serializers/", "tests/support/"})
     {
         INFO(part);
         bool found = false;

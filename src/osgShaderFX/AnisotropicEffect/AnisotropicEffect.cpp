@@ -9,6 +9,7 @@
 #include "kit/Fog.h"
 #include "kit/GLObjects.h"
 #include "kit/LightList.h"
+#include "kit/PropertySetters.h"
 #include "kit/StatePush.h"
 #include "kit/TextureSetup.h"
 #include "kit/TextureUnits.h"
@@ -30,7 +31,6 @@ namespace osgShaderFX {
 namespace {
 
 const char* const kOwner = "AnisotropicEffect";
-const float kMaxExponent = 10000.0f;
 
 // The stand-in for a child without a texture on unit 0: one white texel, so MODULATE changes nothing.
 osg::ref_ptr<osg::Texture2D> createWhiteTexture()
@@ -56,36 +56,20 @@ osg::ref_ptr<osg::Texture2D> createMapTexture(osg::Image* image)
     return detail::createTexture2D(image, osg::Texture::REPEAT, osg::Texture::LINEAR, osg::Texture::LINEAR, false);
 }
 
-bool finiteColor(const char* property, const osg::Vec4& color)
-{
-    if (detail::finite(color)) return true;
-    detail::refuse(kOwner, property) << "has a non-finite component; keeping the previous colour" << std::endl;
-    return false;
-}
 
 } // namespace
 
 AnisotropicEffect::AnisotropicEffect()
-    : EffectLights(kOwner), _evaluation(ANALYTIC), _tableIndexing(ANGLE), _tableResolution(256), _tableFilter(LINEAR),
-      _tangentSource(AUTOMATIC), _tangentAttributeIndex(6), _proceduralAxis(0.0f, 0.0f, 1.0f),
-      _proceduralCenter(0.0f, 0.0f, 0.0f), _ambientColor(0.05f, 0.05f, 0.05f, 1.0f),
-      _diffuseColor(0.55f, 0.1f, 0.1f, 1.0f), _specularColor(0.9f, 0.85f, 0.8f, 1.0f), _exponent(32.0f),
-      _firstTextureUnit(4), _childUnits(new detail::TextureUnitUse), _takenUnits(new detail::TextureUnitUse),
+    : EffectLights(kOwner), _childUnits(new detail::TextureUnitUse), _takenUnits(new detail::TextureUnitUse),
       _fog(new detail::FogStates)
 {
     detail::recordFileVersionOnWrite();
 }
 
 AnisotropicEffect::AnisotropicEffect(const AnisotropicEffect& copy, const osg::CopyOp& copyop)
-    : osg::Group(copy, copyop), EffectLights(copy), _evaluation(copy._evaluation), _tableIndexing(copy._tableIndexing),
-      _tableResolution(copy._tableResolution), _tableFilter(copy._tableFilter), _lookupImage(copy._lookupImage),
-      _tangentSource(copy._tangentSource), _tangentAttributeIndex(copy._tangentAttributeIndex),
-      _tangentMap(copy._tangentMap), _proceduralAxis(copy._proceduralAxis), _proceduralCenter(copy._proceduralCenter),
-      _ambientColor(copy._ambientColor), _diffuseColor(copy._diffuseColor), _specularColor(copy._specularColor),
-      _exponent(copy._exponent), _diffuseMap(copy._diffuseMap), _specularMap(copy._specularMap),
-      _firstTextureUnit(copy._firstTextureUnit), _enabled(copy._enabled), _useChildTexture(copy._useChildTexture),
-      _materialSource(copy._materialSource), _childUnits(new detail::TextureUnitUse),
-      _takenUnits(new detail::TextureUnitUse), _fog(new detail::FogStates)
+    : osg::Group(copy, copyop), EffectLights(copy), _properties(copy._properties), _lookupImage(copy._lookupImage),
+      _tangentMap(copy._tangentMap), _diffuseMap(copy._diffuseMap), _specularMap(copy._specularMap),
+      _childUnits(new detail::TextureUnitUse), _takenUnits(new detail::TextureUnitUse), _fog(new detail::FogStates)
 {
     // Derived state is rebuilt for the copy on its first cull.
     if (getNumLights() > 0) setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + 1);
@@ -93,72 +77,16 @@ AnisotropicEffect::AnisotropicEffect(const AnisotropicEffect& copy, const osg::C
 
 AnisotropicEffect::~AnisotropicEffect() {}
 
-void AnisotropicEffect::setEnabled(bool enabled)
-{
-    _enabled = enabled;
-}
+// The value properties' setters, from AnisotropicEffectProperties.h.
+#define SFX_PROPERTY_CLASS AnisotropicEffect
+OSGSHADERFX_ANISOTROPICEFFECT_PROPERTIES(SFX_DEFINE_PROPERTY_SETTER)
+#undef SFX_PROPERTY_CLASS
 
-void AnisotropicEffect::setUseChildTexture(bool use)
+void AnisotropicEffect::propertyChanged(unsigned int rebuilds)
 {
-    _useChildTexture = use;
-}
-
-void AnisotropicEffect::setMaterialSource(MaterialSource source)
-{
-    if (source != EFFECT_MATERIAL && source != CHILD_MATERIAL)
-    {
-        detail::refuse(kOwner, "MaterialSource") << int(source) << " is unknown; using EFFECT_MATERIAL" << std::endl;
-        source = EFFECT_MATERIAL;
-    }
-    if (source == _materialSource) return;
-    _materialSource = source;
-    dirtyState();
-}
-
-void AnisotropicEffect::setEvaluation(Evaluation evaluation)
-{
-    if (evaluation < ANALYTIC || evaluation > PER_VERTEX)
-    {
-        detail::refuse(kOwner, "Evaluation") << int(evaluation) << " is not a mode; using ANALYTIC" << std::endl;
-        evaluation = ANALYTIC;
-    }
-    if (evaluation == _evaluation) return;
-    _evaluation = evaluation;
-    dirtyState();
-    dirtyTable();
-}
-
-void AnisotropicEffect::setTableIndexing(TableIndexing indexing)
-{
-    if (indexing != DOT_PRODUCT && indexing != ANGLE)
-    {
-        detail::refuse(kOwner, "TableIndexing") << int(indexing) << " is unknown; using ANGLE" << std::endl;
-        indexing = ANGLE;
-    }
-    if (indexing == _tableIndexing) return;
-    _tableIndexing = indexing;
-    dirtyState();
-    dirtyTable();
-}
-
-void AnisotropicEffect::setTableResolution(int resolution)
-{
-    resolution = detail::inRange(kOwner, "TableResolution", resolution, 1, getMaxTableResolution(), 256);
-    if (resolution == _tableResolution) return;
-    _tableResolution = resolution;
-    dirtyTable();
-}
-
-void AnisotropicEffect::setTableFilter(TableFilter filter)
-{
-    if (filter != LINEAR && filter != NEAREST)
-    {
-        detail::refuse(kOwner, "TableFilter") << int(filter) << " is unknown; using LINEAR" << std::endl;
-        filter = LINEAR;
-    }
-    if (filter == _tableFilter) return;
-    _tableFilter = filter;
-    dirtyTable();
+    if (rebuilds & detail::rebuilds::STATE) dirtyState();
+    if (rebuilds & detail::rebuilds::TABLE) dirtyTable();
+    if (rebuilds & detail::rebuilds::TANGENTS) _tangentsDirty = true;
 }
 
 void AnisotropicEffect::setLookupImage(osg::Image* image)
@@ -174,31 +102,18 @@ void AnisotropicEffect::setLookupImage(osg::Image* image)
     dirtyTable();
 }
 
-void AnisotropicEffect::setTangentSource(TangentSource source)
-{
-    if (source < AUTOMATIC || source > PROCEDURAL)
-    {
-        detail::refuse(kOwner, "TangentSource") << int(source) << " is unknown; using AUTOMATIC" << std::endl;
-        source = AUTOMATIC;
-    }
-    if (source == _tangentSource) return;
-    _tangentSource = source;
-    dirtyState();
-    _tangentsDirty = true;
-}
-
 void AnisotropicEffect::setTangentAttributeIndex(int index)
 {
     // Slots free in both OSG modes; the others alias gl_Normal, gl_Color & co.
     if (index != 1 && index != 6 && index != 7)
     {
         detail::refuse(kOwner, "TangentAttributeIndex")
-            << index << " is not one of 1, 6, 7 (free in both OSG modes); keeping " << _tangentAttributeIndex
+            << index << " is not one of 1, 6, 7 (free in both OSG modes); keeping " << _properties.TangentAttributeIndex
             << std::endl;
         return;
     }
-    if (index == _tangentAttributeIndex) return;
-    _tangentAttributeIndex = index;
+    if (index == _properties.TangentAttributeIndex) return;
+    _properties.TangentAttributeIndex = index;
     _program = nullptr;
     dirtyState();
     _tangentsDirty = true;
@@ -216,53 +131,12 @@ void AnisotropicEffect::setProceduralAxis(const osg::Vec3& axis)
     if (!detail::finite(axis) || axis.length2() == 0.0f)
     {
         detail::refuse(kOwner, "ProceduralAxis")
-            << "must be finite and non-zero; keeping " << _proceduralAxis.x() << " " << _proceduralAxis.y() << " "
-            << _proceduralAxis.z() << std::endl;
+            << "must be finite and non-zero; keeping " << _properties.ProceduralAxis.x() << " " << _properties.ProceduralAxis.y() << " "
+            << _properties.ProceduralAxis.z() << std::endl;
         return;
     }
-    _proceduralAxis = axis;
+    _properties.ProceduralAxis = axis;
     dirtyState();
-}
-
-void AnisotropicEffect::setProceduralCenter(const osg::Vec3& center)
-{
-    if (!detail::finite(center))
-    {
-        detail::refuse(kOwner, "ProceduralCenter") << "must be finite; keeping the previous one" << std::endl;
-        return;
-    }
-    _proceduralCenter = center;
-    dirtyState();
-}
-
-void AnisotropicEffect::setAmbientColor(const osg::Vec4& color)
-{
-    if (!finiteColor("AmbientColor", color)) return;
-    _ambientColor = color;
-    dirtyState();
-}
-
-void AnisotropicEffect::setDiffuseColor(const osg::Vec4& color)
-{
-    if (!finiteColor("DiffuseColor", color)) return;
-    _diffuseColor = color;
-    dirtyState();
-}
-
-void AnisotropicEffect::setSpecularColor(const osg::Vec4& color)
-{
-    if (!finiteColor("SpecularColor", color)) return;
-    _specularColor = color;
-    dirtyState();
-}
-
-void AnisotropicEffect::setExponent(float exponent)
-{
-    exponent = detail::inRange(kOwner, "Exponent", exponent, 0.0f, kMaxExponent, 32.0f);
-    if (exponent == _exponent) return;
-    _exponent = exponent;
-    dirtyState();
-    if (_evaluation != ANALYTIC) dirtyTable();
 }
 
 void AnisotropicEffect::setDiffuseMap(osg::Image* image)
@@ -279,19 +153,6 @@ void AnisotropicEffect::setSpecularMap(osg::Image* image)
     dirtyState();
 }
 
-void AnisotropicEffect::setFirstTextureUnit(int unit)
-{
-    if (unit < 0 || unit > 28)
-    {
-        detail::refuse(kOwner, "FirstTextureUnit")
-            << unit << " is outside 0..28; keeping " << _firstTextureUnit << std::endl;
-        return;
-    }
-    if (unit == _firstTextureUnit) return;
-    _firstTextureUnit = unit;
-    dirtyState();
-}
-
 void AnisotropicEffect::lightsChanged(bool hadLights)
 {
     // The given lights' uniforms are copied in each update traversal.
@@ -304,7 +165,7 @@ void AnisotropicEffect::lightsChanged(bool hadLights)
 osg::Image* AnisotropicEffect::getTable()
 {
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
-    if (_evaluation == ANALYTIC) return nullptr;
+    if (_properties.Evaluation == ANALYTIC) return nullptr;
     if (_tableDirty) rebuildTable();
     return _lookupImage.valid() ? _lookupImage.get() : _generatedTable.get();
 }
@@ -319,7 +180,7 @@ const osg::StateSet* AnisotropicEffect::getEffectStateSet()
 void AnisotropicEffect::rebuildTable()
 {
     _tableDirty = false;
-    if (_evaluation == ANALYTIC)
+    if (_properties.Evaluation == ANALYTIC)
     {
         _generatedTable = nullptr;
         _tableTexture = nullptr;
@@ -328,28 +189,28 @@ void AnisotropicEffect::rebuildTable()
     osg::Image* table = _lookupImage.get();
     if (!table)
     {
-        _generatedTable = createTable(_evaluation, _tableIndexing, _tableResolution, _exponent);
+        _generatedTable = createTable(_properties.Evaluation, _properties.TableIndexing, _properties.TableResolution, _properties.Exponent);
         table = _generatedTable.get();
     }
-    _tableTexture = createTexture(table, _tableFilter == NEAREST);
+    _tableTexture = createTexture(table, _properties.TableFilter == NEAREST);
     _stateDirty = true; // the texture and its size go into the StateSet
 }
 
 std::array<int, 4> AnisotropicEffect::assignUnits() const
 {
     // The textures the state holds, in this order: the table, the diffuse, specular and tangent maps.
-    const bool wanted[4] = {_evaluation != ANALYTIC, _diffuseMap.valid(), _specularMap.valid(),
-                            _tangentSource == TANGENT_MAP && _tangentMap.valid()};
+    const bool wanted[4] = {_properties.Evaluation != ANALYTIC, _diffuseMap.valid(), _specularMap.valid(),
+                            _properties.TangentSource == TANGENT_MAP && _tangentMap.valid()};
     const unsigned int count = unsigned(std::count(wanted, wanted + 4, true));
     std::vector<int> units;
-    if (!detail::allocateTextureUnits(*_takenUnits, unsigned(_firstTextureUnit), count, units))
+    if (!detail::allocateTextureUnits(*_takenUnits, unsigned(_properties.FirstTextureUnit), count, units))
     {
         if (!_unitsRefused.exchange(true))
             OSG_WARN << "osgShaderFX::AnisotropicEffect '" << getName() << "': needs " << count
-                     << " texture units from FirstTextureUnit " << _firstTextureUnit << " and finds too few free; "
-                     << "using " << _firstTextureUnit
+                     << " texture units from FirstTextureUnit " << _properties.FirstTextureUnit << " and finds too few free; "
+                     << "using " << _properties.FirstTextureUnit
                      << " on, which the lower StateSets override. Taken: " << _takenUnits->describe(1) << std::endl;
-        for (unsigned int i = 0; i < count; ++i) units.push_back(_firstTextureUnit + int(i));
+        for (unsigned int i = 0; i < count; ++i) units.push_back(_properties.FirstTextureUnit + int(i));
     }
     std::array<int, 4> assigned{{-1, -1, -1, -1}};
     for (unsigned int slot = 0, next = 0; slot < 4; ++slot)
@@ -373,25 +234,21 @@ void AnisotropicEffect::rebuild()
         _program->addShader(
             loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "AnisotropicEffect.glsl", "AnisotropicEffect.frag"})
                 .get());
-        _program->addBindAttribLocation("sfx_Tangent", static_cast<GLuint>(_tangentAttributeIndex));
+        _program->addBindAttribLocation("sfx_Tangent", static_cast<GLuint>(_properties.TangentAttributeIndex));
     }
 
     // A new StateSet each time: one a draw thread may still hold is never changed.
     osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
     ss->setName("osgShaderFX::AnisotropicEffect");
     ss->setAttributeAndModes(_program.get());
-    ss->addUniform(new osg::Uniform("sfx_ambient", _ambientColor));
-    ss->addUniform(new osg::Uniform("sfx_diffuse", _diffuseColor));
-    ss->addUniform(new osg::Uniform("sfx_specular", _specularColor));
-    ss->addUniform(new osg::Uniform("sfx_exponent", _exponent));
-    ss->addUniform(new osg::Uniform("sfx_proceduralAxis", _proceduralAxis));
-    ss->addUniform(new osg::Uniform("sfx_proceduralCenter", _proceduralCenter));
+    // The uniforms of the table's rows (sfx_ambient, sfx_exponent, ...).
+    OSGSHADERFX_ANISOTROPICEFFECT_PROPERTIES(SFX_ADD_PROPERTY_UNIFORM)
 
     _units = assignUnits();
-    if (_evaluation == LOOKUP_TEXTURE) ss->setDefine("SFX_ANISO_LOOKUP");
-    if (_evaluation == PER_VERTEX) ss->setDefine("SFX_ANISO_PER_VERTEX");
-    if (_evaluation == LOOKUP_TEXTURE && _tableIndexing == ANGLE) ss->setDefine("SFX_ANISO_ANGLE");
-    if (_evaluation != ANALYTIC && _tableTexture.valid())
+    if (_properties.Evaluation == LOOKUP_TEXTURE) ss->setDefine("SFX_ANISO_LOOKUP");
+    if (_properties.Evaluation == PER_VERTEX) ss->setDefine("SFX_ANISO_PER_VERTEX");
+    if (_properties.Evaluation == LOOKUP_TEXTURE && _properties.TableIndexing == ANGLE) ss->setDefine("SFX_ANISO_ANGLE");
+    if (_properties.Evaluation != ANALYTIC && _tableTexture.valid())
     {
         ss->setTextureAttribute(_units[0], _tableTexture.get());
         ss->addUniform(new osg::Uniform("sfx_table", _units[0]));
@@ -409,22 +266,22 @@ void AnisotropicEffect::rebuild()
         ss->setTextureAttribute(_units[2], createMapTexture(_specularMap.get()).get());
         ss->addUniform(new osg::Uniform("sfx_specularMap", _units[2]));
     }
-    if (_tangentSource == TANGENT_MAP && _tangentMap.valid())
+    if (_properties.TangentSource == TANGENT_MAP && _tangentMap.valid())
     {
         ss->setDefine("SFX_ANISO_TANGENT_MAP");
         ss->setTextureAttribute(_units[3], createTexture(_tangentMap.get(), false).get());
         ss->addUniform(new osg::Uniform("sfx_tangentMap", _units[3]));
     }
-    else if (_tangentSource == PROCEDURAL || _tangentSource == TANGENT_MAP)
+    else if (_properties.TangentSource == PROCEDURAL || _properties.TangentSource == TANGENT_MAP)
     {
-        if (_tangentSource == TANGENT_MAP)
+        if (_properties.TangentSource == TANGENT_MAP)
             OSG_WARN << "osgShaderFX::AnisotropicEffect: TangentSource TANGENT_MAP without a TangentMap; using "
                         "PROCEDURAL"
                      << std::endl;
         ss->setDefine("SFX_ANISO_TANGENT_PROCEDURAL");
     }
 
-    if (_materialSource == CHILD_MATERIAL) ss->setDefine("SFX_ANISO_CHILD_MATERIAL");
+    if (_properties.MaterialSource == CHILD_MATERIAL) ss->setDefine("SFX_ANISO_CHILD_MATERIAL");
     ss->setDefine("SFX_ANISO_LIGHT_COUNT", std::to_string(lightList().count()));
     ss->setDefine("SFX_ANISO_LIGHT_NUMBERS", lightList().numbers());
     // Read in aliasing mode only; mirrored from the given lights every frame (DYNAMIC then).
@@ -496,7 +353,7 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
 {
     const detail::ReentryGuard guard(this);
     if (guard.reentered()) return detail::warnCycleOnce(_cycleReported, kOwner, getName(), "not traversed again there");
-    if (!_enabled)
+    if (!_properties.Enabled)
     {
         osg::Group::traverse(nv); // the children as they are
         return;
@@ -538,7 +395,7 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
     // The texture on unit 0 the children are drawn with, theirs or one set above: a white texel
     // stands in where there is none. Whether a child has one can change with any StateSet under the
     // effect, unseen, so the fetch is left out only by setUseChildTexture(false).
-    const bool texture = _useChildTexture;
+    const bool texture = _properties.UseChildTexture;
     if (texture && above.texture0) childTexture = textureAbove;
     detail::ScopedStatePush push(*cv);
     push.pushVariant(state.get(), aliasing.get());
