@@ -18,6 +18,8 @@ add_library(osgShaderFXTestSupport STATIC
     support/ImageCompare.cpp
     support/ImageCompare.h
     support/NotifyCapture.cpp
+    support/PropertyTable.cpp
+    support/PropertyTable.h
     support/NotifyCapture.h
     support/ReportTable.h
     support/SerializerRoundTrip.cpp
@@ -72,6 +74,7 @@ add_executable(osgShaderFXUnitTests
     unit/MorphGeometryTest.cpp
     unit/ImageCompareTest.cpp
     unit/MutantListTest.cpp
+    unit/PropertyTableTest.cpp
     unit/PseudoLoaderTest.cpp
     unit/SerializerPluginTest.cpp
     unit/SerializerVersionsTest.cpp

@@ -7,6 +7,7 @@
  * cannot drift apart. The render tool's rows are RenderToolTest's bad-input cases.
  */
 #include "NotifyCapture.h"
+#include "PropertyTable.h"
 #include "SerializerRoundTrip.h"
 
 #include <osgShaderFX/AnisotropicEffect.h>
@@ -42,10 +43,10 @@ const float kInf = std::numeric_limits<float>::infinity();
 
 struct Row
 {
-    const char* subject;       ///< the class or the plugin
-    const char* input;         ///< what the user does, as the README shows it
-    const char* message;       ///< a fragment of the one message they see
-    const char* safe;          ///< the safe result, in words
+    std::string subject;       ///< the class or the plugin
+    std::string input;         ///< what the user does, as the README shows it
+    std::string message;       ///< a fragment of the one message they see
+    std::string safe;          ///< the safe result, in words
     std::function<bool()> run; ///< does it; true when the result is the safe one
 };
 
@@ -97,44 +98,9 @@ std::vector<Row> rows()
     using Effect = AnisotropicEffect;
     using Field = GrassField;
     std::vector<Row> r;
-    // --- AnisotropicEffect, C++ ---
-    r.push_back({"AnisotropicEffect", "`setExponent(NaN)`", "Exponent", "keeps 32", [] {
-                     osg::ref_ptr<Effect> e = new Effect;
-                     e->setExponent(kNaN);
-                     return e->getExponent() == 32.0f;
-                 }});
-    r.push_back({"AnisotropicEffect", "`setExponent(1e9)`", "Exponent", "10000, the largest", [] {
-                     osg::ref_ptr<Effect> e = new Effect;
-                     e->setExponent(1e9f);
-                     return e->getExponent() == 10000.0f;
-                 }});
-    r.push_back({"AnisotropicEffect", "`setTableResolution(-5)`", "TableResolution -5", "1", [] {
-                     osg::ref_ptr<Effect> e = new Effect;
-                     e->setTableResolution(-5);
-                     return e->getTableResolution() == 1;
-                 }});
-    r.push_back({"AnisotropicEffect", "`setEvaluation(Evaluation(7))`", "Evaluation", "ANALYTIC", [] {
-                     osg::ref_ptr<Effect> e = new Effect;
-                     e->setEvaluation(Effect::Evaluation(7));
-                     return e->getEvaluation() == Effect::ANALYTIC;
-                 }});
-    r.push_back({"AnisotropicEffect", "`setTableFilter(TableFilter(9))`", "TableFilter 9 is not one of its values", "LINEAR", [] {
-                     osg::ref_ptr<Effect> e = new Effect;
-                     e->setTableFilter(Effect::NEAREST);
-                     e->setTableFilter(Effect::TableFilter(9));
-                     return e->getTableFilter() == Effect::LINEAR;
-                 }});
-    r.push_back({"AnisotropicEffect", "`setDiffuseColor` with infinity", "DiffuseColor", "keeps the colour", [] {
-                     osg::ref_ptr<Effect> e = new Effect;
-                     e->setDiffuseColor(osg::Vec4(kInf, 0, 0, 1));
-                     return e->getDiffuseColor() == osg::Vec4(0.55f, 0.1f, 0.1f, 1.0f);
-                 }});
-    r.push_back({"AnisotropicEffect", "`setAmbientColor` with NaN", "AmbientColor", "keeps the colour", [] {
-                     osg::ref_ptr<Effect> e = new Effect;
-                     const osg::Vec4 before = e->getAmbientColor();
-                     e->setAmbientColor(osg::Vec4(kNaN, 0, 0, 1));
-                     return e->getAmbientColor() == before;
-                 }});
+    // --- AnisotropicEffect, C++: a bad value of each property its table makes a setter for, then the rest ---
+    for (const test::BadValueRow& bad : test::anisotropicEffectBadValues())
+        r.push_back({"AnisotropicEffect", bad.input, bad.message, bad.safe, bad.run});
     r.push_back({"AnisotropicEffect", "`setProceduralAxis(0, 0, 0)`", "ProceduralAxis", "keeps (0, 0, 1)", [] {
                      osg::ref_ptr<Effect> e = new Effect;
                      e->setProceduralAxis(osg::Vec3());
@@ -145,11 +111,6 @@ std::vector<Row> rows()
                      osg::ref_ptr<Effect> e = new Effect;
                      e->setTangentAttributeIndex(2);
                      return e->getTangentAttributeIndex() == 6;
-                 }});
-    r.push_back({"AnisotropicEffect", "`setFirstTextureUnit(-1)`", "FirstTextureUnit", "a unit in range", [] {
-                     osg::ref_ptr<Effect> e = new Effect;
-                     e->setFirstTextureUnit(-1);
-                     return e->getFirstTextureUnit() >= 0;
                  }});
     r.push_back({"AnisotropicEffect", "`addLight(nullptr)`", "addLight(null) ignored", "no light", [] {
                      osg::ref_ptr<Effect> e = new Effect;
