@@ -4,7 +4,12 @@
  *
  *   0   the first release; also every file without a `#CustomDomain osgShaderFX` line
  *   1   + Enabled (every class), UseChildTexture and MaterialSource (AnisotropicEffect),
- *       Lights (MorphGeometry)
+ *       Lights (MorphGeometry); a class with a property table (osgShaderFX/Properties.h) lists
+ *       its properties' layouts there, in its rows
+ *
+ * The newest layout is open until the next release: a property added before it joins the newest layout
+ * (its row says so) and the layout's pair of files in tests/data/layouts/ is written again. A release
+ * closes it; a property after that starts the next layout.
  *
  * Each property after the first release is registered twice: under UPDATE_TO_VERSION_SCOPED(n), and for
  * version 0 with SFX_ADD_VERSION_0_ASCII_SERIALIZER. Builds before versions were recorded wrote these
