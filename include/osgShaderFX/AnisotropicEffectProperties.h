@@ -60,10 +60,14 @@
 // clang-format on
 
 /// Each enum's values by name, as files and pseudo-loader options write them: E(enum, value).
+// clang-format off
 #define OSGSHADERFX_ANISOTROPICEFFECT_ENUMS(E)                                                                         \
-    E(Evaluation, ANALYTIC) E(Evaluation, LOOKUP_TEXTURE) E(Evaluation, PER_VERTEX) E(TableIndexing, DOT_PRODUCT)     \
-        E(TableIndexing, ANGLE) E(TableFilter, LINEAR) E(TableFilter, NEAREST) E(TangentSource, AUTOMATIC)            \
-            E(TangentSource, TANGENT_ATTRIBUTE) E(TangentSource, TANGENT_MAP) E(TangentSource, PROCEDURAL)            \
-                E(MaterialSource, EFFECT_MATERIAL) E(MaterialSource, CHILD_MATERIAL)
+    E(Evaluation, ANALYTIC) E(Evaluation, LOOKUP_TEXTURE) E(Evaluation, PER_VERTEX)                                    \
+    E(TableIndexing, DOT_PRODUCT) E(TableIndexing, ANGLE)                                                              \
+    E(TableFilter, LINEAR) E(TableFilter, NEAREST)                                                                     \
+    E(TangentSource, AUTOMATIC) E(TangentSource, TANGENT_ATTRIBUTE) E(TangentSource, TANGENT_MAP)                      \
+    E(TangentSource, PROCEDURAL)                                                                                       \
+    E(MaterialSource, EFFECT_MATERIAL) E(MaterialSource, CHILD_MATERIAL)
+// clang-format on
 
 #endif

@@ -29,10 +29,16 @@
 #define OSGSHADERFX_PROPERTY_ACCESSORS(NAME, KIND, TYPE, ...) OSGSHADERFX_PROPERTY_ACCESSORS_##KIND(NAME, TYPE)
 #define OSGSHADERFX_PROPERTY_BY_VALUE(NAME, TYPE)                                                                      \
     void set##NAME(TYPE value);                                                                                        \
-    TYPE get##NAME() const { return _properties.NAME; }
+    TYPE get##NAME() const                                                                                             \
+    {                                                                                                                  \
+        return _properties.NAME;                                                                                       \
+    }
 #define OSGSHADERFX_PROPERTY_BY_REFERENCE(NAME, TYPE)                                                                  \
     void set##NAME(const TYPE& value);                                                                                 \
-    const TYPE& get##NAME() const { return _properties.NAME; }
+    const TYPE& get##NAME() const                                                                                      \
+    {                                                                                                                  \
+        return _properties.NAME;                                                                                       \
+    }
 #define OSGSHADERFX_PROPERTY_ACCESSORS_ENUM(NAME, TYPE) OSGSHADERFX_PROPERTY_BY_VALUE(NAME, TYPE)
 #define OSGSHADERFX_PROPERTY_ACCESSORS_BOOL(NAME, TYPE) OSGSHADERFX_PROPERTY_BY_VALUE(NAME, TYPE)
 #define OSGSHADERFX_PROPERTY_ACCESSORS_INT(NAME, TYPE) OSGSHADERFX_PROPERTY_BY_VALUE(NAME, TYPE)
@@ -45,7 +51,8 @@
 #define OSGSHADERFX_PROPERTY_ACCESSORS_OBJECT(NAME, TYPE)
 
 // Inside the class's `Properties` struct: the stored value of one row, at its default.
-#define OSGSHADERFX_PROPERTY_MEMBER(NAME, KIND, TYPE, DEFAULT, ...) OSGSHADERFX_PROPERTY_MEMBER_##KIND(NAME, TYPE, DEFAULT)
+#define OSGSHADERFX_PROPERTY_MEMBER(NAME, KIND, TYPE, DEFAULT, ...)                                                    \
+    OSGSHADERFX_PROPERTY_MEMBER_##KIND(NAME, TYPE, DEFAULT)
 #define OSGSHADERFX_PROPERTY_STORED(NAME, TYPE, DEFAULT) TYPE NAME = DEFAULT;
 #define OSGSHADERFX_PROPERTY_MEMBER_ENUM(NAME, TYPE, DEFAULT) OSGSHADERFX_PROPERTY_STORED(NAME, TYPE, DEFAULT)
 #define OSGSHADERFX_PROPERTY_MEMBER_BOOL(NAME, TYPE, DEFAULT) OSGSHADERFX_PROPERTY_STORED(NAME, TYPE, DEFAULT)

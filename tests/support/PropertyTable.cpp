@@ -129,7 +129,7 @@ std::vector<BadValueRow> anisotropicEffectBadValues()
     std::vector<BadValueRow> rows;
     const float nan = std::numeric_limits<float>::quiet_NaN();
 #define SFX_BAD_ROWS(NAME, KIND, TYPE, DEFAULT, MIN, MAX, ...) SFX_BAD_ROWS_##KIND(NAME, TYPE, DEFAULT, MIN, MAX)
-#define SFX_BAD_NUMBER(NAME, TYPE, MIN, MAX, VALUE, VALUE_TEXT, EXPECTED, EXPECTED_TEXT)                                         \
+#define SFX_BAD_NUMBER(NAME, TYPE, MIN, MAX, VALUE, VALUE_TEXT, EXPECTED, EXPECTED_TEXT)                               \
     rows.push_back({"`set" #NAME "(" + std::string(VALUE_TEXT) + ")`",                                                 \
                     #NAME " " + std::string(VALUE_TEXT) + " is outside " + number(MIN) + ".." + number(MAX),           \
                     EXPECTED_TEXT, [=] {                                                                               \
@@ -138,10 +138,10 @@ std::vector<BadValueRow> anisotropicEffectBadValues()
                         return e->get##NAME() == TYPE(EXPECTED);                                                       \
                     }});
 #define SFX_BAD_ROWS_INT(NAME, TYPE, DEFAULT, MIN, MAX)                                                                \
-    SFX_BAD_NUMBER(NAME, TYPE, MIN, MAX, (MIN)-1, number((MIN)-1), MIN, number(MIN))                                             \
+    SFX_BAD_NUMBER(NAME, TYPE, MIN, MAX, (MIN)-1, number((MIN)-1), MIN, number(MIN))                                   \
     SFX_BAD_NUMBER(NAME, TYPE, MIN, MAX, (MAX) + 1, number((MAX) + 1), MAX, number(MAX))
 #define SFX_BAD_ROWS_FLOAT(NAME, TYPE, DEFAULT, MIN, MAX)                                                              \
-    SFX_BAD_NUMBER(NAME, TYPE, MIN, MAX, (MIN)-1, number((MIN)-1), MIN, number(MIN))                                             \
+    SFX_BAD_NUMBER(NAME, TYPE, MIN, MAX, (MIN)-1, number((MIN)-1), MIN, number(MIN))                                   \
     SFX_BAD_NUMBER(NAME, TYPE, MIN, MAX, nan, "nan", DEFAULT, "the default, " + number(DEFAULT))
 #define SFX_BAD_ROWS_ENUM(NAME, TYPE, DEFAULT, MIN, MAX)                                                               \
     rows.push_back({"`set" #NAME "(" #NAME "(" + std::to_string((MAX) + 7) + "))`",                                    \
@@ -169,6 +169,29 @@ std::vector<BadValueRow> anisotropicEffectBadValues()
 #define SFX_BAD_ROWS_OBJECT(...)
     OSGSHADERFX_ANISOTROPICEFFECT_PROPERTIES(SFX_BAD_ROWS)
     return rows;
+}
+
+void anisotropicEffectResetAfterLayout(osg::Object& o, int layout, const std::string& only)
+{
+    AnisotropicEffect& e = dynamic_cast<AnisotropicEffect&>(o);
+    osg::ref_ptr<AnisotropicEffect> d = new AnisotropicEffect;
+#define SFX_RESET(NAME, KIND, TYPE, DEFAULT, MIN, MAX, REBUILDS, UNIFORM, LAYOUT, ...)                                 \
+    if ((LAYOUT) > layout && (only.empty() || only == #NAME))                                                          \
+    {                                                                                                                  \
+        SFX_RESET_##KIND(NAME)                                                                                         \
+    }
+#define SFX_RESET_VALUE(NAME) e.set##NAME(d->get##NAME());
+#define SFX_RESET_ENUM(NAME) SFX_RESET_VALUE(NAME)
+#define SFX_RESET_BOOL(NAME) SFX_RESET_VALUE(NAME)
+#define SFX_RESET_INT(NAME) SFX_RESET_VALUE(NAME)
+#define SFX_RESET_INT_BY_HAND(NAME) SFX_RESET_VALUE(NAME)
+#define SFX_RESET_FLOAT(NAME) SFX_RESET_VALUE(NAME)
+#define SFX_RESET_VEC3(NAME) SFX_RESET_VALUE(NAME)
+#define SFX_RESET_VEC3_BY_HAND(NAME) SFX_RESET_VALUE(NAME)
+#define SFX_RESET_VEC4(NAME) SFX_RESET_VALUE(NAME)
+#define SFX_RESET_IMAGE(NAME) e.set##NAME(d->get##NAME());
+#define SFX_RESET_OBJECT(NAME)
+    OSGSHADERFX_ANISOTROPICEFFECT_PROPERTIES(SFX_RESET)
 }
 
 bool anisotropicEffectDiffersIn(const osg::Object& o, const std::string& name)

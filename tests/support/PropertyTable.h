@@ -38,6 +38,9 @@ std::vector<PropertyRow> anisotropicEffectProperties();
 /// Below the range, above it, NaN, an unknown enum value, a non-finite vector: for each row whose setter the
 /// table makes.
 std::vector<BadValueRow> anisotropicEffectBadValues();
+/// Sets every property `e`'s table gives a layout after `layout` (`only` that one, when named) back to a new
+/// object's value, by the class's setters: the object a file of that layout means. OBJECT rows are the caller's.
+void anisotropicEffectResetAfterLayout(osg::Object& e, int layout, const std::string& only = std::string());
 /// Whether `o` (an AnisotropicEffect) differs from a new one in property `name`, by the class's getter.
 bool anisotropicEffectDiffersIn(const osg::Object& o, const std::string& name);
 

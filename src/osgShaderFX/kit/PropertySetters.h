@@ -60,7 +60,10 @@ enum Rebuild : unsigned int
 #define SFX_DEFINE_PROPERTY_SETTER_FLOAT(...) SFX_DEFINE_PROPERTY_SETTER_NUMBER(__VA_ARGS__)
 
 #define SFX_DEFINE_PROPERTY_SETTER_BOOL(NAME, TYPE, DEFAULT, MIN, MAX, REBUILDS)                                       \
-    void SFX_PROPERTY_CLASS::set##NAME(TYPE value) { SFX_PROPERTY_STORE(NAME, REBUILDS) }
+    void SFX_PROPERTY_CLASS::set##NAME(TYPE value)                                                                     \
+    {                                                                                                                  \
+        SFX_PROPERTY_STORE(NAME, REBUILDS)                                                                             \
+    }
 
 #define SFX_DEFINE_PROPERTY_SETTER_VECTOR(NAME, TYPE, DEFAULT, MIN, MAX, REBUILDS)                                     \
     void SFX_PROPERTY_CLASS::set##NAME(const TYPE& value)                                                              \
