@@ -9,6 +9,7 @@ uniform vec4 sfx_ambient;
 uniform vec4 sfx_diffuse;
 uniform vec4 sfx_specular;
 uniform float sfx_exponent;
+uniform float sfx_opacity;
 #if defined(SFX_ANISO_LOOKUP) || defined(SFX_ANISO_PER_VERTEX)
 uniform sampler2D sfx_table;
 uniform float sfx_tableSize;
@@ -136,5 +137,5 @@ void main()
         color += kd.rgb * sfx_anisoLightDiffuse(i) * diffuseTerm + ks * sfx_anisoLightSpecular(i) * specularTerm;
     }
 #endif
-    gl_FragColor = sfx_fog(vec4(color, kd.a)); // Fog.glsl: the scene's fog last
+    gl_FragColor = sfx_fog(vec4(color, kd.a * sfx_opacity)); // Fog.glsl: the scene's fog last
 }

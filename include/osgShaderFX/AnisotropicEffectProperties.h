@@ -56,7 +56,9 @@
     P(UseChildTexture, BOOL, bool, (true), 0, 1, NONE, "", 1, "",                                                      \
       "the children's unit-0 texture multiplies the diffuse colour, as fixed function's MODULATE")                     \
     P(MaterialSource, ENUM, AnisotropicEffect::MaterialSource, (AnisotropicEffect::EFFECT_MATERIAL), 0, 1, STATE, "",  \
-      1, "", "`CHILD_MATERIAL` takes k_a, k_d and k_s from the children's `osg::Material`")
+      1, "", "`CHILD_MATERIAL` takes k_a, k_d and k_s from the children's `osg::Material`")                           \
+    P(Opacity, FLOAT, float, (1.0f), 0.0f, 1.0f, STATE, "sfx_opacity", 1, "",                                          \
+      "multiplies the fragments' alpha, 0..1: under an `osg::BlendFunc` the children fade")
 // clang-format on
 
 /// Each enum's values by name, as files and pseudo-loader options write them: E(enum, value).

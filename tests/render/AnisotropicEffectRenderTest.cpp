@@ -168,6 +168,32 @@ TEST_CASE("several lights sum as in the formula in both GL modes", "[render][Ani
     CHECK(probes >= 40);
 }
 
+TEST_CASE("Opacity scales the fragments' alpha: DiffuseColor's alpha times Opacity on every pixel drawn",
+          "[render][AnisotropicEffect]")
+{
+    const GLMode glMode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    INFO((glMode == GLMode::Compatibility ? "compatibility" : "aliasing"));
+    TestScene scene = makeScene(Effect::ANALYTIC);
+    osg::Vec4 diffuse = scene.effect->getDiffuseColor();
+    diffuse.a() = 0.8f;
+    scene.effect->setDiffuseColor(diffuse);
+    scene.effect->setOpacity(0.5f);
+    osg::ref_ptr<osg::Image> image = renderOrFail(scene.root.get(), probeSettings(glMode));
+    // No blending: the framebuffer keeps the fragments' alpha, 0.8 x 0.5 (the background's stays 1).
+    const double expected = 0.8 * 0.5 * 255.0;
+    int drawn = 0, off = 0;
+    for (int y = 0; y < image->t(); ++y)
+        for (int x = 0; x < image->s(); ++x)
+        {
+            if (!test::castToUnitSphere(kView, x, y).hit) continue;
+            ++drawn;
+            if (std::fabs(test::pixelAt(*image, x, y).a() * 255.0 - expected) > 1.0) ++off;
+        }
+    INFO(off << " of " << drawn << " pixels of the sphere off " << expected << "/255 by more than 1");
+    CHECK(drawn > 500);
+    CHECK(off <= drawn / 100); // the silhouette's pixels may miss the sphere by rounding
+}
+
 TEST_CASE("the ornaments render the same in compatibility and aliasing modes", "[render][AnisotropicEffect]")
 {
     osg::ref_ptr<osg::Group> scene = scenes::createAnisotropicScene();

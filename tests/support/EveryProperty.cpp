@@ -48,6 +48,7 @@ osg::ref_ptr<AnisotropicEffect> anisotropicEffectWithEveryProperty()
     e->setEnabled(false);
     e->setUseChildTexture(false);
     e->setMaterialSource(AnisotropicEffect::CHILD_MATERIAL);
+    e->setOpacity(0.75f);
     return e;
 }
 

@@ -8,6 +8,7 @@
  */
 #include "EveryProperty.h"
 #include "NotifyCapture.h"
+#include "PropertyTable.h"
 #include "SerializerRoundTrip.h"
 #include "TestFiles.h"
 
@@ -26,6 +27,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 using namespace osgShaderFX;
 
@@ -51,10 +53,8 @@ osg::ref_ptr<osg::Group> everyClass(bool laterProperties)
     osg::ref_ptr<GrassField> field = test::grassFieldWithEveryProperty(nullptr);
     if (!laterProperties)
     {
-        // What version 1 added, at the defaults the classes document.
-        effect->setEnabled(true);
-        effect->setUseChildTexture(true);
-        effect->setMaterialSource(AnisotropicEffect::EFFECT_MATERIAL);
+        // What version 1 added, at the defaults the classes document (the effect's, from its table).
+        test::anisotropicEffectResetAfterLayout(*effect, 0);
         morph->setEnabled(true);
         morph->removeLights();
         field->setEnabled(true);
@@ -86,12 +86,17 @@ struct Layout
     const char* type;     ///< "Ascii" or "Binary"
     bool laterProperties; ///< read with what version 1 added
     const char* why;
+    std::vector<std::string> notYet = {}; ///< AnisotropicEffect's layout-1 properties its writer did not have
 };
 
 const Layout kLayoutFiles[] = {
     {"v0-first-release.osgt", "Ascii", false, "the first release: no later properties to read"},
     {"v0-first-release.osgb", "Binary", false, "the first release, by position"},
-    {"v0-before-versions.osgt", "Ascii", true, "the later properties unscoped in version 0, found by name"},
+    {"v0-before-versions.osgt",
+     "Ascii",
+     true,
+     "the later properties unscoped in version 0, found by name",
+     {"Opacity"}},
     {"v0-before-versions.osgb", "Binary", false,
      "version 0 by position is the first release: the later properties, written after it, are skipped"},
     {"v1.osgt", "Ascii", true, "this layout"},
@@ -102,16 +107,18 @@ const Layout kLayoutFiles[] = {
 
 TEST_CASE("a file of each layout reads to the object it meant", "[SerializerVersions]")
 {
-    const std::string laterMeant = test::writeNodeOrFail(*everyClass(true), "Ascii");
-    const std::string firstMeant = test::writeNodeOrFail(*everyClass(false), "Ascii");
-    REQUIRE(laterMeant != firstMeant);
+    REQUIRE(test::writeNodeOrFail(*everyClass(true), "Ascii") != test::writeNodeOrFail(*everyClass(false), "Ascii"));
     for (const Layout& layout : kLayoutFiles)
     {
         INFO(layout.file << ": " << layout.why);
         osg::ref_ptr<osg::Node> node = osgDB::readRefNodeFile(kLayouts + layout.file);
         REQUIRE(node.valid());
-        // Written again in this layout, and compared as text with what the layout meant.
-        CHECK(test::writeNodeOrFail(*node, "Ascii") == (layout.laterProperties ? laterMeant : firstMeant));
+        // Written again in this layout, and compared as text with what the layout meant: without what layout 1
+        // gained after the file was written.
+        osg::ref_ptr<osg::Group> meant = everyClass(layout.laterProperties);
+        for (const std::string& name : layout.notYet)
+            test::anisotropicEffectResetAfterLayout(*meant->getChild(0), 0, name);
+        CHECK(test::writeNodeOrFail(*node, "Ascii") == test::writeNodeOrFail(*meant, "Ascii"));
     }
 }
 
