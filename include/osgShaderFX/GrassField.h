@@ -3,6 +3,7 @@
 #define OSGSHADERFX_GRASSFIELD_H 1
 
 #include <osgShaderFX/Export.h>
+#include <osgShaderFX/GrassFieldProperties.h>
 
 #include <osg/Geode>
 #include <osg/Geometry>
@@ -94,19 +95,28 @@ public:
     GrassField(const GrassField& copy, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
     META_Node(osgShaderFX, GrassField);
 
+    // The value properties, made from GrassFieldProperties.h (a row each: name, type, default, range, unit,
+    // what it does): setDensity(), getDensity() and so on for Density (objects per
+    // m^2: when > 0 it sets the count from the area), Seed (splitmix64 started at seed * 0x9E3779B97F4A7C15 +
+    // 0x632BE59BD9B4E019, 24-bit floats drawn per object as x, y, [rotation], width, height, tint),
+    // RandomRotation, GroundMode, ColorShift, WindStrength (0: still, no per-frame work), SineMethod,
+    // Transparency, AlphaCutoff, Thinning, TileSize and Enabled (false draws, picks and builds nothing).
+    OSGSHADERFX_GRASSFIELD_PROPERTIES(OSGSHADERFX_PROPERTY_ACCESSORS)
+
     /// The rectangle, in the xy plane at height getGroundHeight(); default (-10,-10)..(10,10). Corners
     /// must be finite and within +-1e6 m (a float places a blade to 6 cm there), else refused with a message.
     void setAreaMin(const osg::Vec2& v);
     /// One corner of the rectangle.
-    const osg::Vec2& getAreaMin() const { return _areaMin; }
+    const osg::Vec2& getAreaMin() const { return _properties.AreaMin; }
     /// The opposite corner; default (10, 10).
     void setAreaMax(const osg::Vec2& v);
     /// The opposite corner of the rectangle.
-    const osg::Vec2& getAreaMax() const { return _areaMax; }
-    /// z of the flat field and its ground quad, within +-1e6 m; default 0.
+    const osg::Vec2& getAreaMax() const { return _properties.AreaMax; }
+
+    /// z of the flat field and its ground quad, within +-1e6 m (else refused with a message); default 0.
     void setGroundHeight(float z);
     /// z of the flat field.
-    float getGroundHeight() const { return _groundHeight; }
+    float getGroundHeight() const { return _properties.GroundHeight; }
 
     /// A model to grow on: objects sit where rays cast down over the area
     /// meet its upward-facing surface (normal z > 0.5). Default none. The field
@@ -119,35 +129,16 @@ public:
     /// Number of objects; default 2000. Beyond getMaxCount() refused with a message.
     void setCount(unsigned int count);
     /// The number of objects asked for.
-    unsigned int getCount() const { return _count; }
-    /// Objects per square metre; when > 0 it sets the count from the area. Default 0.
-    void setDensity(float density);
-    /// Objects per square metre, or 0.
-    float getDensity() const { return _density; }
-    /// Placement seed; default 1. Objects come from the splitmix64 stream started
-    /// at seed * 0x9E3779B97F4A7C15 + 0x632BE59BD9B4E019, 24-bit uniform floats,
-    /// drawn per object as x, y, [rotation], width, height, tint: the same on every machine.
-    void setSeed(unsigned int seed);
-    /// The placement seed.
-    unsigned int getSeed() const { return _seed; }
+    unsigned int getCount() const { return _properties.Count; }
 
     /// Object width and height ranges (m); defaults 0.3..0.5 and 0.4..0.7.
     void setWidthRange(const osg::Vec2& minMax);
     /// The objects' width range (m).
-    const osg::Vec2& getWidthRange() const { return _widthRange; }
+    const osg::Vec2& getWidthRange() const { return _properties.WidthRange; }
     /// The objects' height range (m); default 0.4..0.7.
     void setHeightRange(const osg::Vec2& minMax);
     /// The objects' height range (m).
-    const osg::Vec2& getHeightRange() const { return _heightRange; }
-    /// Random rotation about z; default true.
-    void setRandomRotation(bool on);
-    /// Whether objects are turned at random about z.
-    bool getRandomRotation() const { return _randomRotation; }
-
-    /// Whether to draw the ground quad; default GROUND_AUTO.
-    void setGroundMode(GroundMode mode);
-    /// Whether the ground quad is drawn.
-    GroundMode getGroundMode() const { return _groundMode; }
+    const osg::Vec2& getHeightRange() const { return _properties.HeightRange; }
 
     /// Grass texture (alpha = coverage); default null: a procedural one. Alpha tested, an RGBA8
     /// power-of-two image is drawn with createCoverageMipmaps(); others with GL's own mipmaps. An image
@@ -156,19 +147,10 @@ public:
     /// The user's grass texture, or null (the procedural one).
     osg::Image* getGrassImage() const { return _grassImage.get(); }
 
-    /// How much the bend turns green to yellow, 0 (off) .. 1; default 0.6.
-    void setColorShift(float strength);
-    /// How much the bend turns green to yellow.
-    float getColorShift() const { return _colorShift; }
-
     /// Wind direction in the xy plane (normalised when used); default (1, 0.3).
     void setWindDirection(const osg::Vec2& direction);
     /// The wind direction as given.
-    const osg::Vec2& getWindDirection() const { return _windDirection; }
-    /// Scale of every wave's bend, 0 (still: no per-frame work) .. 4; default 1.
-    void setWindStrength(float strength);
-    /// The scale of every wave's bend.
-    float getWindStrength() const { return _windStrength; }
+    const osg::Vec2& getWindDirection() const { return _properties.WindDirection; }
     /// The waves summed (at most 8); defaults: two, a slow long one and a quick short one. A wave
     /// with a non-finite value, |amplitude| > 1000, a wavelength under 0.001 m or a frequency outside
     /// 0..1000 Hz is dropped with a message naming it.
@@ -176,45 +158,15 @@ public:
     /// The waves summed.
     const std::vector<Wave>& getWaves() const { return _waves; }
 
-    /// How the shader evaluates sines; default POLYNOMIAL.
-    void setSineMethod(SineMethod method);
-    /// How the shader evaluates sines.
-    SineMethod getSineMethod() const { return _sineMethod; }
     /// Order of the TAYLOR polynomial, odd, 1..15; default 7.
     void setTaylorOrder(int order);
     /// The order of the TAYLOR polynomial.
-    int getTaylorOrder() const { return _taylorOrder; }
-
-    /// How the blades' alpha is drawn; default ALPHA_TEST.
-    void setTransparency(Transparency t);
-    /// How the blades' alpha is drawn.
-    Transparency getTransparency() const { return _transparency; }
-    /// Alpha below which fragments are discarded; default 0.5.
-    void setAlphaCutoff(float cutoff);
-    /// The alpha below which fragments are discarded.
-    float getAlphaCutoff() const { return _alphaCutoff; }
+    int getTaylorOrder() const { return _properties.TaylorOrder; }
 
     /// Distance (m) where objects start to fade and where they are gone; 0, 0 (default): no fade.
     void setFadeRange(const osg::Vec2& startEnd);
     /// Where far objects start to fade and where they are gone.
-    const osg::Vec2& getFadeRange() const { return _fadeRange; }
-
-    /// Within the fade range, drop whole objects (each at its own random
-    /// distance) instead of fading their alpha: far grass thins out and the
-    /// vertex and fragment work of dropped objects is skipped. Default false.
-    void setThinning(bool on);
-    /// Whether far objects are dropped whole instead of faded.
-    bool getThinning() const { return _thinning; }
-
-    /// Draws the field (default true); false draws and picks nothing, builds nothing and needs no update.
-    void setEnabled(bool enabled);
-    /// Whether the field is on.
-    bool getEnabled() const { return _enabled; }
-
-    /// Side of a square tile (m), 0.5..1000; default 8.
-    void setTileSize(float size);
-    /// The side of a tile (m).
-    float getTileSize() const { return _tileSize; }
+    const osg::Vec2& getFadeRange() const { return _properties.FadeRange; }
 
     // --- derived, for inspection and tests ------------------------------
     /// Builds the field now if a setter changed something (otherwise on the first cull).
@@ -260,30 +212,16 @@ protected:
     osg::Vec3 objectRoot(unsigned int i) const;
     void updateWind(double simulationTime);
     void updateTraversalNeed();
+    void propertyChanged(unsigned int rebuilds);
     detail::GLObjectList glObjects() const;
 
-    osg::Vec2 _areaMin, _areaMax;
-    float _groundHeight;
+    struct Properties
+    {
+        OSGSHADERFX_GRASSFIELD_PROPERTIES(OSGSHADERFX_PROPERTY_MEMBER)
+    } _properties; ///< the values of the table's rows
     osg::ref_ptr<osg::Node> _groundNode;
-    unsigned int _count;
-    float _density;
-    unsigned int _seed;
-    osg::Vec2 _widthRange, _heightRange;
-    bool _randomRotation;
-    GroundMode _groundMode;
     osg::ref_ptr<osg::Image> _grassImage;
-    float _colorShift;
-    osg::Vec2 _windDirection;
-    float _windStrength;
     std::vector<Wave> _waves;
-    SineMethod _sineMethod;
-    int _taylorOrder;
-    Transparency _transparency;
-    float _alphaCutoff;
-    osg::Vec2 _fadeRange;
-    bool _thinning = false;
-    float _tileSize;
-    bool _enabled = true;
 
     // Derived, rebuilt from the above; never serialized.
     mutable OpenThreads::Mutex _mutex;

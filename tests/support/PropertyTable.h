@@ -1,8 +1,9 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
  *
- * A class's property table (osgShaderFX/AnisotropicEffectProperties.h) as data the tests read: one row per
- * property with the README's columns written from the row and from a default-constructed object, the range
- * and a way to set an out-of-range value through the class's own setter. */
+ * A class's property table (osgShaderFX/AnisotropicEffectProperties.h, GrassFieldProperties.h) as data the
+ * tests read: one row per property with the README's columns written from the row and from a
+ * default-constructed object, the range, and bad values set through the class's own setters. For C one of
+ * AnisotropicEffect and GrassField. */
 #ifndef OSGSHADERFX_TESTS_PROPERTYTABLE_H
 #define OSGSHADERFX_TESTS_PROPERTYTABLE_H 1
 
@@ -24,8 +25,8 @@ struct PropertyRow
     std::string markdown() const;
 };
 
-/// A bad value for one property, tried on a new object: what the README's bad-input table says of it, and
-/// whether the object took the safe value.
+/// A bad value for one property, tried on a new object whose value was first moved off its default: what
+/// the README's bad-input table says of it, and whether the object took the safe value.
 struct BadValueRow
 {
     std::string input;   ///< "`setExponent(-1)`"
@@ -34,15 +35,15 @@ struct BadValueRow
     std::function<bool()> run;
 };
 
-std::vector<PropertyRow> anisotropicEffectProperties();
-/// Below the range, above it, NaN, an unknown enum value, a non-finite vector: for each row whose setter the
-/// table makes.
-std::vector<BadValueRow> anisotropicEffectBadValues();
-/// Sets every property `e`'s table gives a layout after `layout` (`only` that one, when named) back to a new
+template <class C> std::vector<PropertyRow> propertiesOf();
+/// Below the range, above it (integers), NaN (floats), an unknown enum value, a non-finite vector: for each
+/// row whose setter the table makes.
+template <class C> std::vector<BadValueRow> badValuesOf();
+/// Whether `o` (a C) differs from a new C in property `name`, by the class's getter (OBJECT rows: false).
+template <class C> bool differsIn(const osg::Object& o, const std::string& name);
+/// Sets every property `o`'s table gives a layout after `layout` (`only` that one, when named) back to a new
 /// object's value, by the class's setters: the object a file of that layout means. OBJECT rows are the caller's.
-void anisotropicEffectResetAfterLayout(osg::Object& e, int layout, const std::string& only = std::string());
-/// Whether `o` (an AnisotropicEffect) differs from a new one in property `name`, by the class's getter.
-bool anisotropicEffectDiffersIn(const osg::Object& o, const std::string& name);
+template <class C> void resetAfterLayout(osg::Object& o, int layout, const std::string& only = std::string());
 
 /// The rows of the first Markdown table after the line `heading` in `markdown` (the header and its rule left out).
 std::vector<std::string> markdownTableAfter(const std::string& markdown, const std::string& heading);

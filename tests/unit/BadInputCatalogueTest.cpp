@@ -99,7 +99,7 @@ std::vector<Row> rows()
     using Field = GrassField;
     std::vector<Row> r;
     // --- AnisotropicEffect, C++: a bad value of each property its table makes a setter for, then the rest ---
-    for (const test::BadValueRow& bad : test::anisotropicEffectBadValues())
+    for (const test::BadValueRow& bad : test::badValuesOf<AnisotropicEffect>())
         r.push_back({"AnisotropicEffect", bad.input, bad.message, bad.safe, bad.run});
     r.push_back({"AnisotropicEffect", "`setProceduralAxis(0, 0, 0)`", "ProceduralAxis", "keeps (0, 0, 1)", [] {
                      osg::ref_ptr<Effect> e = new Effect;
@@ -332,15 +332,13 @@ std::vector<Row> rows()
                                 ->getNumTargets() == 0;
                  }});
     // --- GrassField, C++ ---
+    // --- GrassField, C++: a bad value of each property its table makes a setter for, then the rest ---
+    for (const test::BadValueRow& bad : test::badValuesOf<GrassField>())
+        r.push_back({"GrassField", bad.input, bad.message, bad.safe, bad.run});
     r.push_back({"GrassField", "`setCount(4000000000)`", "refused: the limit is 16777216 objects", "keeps 2000", [] {
                      osg::ref_ptr<Field> f = new Field;
                      f->setCount(4000000000u);
                      return f->getCount() == 2000;
-                 }});
-    r.push_back({"GrassField", "`setDensity(-1)`", "Density", "0 (the count decides)", [] {
-                     osg::ref_ptr<Field> f = new Field;
-                     f->setDensity(-1.0f);
-                     return f->getDensity() == 0.0f;
                  }});
     r.push_back({"GrassField", "`setAreaMax(1e30, 10)`", "must be finite and within +-1e6 m", "keeps (10, 10)", [] {
                      osg::ref_ptr<Field> f = new Field;
@@ -363,22 +361,12 @@ std::vector<Row> rows()
                      f->setWidthRange(osg::Vec2(5.0f, 1.0f));
                      return f->getWidthRange().x() <= f->getWidthRange().y();
                  }});
-    r.push_back({"GrassField", "`setColorShift(2)`", "ColorShift 2 is outside 0..1", "1", [] {
-                     osg::ref_ptr<Field> f = new Field;
-                     f->setColorShift(2.0f);
-                     return f->getColorShift() == 1.0f;
-                 }});
     r.push_back(
         {"GrassField", "`setWindDirection(0, 0)`", "WindDirection must be finite and non-zero", "keeps (1, 0.3)", [] {
              osg::ref_ptr<Field> f = new Field;
              f->setWindDirection(osg::Vec2());
              return f->getWindDirection() == osg::Vec2(1.0f, 0.3f);
          }});
-    r.push_back({"GrassField", "`setWindStrength(10)`", "WindStrength 10 is outside 0..4", "4", [] {
-                     osg::ref_ptr<Field> f = new Field;
-                     f->setWindStrength(10.0f);
-                     return f->getWindStrength() == 4.0f;
-                 }});
     r.push_back({"GrassField", "a wave of wavelength 1e-40 m", "needs finite values", "the wave dropped", [] {
                      osg::ref_ptr<Field> f = new Field;
                      Field::Wave w;
@@ -403,20 +391,10 @@ std::vector<Row> rows()
                      f->setTaylorOrder(4);
                      return f->getTaylorOrder() == 5;
                  }});
-    r.push_back({"GrassField", "`setAlphaCutoff(NaN)`", "AlphaCutoff nan is outside 0..1; using 0.5", "0.5", [] {
-                     osg::ref_ptr<Field> f = new Field;
-                     f->setAlphaCutoff(kNaN);
-                     return f->getAlphaCutoff() == 0.5f;
-                 }});
     r.push_back({"GrassField", "`setFadeRange(5, 1)`", "FadeRange must satisfy 0 <= start <= end", "no fading", [] {
                      osg::ref_ptr<Field> f = new Field;
                      f->setFadeRange(osg::Vec2(5.0f, 1.0f));
                      return f->getFadeRange() == osg::Vec2();
-                 }});
-    r.push_back({"GrassField", "`setTileSize(0.01)`", "TileSize 0.01 is outside 0.5..1000; using 0.5", "0.5", [] {
-                     osg::ref_ptr<Field> f = new Field;
-                     f->setTileSize(0.01f);
-                     return f->getTileSize() == 0.5f;
                  }});
     r.push_back(
         {"GrassField", "`setGroundNode(field itself)`", "is the field itself or holds it", "no ground node", [] {
@@ -451,8 +429,8 @@ std::vector<Row> rows()
                  [] { return readAs<Field>("GrassField", "Count 99999999999")->getCount() == 2000; }});
     r.push_back({"GrassField file", "`Seed -5`", "'-5' is outside 0..4294967295", "keeps 1",
                  [] { return readAs<Field>("GrassField", "Seed -5")->getSeed() == 1u; }});
-    r.push_back({"GrassField file", "`WindStrength nan`", "WindStrength", "0 (still)",
-                 [] { return readAs<Field>("GrassField", "WindStrength nan")->getWindStrength() == 0.0f; }});
+    r.push_back({"GrassField file", "`WindStrength nan`", "WindStrength", "the default, 1",
+                 [] { return readAs<Field>("GrassField", "WindStrength nan")->getWindStrength() == 1.0f; }});
     r.push_back({"GrassField file", "`Waves 4000000000 { }`", "4000000000 waves is absurd", "the default waves",
                  [] { return readAs<Field>("GrassField", "Waves 4000000000 {\n }")->getWaves().size() == 2; }});
     r.push_back({"GrassField file", "`SineMethod WOBBLY`", "property SineMethod: 'WOBBLY'", "POLYNOMIAL", [] {

@@ -374,7 +374,7 @@ TEST_CASE("bad input: messages and safe values, never a crash", "[GrassField]")
     f->setDensity(-3.0f);
     CHECK(f->getDensity() == 0.0f);
     f->setWindStrength(std::numeric_limits<float>::quiet_NaN());
-    CHECK(f->getWindStrength() == 0.0f);
+    CHECK(f->getWindStrength() == 1.0f); // NaN takes the default, as every setter a table makes
     CHECK(capture.contains("WindStrength"));
     f->setWindDirection(osg::Vec2());
     CHECK(f->getWindDirection() == osg::Vec2(1.0f, 0.3f));
@@ -618,7 +618,7 @@ TEST_CASE("bad GrassField values in a file are reported by property", "[GrassFie
     CHECK(capture.contains("property Count: 'lots'"));
     CHECK(f->getCount() == 2000);
     CHECK(capture.contains("WindStrength"));
-    CHECK(f->getWindStrength() == 0.0f);
+    CHECK(f->getWindStrength() == 1.0f); // the default
     CHECK(capture.contains("property Waves"));
     CHECK(f->getWaves().size() == 2);
     CHECK(capture.contains("property SineMethod: 'WOBBLY'"));

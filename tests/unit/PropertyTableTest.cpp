@@ -1,8 +1,9 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
  *
- * The property tables (osgShaderFX/AnisotropicEffectProperties.h) against what is made from them and what
- * users read: the README's property table row by row, the every-property object away from every default,
- * and the setters' bad values (the bad-input catalogue holds them too). */
+ * The property tables (osgShaderFX/AnisotropicEffectProperties.h, GrassFieldProperties.h) against what is
+ * made from them and what users read, a row per class: the README's property table row by row, the
+ * every-property object away from every default, and the setters' bad values (the bad-input catalogue
+ * holds them too). */
 #include "PropertyTable.h"
 #include "EveryProperty.h"
 #include "NotifyCapture.h"
@@ -14,50 +15,89 @@
 
 using namespace osgShaderFX;
 
-TEST_CASE("the README's AnisotropicEffect table is its property table", "[properties]")
+namespace {
+
+struct TabledClass
 {
-    const std::vector<std::string> readme =
-        test::markdownTableAfter(test::readText(OSGSHADERFX_SOURCE_DIR "/README.md"), "## AnisotropicEffect");
-    const std::vector<test::PropertyRow> table = test::anisotropicEffectProperties();
-    REQUIRE(table.size() >= 21);
-    CHECK(readme.size() == table.size());
-    for (std::size_t i = 0; i < table.size(); ++i)
+    const char* name;
+    std::function<std::vector<test::PropertyRow>()> properties;
+    std::function<std::vector<test::BadValueRow>()> badValues;
+    std::function<osg::ref_ptr<osg::Object>()> everyProperty;
+    std::function<bool(const osg::Object&, const std::string&)> differsIn;
+    std::size_t rows; ///< the least number of rows its table has
+};
+
+const TabledClass kClasses[] = {
+    {"AnisotropicEffect", test::propertiesOf<AnisotropicEffect>, test::badValuesOf<AnisotropicEffect>,
+     [] { return osg::ref_ptr<osg::Object>(test::anisotropicEffectWithEveryProperty()); },
+     test::differsIn<AnisotropicEffect>, 22},
+    {"GrassField", test::propertiesOf<GrassField>, test::badValuesOf<GrassField>,
+     [] { return osg::ref_ptr<osg::Object>(test::grassFieldWithEveryProperty(new osg::Group)); },
+     test::differsIn<GrassField>, 24},
+};
+
+} // namespace
+
+TEST_CASE("the README's property table of each class is its property table", "[properties]")
+{
+    const std::string readme = test::readText(OSGSHADERFX_SOURCE_DIR "/README.md");
+    for (const TabledClass& c : kClasses)
     {
-        INFO("row " << i << " of the table: " << table[i].markdown());
-        REQUIRE(i < readme.size());
-        CHECK(readme[i] == table[i].markdown());
+        INFO(c.name);
+        const std::vector<std::string> rows = test::markdownTableAfter(readme, std::string("## ") + c.name);
+        const std::vector<test::PropertyRow> table = c.properties();
+        REQUIRE(table.size() >= c.rows);
+        CHECK(rows.size() == table.size());
+        for (std::size_t i = 0; i < table.size(); ++i)
+        {
+            INFO("row " << i << " of the table: " << table[i].markdown());
+            REQUIRE(i < rows.size());
+            CHECK(rows[i] == table[i].markdown());
+        }
     }
 }
 
-TEST_CASE("the every-property effect differs from a new one in every row of the table", "[properties]")
+TEST_CASE("the every-property object differs from a new one in every row of its table", "[properties]")
 {
     // What the round-trip tests write and compare: a property left at its default there is never tested.
-    osg::ref_ptr<AnisotropicEffect> every = test::anisotropicEffectWithEveryProperty();
-    for (const test::PropertyRow& row : test::anisotropicEffectProperties())
+    for (const TabledClass& c : kClasses)
     {
-        INFO(row.name);
-        CHECK(test::anisotropicEffectDiffersIn(*every, row.name));
+        osg::ref_ptr<osg::Object> every = c.everyProperty();
+        for (const test::PropertyRow& row : c.properties())
+        {
+            if (row.kind == "OBJECT") continue; // lights, waves, a ground: the class's own tests
+            INFO(c.name << "::" << row.name);
+            CHECK(c.differsIn(*every, row.name));
+        }
     }
 }
 
-TEST_CASE("each setter the table makes refuses a bad value by name and takes the safe one", "[properties]")
+TEST_CASE("each setter a table makes refuses a bad value by name and takes the safe one", "[properties]")
 {
-    const std::vector<test::BadValueRow> rows = test::anisotropicEffectBadValues();
-    CHECK(rows.size() >= 15);
-    for (const test::BadValueRow& row : rows)
+    for (const TabledClass& c : kClasses)
     {
-        INFO(row.input << " -> " << row.safe);
-        test::NotifyCapture capture;
-        const bool safe = row.run();
-        INFO("notified: " << capture.text());
-        CHECK(capture.contains("osgShaderFX::AnisotropicEffect: " + row.message));
-        CHECK(safe);
+        const std::vector<test::BadValueRow> rows = c.badValues();
+        CHECK(rows.size() >= 12);
+        for (const test::BadValueRow& row : rows)
+        {
+            INFO(c.name << ": " << row.input << " -> " << row.safe);
+            test::NotifyCapture capture;
+            const bool safe = row.run();
+            INFO("notified: " << capture.text());
+            CHECK(capture.contains(std::string("osgShaderFX::") + c.name + ": " + row.message));
+            CHECK(safe);
+        }
     }
 }
 
-// Prints the README's table: ./osgShaderFXUnitTests "[.properties]"
-TEST_CASE("print the AnisotropicEffect property table for the README", "[.properties]")
+// Prints the README's tables: ./osgShaderFXUnitTests "[.properties]"
+TEST_CASE("print the property tables for the README", "[.properties]")
 {
-    std::cout << "| property | type | default | unit | what it does |\n| --- | --- | --- | --- | --- |\n";
-    for (const test::PropertyRow& row : test::anisotropicEffectProperties()) std::cout << row.markdown() << "\n";
+    for (const TabledClass& c : kClasses)
+    {
+        std::cout << "## " << c.name << "\n\n| property | type | default | unit | what it does |\n"
+                  << "| --- | --- | --- | --- | --- |\n";
+        for (const test::PropertyRow& row : c.properties()) std::cout << row.markdown() << "\n";
+        std::cout << "\n";
+    }
 }

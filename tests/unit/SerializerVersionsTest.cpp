@@ -54,7 +54,7 @@ osg::ref_ptr<osg::Group> everyClass(bool laterProperties)
     if (!laterProperties)
     {
         // What version 1 added, at the defaults the classes document (the effect's, from its table).
-        test::anisotropicEffectResetAfterLayout(*effect, 0);
+        test::resetAfterLayout<AnisotropicEffect>(*effect, 0);
         morph->setEnabled(true);
         morph->removeLights();
         field->setEnabled(true);
@@ -117,7 +117,7 @@ TEST_CASE("a file of each layout reads to the object it meant", "[SerializerVers
         // gained after the file was written.
         osg::ref_ptr<osg::Group> meant = everyClass(layout.laterProperties);
         for (const std::string& name : layout.notYet)
-            test::anisotropicEffectResetAfterLayout(*meant->getChild(0), 0, name);
+            test::resetAfterLayout<AnisotropicEffect>(*meant->getChild(0), 0, name);
         CHECK(test::writeNodeOrFail(*node, "Ascii") == test::writeNodeOrFail(*meant, "Ascii"));
     }
 }

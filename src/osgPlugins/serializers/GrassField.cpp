@@ -5,8 +5,7 @@
  * blade by blade; the ground model, when there is one, is written as an
  * object of its own.
  */
-#include "StrictValues.h"
-#include "Versions.h"
+#include "PropertySerializers.h"
 
 #include <osgShaderFX/GrassField.h>
 
@@ -17,6 +16,8 @@
 namespace {
 
 using Field = osgShaderFX::GrassField;
+using osgShaderFX::GrassField;
+#define SFX_SERIALIZED_CLASS Field
 using namespace osgShaderFX::serializers;
 
 const char* const kOwner = "GrassField";
@@ -26,37 +27,10 @@ const Field& defaults()
     return defaultObject<Field>();
 }
 
-const std::vector<std::pair<const char*, Field::GroundMode>> kGroundModes = {
-    {"GROUND_AUTO", Field::GROUND_AUTO}, {"GROUND_ON", Field::GROUND_ON}, {"GROUND_OFF", Field::GROUND_OFF}};
-const std::vector<std::pair<const char*, Field::SineMethod>> kSines = {
-    {"NATIVE_SINE", Field::NATIVE_SINE}, {"TAYLOR", Field::TAYLOR}, {"POLYNOMIAL", Field::POLYNOMIAL}};
-const std::vector<std::pair<const char*, Field::Transparency>> kTransparencies = {
-    {"ALPHA_TEST", Field::ALPHA_TEST},
-    {"ALPHA_TO_COVERAGE", Field::ALPHA_TO_COVERAGE},
-    {"SORTED_BLEND", Field::SORTED_BLEND}};
-
-SFX_STRICT_VEC(Field, AreaMin, osg::Vec2f, 2)
-SFX_STRICT_VEC(Field, AreaMax, osg::Vec2f, 2)
-SFX_STRICT_NUMBER(Field, GroundHeight, float)
-SFX_STRICT_NUMBER(Field, Count, unsigned int)
-SFX_STRICT_NUMBER(Field, Density, float)
-SFX_STRICT_NUMBER(Field, Seed, unsigned int)
-SFX_STRICT_VEC(Field, WidthRange, osg::Vec2f, 2)
-SFX_STRICT_VEC(Field, HeightRange, osg::Vec2f, 2)
-SFX_STRICT_ENUM(Field, RandomRotation, kBools)
-SFX_STRICT_ENUM(Field, GroundMode, kGroundModes)
-SFX_STRICT_IMAGE(Field, GrassImage, "the procedural grass is used instead")
-SFX_STRICT_NUMBER(Field, ColorShift, float)
-SFX_STRICT_VEC(Field, WindDirection, osg::Vec2f, 2)
-SFX_STRICT_NUMBER(Field, WindStrength, float)
-SFX_STRICT_ENUM(Field, SineMethod, kSines)
-SFX_STRICT_NUMBER(Field, TaylorOrder, int)
-SFX_STRICT_ENUM(Field, Transparency, kTransparencies)
-SFX_STRICT_NUMBER(Field, AlphaCutoff, float)
-SFX_STRICT_VEC(Field, FadeRange, osg::Vec2f, 2)
-SFX_STRICT_ENUM(Field, Thinning, kBools)
-SFX_STRICT_NUMBER(Field, TileSize, float)
-SFX_STRICT_ENUM(Field, Enabled, kBools)
+// The wrapper is made from the class's table (osgShaderFX/GrassFieldProperties.h); GroundNode and Waves are
+// written here.
+SFX_NAME_ENUMS(OSGSHADERFX_GRASSFIELD_ENUMS)
+OSGSHADERFX_GRASSFIELD_PROPERTIES(SFX_PROPERTY_FUNCTIONS)
 
 bool checkGroundNode(const Field& f)
 {
@@ -140,33 +114,5 @@ bool writeWaves(osgDB::OutputStream& os, const Field& f)
 REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_GrassField, new osgShaderFX::GrassField,
                                osgShaderFX::GrassField, "osg::Object osg::Node osgShaderFX::GrassField")
 {
-    // Version 0 of the osgShaderFX domain (Versions.h).
-    ADD_USER_SERIALIZER(AreaMin);
-    ADD_USER_SERIALIZER(AreaMax);
-    ADD_USER_SERIALIZER(GroundHeight);
-    ADD_USER_SERIALIZER(GroundNode);
-    ADD_USER_SERIALIZER(Count);
-    ADD_USER_SERIALIZER(Density);
-    ADD_USER_SERIALIZER(Seed);
-    ADD_USER_SERIALIZER(WidthRange);
-    ADD_USER_SERIALIZER(HeightRange);
-    ADD_USER_SERIALIZER(RandomRotation);
-    ADD_USER_SERIALIZER(GroundMode);
-    ADD_USER_SERIALIZER(GrassImage);
-    ADD_USER_SERIALIZER(ColorShift);
-    ADD_USER_SERIALIZER(WindDirection);
-    ADD_USER_SERIALIZER(WindStrength);
-    ADD_USER_SERIALIZER(Waves);
-    ADD_USER_SERIALIZER(SineMethod);
-    ADD_USER_SERIALIZER(TaylorOrder);
-    ADD_USER_SERIALIZER(Transparency);
-    ADD_USER_SERIALIZER(AlphaCutoff);
-    ADD_USER_SERIALIZER(FadeRange);
-    ADD_USER_SERIALIZER(Thinning);
-    ADD_USER_SERIALIZER(TileSize);
-    SFX_ADD_VERSION_0_ASCII_SERIALIZER(Enabled);
-    {
-        UPDATE_TO_VERSION_SCOPED(1)
-        ADD_USER_SERIALIZER(Enabled);
-    }
+    SFX_ADD_PROPERTY_SERIALIZERS(OSGSHADERFX_GRASSFIELD_PROPERTIES)
 }

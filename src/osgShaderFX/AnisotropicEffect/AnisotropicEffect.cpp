@@ -56,7 +56,6 @@ osg::ref_ptr<osg::Texture2D> createMapTexture(osg::Image* image)
     return detail::createTexture2D(image, osg::Texture::REPEAT, osg::Texture::LINEAR, osg::Texture::LINEAR, false);
 }
 
-
 } // namespace
 
 AnisotropicEffect::AnisotropicEffect()
@@ -131,8 +130,8 @@ void AnisotropicEffect::setProceduralAxis(const osg::Vec3& axis)
     if (!detail::finite(axis) || axis.length2() == 0.0f)
     {
         detail::refuse(kOwner, "ProceduralAxis")
-            << "must be finite and non-zero; keeping " << _properties.ProceduralAxis.x() << " " << _properties.ProceduralAxis.y() << " "
-            << _properties.ProceduralAxis.z() << std::endl;
+            << "must be finite and non-zero; keeping " << _properties.ProceduralAxis.x() << " "
+            << _properties.ProceduralAxis.y() << " " << _properties.ProceduralAxis.z() << std::endl;
         return;
     }
     _properties.ProceduralAxis = axis;
@@ -189,7 +188,8 @@ void AnisotropicEffect::rebuildTable()
     osg::Image* table = _lookupImage.get();
     if (!table)
     {
-        _generatedTable = createTable(_properties.Evaluation, _properties.TableIndexing, _properties.TableResolution, _properties.Exponent);
+        _generatedTable = createTable(_properties.Evaluation, _properties.TableIndexing, _properties.TableResolution,
+                                      _properties.Exponent);
         table = _generatedTable.get();
     }
     _tableTexture = createTexture(table, _properties.TableFilter == NEAREST);
@@ -207,7 +207,8 @@ std::array<int, 4> AnisotropicEffect::assignUnits() const
     {
         if (!_unitsRefused.exchange(true))
             OSG_WARN << "osgShaderFX::AnisotropicEffect '" << getName() << "': needs " << count
-                     << " texture units from FirstTextureUnit " << _properties.FirstTextureUnit << " and finds too few free; "
+                     << " texture units from FirstTextureUnit " << _properties.FirstTextureUnit
+                     << " and finds too few free; "
                      << "using " << _properties.FirstTextureUnit
                      << " on, which the lower StateSets override. Taken: " << _takenUnits->describe(1) << std::endl;
         for (unsigned int i = 0; i < count; ++i) units.push_back(_properties.FirstTextureUnit + int(i));
@@ -247,7 +248,8 @@ void AnisotropicEffect::rebuild()
     _units = assignUnits();
     if (_properties.Evaluation == LOOKUP_TEXTURE) ss->setDefine("SFX_ANISO_LOOKUP");
     if (_properties.Evaluation == PER_VERTEX) ss->setDefine("SFX_ANISO_PER_VERTEX");
-    if (_properties.Evaluation == LOOKUP_TEXTURE && _properties.TableIndexing == ANGLE) ss->setDefine("SFX_ANISO_ANGLE");
+    if (_properties.Evaluation == LOOKUP_TEXTURE && _properties.TableIndexing == ANGLE)
+        ss->setDefine("SFX_ANISO_ANGLE");
     if (_properties.Evaluation != ANALYTIC && _tableTexture.valid())
     {
         ss->setTextureAttribute(_units[0], _tableTexture.get());

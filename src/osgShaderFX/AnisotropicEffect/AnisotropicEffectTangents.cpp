@@ -116,7 +116,8 @@ unsigned int AnisotropicEffect::prepareTangentsLocked()
 {
     _tangentsDirty = false;
     const bool attributes = _properties.TangentSource == AUTOMATIC || _properties.TangentSource == TANGENT_ATTRIBUTE;
-    TangentVisitor visitor(static_cast<unsigned int>(_properties.TangentAttributeIndex), attributes, _properties.TangentSource == AUTOMATIC);
+    TangentVisitor visitor(static_cast<unsigned int>(_properties.TangentAttributeIndex), attributes,
+                           _properties.TangentSource == AUTOMATIC);
     for (unsigned int i = 0; i < getNumChildren(); ++i)
         if (getChild(i)) getChild(i)->accept(visitor);
     *_childUnits = visitor.units;
@@ -129,8 +130,8 @@ unsigned int AnisotropicEffect::prepareTangentsLocked()
         OSG_INFO << "osgShaderFX::AnisotropicEffect '" << getName() << "': " << visitor.without << " geometr"
                  << (visitor.without == 1 ? "y has" : "ies have")
                  << " neither tangents nor texture coordinates; they use procedural tangents around the axis ("
-                 << _properties.ProceduralAxis.x() << ", " << _properties.ProceduralAxis.y() << ", " << _properties.ProceduralAxis.z() << ")"
-                 << std::endl;
+                 << _properties.ProceduralAxis.x() << ", " << _properties.ProceduralAxis.y() << ", "
+                 << _properties.ProceduralAxis.z() << ")" << std::endl;
     return visitor.geometries;
 }
 

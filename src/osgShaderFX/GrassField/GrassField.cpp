@@ -15,6 +15,7 @@
 #include "kit/Fog.h"
 #include "kit/GLObjects.h"
 #include "kit/PopulatedArray.h"
+#include "kit/PropertySetters.h"
 #include "kit/StatePush.h"
 #include "kit/Validation.h"
 
@@ -74,12 +75,7 @@ private:
 
 } // namespace
 
-GrassField::GrassField()
-    : _areaMin(-10.0f, -10.0f), _areaMax(10.0f, 10.0f), _groundHeight(0.0f), _count(2000), _density(0.0f), _seed(1),
-      _widthRange(0.3f, 0.5f), _heightRange(0.4f, 0.7f), _randomRotation(true), _groundMode(GROUND_AUTO),
-      _colorShift(0.6f), _windDirection(1.0f, 0.3f), _windStrength(1.0f), _sineMethod(POLYNOMIAL), _taylorOrder(7),
-      _transparency(ALPHA_TEST), _alphaCutoff(0.5f), _fadeRange(0.0f, 0.0f), _tileSize(8.0f),
-      _fog(new detail::FogStates)
+GrassField::GrassField() : _fog(new detail::FogStates)
 {
     Wave slow, quick;
     // Frequencies exact in float (dyadic), so whole numbers of cycles fit in round times.
@@ -91,18 +87,24 @@ GrassField::GrassField()
 }
 
 GrassField::GrassField(const GrassField& c, const osg::CopyOp& copyop)
-    : osg::Node(c, copyop), _areaMin(c._areaMin), _areaMax(c._areaMax), _groundHeight(c._groundHeight),
-      _groundNode(c._groundNode), _count(c._count), _density(c._density), _seed(c._seed), _widthRange(c._widthRange),
-      _heightRange(c._heightRange), _randomRotation(c._randomRotation), _groundMode(c._groundMode),
-      _grassImage(c._grassImage), _colorShift(c._colorShift), _windDirection(c._windDirection),
-      _windStrength(c._windStrength), _waves(c._waves), _sineMethod(c._sineMethod), _taylorOrder(c._taylorOrder),
-      _transparency(c._transparency), _alphaCutoff(c._alphaCutoff), _fadeRange(c._fadeRange), _thinning(c._thinning),
-      _tileSize(c._tileSize), _enabled(c._enabled), _fog(new detail::FogStates)
+    : osg::Node(c, copyop), _properties(c._properties), _groundNode(c._groundNode), _grassImage(c._grassImage),
+      _waves(c._waves), _fog(new detail::FogStates)
 {
     updateTraversalNeed();
 }
 
 GrassField::~GrassField() {}
+
+// The value properties' setters, from GrassFieldProperties.h.
+#define SFX_PROPERTY_CLASS GrassField
+OSGSHADERFX_GRASSFIELD_PROPERTIES(SFX_DEFINE_PROPERTY_SETTER)
+#undef SFX_PROPERTY_CLASS
+
+void GrassField::propertyChanged(unsigned int rebuilds)
+{
+    if (rebuilds & detail::rebuilds::STATE) dirty();
+    if (rebuilds & detail::rebuilds::TRAVERSAL) updateTraversalNeed();
+}
 
 void GrassField::dirty()
 {
@@ -130,7 +132,7 @@ void GrassField::setAreaMin(const osg::Vec2& v)
 {
     if (!withinCoordinates(v))
         return warn("AreaMin", describe(v) + " must be finite and within +-1e6 m; keeping the previous one");
-    _areaMin = v;
+    _properties.AreaMin = v;
     dirty();
 }
 
@@ -138,7 +140,7 @@ void GrassField::setAreaMax(const osg::Vec2& v)
 {
     if (!withinCoordinates(v))
         return warn("AreaMax", describe(v) + " must be finite and within +-1e6 m; keeping the previous one");
-    _areaMax = v;
+    _properties.AreaMax = v;
     dirty();
 }
 
@@ -150,7 +152,7 @@ void GrassField::setGroundHeight(float z)
         text << z << " must be finite and within +-1e6 m; keeping the previous one";
         return warn("GroundHeight", text.str());
     }
-    _groundHeight = z;
+    _properties.GroundHeight = z;
     dirty();
 }
 
@@ -170,27 +172,10 @@ void GrassField::setCount(unsigned int count)
     {
         detail::refuse(kOwner, "Count") << count << " refused: the limit is " << getMaxCount() << " objects, and "
                                         << count << " would need " << (double(count) * kObjectBytes / (1024.0 * 1024.0))
-                                        << " MiB for their data alone; keeping " << _count << std::endl;
+                                        << " MiB for their data alone; keeping " << _properties.Count << std::endl;
         return;
     }
-    _count = count;
-    dirty();
-}
-
-void GrassField::setDensity(float density)
-{
-    if (!detail::finite(density) || density < 0.0f)
-    {
-        warn("Density", std::to_string(density) + " must be a non-negative number; using 0 (the count decides)");
-        density = 0.0f;
-    }
-    _density = density;
-    dirty();
-}
-
-void GrassField::setSeed(unsigned int seed)
-{
-    _seed = seed;
+    _properties.Count = count;
     dirty();
 }
 
@@ -214,26 +199,13 @@ osg::Vec2 validRange(const char* property, const osg::Vec2& range, const osg::Ve
 
 void GrassField::setWidthRange(const osg::Vec2& minMax)
 {
-    _widthRange = validRange("WidthRange", minMax, _widthRange, 100.0f);
+    _properties.WidthRange = validRange("WidthRange", minMax, _properties.WidthRange, 100.0f);
     dirty();
 }
 
 void GrassField::setHeightRange(const osg::Vec2& minMax)
 {
-    _heightRange = validRange("HeightRange", minMax, _heightRange, 100.0f);
-    dirty();
-}
-
-void GrassField::setRandomRotation(bool on)
-{
-    _randomRotation = on;
-    dirty();
-}
-
-void GrassField::setGroundMode(GroundMode mode)
-{
-    if (mode != GROUND_AUTO && mode != GROUND_ON && mode != GROUND_OFF) mode = GROUND_AUTO;
-    _groundMode = mode;
+    _properties.HeightRange = validRange("HeightRange", minMax, _properties.HeightRange, 100.0f);
     dirty();
 }
 
@@ -248,25 +220,12 @@ void GrassField::setGrassImage(osg::Image* image)
     dirty();
 }
 
-void GrassField::setColorShift(float strength)
-{
-    _colorShift = detail::inRange(kOwner, "ColorShift", strength, 0.0f, 1.0f, 0.0f);
-    dirty();
-}
-
 void GrassField::setWindDirection(const osg::Vec2& direction)
 {
     if (!detail::finite(direction) || direction.length2() == 0.0f)
         return warn("WindDirection", "must be finite and non-zero; keeping the previous one");
-    _windDirection = direction;
+    _properties.WindDirection = direction;
     dirty();
-}
-
-void GrassField::setWindStrength(float strength)
-{
-    _windStrength = detail::inRange(kOwner, "WindStrength", strength, 0.0f, 4.0f, 0.0f);
-    dirty();
-    updateTraversalNeed();
 }
 
 void GrassField::setWaves(const std::vector<Wave>& waves)
@@ -299,13 +258,6 @@ void GrassField::setWaves(const std::vector<Wave>& waves)
     updateTraversalNeed();
 }
 
-void GrassField::setSineMethod(SineMethod method)
-{
-    if (method != NATIVE_SINE && method != TAYLOR && method != POLYNOMIAL) method = POLYNOMIAL;
-    _sineMethod = method;
-    dirty();
-}
-
 void GrassField::setTaylorOrder(int order)
 {
     if (order < 1 || order > 15 || order % 2 == 0)
@@ -314,20 +266,7 @@ void GrassField::setTaylorOrder(int order)
         warn("TaylorOrder", std::to_string(order) + " must be odd, 1..15; using " + std::to_string(safe));
         order = safe;
     }
-    _taylorOrder = order;
-    dirty();
-}
-
-void GrassField::setTransparency(Transparency t)
-{
-    if (t != ALPHA_TEST && t != ALPHA_TO_COVERAGE && t != SORTED_BLEND) t = ALPHA_TEST;
-    _transparency = t;
-    dirty();
-}
-
-void GrassField::setAlphaCutoff(float cutoff)
-{
-    _alphaCutoff = detail::inRange(kOwner, "AlphaCutoff", cutoff, 0.0f, 1.0f, 0.5f);
+    _properties.TaylorOrder = order;
     dirty();
 }
 
@@ -336,34 +275,16 @@ void GrassField::setFadeRange(const osg::Vec2& startEnd)
     if (!detail::finite(startEnd) || startEnd.x() < 0.0f || startEnd.y() < startEnd.x())
     {
         warn("FadeRange", "must satisfy 0 <= start <= end; fading switched off");
-        _fadeRange = osg::Vec2();
+        _properties.FadeRange = osg::Vec2();
     }
     else
-        _fadeRange = startEnd;
+        _properties.FadeRange = startEnd;
     dirty();
-}
-
-void GrassField::setThinning(bool on)
-{
-    _thinning = on;
-    dirty();
-}
-
-void GrassField::setTileSize(float size)
-{
-    _tileSize = detail::inRange(kOwner, "TileSize", size, 0.5f, 1000.0f, 8.0f);
-    dirty();
-}
-
-void GrassField::setEnabled(bool enabled)
-{
-    _enabled = enabled;
-    updateTraversalNeed();
 }
 
 void GrassField::updateTraversalNeed()
 {
-    const bool needs = _enabled && _windStrength > 0.0f && !_waves.empty();
+    const bool needs = _properties.Enabled && _properties.WindStrength > 0.0f && !_waves.empty();
     if (needs == _needsUpdate) return;
     _needsUpdate = needs;
     setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + (needs ? 1 : -1));
@@ -402,14 +323,16 @@ void GrassField::rebuild()
     }
     else
     {
-        minX = std::min(_areaMin.x(), _areaMax.x()), maxX = std::max(_areaMin.x(), _areaMax.x());
-        minY = std::min(_areaMin.y(), _areaMax.y()), maxY = std::max(_areaMin.y(), _areaMax.y());
+        minX = std::min(_properties.AreaMin.x(), _properties.AreaMax.x()),
+        maxX = std::max(_properties.AreaMin.x(), _properties.AreaMax.x());
+        minY = std::min(_properties.AreaMin.y(), _properties.AreaMax.y()),
+        maxY = std::max(_properties.AreaMin.y(), _properties.AreaMax.y());
     }
     // The grid's cells are numbered in 64 bits (an area of 2e6 m in tiles of 0.5 m has 1.6e13); only the
     // cells that hold objects cost anything (grass::TileIndex), so memory and time follow the objects.
     // At most 2^30 cells a side (a ground model may be larger than any area), clamped in double before
     // any conversion: no empty extent or huge coordinate converts out of range.
-    const double perTile = 1.0 / double(_tileSize), maxCells = double(1 << 30);
+    const double perTile = 1.0 / double(_properties.TileSize), maxCells = double(1 << 30);
     if (n == 0 && _groundNode) minX = maxX = minY = maxY = 0.0f; // nothing placed on the ground
     auto cellsAlong = [&](float lo, float hi) {
         return std::int64_t(std::clamp(std::ceil((double(hi) - lo) * perTile + 1e-6), 1.0, maxCells));
@@ -432,7 +355,7 @@ void GrassField::rebuild()
     // in one word): 16 bytes per object, read by the vertex stage from a
     // texture buffer in one fetch. The rotation is in [0, pi), so its sine is
     // the cosine's complement; the tint is a hash of the index.
-    const osg::Vec4 scale = grass::shapeScale(_widthRange, _heightRange);
+    const osg::Vec4 scale = grass::shapeScale(_properties.WidthRange, _properties.HeightRange);
     _objects = new osg::Vec4uiArray;
     detail::reservePopulated(*_objects, n);
     _objects->resize(n);
@@ -463,11 +386,11 @@ void GrassField::rebuild()
             for (const osg::Vec2& c : {osg::Vec2(0, 0), osg::Vec2(1, 0), osg::Vec2(1, 1), osg::Vec2(0, 1)})
                 corners->push_back(osg::Vec3(c.x() - 0.5f, quad, c.y()));
 
-    const bool wind = _windStrength > 0.0f && !_waves.empty();
+    const bool wind = _properties.WindStrength > 0.0f && !_waves.empty();
     float maxAmplitude = 0.0f;
     for (const Wave& w : _waves) maxAmplitude += std::fabs(w.amplitude);
-    const float maxSway = wind ? float(std::min(getMaxSway(), double(maxAmplitude * _windStrength))) : 0.0f;
-    const float reach = _heightRange.y() * maxSway + 0.5f * _widthRange.y();
+    const float maxSway = wind ? float(std::min(getMaxSway(), double(maxAmplitude * _properties.WindStrength))) : 0.0f;
+    const float reach = _properties.HeightRange.y() * maxSway + 0.5f * _properties.WidthRange.y();
 
     osg::ref_ptr<osg::Group> content = new osg::Group;
     osg::ref_ptr<osg::Geode> tilesGeode = new osg::Geode;
@@ -482,7 +405,7 @@ void GrassField::rebuild()
             for (unsigned int i = first; i < first + count; ++i) box.expandBy(objectRoot(i));
             // Grown by what a blade can reach: its height up, its sway and half width sideways.
             box.expandBy(osg::Vec3(box.xMin() - reach, box.yMin() - reach, box.zMin()));
-            box.expandBy(osg::Vec3(box.xMax() + reach, box.yMax() + reach, box.zMax() + _heightRange.y()));
+            box.expandBy(osg::Vec3(box.xMax() + reach, box.yMax() + reach, box.zMax() + _properties.HeightRange.y()));
             osg::ref_ptr<osg::Geometry> tile = new osg::Geometry;
             tile->setName("GrassField tile " + std::to_string(index.cellOfTile(t)));
             tile->setUseDisplayList(false);
@@ -516,23 +439,25 @@ void GrassField::rebuild()
     if (_grassImage.valid() && !usable)
         warn("GrassImage", "'" + _grassImage->getFileName() + "' has no pixels now; drawing the procedural blades");
     osg::ref_ptr<osg::Image> blades = usable ? _grassImage.get() : grass::createGrassImage().get();
-    if (_transparency != SORTED_BLEND)
-        if (osg::ref_ptr<osg::Image> covered = createCoverageMipmaps(*blades, _alphaCutoff)) blades = covered;
+    if (_properties.Transparency != SORTED_BLEND)
+        if (osg::ref_ptr<osg::Image> covered = createCoverageMipmaps(*blades, _properties.AlphaCutoff))
+            blades = covered;
     ss->setTextureAttribute(0, grass::createGrassTexture(blades.get(), false).get());
     ss->addUniform(new osg::Uniform("sfx_grassTexture", 0));
-    ss->addUniform(new osg::Uniform("sfx_grassColorShift", _colorShift));
-    ss->addUniform(new osg::Uniform("sfx_grassAlphaCutoff", _alphaCutoff));
+    // The uniforms of the table's rows (sfx_grassColorShift, sfx_grassAlphaCutoff).
+    OSGSHADERFX_GRASSFIELD_PROPERTIES(SFX_ADD_PROPERTY_UNIFORM)
     ss->setMode(GL_CULL_FACE, osg::StateAttribute::OFF); // blades are seen from both sides
-    ss->setDefine("SFX_GRASS_SINE", std::to_string(int(_sineMethod)));
-    if (_sineMethod == TAYLOR) ss->setDefine("SFX_GRASS_TAYLOR_ORDER", std::to_string(_taylorOrder));
-    if (_colorShift > 0.0f) ss->setDefine("SFX_GRASS_COLOR_SHIFT");
-    if (_fadeRange.y() > 0.0f)
+    ss->setDefine("SFX_GRASS_SINE", std::to_string(int(_properties.SineMethod)));
+    if (_properties.SineMethod == TAYLOR)
+        ss->setDefine("SFX_GRASS_TAYLOR_ORDER", std::to_string(_properties.TaylorOrder));
+    if (_properties.ColorShift > 0.0f) ss->setDefine("SFX_GRASS_COLOR_SHIFT");
+    if (_properties.FadeRange.y() > 0.0f)
     {
         ss->setDefine("SFX_GRASS_FADE");
-        if (_thinning) ss->setDefine("SFX_GRASS_THINNING");
-        ss->addUniform(new osg::Uniform("sfx_grassFade", _fadeRange));
+        if (_properties.Thinning) ss->setDefine("SFX_GRASS_THINNING");
+        ss->addUniform(new osg::Uniform("sfx_grassFade", _properties.FadeRange));
     }
-    if (_transparency == SORTED_BLEND)
+    if (_properties.Transparency == SORTED_BLEND)
     {
         // The thesis's look, but tiles (not objects) sorted, and depth tested against the scene.
         ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
@@ -542,16 +467,17 @@ void GrassField::rebuild()
     else
     {
         ss->setDefine("SFX_GRASS_ALPHA_TEST");
-        if (_transparency == ALPHA_TO_COVERAGE) ss->setMode(GL_SAMPLE_ALPHA_TO_COVERAGE_ARB, osg::StateAttribute::ON);
+        if (_properties.Transparency == ALPHA_TO_COVERAGE)
+            ss->setMode(GL_SAMPLE_ALPHA_TO_COVERAGE_ARB, osg::StateAttribute::ON);
     }
     _phases = nullptr;
     if (wind)
     {
         ss->setDefine("SFX_GRASS_WIND");
         ss->setDefine("SFX_GRASS_WAVES", std::to_string(_waves.size()));
-        osg::Vec2 direction = _windDirection;
+        osg::Vec2 direction = _properties.WindDirection;
         direction.normalize();
-        ss->addUniform(new osg::Uniform("sfx_grassWind", osg::Vec3(direction, _windStrength)));
+        ss->addUniform(new osg::Uniform("sfx_grassWind", osg::Vec3(direction, _properties.WindStrength)));
         _phases = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_grassWaves", int(_waves.size()));
         _phases->setDataVariance(osg::Object::DYNAMIC);
         ss->setDataVariance(osg::Object::DYNAMIC);
@@ -560,11 +486,12 @@ void GrassField::rebuild()
     }
 
     // The ground quad.
-    const bool ground = _groundMode == GROUND_ON || (_groundMode == GROUND_AUTO && !_groundNode);
+    const bool ground = _properties.GroundMode == GROUND_ON || (_properties.GroundMode == GROUND_AUTO && !_groundNode);
     osg::ref_ptr<osg::Group> pick = new osg::Group;
     if (ground)
     {
-        osg::ref_ptr<osg::Geode> groundQuad = grass::createGround(_areaMin, _areaMax, _groundHeight);
+        osg::ref_ptr<osg::Geode> groundQuad =
+            grass::createGround(_properties.AreaMin, _properties.AreaMax, _properties.GroundHeight);
         content->insertChild(0, groundQuad.get());
         pick->addChild(groundQuad.get());
     }
@@ -596,7 +523,8 @@ void GrassField::getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& s
     if (i >= _numObjects || !_objects) return;
     float cosine, width, height;
     // Built from the current ranges: build() has just run.
-    grass::decodeShape((*_objects)[i].w(), grass::shapeScale(_widthRange, _heightRange), cosine, width, height);
+    grass::decodeShape((*_objects)[i].w(), grass::shapeScale(_properties.WidthRange, _properties.HeightRange), cosine,
+                       width, height);
     const osg::Vec3 root = objectRoot(i);
     rootRotation.set(root.x(), root.y(), root.z(), cosine);
     size.set(width, height, grass::objectTint(i), grass::rotationSine(cosine));
@@ -628,10 +556,11 @@ osg::BoundingSphere GrassField::computeBound() const
     if (guard.reentered())
     {
         detail::warnCycleOnce(_cycleReported, kOwner, getName(), "its bound is its rectangle there");
-        const osg::Vec2 centre = (_areaMin + _areaMax) * 0.5f;
-        return osg::BoundingSphere(osg::Vec3(centre, _groundHeight), (_areaMax - _areaMin).length() * 0.5f);
+        const osg::Vec2 centre = (_properties.AreaMin + _properties.AreaMax) * 0.5f;
+        return osg::BoundingSphere(osg::Vec3(centre, _properties.GroundHeight),
+                                   (_properties.AreaMax - _properties.AreaMin).length() * 0.5f);
     }
-    const float reach = _heightRange.y() * float(getMaxSway()) + _widthRange.y();
+    const float reach = _properties.HeightRange.y() * float(getMaxSway()) + _properties.WidthRange.y();
     if (_groundNode.valid())
     {
         // Objects stand where the ground is, within the area: the ground's box (its drawables', not its
@@ -640,18 +569,20 @@ osg::BoundingSphere GrassField::computeBound() const
         _groundNode->accept(bounds);
         const osg::BoundingBox& g = bounds.getBoundingBox();
         if (!g.valid()) return osg::BoundingSphere();
-        const osg::Vec2 lo(std::min(_areaMin.x(), _areaMax.x()), std::min(_areaMin.y(), _areaMax.y()));
-        const osg::Vec2 hi(std::max(_areaMin.x(), _areaMax.x()), std::max(_areaMin.y(), _areaMax.y()));
+        const osg::Vec2 lo(std::min(_properties.AreaMin.x(), _properties.AreaMax.x()),
+                           std::min(_properties.AreaMin.y(), _properties.AreaMax.y()));
+        const osg::Vec2 hi(std::max(_properties.AreaMin.x(), _properties.AreaMax.x()),
+                           std::max(_properties.AreaMin.y(), _properties.AreaMax.y()));
         box.expandBy(osg::Vec3(std::max(lo.x(), g.xMin()), std::max(lo.y(), g.yMin()), g.zMin()));
         box.expandBy(osg::Vec3(std::min(hi.x(), g.xMax()), std::min(hi.y(), g.yMax()), g.zMax()));
-        box.expandBy(box.corner(7) + osg::Vec3(reach, reach, _heightRange.y()));
+        box.expandBy(box.corner(7) + osg::Vec3(reach, reach, _properties.HeightRange.y()));
         box.expandBy(box.corner(0) - osg::Vec3(reach, reach, 0.0f));
     }
     else
     {
-        box.expandBy(osg::Vec3(_areaMin, _groundHeight));
-        box.expandBy(osg::Vec3(_areaMax, _groundHeight));
-        box.expandBy(box.corner(7) + osg::Vec3(reach, reach, _heightRange.y()));
+        box.expandBy(osg::Vec3(_properties.AreaMin, _properties.GroundHeight));
+        box.expandBy(osg::Vec3(_properties.AreaMax, _properties.GroundHeight));
+        box.expandBy(box.corner(7) + osg::Vec3(reach, reach, _properties.HeightRange.y()));
         box.expandBy(box.corner(0) - osg::Vec3(reach, reach, 0.0f));
     }
     return osg::BoundingSphere(box);
@@ -659,7 +590,7 @@ osg::BoundingSphere GrassField::computeBound() const
 
 void GrassField::traverse(osg::NodeVisitor& nv)
 {
-    if (!_enabled) return;
+    if (!_properties.Enabled) return;
     const detail::ReentryGuard guard(this);
     if (guard.reentered()) return detail::warnCycleOnce(_cycleReported, kOwner, getName(), "not traversed again there");
     if (nv.getVisitorType() == osg::NodeVisitor::INTERSECTION_VISITOR)

@@ -21,24 +21,26 @@ using grass::Random;
 
 void GrassField::place(const std::function<void(const osg::Vec4&, const osg::Vec4&)>& emit)
 {
-    const osg::Vec2 lo(std::min(_areaMin.x(), _areaMax.x()), std::min(_areaMin.y(), _areaMax.y()));
-    const osg::Vec2 hi(std::max(_areaMin.x(), _areaMax.x()), std::max(_areaMin.y(), _areaMax.y()));
-    double wanted = _count;
-    if (_density > 0.0f) wanted = double(_density) * (hi.x() - lo.x()) * (hi.y() - lo.y());
+    const osg::Vec2 lo(std::min(_properties.AreaMin.x(), _properties.AreaMax.x()),
+                       std::min(_properties.AreaMin.y(), _properties.AreaMax.y()));
+    const osg::Vec2 hi(std::max(_properties.AreaMin.x(), _properties.AreaMax.x()),
+                       std::max(_properties.AreaMin.y(), _properties.AreaMax.y()));
+    double wanted = _properties.Count;
+    if (_properties.Density > 0.0f) wanted = double(_properties.Density) * (hi.x() - lo.x()) * (hi.y() - lo.y());
     if (wanted > getMaxCount())
     {
-        OSG_WARN << "osgShaderFX::GrassField: Density " << _density << " over the area asks for " << wanted
+        OSG_WARN << "osgShaderFX::GrassField: Density " << _properties.Density << " over the area asks for " << wanted
                  << " objects, beyond the limit of " << getMaxCount() << " ("
                  << wanted * kObjectBytes / (1024.0 * 1024.0) << " MiB); using " << getMaxCount() << std::endl;
         wanted = getMaxCount();
     }
     const unsigned int count = static_cast<unsigned int>(wanted);
-    Random random(_seed);
+    Random random(_properties.Seed);
     unsigned int placed = 0;
     auto push = [&](const osg::Vec3& root) {
-        const float rotation = _randomRotation ? random.between(0.0f, float(osg::PI)) : 0.0f;
-        const float width = random.between(_widthRange.x(), _widthRange.y());
-        const float height = random.between(_heightRange.x(), _heightRange.y());
+        const float rotation = _properties.RandomRotation ? random.between(0.0f, float(osg::PI)) : 0.0f;
+        const float width = random.between(_properties.WidthRange.x(), _properties.WidthRange.y());
+        const float height = random.between(_properties.HeightRange.x(), _properties.HeightRange.y());
         random.next(); // once the tint; still drawn, so that placement stays as it was
         // The angle, not its cosine: the pass that only bins the roots needs no trigonometry.
         emit(osg::Vec4(root, rotation), osg::Vec4(width, height, 0.0f, 0.0f));
@@ -50,7 +52,7 @@ void GrassField::place(const std::function<void(const osg::Vec4&, const osg::Vec
         for (unsigned int i = 0; i < count; ++i)
         {
             const float x = random.between(lo.x(), hi.x()), y = random.between(lo.y(), hi.y());
-            push(osg::Vec3(x, y, _groundHeight));
+            push(osg::Vec3(x, y, _properties.GroundHeight));
         }
         return;
     }

@@ -17,9 +17,10 @@ namespace rebuilds {
 enum Rebuild : unsigned int
 {
     NONE = 0,
-    STATE = 1,   ///< the StateSet (uniforms, defines, textures)
-    TABLE = 2,   ///< a table the state is made from
-    TANGENTS = 4 ///< what the children are prepared with
+    STATE = 1,    ///< the StateSet (uniforms, defines, textures)
+    TABLE = 2,    ///< a table the state is made from
+    TANGENTS = 4, ///< what the children are prepared with
+    TRAVERSAL = 8 ///< whether the update traversal is needed
 };
 
 } // namespace rebuilds
@@ -57,6 +58,7 @@ enum Rebuild : unsigned int
         SFX_PROPERTY_STORE(NAME, REBUILDS)                                                                             \
     }
 #define SFX_DEFINE_PROPERTY_SETTER_INT(...) SFX_DEFINE_PROPERTY_SETTER_NUMBER(__VA_ARGS__)
+#define SFX_DEFINE_PROPERTY_SETTER_UINT(...) SFX_DEFINE_PROPERTY_SETTER_NUMBER(__VA_ARGS__)
 #define SFX_DEFINE_PROPERTY_SETTER_FLOAT(...) SFX_DEFINE_PROPERTY_SETTER_NUMBER(__VA_ARGS__)
 
 #define SFX_DEFINE_PROPERTY_SETTER_BOOL(NAME, TYPE, DEFAULT, MIN, MAX, REBUILDS)                                       \
@@ -75,11 +77,15 @@ enum Rebuild : unsigned int
         }                                                                                                              \
         SFX_PROPERTY_STORE(NAME, REBUILDS)                                                                             \
     }
+#define SFX_DEFINE_PROPERTY_SETTER_VEC2(...) SFX_DEFINE_PROPERTY_SETTER_VECTOR(__VA_ARGS__)
 #define SFX_DEFINE_PROPERTY_SETTER_VEC3(...) SFX_DEFINE_PROPERTY_SETTER_VECTOR(__VA_ARGS__)
 #define SFX_DEFINE_PROPERTY_SETTER_VEC4(...) SFX_DEFINE_PROPERTY_SETTER_VECTOR(__VA_ARGS__)
 
 // Written by the class.
 #define SFX_DEFINE_PROPERTY_SETTER_INT_BY_HAND(...)
+#define SFX_DEFINE_PROPERTY_SETTER_UINT_BY_HAND(...)
+#define SFX_DEFINE_PROPERTY_SETTER_FLOAT_BY_HAND(...)
+#define SFX_DEFINE_PROPERTY_SETTER_VEC2_BY_HAND(...)
 #define SFX_DEFINE_PROPERTY_SETTER_VEC3_BY_HAND(...)
 #define SFX_DEFINE_PROPERTY_SETTER_IMAGE(...)
 #define SFX_DEFINE_PROPERTY_SETTER_OBJECT(...)
@@ -93,6 +99,11 @@ enum Rebuild : unsigned int
     if (sizeof(UNIFORM) > 1) ss->addUniform(new osg::Uniform(UNIFORM, int(_properties.NAME)));
 #define SFX_ADD_PROPERTY_UNIFORM_BOOL(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
 #define SFX_ADD_PROPERTY_UNIFORM_INT(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
+#define SFX_ADD_PROPERTY_UNIFORM_UINT(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
+#define SFX_ADD_PROPERTY_UNIFORM_VEC2(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
+#define SFX_ADD_PROPERTY_UNIFORM_UINT_BY_HAND(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
+#define SFX_ADD_PROPERTY_UNIFORM_FLOAT_BY_HAND(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
+#define SFX_ADD_PROPERTY_UNIFORM_VEC2_BY_HAND(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
 #define SFX_ADD_PROPERTY_UNIFORM_FLOAT(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
 #define SFX_ADD_PROPERTY_UNIFORM_VEC3(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
 #define SFX_ADD_PROPERTY_UNIFORM_VEC4(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
