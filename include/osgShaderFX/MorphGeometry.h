@@ -4,6 +4,7 @@
 
 #include <osgShaderFX/EffectLights.h>
 #include <osgShaderFX/Export.h>
+#include <osgShaderFX/MorphGeometryProperties.h>
 
 #include <osg/Geometry>
 #include <osg/Light>
@@ -85,10 +86,11 @@ public:
     /// Update: the driven weights for this frame; cull: pushes the morph's state (rebuilt first if needed).
     void accept(osg::NodeVisitor& nv) override;
 
-    /// Morphs (default true); false draws the base shape as a plain osg::Geometry would.
-    void setEnabled(bool enabled);
-    /// Whether the morph is on.
-    bool getEnabled() const { return _enabled; }
+    // The value properties, made from MorphGeometryProperties.h (a row each: name, type, default, unit, what
+    // it does): setWeightMode(), getWeightMode() and so on for WeightMode (default STATIC), Curve (default
+    // SMOOTH_THERE_AND_BACK), MorphNormals (blend normals where targets have them) and Enabled (false draws
+    // the base shape as a plain osg::Geometry would).
+    OSGSHADERFX_MORPHGEOMETRY_PROPERTIES(OSGSHADERFX_PROPERTY_ACCESSORS)
 
     // The lights (EffectLights) are those the geometry's own look reads in aliasing mode; in compatibility
     // mode it reads every light OSG applies.
@@ -134,16 +136,8 @@ public:
     /// Let weights leave [0,1] (extrapolation); default false.
     void setAllowWeightsOutsideUnitRange(bool allow);
     /// Whether weights may leave [0, 1].
-    bool getAllowWeightsOutsideUnitRange() const { return _allowOutside; }
+    bool getAllowWeightsOutsideUnitRange() const { return _properties.AllowWeightsOutsideUnitRange; }
 
-    /// Default STATIC.
-    void setWeightMode(WeightMode mode);
-    /// What sets the weights.
-    WeightMode getWeightMode() const { return _weightMode; }
-    /// Default SMOOTH_THERE_AND_BACK.
-    void setCurve(Curve curve);
-    /// The curve of a driven morph.
-    Curve getCurve() const { return _curve; }
     /// Seconds of one cycle of the curve, at least getMinPeriod() (shorter ones are refused with a message);
     /// default 4.
     void setPeriod(double seconds);
@@ -151,11 +145,6 @@ public:
     double getPeriod() const { return _period; }
     /// The shortest period setPeriod() takes: 1e-6 s.
     static double getMinPeriod() { return 1e-6; }
-
-    /// Blend normals too when targets have them; default true.
-    void setMorphNormals(bool morph);
-    /// Whether normals are blended where targets have them.
-    bool getMorphNormals() const { return _morphNormals; }
 
     /// curve(fract(time / period)) in double, wrapped before anything is
     /// rounded to float: the same at t = 1e7 s as at t = 1 s.
@@ -213,15 +202,15 @@ protected:
     osg::StateSet* lookState(const detail::DrawState& state, bool aliasing);
     osg::StateSet* moduleFor(const detail::TextureUnitUse& used);
     void lightsChanged(bool hadLights) override;
+    void propertyChanged(unsigned int rebuilds);
     detail::GLObjectList glObjects() const;
 
     std::vector<Target> _targets;
-    bool _allowOutside = false;
-    WeightMode _weightMode = STATIC;
-    Curve _curve = SMOOTH_THERE_AND_BACK;
+    struct Properties
+    {
+        OSGSHADERFX_MORPHGEOMETRY_PROPERTIES(OSGSHADERFX_PROPERTY_MEMBER)
+    } _properties; ///< the values of the table's rows
     double _period = 4.0;
-    bool _morphNormals = true;
-    bool _enabled = true;
 
     // Derived, rebuilt from the above; never serialized.
     mutable OpenThreads::Mutex _mutex;

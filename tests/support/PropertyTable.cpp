@@ -3,6 +3,7 @@
 
 #include <osgShaderFX/AnisotropicEffect.h>
 #include <osgShaderFX/GrassField.h>
+#include <osgShaderFX/MorphGeometry.h>
 
 #include <cmath>
 #include <cstdio>
@@ -55,7 +56,7 @@ std::string text(const osg::Vec4& v)
 const char* typeOfKind(const std::string& kind)
 {
     if (kind == "ENUM") return "enum";
-    if (kind == "BOOL") return "bool";
+    if (kind == "BOOL" || kind == "BOOL_BY_HAND") return "bool";
     if (kind == "INT" || kind == "INT_BY_HAND") return "int";
     if (kind == "UINT" || kind == "UINT_BY_HAND") return "unsigned int";
     if (kind == "FLOAT" || kind == "FLOAT_BY_HAND") return "float";
@@ -90,6 +91,7 @@ template <class T> std::string asText(T v)
 #define SFX_STORED_VEC2(X) X
 #define SFX_STORED_VEC3(X) X
 #define SFX_STORED_VEC4(X) X
+#define SFX_STORED_BOOL_BY_HAND(X) X
 #define SFX_STORED_INT_BY_HAND(X) X
 #define SFX_STORED_UINT_BY_HAND(X) X
 #define SFX_STORED_FLOAT_BY_HAND(X) X
@@ -109,6 +111,7 @@ template <class T> std::string asText(T v)
 #define SFX_DEFAULT_TEXT_VEC2 SFX_DEFAULT_TEXT_VALUE
 #define SFX_DEFAULT_TEXT_VEC3 SFX_DEFAULT_TEXT_VALUE
 #define SFX_DEFAULT_TEXT_VEC4 SFX_DEFAULT_TEXT_VALUE
+#define SFX_DEFAULT_TEXT_BOOL_BY_HAND SFX_DEFAULT_TEXT_VALUE
 #define SFX_DEFAULT_TEXT_INT_BY_HAND SFX_DEFAULT_TEXT_VALUE
 #define SFX_DEFAULT_TEXT_UINT_BY_HAND SFX_DEFAULT_TEXT_VALUE
 #define SFX_DEFAULT_TEXT_FLOAT_BY_HAND SFX_DEFAULT_TEXT_VALUE
@@ -172,6 +175,7 @@ template <class T> std::string asText(T v)
 #define SFX_BAD_VEC3 SFX_BAD_VECTOR
 #define SFX_BAD_VEC4 SFX_BAD_VECTOR
 #define SFX_BAD_BOOL(...)
+#define SFX_BAD_BOOL_BY_HAND(...)
 #define SFX_BAD_INT_BY_HAND(...)
 #define SFX_BAD_UINT_BY_HAND(...)
 #define SFX_BAD_FLOAT_BY_HAND(...)
@@ -192,6 +196,7 @@ template <class T> std::string asText(T v)
 #define SFX_DIFFERS_VEC2(NAME)
 #define SFX_DIFFERS_VEC3(NAME)
 #define SFX_DIFFERS_VEC4(NAME)
+#define SFX_DIFFERS_BOOL_BY_HAND(NAME)
 #define SFX_DIFFERS_INT_BY_HAND(NAME)
 #define SFX_DIFFERS_UINT_BY_HAND(NAME)
 #define SFX_DIFFERS_FLOAT_BY_HAND(NAME)
@@ -213,6 +218,7 @@ template <class T> std::string asText(T v)
 #define SFX_RESET_VEC2(NAME)
 #define SFX_RESET_VEC3(NAME)
 #define SFX_RESET_VEC4(NAME)
+#define SFX_RESET_BOOL_BY_HAND(NAME)
 #define SFX_RESET_INT_BY_HAND(NAME)
 #define SFX_RESET_UINT_BY_HAND(NAME)
 #define SFX_RESET_FLOAT_BY_HAND(NAME)
@@ -245,6 +251,7 @@ template <class T> std::string asText(T v)
         using Class = CLASS;                                                                                           \
         const auto& names = namesOf##CLASS();                                                                          \
         const float nan = std::numeric_limits<float>::quiet_NaN();                                                     \
+        (void)nan;                                                                                                     \
         std::vector<BadValueRow> rows;                                                                                 \
         TABLE(SFX_BAD)                                                                                                 \
         return rows;                                                                                                   \
@@ -267,9 +274,11 @@ template <class T> std::string asText(T v)
 #define SFX_NAME_OF_AnisotropicEffect(TYPE, VALUE)                                                                     \
     n["AnisotropicEffect::" #TYPE][int(AnisotropicEffect::VALUE)] = #VALUE;
 #define SFX_NAME_OF_GrassField(TYPE, VALUE) n["GrassField::" #TYPE][int(GrassField::VALUE)] = #VALUE;
+#define SFX_NAME_OF_MorphGeometry(TYPE, VALUE) n["MorphGeometry::" #TYPE][int(MorphGeometry::VALUE)] = #VALUE;
 
 SFX_TABLE_FUNCTIONS(AnisotropicEffect, OSGSHADERFX_ANISOTROPICEFFECT_PROPERTIES, OSGSHADERFX_ANISOTROPICEFFECT_ENUMS)
 SFX_TABLE_FUNCTIONS(GrassField, OSGSHADERFX_GRASSFIELD_PROPERTIES, OSGSHADERFX_GRASSFIELD_ENUMS)
+SFX_TABLE_FUNCTIONS(MorphGeometry, OSGSHADERFX_MORPHGEOMETRY_PROPERTIES, OSGSHADERFX_MORPHGEOMETRY_ENUMS)
 
 } // namespace
 

@@ -239,6 +239,9 @@ std::vector<Row> rows()
                      m->addTarget(filled(3, osg::Vec3(0, 0, 1)).get(), nullptr, MorphGeometry::RELATIVE, 1e30f);
                      return m->getWeight(0) == 0.0f && std::isfinite(m->getBoundingBox().radius());
                  }});
+    // --- MorphGeometry, C++: a bad value of each property its table makes a setter for, then the rest ---
+    for (const test::BadValueRow& bad : test::badValuesOf<MorphGeometry>())
+        r.push_back({"MorphGeometry", bad.input, bad.message, bad.safe, bad.run});
     r.push_back({"MorphGeometry", "`setWeight(0, NaN)`", "rejected; keeping", "keeps the weight", [] {
                      osg::ref_ptr<MorphGeometry> m = triangleMorph();
                      m->addTarget(filled(3, osg::Vec3(0, 0, 1)).get(), nullptr, MorphGeometry::RELATIVE, 0.5f);
@@ -269,17 +272,6 @@ std::vector<Row> rows()
                      osg::ref_ptr<MorphGeometry> m = triangleMorph();
                      m->setPeriod(-1.0);
                      return m->getPeriod() == 4.0;
-                 }});
-    r.push_back(
-        {"MorphGeometry", "`setWeightMode(WeightMode(7))`", "WeightMode 7 is unknown; using STATIC", "STATIC", [] {
-             osg::ref_ptr<MorphGeometry> m = triangleMorph();
-             m->setWeightMode(MorphGeometry::WeightMode(7));
-             return m->getWeightMode() == MorphGeometry::STATIC;
-         }});
-    r.push_back({"MorphGeometry", "`setCurve(Curve(9))`", "Curve 9 is unknown", "SMOOTH_THERE_AND_BACK", [] {
-                     osg::ref_ptr<MorphGeometry> m = triangleMorph();
-                     m->setCurve(MorphGeometry::Curve(9));
-                     return m->getCurve() == MorphGeometry::SMOOTH_THERE_AND_BACK;
                  }});
     r.push_back({"MorphGeometry", "the base vertex array shrunk after `addTarget`", "and is dropped",
                  "the targets dropped, the base drawn", [] {

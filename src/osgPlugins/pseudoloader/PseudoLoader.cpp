@@ -404,12 +404,15 @@ private:
             doneBefore += vertices;
             if (!built) continue; // projectOntoTarget said why
             osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*geometry, osg::CopyOp::SHALLOW_COPY);
-            m->setEnabled(settings->getEnabled());
-            m->setAllowWeightsOutsideUnitRange(settings->getAllowWeightsOutsideUnitRange());
-            m->setWeightMode(settings->getWeightMode());
-            m->setCurve(settings->getCurve());
+            // Every setting the options gave, from the class's table (its stored rows), and the period.
+#define SFX_COPY_SETTING(NAME, KIND, ...) SFX_COPY_SETTING_##KIND(NAME)
+#define SFX_COPY_SETTING_VALUE(NAME) m->set##NAME(settings->get##NAME());
+#define SFX_COPY_SETTING_ENUM SFX_COPY_SETTING_VALUE
+#define SFX_COPY_SETTING_BOOL SFX_COPY_SETTING_VALUE
+#define SFX_COPY_SETTING_BOOL_BY_HAND SFX_COPY_SETTING_VALUE
+#define SFX_COPY_SETTING_OBJECT(NAME)
+            OSGSHADERFX_MORPHGEOMETRY_PROPERTIES(SFX_COPY_SETTING)
             m->setPeriod(settings->getPeriod());
-            m->setMorphNormals(settings->getMorphNormals());
             if (m->addTarget(positions.get(), normals.get(), MorphGeometry::ABSOLUTE, weight,
                              osgDB::getSimpleFileName(targetName)) < 0)
                 continue;

@@ -7,8 +7,7 @@
  * drops one whose size or values are wrong with a message naming it.
  */
 #include "LightsSerializer.h"
-#include "StrictValues.h"
-#include "Versions.h"
+#include "PropertySerializers.h"
 
 #include <osgShaderFX/MorphGeometry.h>
 
@@ -22,6 +21,8 @@
 namespace {
 
 using Morph = osgShaderFX::MorphGeometry;
+using osgShaderFX::MorphGeometry;
+#define SFX_SERIALIZED_CLASS Morph
 using namespace osgShaderFX::serializers;
 
 const char* const kOwner = "MorphGeometry";
@@ -31,19 +32,10 @@ const Morph& defaults()
     return defaultObject<Morph>();
 }
 
-const std::vector<std::pair<const char*, Morph::WeightMode>> kModes = {
-    {"STATIC", Morph::STATIC}, {"TIME_DRIVEN", Morph::TIME_DRIVEN}, {"SEQUENCE", Morph::SEQUENCE}};
-const std::vector<std::pair<const char*, Morph::Curve>> kCurves = {
-    {"SMOOTH_THERE_AND_BACK", Morph::SMOOTH_THERE_AND_BACK},
-    {"LINEAR_THERE_AND_BACK", Morph::LINEAR_THERE_AND_BACK},
-    {"SMOOTH_ONE_WAY", Morph::SMOOTH_ONE_WAY},
-    {"LINEAR_ONE_WAY", Morph::LINEAR_ONE_WAY}};
-
-SFX_STRICT_ENUM(Morph, AllowWeightsOutsideUnitRange, kBools)
-SFX_STRICT_ENUM(Morph, WeightMode, kModes)
-SFX_STRICT_ENUM(Morph, Curve, kCurves)
-SFX_STRICT_ENUM(Morph, MorphNormals, kBools)
-SFX_STRICT_ENUM(Morph, Enabled, kBools)
+// The wrapper is made from the class's table (osgShaderFX/MorphGeometryProperties.h); Period, Targets and
+// Lights are written here.
+SFX_NAME_ENUMS(OSGSHADERFX_MORPHGEOMETRY_ENUMS)
+OSGSHADERFX_MORPHGEOMETRY_PROPERTIES(SFX_PROPERTY_FUNCTIONS)
 SFX_LIGHTS(Morph, kOwner)
 
 // Period: a double, but in .osgb of layout 0 (the first release) a float. Builds between the first
@@ -213,19 +205,6 @@ REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_MorphGeometry, new osgSh
                                osgShaderFX::MorphGeometry,
                                "osg::Object osg::Node osg::Drawable osg::Geometry osgShaderFX::MorphGeometry")
 {
-    // Version 0 of the osgShaderFX domain (Versions.h). The weight range comes before the
-    // targets, whose weights it clamps.
-    ADD_USER_SERIALIZER(AllowWeightsOutsideUnitRange);
-    ADD_USER_SERIALIZER(WeightMode);
-    ADD_USER_SERIALIZER(Curve);
-    ADD_USER_SERIALIZER(Period);
-    ADD_USER_SERIALIZER(MorphNormals);
-    ADD_USER_SERIALIZER(Targets);
-    SFX_ADD_VERSION_0_ASCII_SERIALIZER(Enabled);
-    SFX_ADD_VERSION_0_ASCII_SERIALIZER(Lights);
-    {
-        UPDATE_TO_VERSION_SCOPED(1)
-        ADD_USER_SERIALIZER(Enabled);
-        ADD_USER_SERIALIZER(Lights);
-    }
+    // In the table's order: the weight range comes before the targets, whose weights it clamps.
+    SFX_ADD_PROPERTY_SERIALIZERS(OSGSHADERFX_MORPHGEOMETRY_PROPERTIES)
 }

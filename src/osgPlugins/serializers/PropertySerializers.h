@@ -46,6 +46,8 @@ template <class E> std::vector<std::pair<const char*, E>>& enumNames()
     SFX_STRICT_ENUM(SFX_SERIALIZED_CLASS, NAME, osgShaderFX::serializers::enumNames<TYPE>())
 #define SFX_PROPERTY_FUNCTIONS_BOOL(NAME, TYPE, MIN)                                                                   \
     SFX_STRICT_ENUM(SFX_SERIALIZED_CLASS, NAME, osgShaderFX::serializers::kBools)
+#define SFX_PROPERTY_FUNCTIONS_BOOL_BY_HAND(NAME, TYPE, MIN)                                                           \
+    SFX_STRICT_ENUM(SFX_SERIALIZED_CLASS, NAME, osgShaderFX::serializers::kBools)
 #define SFX_PROPERTY_FUNCTIONS_INT(NAME, TYPE, MIN) SFX_STRICT_NUMBER(SFX_SERIALIZED_CLASS, NAME, TYPE)
 #define SFX_PROPERTY_FUNCTIONS_INT_BY_HAND(NAME, TYPE, MIN) SFX_STRICT_NUMBER(SFX_SERIALIZED_CLASS, NAME, TYPE)
 #define SFX_PROPERTY_FUNCTIONS_FLOAT(NAME, TYPE, MIN) SFX_STRICT_NUMBER(SFX_SERIALIZED_CLASS, NAME, TYPE)

@@ -7,6 +7,7 @@
 #include "kit/Fog.h"
 #include "kit/GLObjects.h"
 #include "kit/LightList.h"
+#include "kit/PropertySetters.h"
 #include "kit/StatePush.h"
 #include "kit/TextureUnits.h"
 #include "kit/Validation.h"
@@ -65,18 +66,24 @@ MorphGeometry::MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& c
 }
 
 MorphGeometry::MorphGeometry(const MorphGeometry& copy, const osg::CopyOp& copyop)
-    : osg::Geometry(copy, copyop), EffectLights(copy), _targets(copy._targets), _allowOutside(copy._allowOutside),
-      _weightMode(copy._weightMode), _curve(copy._curve), _period(copy._period), _morphNormals(copy._morphNormals),
-      _enabled(copy._enabled), _fog(new detail::FogStates)
+    : osg::Geometry(copy, copyop), EffectLights(copy), _targets(copy._targets), _properties(copy._properties),
+      _period(copy._period), _fog(new detail::FogStates)
 {
     updateTraversalNeed();
 }
 
 MorphGeometry::~MorphGeometry() {}
 
-void MorphGeometry::setEnabled(bool enabled)
+// The value properties' setters, from MorphGeometryProperties.h.
+#define SFX_PROPERTY_CLASS MorphGeometry
+OSGSHADERFX_MORPHGEOMETRY_PROPERTIES(SFX_DEFINE_PROPERTY_SETTER)
+#undef SFX_PROPERTY_CLASS
+
+void MorphGeometry::propertyChanged(unsigned int rebuilds)
 {
-    _enabled = enabled;
+    if (rebuilds & detail::rebuilds::STATE) _dirty = true;
+    if (rebuilds & detail::rebuilds::BOUND) dirtyBound();
+    if (rebuilds & detail::rebuilds::TRAVERSAL) updateTraversalNeed();
 }
 
 void MorphGeometry::lightsChanged(bool)
@@ -237,7 +244,7 @@ void MorphGeometry::removeTargets()
 
 float MorphGeometry::acceptWeight(unsigned int i, float weight) const
 {
-    if (!_allowOutside && (weight < 0.0f || weight > 1.0f))
+    if (!_properties.AllowWeightsOutsideUnitRange && (weight < 0.0f || weight > 1.0f))
     {
         OSG_INFO << "osgShaderFX::MorphGeometry: weight " << weight << " of target " << i << " clamped to [0,1]"
                  << std::endl;
@@ -268,8 +275,8 @@ void MorphGeometry::setWeight(unsigned int i, float weight)
     }
     _targets[i].weight = weight;
     dropBaseKdTree();
-    if (_allowOutside) dirtyBound(); // the reachable box follows the weights
-    if (_weightMode == STATIC)
+    if (_properties.AllowWeightsOutsideUnitRange) dirtyBound(); // the reachable box follows the weights
+    if (_properties.WeightMode == STATIC)
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
         if (!_dirty && _state.valid()) replaceWeightUniform();
@@ -301,34 +308,11 @@ void MorphGeometry::dropBaseKdTree()
 
 void MorphGeometry::setAllowWeightsOutsideUnitRange(bool allow)
 {
-    _allowOutside = allow;
+    _properties.AllowWeightsOutsideUnitRange = allow;
     for (unsigned int i = 0; i < _targets.size(); ++i) _targets[i].weight = acceptWeight(i, _targets[i].weight);
     // Weights in [0, 1] always stay reachable (each reach is within the limit / 33).
     _dirty = true;
     dirtyBound();
-}
-
-void MorphGeometry::setWeightMode(WeightMode mode)
-{
-    if (mode != STATIC && mode != TIME_DRIVEN && mode != SEQUENCE)
-    {
-        detail::refuse(kOwner, "WeightMode") << int(mode) << " is unknown; using STATIC" << std::endl;
-        mode = STATIC;
-    }
-    _weightMode = mode;
-    _dirty = true;
-    dirtyBound();
-    updateTraversalNeed();
-}
-
-void MorphGeometry::setCurve(Curve curve)
-{
-    if (curve < SMOOTH_THERE_AND_BACK || curve > LINEAR_ONE_WAY)
-    {
-        detail::refuse(kOwner, "Curve") << int(curve) << " is unknown; using SMOOTH_THERE_AND_BACK" << std::endl;
-        curve = SMOOTH_THERE_AND_BACK;
-    }
-    _curve = curve;
 }
 
 void MorphGeometry::setPeriod(double seconds)
@@ -343,19 +327,13 @@ void MorphGeometry::setPeriod(double seconds)
     _period = seconds;
 }
 
-void MorphGeometry::setMorphNormals(bool morph)
-{
-    _morphNormals = morph;
-    _dirty = true;
-}
-
 double MorphGeometry::curveValue(double simulationTime) const
 {
     // Wrapped in double before anything becomes a float.
     double cycles = simulationTime / _period;
     if (!std::isfinite(cycles)) cycles = 0.0; // a non-finite time: the start of the curve, never NaN
     const double t = cycles - std::floor(cycles);
-    switch (_curve)
+    switch (_properties.Curve)
     {
     case LINEAR_THERE_AND_BACK:
         return 1.0 - std::fabs(2.0 * t - 1.0);
@@ -372,11 +350,11 @@ double MorphGeometry::curveValue(double simulationTime) const
 std::vector<float> MorphGeometry::effectiveWeights(double simulationTime) const
 {
     std::vector<float> weights(_targets.size(), 0.0f);
-    if (_weightMode == STATIC)
+    if (_properties.WeightMode == STATIC)
     {
         for (std::size_t i = 0; i < _targets.size(); ++i) weights[i] = _targets[i].weight;
     }
-    else if (_weightMode == TIME_DRIVEN)
+    else if (_properties.WeightMode == TIME_DRIVEN)
     {
         const double f = curveValue(simulationTime);
         for (std::size_t i = 0; i < _targets.size(); ++i) weights[i] = float(f * _targets[i].weight);
@@ -412,7 +390,7 @@ osg::BoundingBox MorphGeometry::computeBoundingBox() const
     osg::BoundingBox box;
     // Weight range each target can take: [0,1], or wider when weights may leave it.
     std::vector<std::pair<float, float>> range(_targets.size(), {0.0f, 1.0f});
-    if (_allowOutside && _weightMode != SEQUENCE)
+    if (_properties.AllowWeightsOutsideUnitRange && _properties.WeightMode != SEQUENCE)
         for (std::size_t i = 0; i < _targets.size(); ++i)
             range[i] = {std::min(0.0f, _targets[i].weight), std::max(1.0f, _targets[i].weight)};
     // Per vertex the reachable set is a box sum: per axis, add each target's extreme.
@@ -443,7 +421,7 @@ osg::BoundingBox MorphGeometry::computeBoundingBox() const
 void MorphGeometry::updateTraversalNeed()
 {
     // A driven morph's weights and the given lights' uniforms change each frame.
-    const bool needs = _weightMode != STATIC || getNumLights() > 0;
+    const bool needs = _properties.WeightMode != STATIC || getNumLights() > 0;
     if (needs == _needsUpdate) return;
     _needsUpdate = needs;
     // Update traversal reaches accept() without an update callback (which
@@ -491,7 +469,7 @@ void MorphGeometry::rebuild()
     ss->setDefine("SFX_MORPH_TARGETS", std::to_string(slots));
 
     _normalBuffer = nullptr;
-    if (anyNormals && _morphNormals)
+    if (anyNormals && _properties.MorphNormals)
     {
         osg::ref_ptr<osg::Vec3Array> normals = new osg::Vec3Array(slots * count);
         for (unsigned int i = 0; i < targets; ++i)
@@ -507,7 +485,7 @@ void MorphGeometry::rebuild()
 
     _weights = new osg::Uniform(osg::Uniform::FLOAT, "sfx_morphWeights", int(slots));
     updateWeightUniform(effectiveWeights(_lastTime));
-    if (_weightMode != STATIC)
+    if (_properties.WeightMode != STATIC)
     {
         _weights->setDataVariance(osg::Object::DYNAMIC);
         ss->setDataVariance(osg::Object::DYNAMIC);
@@ -661,12 +639,12 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
         if (_dirty || !_state) rebuild();
         // FrameStamp's simulation time is a double: the phase is wrapped before any float.
         _lastTime = nv.getFrameStamp()->getSimulationTime();
-        if (_weightMode != STATIC) updateWeightUniform(effectiveWeights(_lastTime));
+        if (_properties.WeightMode != STATIC) updateWeightUniform(effectiveWeights(_lastTime));
         lightList().update();
     }
     dropBaseKdTree();
     osgUtil::CullVisitor* cv = nv.asCullVisitor();
-    if (cv && _enabled)
+    if (cv && _properties.Enabled)
     {
         osg::ref_ptr<osg::StateSet> module, aliasing, look, fog;
         // What the geometry is drawn with: a program above it (an effect's, the user's) takes it over.
@@ -740,7 +718,7 @@ void MorphGeometry::accept(osg::PrimitiveFunctor& functor) const
     const osg::Vec3Array* base = dynamic_cast<const osg::Vec3Array*>(getVertexArray());
     std::vector<float> weights = effectiveWeights(_lastTime);
     const bool morphed =
-        _enabled && base && std::any_of(weights.begin(), weights.end(), [](float w) { return w != 0.0f; });
+        _properties.Enabled && base && std::any_of(weights.begin(), weights.end(), [](float w) { return w != 0.0f; });
     if (!morphed)
     {
         osg::Geometry::accept(functor);

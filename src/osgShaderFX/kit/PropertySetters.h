@@ -17,10 +17,11 @@ namespace rebuilds {
 enum Rebuild : unsigned int
 {
     NONE = 0,
-    STATE = 1,    ///< the StateSet (uniforms, defines, textures)
-    TABLE = 2,    ///< a table the state is made from
-    TANGENTS = 4, ///< what the children are prepared with
-    TRAVERSAL = 8 ///< whether the update traversal is needed
+    STATE = 1,     ///< the StateSet (uniforms, defines, textures)
+    TABLE = 2,     ///< a table the state is made from
+    TANGENTS = 4,  ///< what the children are prepared with
+    TRAVERSAL = 8, ///< whether the update traversal is needed
+    BOUND = 16     ///< the bound
 };
 
 } // namespace rebuilds
@@ -82,6 +83,7 @@ enum Rebuild : unsigned int
 #define SFX_DEFINE_PROPERTY_SETTER_VEC4(...) SFX_DEFINE_PROPERTY_SETTER_VECTOR(__VA_ARGS__)
 
 // Written by the class.
+#define SFX_DEFINE_PROPERTY_SETTER_BOOL_BY_HAND(...)
 #define SFX_DEFINE_PROPERTY_SETTER_INT_BY_HAND(...)
 #define SFX_DEFINE_PROPERTY_SETTER_UINT_BY_HAND(...)
 #define SFX_DEFINE_PROPERTY_SETTER_FLOAT_BY_HAND(...)
@@ -108,6 +110,7 @@ enum Rebuild : unsigned int
 #define SFX_ADD_PROPERTY_UNIFORM_VEC3(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
 #define SFX_ADD_PROPERTY_UNIFORM_VEC4(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
 #define SFX_ADD_PROPERTY_UNIFORM_INT_BY_HAND(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
+#define SFX_ADD_PROPERTY_UNIFORM_BOOL_BY_HAND(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
 #define SFX_ADD_PROPERTY_UNIFORM_VEC3_BY_HAND(NAME, UNIFORM) SFX_ADD_PROPERTY_UNIFORM_VALUE(NAME, UNIFORM)
 #define SFX_ADD_PROPERTY_UNIFORM_IMAGE(NAME, UNIFORM)
 #define SFX_ADD_PROPERTY_UNIFORM_OBJECT(NAME, UNIFORM)
