@@ -65,6 +65,8 @@ add_library(osgShaderFX SHARED
     GrassField/GrassFieldWind.cpp
     MorphGeometry/MorphGeometry.cpp
     MorphGeometry/MorphGeometryBuilder.cpp
+    MorphGeometry/MorphGeometryLook.cpp
+    MorphGeometry/MorphGeometryUnits.h
     ${OSGSHADERFX_PUBLIC_HEADERS})
 add_library(osgShaderFX::osgShaderFX ALIAS osgShaderFX)
 osgshaderfx_embed_shaders(osgShaderFX

@@ -2,6 +2,7 @@
 #include <osgShaderFX/MorphGeometry.h>
 #include <osgShaderFX/ShaderLoader.h>
 
+#include "MorphGeometryUnits.h"
 #include "kit/DrawState.h"
 #include "kit/FileVersion.h"
 #include "kit/Fog.h"
@@ -28,8 +29,6 @@ namespace osgShaderFX {
 namespace {
 
 const char* const kOwner = "MorphGeometry";
-const int kPositionUnit = 6;
-const int kNormalUnit = 7;
 // The largest coordinate a target, or a shape the weights reach, may have: beyond it the bound's and the
 // cull visitor's float arithmetic (squared distances, near/far) overflows and frames turn black.
 const float kMaxCoordinate = 1e15f;
@@ -463,8 +462,8 @@ void MorphGeometry::rebuild()
     _positionBuffer = new osg::TextureBuffer(positions.get());
     _positionBuffer->setInternalFormat(GL_RGB32F_ARB);
     // Units 6 and 7: the geometry's own textures keep the low units.
-    ss->setTextureAttribute(kPositionUnit, _positionBuffer.get());
-    ss->addUniform(new osg::Uniform("sfx_morphPositions", kPositionUnit));
+    ss->setTextureAttribute(detail::kMorphPositionUnit, _positionBuffer.get());
+    ss->addUniform(new osg::Uniform("sfx_morphPositions", detail::kMorphPositionUnit));
     ss->addUniform(new osg::Uniform("sfx_morphVertexCount", int(count)));
     ss->setDefine("SFX_MORPH_TARGETS", std::to_string(slots));
 
@@ -478,8 +477,8 @@ void MorphGeometry::rebuild()
                           normals->begin() + i * count);
         _normalBuffer = new osg::TextureBuffer(normals.get());
         _normalBuffer->setInternalFormat(GL_RGB32F_ARB);
-        ss->setTextureAttribute(kNormalUnit, _normalBuffer.get());
-        ss->addUniform(new osg::Uniform("sfx_morphNormals", kNormalUnit));
+        ss->setTextureAttribute(detail::kMorphNormalUnit, _normalBuffer.get());
+        ss->addUniform(new osg::Uniform("sfx_morphNormals", detail::kMorphNormalUnit));
         ss->setDefine("SFX_MORPH_NORMALS");
     }
 
@@ -505,115 +504,6 @@ void MorphGeometry::rebuild()
     aliasing->setDefine("SFX_ALIASING");
     lightList().addUniforms(*aliasing);
     _aliasingState = aliasing;
-}
-
-osg::StateSet* MorphGeometry::lookState(const detail::DrawState& d, bool aliasing)
-{
-    // Fixed function's defaults where the state has no Material or LightModel (OpenGL 2.1, table 6.8).
-    const osg::Material* m = d.material;
-    osg::ref_ptr<osg::Material> glDefault = m ? nullptr : new osg::Material;
-    if (!m) m = glDefault.get();
-    const osg::Vec4 sceneAmbient = d.lightModel ? d.lightModel->getAmbientIntensity() : osg::Vec4(0.2f, 0.2f, 0.2f, 1);
-    const bool twoSided = d.lighting && d.lightModel && d.lightModel->getTwoSided();
-    const int colorMode = d.lighting && d.material ? int(d.material->getColorMode()) : int(osg::Material::OFF);
-    const bool texture = d.texture0 && d.texture2D;
-    // Compatibility mode reads the lights OSG turned on through gl_LightSource; aliasing mode the given.
-    std::string numbers;
-    unsigned int lights = 0;
-    if (aliasing)
-        numbers = lightList().numbers(), lights = lightList().count();
-    else
-        for (int i = 0; i < 8; ++i)
-            if (d.lights & (1u << i)) numbers += (lights++ ? ", " : "") + std::to_string(i);
-
-    std::ostringstream key;
-    // The texture coordinates generated under an osg::TexGen on unit 0: its mode as the prelude numbers it.
-    int texGen = 0;
-    if (texture && d.texGen0)
-    {
-        switch (d.texGen0->getMode())
-        {
-        case osg::TexGen::OBJECT_LINEAR:
-            texGen = 1;
-            break;
-        case osg::TexGen::EYE_LINEAR:
-            texGen = 2;
-            break;
-        case osg::TexGen::SPHERE_MAP:
-            texGen = 3;
-            break;
-        case osg::TexGen::NORMAL_MAP:
-            texGen = 4;
-            break;
-        case osg::TexGen::REFLECTION_MAP:
-            texGen = 5;
-            break;
-        }
-    }
-    key << d.lighting << ' ' << numbers << ' ' << colorMode << ' ' << twoSided << ' ' << texture << ' ' << texGen << ' '
-        << aliasing;
-    if (aliasing && d.lighting)
-        for (osg::Material::Face face : {osg::Material::FRONT, osg::Material::BACK})
-            key << ' ' << m->getEmission(face) << m->getAmbient(face) << m->getDiffuse(face) << m->getSpecular(face)
-                << m->getShininess(face) << sceneAmbient;
-    auto found = _looks.find(key.str());
-    if (found != _looks.end()) return found->second.get();
-    if (_looks.size() >= 64) _looks.clear(); // a material animated per frame: no unbounded growth
-
-    osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
-    ss->setName("osgShaderFX::MorphGeometry look");
-    ss->setAttributeAndModes(_program.get());
-    if (d.lighting)
-    {
-        ss->setDefine("SFX_MORPH_LIGHTING");
-        ss->setDefine("SFX_MORPH_LIGHT_COUNT", std::to_string(lights));
-        if (lights > 0) ss->setDefine("SFX_MORPH_LIGHT_NUMBERS", numbers);
-    }
-    switch (colorMode)
-    {
-    case osg::Material::AMBIENT:
-        ss->setDefine("SFX_MORPH_COLOR_MATERIAL", "1");
-        break;
-    case osg::Material::DIFFUSE:
-        ss->setDefine("SFX_MORPH_COLOR_MATERIAL", "2");
-        break;
-    case osg::Material::SPECULAR:
-        ss->setDefine("SFX_MORPH_COLOR_MATERIAL", "3");
-        break;
-    case osg::Material::EMISSION:
-        ss->setDefine("SFX_MORPH_COLOR_MATERIAL", "4");
-        break;
-    case osg::Material::AMBIENT_AND_DIFFUSE:
-        ss->setDefine("SFX_MORPH_COLOR_MATERIAL", "5");
-        break;
-    default:
-        break;
-    }
-    if (twoSided) ss->setDefine("SFX_MORPH_TWO_SIDED");
-    if (texture)
-    {
-        ss->setDefine("SFX_MORPH_TEXTURE");
-        if (texGen) ss->setDefine("SFX_TEXGEN", std::to_string(texGen));
-        ss->addUniform(new osg::Uniform("sfx_morphTexture", 0));
-    }
-    if (aliasing && d.lighting)
-    {
-        osg::ref_ptr<osg::Uniform> material = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_material", 8);
-        osg::ref_ptr<osg::Uniform> shininess = new osg::Uniform(osg::Uniform::FLOAT, "sfx_materialShininess", 2);
-        unsigned int k = 0;
-        for (osg::Material::Face face : {osg::Material::FRONT, osg::Material::BACK})
-        {
-            for (const osg::Vec4& c :
-                 {m->getEmission(face), m->getAmbient(face), m->getDiffuse(face), m->getSpecular(face)})
-                material->setElement(k++, c);
-            shininess->setElement(face == osg::Material::FRONT ? 0 : 1, m->getShininess(face));
-        }
-        ss->addUniform(material.get());
-        ss->addUniform(shininess.get());
-        ss->addUniform(new osg::Uniform("sfx_sceneAmbient", sceneAmbient));
-    }
-    _looks[key.str()] = ss;
-    return ss.get();
 }
 
 const osg::StateSet* MorphGeometry::getMorphStateSet()
@@ -675,42 +565,6 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
         nv.apply(*this);
     }
     nv.popFromNodePath();
-}
-
-osg::StateSet* MorphGeometry::moduleFor(const detail::TextureUnitUse& used)
-{
-    // Units 6 and 7 unless the state above (another effect's maps, the user's textures) or the geometry's
-    // own StateSet has a texture there: the lower one would win and the morph read it as displacements.
-    const unsigned int needed = _normalBuffer.valid() ? 2u : 1u;
-    if (!used.taken(kPositionUnit) && (needed == 1 || !used.taken(kNormalUnit))) return _state.get();
-    std::vector<int> units;
-    if (!detail::allocateTextureUnits(used, kPositionUnit, needed, units))
-    {
-        if (!_unitsRefused.exchange(true))
-            OSG_WARN << "osgShaderFX::MorphGeometry '" << getName() << "': no free texture unit for its "
-                     << (needed == 1 ? "displacement buffer" : "two displacement buffers") << "; drawn at its base "
-                     << "shape. Taken: " << used.describe(1) << std::endl;
-        return nullptr;
-    }
-    const int key = units[0] * int(detail::kMaxTextureUnits) + (needed == 2 ? units[1] : 0);
-    auto found = _unitStates.find(key);
-    if (found != _unitStates.end()) return found->second.get();
-    OSG_INFO << "osgShaderFX::MorphGeometry '" << getName() << "': displacements on texture unit " << units[0]
-             << (needed == 2 ? " and normals on " + std::to_string(units[1]) : std::string()) << ", since "
-             << used.describe(kPositionUnit) << std::endl;
-    // The module's state with its buffers moved: the same uniforms (the weights shared) and defines.
-    osg::ref_ptr<osg::StateSet> ss = new osg::StateSet(*_state, osg::CopyOp::SHALLOW_COPY);
-    ss->removeTextureAttribute(kPositionUnit, osg::StateAttribute::TEXTURE);
-    ss->setTextureAttribute(units[0], _positionBuffer.get());
-    ss->addUniform(new osg::Uniform("sfx_morphPositions", units[0]));
-    if (needed == 2)
-    {
-        ss->removeTextureAttribute(kNormalUnit, osg::StateAttribute::TEXTURE);
-        ss->setTextureAttribute(units[1], _normalBuffer.get());
-        ss->addUniform(new osg::Uniform("sfx_morphNormals", units[1]));
-    }
-    _unitStates[key] = ss;
-    return ss.get();
 }
 
 void MorphGeometry::accept(osg::PrimitiveFunctor& functor) const
