@@ -14,12 +14,16 @@
 
 #include <OpenThreads/ScopedLock>
 
+#include <set>
+
 namespace osgShaderFX {
 
 namespace {
 
 // Finds or makes the tangent attribute of every geometry below a node, and
 // cleans what it finds: a wrong-sized array is dropped, non-finite entries zeroed.
+// Each node once: a geometry shared by several parents is prepared once, and a
+// group that holds itself (aliased UniqueIDs in a file) ends the walk there.
 class TangentVisitor : public osg::NodeVisitor
 {
 public:
@@ -29,12 +33,14 @@ public:
 
     void apply(osg::Node& node) override
     {
+        if (!_seen.insert(&node).second) return;
         units.add(node.getStateSet());
         traverse(node);
     }
 
     void apply(osg::Geometry& geometry) override
     {
+        if (!_seen.insert(&geometry).second) return;
         units.add(geometry.getStateSet());
         ++geometries;
         if (!_attributes) return;
@@ -99,6 +105,7 @@ private:
         return bad;
     }
 
+    std::set<const osg::Node*> _seen;
     unsigned int _index;
     bool _attributes; ///< look at (and clean) tangent attributes: AUTOMATIC and TANGENT_ATTRIBUTE
     bool _generate;
