@@ -90,12 +90,11 @@ public:
     AnisotropicEffect(const AnisotropicEffect& copy, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
     META_Node(osgShaderFX, AnisotropicEffect);
 
-    // The value properties, made from AnisotropicEffectProperties.h (a row each: name, type, default, range,
-    // unit, what it does): setEvaluation(), getEvaluation() and so on for Evaluation, TableIndexing,
-    // TableResolution, TableFilter, TangentSource, ProceduralCenter, AmbientColor, DiffuseColor,
-    // SpecularColor, Exponent, FirstTextureUnit, Enabled (false draws the children as they are),
-    // UseChildTexture (one texture fetch per fragment: switch it off where no child has a texture) and
-    // MaterialSource (CHILD_MATERIAL reads gl_FrontMaterial; Exponent stays the effect's).
+    // setX() and getX() for every row of AnisotropicEffectProperties.h whose kind is ENUM, BOOL, INT, FLOAT,
+    // VEC3 or VEC4 (the row says its type, default, range, unit and what it does): Evaluation, Exponent,
+    // the colours, Enabled (false draws the children as they are), UseChildTexture (one texture fetch per
+    // fragment: switch it off where no child has a texture), MaterialSource (CHILD_MATERIAL reads
+    // gl_FrontMaterial; Exponent stays the effect's), Opacity and the rest.
     OSGSHADERFX_ANISOTROPICEFFECT_PROPERTIES(OSGSHADERFX_PROPERTY_ACCESSORS)
 
     /// The most texels per side of a generated table.
@@ -122,6 +121,7 @@ public:
     void setProceduralAxis(const osg::Vec3& axis);
     /// The axis procedural tangents circle.
     const osg::Vec3& getProceduralAxis() const { return _properties.ProceduralAxis; }
+
     /// Optional texture multiplying the diffuse colour (texture coordinate 0); default none.
     void setDiffuseMap(osg::Image* image);
     /// The diffuse map, or null.

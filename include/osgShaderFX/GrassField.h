@@ -95,8 +95,8 @@ public:
     GrassField(const GrassField& copy, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
     META_Node(osgShaderFX, GrassField);
 
-    // The value properties, made from GrassFieldProperties.h (a row each: name, type, default, range, unit,
-    // what it does): setDensity(), getDensity() and so on for Density (objects per
+    // setX() and getX() for every row of GrassFieldProperties.h whose kind is ENUM, BOOL, UINT, FLOAT or VEC2
+    // (the row says its type, default, range, unit and what it does), among them Density (objects per
     // m^2: when > 0 it sets the count from the area), Seed (splitmix64 started at seed * 0x9E3779B97F4A7C15 +
     // 0x632BE59BD9B4E019, 24-bit floats drawn per object as x, y, [rotation], width, height, tint),
     // RandomRotation, GroundMode, ColorShift, WindStrength (0: still, no per-frame work), SineMethod,

@@ -86,8 +86,8 @@ public:
     /// Update: the driven weights for this frame; cull: pushes the morph's state (rebuilt first if needed).
     void accept(osg::NodeVisitor& nv) override;
 
-    // The value properties, made from MorphGeometryProperties.h (a row each: name, type, default, unit, what
-    // it does): setWeightMode(), getWeightMode() and so on for WeightMode (default STATIC), Curve (default
+    // setX() and getX() for every row of MorphGeometryProperties.h whose kind is ENUM or BOOL (the row says
+    // its type, default, unit and what it does): WeightMode (default STATIC), Curve (default
     // SMOOTH_THERE_AND_BACK), MorphNormals (blend normals where targets have them) and Enabled (false draws
     // the base shape as a plain osg::Geometry would).
     OSGSHADERFX_MORPHGEOMETRY_PROPERTIES(OSGSHADERFX_PROPERTY_ACCESSORS)
