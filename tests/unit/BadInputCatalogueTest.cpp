@@ -166,6 +166,15 @@ std::vector<Row> rows()
                      return readAs<Effect>("AnisotropicEffect", "TableResolution 3000000000")->getTableResolution() ==
                             256;
                  }});
+    r.push_back({"AnisotropicEffect file", "a group among its children that names its own UniqueID again",
+                 "holds itself or a group above it; that child is removed", "the group without it", [] {
+                     osg::ref_ptr<Effect> e = readAs<Effect>(
+                         "AnisotropicEffect",
+                         "Children 1 {\n osg::Group {\n UniqueID 2\n Children 2 {\n osg::Group {\n UniqueID 2\n }\n"
+                         " osg::Geode {\n UniqueID 3\n }\n }\n }\n }");
+                     osg::Group* group = e->getNumChildren() == 1 ? e->getChild(0)->asGroup() : nullptr;
+                     return group && group->getNumChildren() == 1 && group->getChild(0)->asGeode();
+                 }});
     r.push_back({"AnisotropicEffect file", "`Evaluation SHINY`", "property Evaluation: 'SHINY'", "ANALYTIC", [] {
                      return readAs<Effect>("AnisotropicEffect", "Evaluation SHINY")->getEvaluation() ==
                             Effect::ANALYTIC;

@@ -14,6 +14,7 @@
 
 #include <OpenThreads/ScopedLock>
 
+#include <algorithm>
 #include <set>
 
 namespace osgShaderFX {
@@ -22,14 +23,29 @@ namespace {
 
 // Finds or makes the tangent attribute of every geometry below a node, and
 // cleans what it finds: a wrong-sized array is dropped, non-finite entries zeroed.
-// Each node once: a geometry shared by several parents is prepared once, and a
-// group that holds itself (aliased UniqueIDs in a file) ends the walk there.
+// Each node once: a geometry shared by several parents is prepared once. A group that holds itself or a
+// group above it (aliased UniqueIDs in a file) loses that child, with a message: the cycle would leak and
+// overflow the stack of every traversal after this one.
 class TangentVisitor : public osg::NodeVisitor
 {
 public:
-    TangentVisitor(unsigned int index, bool attributes, bool generate)
-        : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), _index(index), _attributes(attributes), _generate(generate)
+    TangentVisitor(const std::string& effect, unsigned int index, bool attributes, bool generate)
+        : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), _effect(effect), _index(index), _attributes(attributes),
+          _generate(generate)
     {}
+
+    void apply(osg::Group& group) override
+    {
+        for (unsigned int i = group.getNumChildren(); i-- > 0;)
+        {
+            const osg::NodePath& path = getNodePath();
+            if (std::find(path.begin(), path.end(), group.getChild(i)) == path.end()) continue;
+            OSG_WARN << "osgShaderFX::AnisotropicEffect '" << _effect << "': group '" << group.getName()
+                     << "' below it holds itself or a group above it; that child is removed" << std::endl;
+            group.removeChildren(i, 1);
+        }
+        apply(static_cast<osg::Node&>(group));
+    }
 
     void apply(osg::Node& node) override
     {
@@ -106,6 +122,7 @@ private:
     }
 
     std::set<const osg::Node*> _seen;
+    std::string _effect;
     unsigned int _index;
     bool _attributes; ///< look at (and clean) tangent attributes: AUTOMATIC and TANGENT_ATTRIBUTE
     bool _generate;
@@ -123,7 +140,7 @@ unsigned int AnisotropicEffect::prepareTangentsLocked()
 {
     _tangentsDirty = false;
     const bool attributes = _properties.TangentSource == AUTOMATIC || _properties.TangentSource == TANGENT_ATTRIBUTE;
-    TangentVisitor visitor(static_cast<unsigned int>(_properties.TangentAttributeIndex), attributes,
+    TangentVisitor visitor(getName(), static_cast<unsigned int>(_properties.TangentAttributeIndex), attributes,
                            _properties.TangentSource == AUTOMATIC);
     for (unsigned int i = 0; i < getNumChildren(); ++i)
         if (getChild(i)) getChild(i)->accept(visitor);
