@@ -4,7 +4,7 @@
 // gl_FrontMaterial with SFX_ANISO_CHILD_MATERIAL), sfx_exponent, sfx_table, sfx_tableSize, sfx_diffuseMap,
 // sfx_specularMap, sfx_tangentMap, sfx_childTexture (unit 0: the children's texture, white where none).
 // Outputs: gl_FragColor = ambient + sum over lights (k_d I_d L.N' + k_s I_s max(V.R', 0)^n), alpha of k_d,
-// fogged (after Fog.glsl).
+// shadowed and fogged (after Shadow.glsl and Fog.glsl).
 uniform vec4 sfx_ambient;
 uniform vec4 sfx_diffuse;
 uniform vec4 sfx_specular;
@@ -106,6 +106,7 @@ void main()
     ks *= texture(sfx_specularMap, sfx_texCoordOf()).a;
 #endif
 
+    vec3 unlit = color; // what a fragment in shadow keeps under ViewDependentShadowMap's shader
 #ifdef SFX_ANISO_PER_VERTEX
     for (int i = 0; i < SFX_ANISO_LIGHT_COUNT; ++i)
     {
@@ -137,5 +138,7 @@ void main()
         color += kd.rgb * sfx_anisoLightDiffuse(i) * diffuseTerm + ks * sfx_anisoLightSpecular(i) * specularTerm;
     }
 #endif
-    gl_FragColor = sfx_fog(vec4(color, kd.a * sfx_opacity)); // Fog.glsl: the scene's fog last
+    // Shadow.glsl: the shadows received, then Fog.glsl: the scene's fog last.
+    vec4 lit = vec4(color, kd.a * sfx_opacity);
+    gl_FragColor = sfx_fog(sfx_shadowed(lit, vec4(unlit, lit.a)));
 }

@@ -87,5 +87,6 @@ void main()
 #ifdef SFX_FOG
     sfx_fogCoord = sfx_fogCoordinateOf(eyePosition);
 #endif
+    sfx_shadowCoordinates(eyePosition);
     gl_Position = sfx_ModelViewProjectionMatrix * vertex;
 }

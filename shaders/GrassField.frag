@@ -1,7 +1,7 @@
 // Stage: fragment, osgShaderFX::GrassField: the alpha-textured blade, yellower as it bends.
 // Inputs: sfx_blade (texture coordinate xy; z the bend's sine at this height, 0 at the root; w brightness),
 // sfx_fade (fading without thinning). Uniforms: sfx_grassTexture, sfx_grassColorShift, sfx_grassAlphaCutoff.
-// Outputs: gl_FragColor (alpha tested or blended, fogged: after Fog.glsl); SFX_GRASS_DEBUG_PROBE (tests
+// Outputs: gl_FragColor (alpha tested or blended, shadowed and fogged: after Shadow.glsl and Fog.glsl); SFX_GRASS_DEBUG_PROBE (tests
 // only): the probe's value.
 #pragma import_defines(SFX_GRASS_COLOR_SHIFT, SFX_GRASS_ALPHA_TEST, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_DEBUG_PROBE)
 uniform sampler2D sfx_grassTexture;
@@ -34,6 +34,8 @@ void main()
     float shift = sfx_grassColorShift * sfx_blade.z;
     color.rgb = mix(color.rgb, vec3(color.g * 0.95, color.g * 0.85, color.b * 0.4), shift);
 #endif
-    gl_FragColor = sfx_fog(color); // Fog.glsl: the scene's fog last
+    // Shadow.glsl: the shadows received (in shadow under ViewDependentShadowMap's shader, the blade times
+    // the scene colour, as OSG's shader has a textured model), then Fog.glsl: the scene's fog last.
+    gl_FragColor = sfx_fog(sfx_shadowed(color, color * sfx_shadowSceneColorOf()));
 #endif
 }

@@ -138,8 +138,14 @@ void main()
     gl_PointSize = 1.0;
 #else
     gl_Position = sfx_ModelViewProjectionMatrix * vec4(position, 1.0);
+#if defined(SFX_FOG) || defined(SFX_SHADOW)
+    vec3 eyePosition = (sfx_ModelViewMatrix * vec4(position, 1.0)).xyz;
+#endif
 #ifdef SFX_FOG
-    sfx_fogCoord = sfx_fogCoordinateOf((sfx_ModelViewMatrix * vec4(position, 1.0)).xyz);
+    sfx_fogCoord = sfx_fogCoordinateOf(eyePosition);
+#endif
+#ifdef SFX_SHADOW
+    sfx_shadowCoordinates(eyePosition);
 #endif
 #if defined(SFX_GRASS_FADE) && defined(SFX_GRASS_THINNING)
     if (dropped) gl_Position = vec4(0.0, 0.0, 2.0, 1.0); // beyond the far plane: clipped whole

@@ -5,9 +5,10 @@ out vec2 sfx_groundTexCoord;
 void main()
 {
     sfx_groundTexCoord = sfx_MultiTexCoord0.xy;
-#ifdef SFX_FOG
     vec4 eye = sfx_ModelViewMatrix * sfx_Vertex;
+#ifdef SFX_FOG
     sfx_fogCoord = sfx_fogCoordinateOf(eye.xyz / eye.w);
 #endif
+    sfx_shadowCoordinates(eye.xyz / eye.w);
     gl_Position = sfx_ModelViewProjectionMatrix * sfx_Vertex;
 }

@@ -1,7 +1,7 @@
 // Stage: fragment, osgShaderFX::MorphGeometry's own look: the lit colour of the side facing the eye,
 // times the texture on unit 0 as TexEnv MODULATE has it.
 // Inputs: sfx_frontColor, sfx_backColor (two-sided), sfx_texCoord. Uniforms: sfx_morphTexture (unit 0).
-// After Fog.glsl: the scene's fog last, as fixed function applies it.
+// After Shadow.glsl and Fog.glsl: the shadows received, and the scene's fog last, as fixed function applies it.
 // Outputs: gl_FragColor; SFX_MORPH_DEBUG_POSITIONS or _NORMALS (tests only): the vertex stage's value, unclamped.
 #pragma import_defines(SFX_MORPH_TWO_SIDED, SFX_MORPH_TEXTURE, SFX_MORPH_DEBUG_POSITIONS, SFX_MORPH_DEBUG_NORMALS)
 
@@ -27,6 +27,8 @@ void main()
 #ifdef SFX_MORPH_TWO_SIDED
     if (!gl_FrontFacing) color = sfx_backColor;
 #endif
+    // Shadow.glsl: the shadows received; in shadow under ViewDependentShadowMap's shader the scene colour.
+    color = sfx_shadowed(color, sfx_shadowSceneColorOf());
 #ifdef SFX_MORPH_TEXTURE
     color *= texture(sfx_morphTexture, sfx_texCoord);
 #endif

@@ -183,6 +183,7 @@ void main()
 #ifdef SFX_FOG
     sfx_fogCoord = sfx_fogCoordinateOf(p);
 #endif
+    sfx_shadowCoordinates(p);
 #ifdef SFX_MORPH_TWO_SIDED
     sfx_backColor = sfx_morphShade(1, p, -n, color);
 #endif

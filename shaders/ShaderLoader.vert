@@ -70,3 +70,31 @@ float sfx_fogCoordinateOf(vec3 p)
     return p.z;
 #endif
 }
+
+// The shadow map coordinates of a vertex at eye-space point p, for Shadow.glsl: under SFX_SHADOW
+// (src/osgShaderFX/kit/Shadow.h) the eye-linear TexGen an osgShadow technique sets on the map's unit
+// (SFX_SHADOW_UNIT0, and SFX_SHADOW_UNIT1 for a second map), from gl_EyePlane as OSG applied it (in
+// both GL modes, as sfx_texCoord0Of's). Without SFX_SHADOW nothing: an effect's vertex stage calls it
+// unconditionally.
+#pragma import_defines(SFX_SHADOW, SFX_SHADOW_UNIT0, SFX_SHADOW_UNIT1)
+#ifdef SFX_SHADOW
+out vec4 sfx_shadowCoord0;
+#ifdef SFX_SHADOW_UNIT1
+out vec4 sfx_shadowCoord1;
+#endif
+vec4 sfx_eyeLinear(int unit, vec3 p)
+{
+    vec4 e = vec4(p, 1.0);
+    return vec4(dot(gl_EyePlaneS[unit], e), dot(gl_EyePlaneT[unit], e), dot(gl_EyePlaneR[unit], e),
+                dot(gl_EyePlaneQ[unit], e));
+}
+#endif
+void sfx_shadowCoordinates(vec3 p)
+{
+#ifdef SFX_SHADOW
+    sfx_shadowCoord0 = sfx_eyeLinear(SFX_SHADOW_UNIT0, p);
+#ifdef SFX_SHADOW_UNIT1
+    sfx_shadowCoord1 = sfx_eyeLinear(SFX_SHADOW_UNIT1, p);
+#endif
+#endif
+}

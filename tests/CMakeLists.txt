@@ -161,6 +161,7 @@ add_executable(osgShaderFXRenderTests
     render/MorphGeometryRenderTest.cpp
     render/OffscreenRendererTest.cpp
     render/RenderToolTest.cpp
+    render/ShadowRenderTest.cpp
     render/ShowcaseRenderTest.cpp
     render/ThreadingRenderTest.cpp)
 target_link_libraries(osgShaderFXRenderTests PRIVATE osgShaderFXRenderSupport)

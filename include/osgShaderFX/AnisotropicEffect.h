@@ -27,6 +27,7 @@ namespace osgShaderFX {
 namespace detail {
 struct TextureUnitUse;
 class FogStates;
+class ShadowStates;
 using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
 } // namespace detail
 
@@ -225,7 +226,8 @@ protected:
     std::unique_ptr<detail::TextureUnitUse> _takenUnits; ///< those and the state's above at the last cull
     std::array<int, 4> _units{{-1, -1, -1, -1}};         ///< table, diffuse, specular, tangent map; -1: none
     mutable std::atomic<bool> _unitsRefused{false};
-    std::unique_ptr<detail::FogStates> _fog; ///< the scene's fog above the effect
+    std::unique_ptr<detail::FogStates> _fog;       ///< the scene's fog above the effect
+    std::unique_ptr<detail::ShadowStates> _shadow; ///< the shadows received above the effect
     /// @endcond
 };
 

@@ -18,6 +18,7 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -25,6 +26,8 @@ namespace osgShaderFX {
 
 namespace detail {
 class FogStates;
+class ShadowStates;
+struct TextureUnitUse;
 using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
 } // namespace detail
 
@@ -183,6 +186,9 @@ public:
     /// (8 vertices per object of the largest) and one DrawArrays(GL_QUADS) of 8 x its objects, which are a
     /// run of the field's texture buffer starting at its uniform sfx_grassFirstObject.
     osg::Geometry* getTileGeometry(unsigned int i);
+    /// The objects' texture buffer, one RGBA32UI texel per object, which the tiles' shader reads as
+    /// sfx_grassObjects from a unit free above the field, chosen at each cull (builds first).
+    osg::StateAttribute* getObjectBuffer();
 
     /// The wave phases at `time`: 2 pi f t + phase, wrapped to [-pi, pi) in double.
     std::vector<double> wavePhases(double simulationTime) const;
@@ -214,6 +220,8 @@ protected:
     void updateTraversalNeed();
     void propertyChanged(unsigned int rebuilds);
     detail::GLObjectList glObjects() const;
+    /// The objects' texture buffer on the first unit from 1 up free in `used`, or null (with one message).
+    osg::StateSet* objectStateFor(const detail::TextureUnitUse& used);
 
     struct Properties
     {
@@ -235,7 +243,11 @@ protected:
     std::vector<osg::ref_ptr<osg::Geometry>> _tiles;
     osg::ref_ptr<osg::Vec4uiArray> _objects; ///< one RGBA32UI texel per object, sorted by tile
     osg::ref_ptr<osg::Uniform> _phases;
-    std::unique_ptr<detail::FogStates> _fog; ///< the scene's fog above the field
+    osg::ref_ptr<osg::StateAttribute> _objectBuffer;          ///< the objects' texture buffer
+    std::map<int, osg::ref_ptr<osg::StateSet>> _objectStates; ///< it on each unit it was drawn from
+    bool _unitsRefused = false;                               ///< said once
+    std::unique_ptr<detail::FogStates> _fog;                  ///< the scene's fog above the field
+    std::unique_ptr<detail::ShadowStates> _shadow;            ///< the shadows received above the field
     /// @endcond
 };
 

@@ -27,6 +27,7 @@ namespace detail {
 struct DrawState;
 struct TextureUnitUse;
 class FogStates;
+class ShadowStates;
 using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
 } // namespace detail
 
@@ -223,7 +224,8 @@ protected:
     std::map<std::string, osg::ref_ptr<osg::StateSet>> _looks; ///< the look per state it is drawn in
     std::map<int, osg::ref_ptr<osg::StateSet>> _unitStates;    ///< the module's state on other texture units
     std::atomic<bool> _unitsRefused{false};
-    std::unique_ptr<detail::FogStates> _fog; ///< the scene's fog for the look
+    std::unique_ptr<detail::FogStates> _fog;       ///< the scene's fog for the look
+    std::unique_ptr<detail::ShadowStates> _shadow; ///< the shadows received by the look
     osg::ref_ptr<osg::Uniform> _weights;
     osg::ref_ptr<osg::TextureBuffer> _positionBuffer, _normalBuffer;
     mutable OpenThreads::Mutex _pickMutex;

@@ -20,6 +20,7 @@ set(OSGSHADERFX_SHADERS
     "${PROJECT_SOURCE_DIR}/shaders/MorphGeometry.glsl"
     "${PROJECT_SOURCE_DIR}/shaders/MorphGeometry.vert"
     "${PROJECT_SOURCE_DIR}/shaders/MorphGeometry.frag"
+    "${PROJECT_SOURCE_DIR}/shaders/Shadow.glsl"
     "${PROJECT_SOURCE_DIR}/shaders/ShaderLoader.glsl"
     "${PROJECT_SOURCE_DIR}/shaders/ShaderLoader.vert")
 
@@ -37,6 +38,8 @@ add_library(osgShaderFX SHARED
     kit/FileVersion.h
     kit/Fog.cpp
     kit/Fog.h
+    kit/Shadow.cpp
+    kit/Shadow.h
     kit/GLObjects.h
     kit/LightList.cpp
     kit/LightList.h

@@ -46,7 +46,7 @@ if(RUN_OUTPUT MATCHES "OSMesa")
 endif()
 message(STATUS "ldd libosgShaderFX.so: no OSMesa")
 
-# The package asks for what the library links (osg, osgDB, osgUtil, OpenThreads), not the viewer's parts.
+# The package asks for what the library links (osg, osgDB, osgUtil, osgShadow, OpenThreads), not the viewer's parts.
 run(ldd "${lib}/libosgShaderFX.so")
 foreach(extra osgViewer osgGA osgText osgFX)
     if(RUN_OUTPUT MATCHES "lib${extra}\\.")
@@ -61,7 +61,7 @@ foreach(extra osgViewer osgGA)
         message(FATAL_ERROR "the installed package asks for ${extra}, which the library does not link")
     endif()
 endforeach()
-message(STATUS "the package asks for osg, osgDB, osgUtil and OpenThreads only")
+message(STATUS "the package asks for osg, osgDB, osgUtil, osgShadow and OpenThreads only")
 
 # find_package() consumer.
 set(consumerBuild "${WORK_DIR}/consumer-build")

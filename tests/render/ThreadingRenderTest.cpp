@@ -45,7 +45,11 @@ public:
     void apply(osg::Node& node) override
     {
         if (GrassField* field = dynamic_cast<GrassField*>(&node))
-            if (field->getNumTiles() > 0) add(field->getTileGeometry(0)->getParent(0)->getStateSet());
+            if (field->getNumTiles() > 0)
+            {
+                add(field->getTileGeometry(0)->getParent(0)->getStateSet());
+                textures.push_back(dynamic_cast<const osg::Texture*>(field->getObjectBuffer()));
+            }
         traverse(node);
     }
     void apply(osg::Drawable& drawable) override

@@ -39,7 +39,7 @@ bool probeGrass(GrassField& field, double time, offscreen::GLMode mode, GrassPro
     if (n == 0) return true;
     const int width = 64, height = int((k * n + width - 1) / width);
 
-    // The field's shared state (program, object buffer, wind uniforms) on the tiles' parent.
+    // The field's shared state (program, wind uniforms) on the tiles' parent, its objects' buffer on unit 1.
     osg::StateSet* shared = field.getTileGeometry(0)->getParent(0)->getStateSet();
     osg::ref_ptr<osg::Geometry> geometry = new osg::Geometry;
     geometry->setUseDisplayList(false);
@@ -56,6 +56,8 @@ bool probeGrass(GrassField& field, double time, offscreen::GLMode mode, GrassPro
     own->setDefine("SFX_GRASS_DEBUG_PROBE", std::to_string(k));
     own->addUniform(new osg::Uniform("sfx_debugSize", width, height));
     own->addUniform(new osg::Uniform("sfx_grassFirstObject", 0));
+    own->setTextureAttribute(1, field.getObjectBuffer());
+    own->addUniform(new osg::Uniform("sfx_grassObjects", 1));
     own->setMode(GL_BLEND, osg::StateAttribute::OFF);
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
     geode->setStateSet(shared);

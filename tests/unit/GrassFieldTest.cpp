@@ -186,8 +186,7 @@ TEST_CASE("objects are binned into tiles, the tiles' bounds hold their objects' 
     }
     CHECK(total == 3000);
     // The objects' buffer, shared by the tiles: one RGBA32UI texel (16 bytes) per object, nothing else.
-    const osg::TextureBuffer* buffer = dynamic_cast<const osg::TextureBuffer*>(
-        f->getTileGeometry(0)->getParent(0)->getStateSet()->getTextureAttribute(1, osg::StateAttribute::TEXTURE));
+    const osg::TextureBuffer* buffer = dynamic_cast<const osg::TextureBuffer*>(f->getObjectBuffer());
     REQUIRE(buffer != nullptr);
     CHECK(buffer->getInternalFormat() == GLint(GL_RGBA32UI_EXT));
     CHECK(buffer->getBufferData()->getTotalDataSize() == 16u * 3000u);

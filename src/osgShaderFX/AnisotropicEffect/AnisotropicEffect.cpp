@@ -10,6 +10,7 @@
 #include "kit/GLObjects.h"
 #include "kit/LightList.h"
 #include "kit/PropertySetters.h"
+#include "kit/Shadow.h"
 #include "kit/StatePush.h"
 #include "kit/TextureSetup.h"
 #include "kit/TextureUnits.h"
@@ -60,7 +61,7 @@ osg::ref_ptr<osg::Texture2D> createMapTexture(osg::Image* image)
 
 AnisotropicEffect::AnisotropicEffect()
     : EffectLights(kOwner), _childUnits(new detail::TextureUnitUse), _takenUnits(new detail::TextureUnitUse),
-      _fog(new detail::FogStates)
+      _fog(new detail::FogStates), _shadow(new detail::ShadowStates)
 {
     detail::recordFileVersionOnWrite();
 }
@@ -68,7 +69,8 @@ AnisotropicEffect::AnisotropicEffect()
 AnisotropicEffect::AnisotropicEffect(const AnisotropicEffect& copy, const osg::CopyOp& copyop)
     : osg::Group(copy, copyop), EffectLights(copy), _properties(copy._properties), _lookupImage(copy._lookupImage),
       _tangentMap(copy._tangentMap), _diffuseMap(copy._diffuseMap), _specularMap(copy._specularMap),
-      _childUnits(new detail::TextureUnitUse), _takenUnits(new detail::TextureUnitUse), _fog(new detail::FogStates)
+      _childUnits(new detail::TextureUnitUse), _takenUnits(new detail::TextureUnitUse), _fog(new detail::FogStates),
+      _shadow(new detail::ShadowStates)
 {
     // Derived state is rebuilt for the copy on its first cull.
     if (getNumLights() > 0) setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + 1);
@@ -232,9 +234,9 @@ void AnisotropicEffect::rebuild()
         _program->addShader(loadShaderFiles(osg::Shader::VERTEX,
                                             {"MorphGeometry.glsl", "AnisotropicEffect.glsl", "AnisotropicEffect.vert"})
                                 .get());
-        _program->addShader(
-            loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "AnisotropicEffect.glsl", "AnisotropicEffect.frag"})
-                .get());
+        _program->addShader(loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "Shadow.glsl", "AnisotropicEffect.glsl",
+                                                                    "AnisotropicEffect.frag"})
+                                .get());
         _program->addBindAttribLocation("sfx_Tangent", static_cast<GLuint>(_properties.TangentAttributeIndex));
     }
 
@@ -373,7 +375,7 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
         return;
     }
 
-    osg::ref_ptr<osg::StateSet> state, aliasing, childTexture, textureAbove, fog;
+    osg::ref_ptr<osg::StateSet> state, aliasing, childTexture, textureAbove, fog, shadow;
     const detail::DrawState above = detail::currentDrawState(*cv, nullptr);
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
@@ -393,6 +395,7 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
         childTexture = _childTextureState;
         textureAbove = _textureAboveState;
         fog = _fog->stateFor(above, detail::usesAliasing(*cv));
+        shadow = _shadow->stateFor(above, detail::usesAliasing(*cv));
     }
     // The texture on unit 0 the children are drawn with, theirs or one set above: a white texel
     // stands in where there is none. Whether a child has one can change with any StateSet under the
@@ -403,6 +406,7 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
     push.pushVariant(state.get(), aliasing.get());
     if (texture) push.push(childTexture.get());
     push.push(fog.get());
+    push.push(shadow.get());
     osg::Group::traverse(nv);
 }
 

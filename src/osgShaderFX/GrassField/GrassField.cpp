@@ -16,6 +16,7 @@
 #include "kit/GLObjects.h"
 #include "kit/PopulatedArray.h"
 #include "kit/PropertySetters.h"
+#include "kit/Shadow.h"
 #include "kit/StatePush.h"
 #include "kit/Validation.h"
 
@@ -41,7 +42,7 @@ namespace {
 
 const char* const kOwner = "GrassField";
 const unsigned int kMaxWaves = 8;
-const unsigned int kObjectUnit = 1; // the objects' texture buffer; the blade texture is unit 0
+const unsigned int kObjectUnit = 1; // the objects' texture buffer's first choice; the blade texture is unit 0
 // Objects per drawable at most: a denser tile is drawn in several, so the
 // shared template (8 vertices per object of the largest) stays under 400 KiB.
 const unsigned int kMaxDrawObjects = 4096;
@@ -75,7 +76,7 @@ private:
 
 } // namespace
 
-GrassField::GrassField() : _fog(new detail::FogStates)
+GrassField::GrassField() : _fog(new detail::FogStates), _shadow(new detail::ShadowStates)
 {
     Wave slow, quick;
     // Frequencies exact in float (dyadic), so whole numbers of cycles fit in round times.
@@ -88,7 +89,7 @@ GrassField::GrassField() : _fog(new detail::FogStates)
 
 GrassField::GrassField(const GrassField& c, const osg::CopyOp& copyop)
     : osg::Node(c, copyop), _properties(c._properties), _groundNode(c._groundNode), _grassImage(c._grassImage),
-      _waves(c._waves), _fog(new detail::FogStates)
+      _waves(c._waves), _fog(new detail::FogStates), _shadow(new detail::ShadowStates)
 {
     updateTraversalNeed();
 }
@@ -425,12 +426,13 @@ void GrassField::rebuild()
     osg::ref_ptr<osg::Program> program = new osg::Program;
     program->setName("osgShaderFX::GrassField");
     program->addShader(loadShader(osg::Shader::VERTEX, "GrassField.vert").get());
-    program->addShader(loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "GrassField.frag"}).get());
+    program->addShader(loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "Shadow.glsl", "GrassField.frag"}).get());
     ss->setAttributeAndModes(program.get());
     osg::ref_ptr<osg::TextureBuffer> objectBuffer = new osg::TextureBuffer(_objects.get());
     objectBuffer->setInternalFormat(GL_RGBA32UI_EXT);
-    ss->setTextureAttribute(kObjectUnit, objectBuffer.get());
-    ss->addUniform(new osg::Uniform("sfx_grassObjects", int(kObjectUnit)));
+    // On a unit free above the field, chosen at each cull (objectStateFor()).
+    _objectBuffer = objectBuffer;
+    _objectStates.clear();
     ss->addUniform(new osg::Uniform("sfx_grassShape", scale));
     // Alpha tested, the blades keep their coverage in the far mipmap levels (plain box-filtered
     // levels average the alpha below the cut-off and distant grass vanishes).
@@ -548,6 +550,12 @@ osg::Geometry* GrassField::getTileGeometry(unsigned int i)
     return i < _tiles.size() ? _tiles[i].get() : nullptr;
 }
 
+osg::StateAttribute* GrassField::getObjectBuffer()
+{
+    build();
+    return _objectBuffer.get();
+}
+
 osg::BoundingSphere GrassField::computeBound() const
 {
     // From the parameters alone, so no build is needed to cull the field.
@@ -613,7 +621,7 @@ void GrassField::traverse(osg::NodeVisitor& nv)
         updateWind(_windTime);
     }
     osg::ref_ptr<osg::Group> content;
-    osg::ref_ptr<osg::StateSet> fog;
+    osg::ref_ptr<osg::StateSet> objects, fog, shadow;
     // Built for the cull only (or build(), or an intersection above): a converter's or optimiser's visitor,
     // or a bound asked for, never pays for a million blades.
     osgUtil::CullVisitor* cv = nv.asCullVisitor();
@@ -623,7 +631,10 @@ void GrassField::traverse(osg::NodeVisitor& nv)
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
         if (_dirty || !_content) rebuild();
         content = _content;
+        objects = objectStateFor(above.textureUnits);
+        if (!objects) return;
         fog = _fog->stateFor(above, detail::usesAliasing(*cv));
+        shadow = _shadow->stateFor(above, detail::usesAliasing(*cv));
     }
     else
     {
@@ -631,16 +642,42 @@ void GrassField::traverse(osg::NodeVisitor& nv)
         content = _content;
     }
     if (!content.valid()) return;
-    if (!fog) return content->accept(nv);
+    if (!cv) return content->accept(nv);
     detail::ScopedStatePush push(*cv);
+    push.push(objects.get());
     push.push(fog.get());
+    push.push(shadow.get());
     content->accept(nv);
+}
+
+osg::StateSet* GrassField::objectStateFor(const detail::TextureUnitUse& used)
+{
+    std::vector<int> units;
+    if (!detail::allocateTextureUnits(used, kObjectUnit, 1, units))
+    {
+        if (!_unitsRefused)
+            warn("its objects' texture buffer",
+                 "every texture unit from 1 up is taken: " + used.describe(1) + "; the field is not drawn");
+        _unitsRefused = true;
+        return nullptr;
+    }
+    osg::ref_ptr<osg::StateSet>& ss = _objectStates[units[0]];
+    if (!ss)
+    {
+        ss = new osg::StateSet;
+        ss->setName("osgShaderFX::GrassField objects");
+        ss->setTextureAttribute(units[0], _objectBuffer.get());
+        ss->addUniform(new osg::Uniform("sfx_grassObjects", units[0]));
+    }
+    return ss.get();
 }
 
 detail::GLObjectList GrassField::glObjects() const
 {
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
-    return detail::glObjectList(_content.get(), _pick.get());
+    detail::GLObjectList list = detail::glObjectList(_content.get(), _pick.get());
+    for (const auto& s : _objectStates) detail::addGLObject(list, s.second.get());
+    return list;
 }
 
 SFX_FORWARD_GL_OBJECTS(GrassField, osg::Node)

@@ -37,7 +37,8 @@ osg::ref_ptr<osg::Geode> createGround(const osg::Vec2& corner, const osg::Vec2& 
     osg::ref_ptr<osg::Program> program = new osg::Program;
     program->setName("osgShaderFX::GrassField ground");
     program->addShader(loadShader(osg::Shader::VERTEX, "GrassFieldGround.vert").get());
-    program->addShader(loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "GrassFieldGround.frag"}).get());
+    program->addShader(
+        loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "Shadow.glsl", "GrassFieldGround.frag"}).get());
     ss->setAttributeAndModes(program.get());
     ss->setTextureAttribute(0, createGrassTexture(createGroundImage().get(), true).get());
     ss->addUniform(new osg::Uniform("sfx_groundTexture", 0));

@@ -9,6 +9,7 @@
 #include "kit/GLObjects.h"
 #include "kit/LightList.h"
 #include "kit/PropertySetters.h"
+#include "kit/Shadow.h"
 #include "kit/StatePush.h"
 #include "kit/TextureUnits.h"
 #include "kit/Validation.h"
@@ -49,7 +50,7 @@ std::string describe(unsigned int index, const std::string& name)
 
 } // namespace
 
-MorphGeometry::MorphGeometry() : EffectLights(kOwner), _fog(new detail::FogStates)
+MorphGeometry::MorphGeometry() : EffectLights(kOwner), _fog(new detail::FogStates), _shadow(new detail::ShadowStates)
 {
     setUseDisplayList(false);
     setUseVertexBufferObjects(true);
@@ -57,7 +58,8 @@ MorphGeometry::MorphGeometry() : EffectLights(kOwner), _fog(new detail::FogState
 }
 
 MorphGeometry::MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& copyop)
-    : osg::Geometry(geometry, copyop), EffectLights(kOwner), _fog(new detail::FogStates)
+    : osg::Geometry(geometry, copyop), EffectLights(kOwner), _fog(new detail::FogStates),
+      _shadow(new detail::ShadowStates)
 {
     setUseDisplayList(false);
     setUseVertexBufferObjects(true);
@@ -66,7 +68,7 @@ MorphGeometry::MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& c
 
 MorphGeometry::MorphGeometry(const MorphGeometry& copy, const osg::CopyOp& copyop)
     : osg::Geometry(copy, copyop), EffectLights(copy), _targets(copy._targets), _properties(copy._properties),
-      _period(copy._period), _fog(new detail::FogStates)
+      _period(copy._period), _fog(new detail::FogStates), _shadow(new detail::ShadowStates)
 {
     updateTraversalNeed();
 }
@@ -498,7 +500,8 @@ void MorphGeometry::rebuild()
         _program = new osg::Program;
         _program->setName("osgShaderFX::MorphGeometry");
         _program->addShader(loadShaderFiles(osg::Shader::VERTEX, {"MorphGeometry.glsl", "MorphGeometry.vert"}).get());
-        _program->addShader(loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "MorphGeometry.frag"}).get());
+        _program->addShader(
+            loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "Shadow.glsl", "MorphGeometry.frag"}).get());
     }
     osg::ref_ptr<osg::StateSet> aliasing = new osg::StateSet;
     aliasing->setDefine("SFX_ALIASING");
@@ -536,7 +539,7 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
     osgUtil::CullVisitor* cv = nv.asCullVisitor();
     if (cv && _properties.Enabled)
     {
-        osg::ref_ptr<osg::StateSet> module, aliasing, look, fog;
+        osg::ref_ptr<osg::StateSet> module, aliasing, look, fog, shadow;
         // What the geometry is drawn with: a program above it (an effect's, the user's) takes it over.
         const detail::DrawState drawn = detail::currentDrawState(*cv, getStateSet());
         const bool useAliasing = detail::usesAliasing(*cv);
@@ -551,6 +554,7 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
                 if (useAliasing) aliasing = _aliasingState;
                 look = lookState(drawn, useAliasing);
                 fog = _fog->stateFor(drawn, useAliasing);
+                shadow = _shadow->stateFor(drawn, useAliasing);
             }
         }
         detail::ScopedStatePush push(*cv);
@@ -558,6 +562,7 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
         push.push(aliasing.get());
         push.push(look.get());
         push.push(fog.get());
+        push.push(shadow.get());
         nv.apply(*this);
     }
     else

@@ -51,10 +51,16 @@ DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
     std::reverse(chain.begin(), chain.end()); // the root first
     if (own) chain.push_back(own);
 
+    DrawState state;
+    state.shadow = shadowReceivingAt(cv.getNodePath());
     ModeSlot lighting, lights[8], texture2D, fog, texGenS;
     AttributeSlot program, material, lightModel, texture, fogAttribute, texGen;
     for (const osg::StateSet* ss : chain)
     {
+        // A shadow technique's program is its receiving shader for plain models, not one to compose with:
+        // the effects draw with their own and apply its shadows (Shadow.h).
+        if (!state.shadow.technique || !isShadowTechniqueState(*ss))
+            program.apply(ss->getAttributePair(osg::StateAttribute::PROGRAM));
         lighting.apply(ss->getMode(GL_LIGHTING));
         for (int i = 0; i < 8; ++i) lights[i].apply(ss->getMode(GLenum(GL_LIGHT0 + i)));
         texture2D.apply(ss->getTextureMode(0, GL_TEXTURE_2D));
@@ -62,12 +68,10 @@ DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
         texGenS.apply(ss->getTextureMode(0, GL_TEXTURE_GEN_S));
         texGen.apply(ss->getTextureAttributePair(0, osg::StateAttribute::TEXGEN));
         fogAttribute.apply(ss->getAttributePair(osg::StateAttribute::FOG));
-        program.apply(ss->getAttributePair(osg::StateAttribute::PROGRAM));
         material.apply(ss->getAttributePair(osg::StateAttribute::MATERIAL));
         lightModel.apply(ss->getAttributePair(osg::StateAttribute::LIGHTMODEL));
         texture.apply(ss->getTextureAttributePair(0, osg::StateAttribute::TEXTURE));
     }
-    DrawState state;
     for (const osg::StateSet* ss : chain) state.textureUnits.add(ss);
     state.program = dynamic_cast<const osg::Program*>(program.attribute);
     state.lighting = lighting.on();
@@ -80,6 +84,9 @@ DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
     state.fog = fog.on();
     if (texGenS.on()) state.texGen0 = dynamic_cast<const osg::TexGen*>(texGen.attribute);
     state.fogAttribute = dynamic_cast<const osg::Fog*>(fogAttribute.attribute);
+    // The shadow maps' units are set on the technique's StateSet only after this cull: taken all the same.
+    for (unsigned int i = 0; i < state.shadow.maps; ++i)
+        state.textureUnits.add(state.shadow.unit + i, state.shadow.owner);
     return state;
 }
 

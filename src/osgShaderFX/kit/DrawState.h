@@ -9,6 +9,7 @@
 #ifndef OSGSHADERFX_DRAWSTATE_H
 #define OSGSHADERFX_DRAWSTATE_H 1
 
+#include "Shadow.h"
 #include "TextureUnits.h"
 
 #include <osg/Fog>
@@ -35,7 +36,9 @@ struct DrawState
     const osg::TexGen* texGen0 = nullptr;          ///< the osg::TexGen on unit 0 while GL_TEXTURE_GEN_S is on there
     bool fog = false;                              ///< GL_FOG
     const osg::Fog* fogAttribute = nullptr;        ///< the osg::Fog in effect, or null (OpenGL's defaults)
-    TextureUnitUse textureUnits;                   ///< every unit a StateSet of the chain sets a texture on
+    TextureUnitUse textureUnits;                   ///< every unit a StateSet of the chain sets a texture on,
+                                                   ///< and those a shadow technique above will
+    ShadowReceiving shadow;                        ///< the shadows received (Shadow.h)
 };
 
 /// The state at the cull visitor's current point, then `own` (a drawable's StateSet, which the visitor

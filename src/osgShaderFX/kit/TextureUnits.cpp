@@ -35,8 +35,9 @@ std::string TextureUnitUse::describe(unsigned int first) const
         if (taken(unit))
         {
             text << separator << "unit " << unit << " (by "
-                 << (users[unit] && !users[unit]->getName().empty() ? "'" + users[unit]->getName() + "'"
-                                                                    : std::string("an unnamed StateSet"))
+                 << (users[unit] && !users[unit]->getName().empty()
+                         ? "'" + users[unit]->getName() + "'"
+                         : "an unnamed " + std::string(users[unit] ? users[unit]->className() : "StateSet"))
                  << ")";
             separator = ", ";
         }
