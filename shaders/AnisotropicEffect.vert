@@ -88,5 +88,7 @@ void main()
     sfx_fogCoord = sfx_fogCoordinateOf(eyePosition);
 #endif
     sfx_shadowCoordinates(eyePosition);
+    // Always: a child's own osg::ClipNode below the effect turns clip planes on where the effect cannot see.
+    gl_ClipVertex = eye;
     gl_Position = sfx_ModelViewProjectionMatrix * vertex;
 }

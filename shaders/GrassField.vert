@@ -138,8 +138,11 @@ void main()
     gl_PointSize = 1.0;
 #else
     gl_Position = sfx_ModelViewProjectionMatrix * vec4(position, 1.0);
-#if defined(SFX_FOG) || defined(SFX_SHADOW)
+#if defined(SFX_FOG) || defined(SFX_SHADOW) || defined(SFX_CLIP)
     vec3 eyePosition = (sfx_ModelViewMatrix * vec4(position, 1.0)).xyz;
+#endif
+#ifdef SFX_CLIP
+    sfx_clip(vec4(eyePosition, 1.0));
 #endif
 #ifdef SFX_FOG
     sfx_fogCoord = sfx_fogCoordinateOf(eyePosition);

@@ -10,5 +10,6 @@ void main()
     sfx_fogCoord = sfx_fogCoordinateOf(eye.xyz / eye.w);
 #endif
     sfx_shadowCoordinates(eye.xyz / eye.w);
+    sfx_clip(eye);
     gl_Position = sfx_ModelViewProjectionMatrix * sfx_Vertex;
 }

@@ -6,11 +6,13 @@
 // SFX_ALIASING reads the material and the lights given to the geometry from sfx_ uniforms.
 // Defines (set by MorphGeometry from the state it is drawn in): SFX_MORPH_LIGHTING, SFX_MORPH_LIGHT_COUNT,
 // SFX_MORPH_LIGHT_NUMBERS, SFX_MORPH_COLOR_MATERIAL (1 ambient, 2 diffuse, 3 specular, 4 emission,
-// 5 ambient and diffuse), SFX_MORPH_TWO_SIDED, SFX_MORPH_TEXTURE, SFX_MORPH_VERTEX_COLORS.
-// Outputs: the lit colour of each side, the texture coordinate. Tests only, never set by the library:
+// 5 ambient and diffuse), SFX_MORPH_TWO_SIDED, SFX_MORPH_LOCAL_VIEWER and SFX_MORPH_SEPARATE_SPECULAR
+// (osg::LightModel's local viewer and SEPARATE_SPECULAR_COLOR), SFX_MORPH_TEXTURE, SFX_MORPH_VERTEX_COLORS.
+// Outputs: the lit colour of each side (the specular apart, as the secondary colour, under
+// SFX_MORPH_SEPARATE_SPECULAR), the texture coordinate. Tests only, never set by the library:
 // SFX_MORPH_DEBUG_POSITIONS (or _NORMALS) draws vertex v as a point at pixel v carrying its morphed
 // position (or object-space normal).
-#pragma import_defines(SFX_ALIASING, SFX_MORPH_LIGHTING, SFX_MORPH_LIGHT_COUNT, SFX_MORPH_LIGHT_NUMBERS, SFX_MORPH_COLOR_MATERIAL, SFX_MORPH_TWO_SIDED, SFX_MORPH_TEXTURE, SFX_MORPH_VERTEX_COLORS, SFX_MORPH_DEBUG_POSITIONS, SFX_MORPH_DEBUG_NORMALS)
+#pragma import_defines(SFX_ALIASING, SFX_MORPH_LIGHTING, SFX_MORPH_LIGHT_COUNT, SFX_MORPH_LIGHT_NUMBERS, SFX_MORPH_COLOR_MATERIAL, SFX_MORPH_TWO_SIDED, SFX_MORPH_LOCAL_VIEWER, SFX_MORPH_SEPARATE_SPECULAR, SFX_MORPH_TEXTURE, SFX_MORPH_VERTEX_COLORS, SFX_MORPH_DEBUG_POSITIONS, SFX_MORPH_DEBUG_NORMALS)
 
 #ifndef SFX_MORPH_LIGHT_COUNT
 #define SFX_MORPH_LIGHT_COUNT 1
@@ -37,6 +39,12 @@ out vec3 sfx_debugValue;
 out vec4 sfx_frontColor;
 #ifdef SFX_MORPH_TWO_SIDED
 out vec4 sfx_backColor;
+#endif
+#ifdef SFX_MORPH_SEPARATE_SPECULAR
+out vec3 sfx_frontSpecular;
+#ifdef SFX_MORPH_TWO_SIDED
+out vec3 sfx_backSpecular;
+#endif
 #endif
 #ifdef SFX_MORPH_TEXTURE
 out vec2 sfx_texCoord;
@@ -83,8 +91,9 @@ SfxMaterial sfx_morphMaterial(int side)
 
 #ifdef SFX_MORPH_LIGHTING
 // One light's share at eye-space point p with unit normal n (OpenGL 2.1, section 2.14.1; the viewer at
-// infinity, as OSG's LightModel has it by default).
-vec4 sfx_morphLight(int i, SfxMaterial m, vec3 p, vec3 n)
+// infinity, as OSG's LightModel has it by default, or at the eye under SFX_MORPH_LOCAL_VIEWER): the
+// ambient and diffuse terms returned, the specular one added to `specular`.
+vec4 sfx_morphLight(int i, SfxMaterial m, vec3 p, vec3 n, inout vec4 specular)
 {
 #ifdef SFX_ALIASING
     bool eye = sfx_lightEyeSpace[i] > 0.5;
@@ -120,16 +129,24 @@ vec4 sfx_morphLight(int i, SfxMaterial m, vec3 p, vec3 n)
         factor *= cosAngle >= cosCutoff ? sfx_safePow(cosAngle, spotExponent) : 0.0;
     }
     float nl = dot(n, l);
-    vec4 c = m.ambient * la + max(nl, 0.0) * m.diffuse * ld;
-    if (nl > 0.0) c += sfx_safePow(max(dot(n, sfx_safeNormalize(l + vec3(0.0, 0.0, 1.0))), 0.0), m.shininess) * m.specular * ls;
-    return factor * c;
+#ifdef SFX_MORPH_LOCAL_VIEWER
+    vec3 toEye = sfx_safeNormalize(-p);
+#else
+    vec3 toEye = vec3(0.0, 0.0, 1.0);
+#endif
+    if (nl > 0.0)
+        specular += factor * sfx_safePow(max(dot(n, sfx_safeNormalize(l + toEye)), 0.0), m.shininess) * m.specular * ls;
+    return factor * (m.ambient * la + max(nl, 0.0) * m.diffuse * ld);
 }
 #endif
 
 // The colour of one side: emission, the scene's ambient and every light's share, clamped as fixed
-// function clamps vertex colours; alpha the diffuse material's. `color` is the vertex colour.
-vec4 sfx_morphShade(int side, vec3 p, vec3 n, vec4 color)
+// function clamps vertex colours; alpha the diffuse material's. `color` is the vertex colour. The lights'
+// specular terms in it, or under SFX_MORPH_SEPARATE_SPECULAR apart in `secondary` (clamped too), which
+// fixed function adds after texturing.
+vec4 sfx_morphShade(int side, vec3 p, vec3 n, vec4 color, out vec3 secondary)
 {
+    secondary = vec3(0.0);
 #ifdef SFX_MORPH_LIGHTING
     SfxMaterial m = sfx_morphMaterial(side);
     // glColorMaterial: the vertex colour stands in for the chosen components.
@@ -150,7 +167,13 @@ vec4 sfx_morphShade(int side, vec3 p, vec3 n, vec4 color)
 #else
     vec4 c = m.emission + m.ambient * gl_LightModel.ambient;
 #endif
-    for (int i = 0; i < SFX_MORPH_LIGHT_COUNT; ++i) c += sfx_morphLight(i, m, p, n);
+    vec4 specular = vec4(0.0);
+    for (int i = 0; i < SFX_MORPH_LIGHT_COUNT; ++i) c += sfx_morphLight(i, m, p, n, specular);
+#ifdef SFX_MORPH_SEPARATE_SPECULAR
+    secondary = clamp(specular.rgb, 0.0, 1.0);
+#else
+    c += specular;
+#endif
     return vec4(clamp(c.rgb, 0.0, 1.0), clamp(m.diffuse.a, 0.0, 1.0));
 #else
     return clamp(color, 0.0, 1.0);
@@ -179,22 +202,27 @@ void main()
     vec4 eye = sfx_ModelViewMatrix * vertex;
     vec3 p = eye.xyz / eye.w;
     vec3 n = sfx_safeNormalize(sfx_NormalMatrix * normal);
-    sfx_frontColor = sfx_morphShade(0, p, n, color);
+    vec3 secondary;
+    sfx_frontColor = sfx_morphShade(0, p, n, color, secondary);
+#ifdef SFX_MORPH_SEPARATE_SPECULAR
+    sfx_frontSpecular = secondary;
+#endif
 #ifdef SFX_FOG
     sfx_fogCoord = sfx_fogCoordinateOf(p);
 #endif
     sfx_shadowCoordinates(p);
+    sfx_clip(eye);
 #ifdef SFX_MORPH_TWO_SIDED
-    sfx_backColor = sfx_morphShade(1, p, -n, color);
+    sfx_backColor = sfx_morphShade(1, p, -n, color, secondary);
+#ifdef SFX_MORPH_SEPARATE_SPECULAR
+    sfx_backSpecular = secondary;
+#endif
 #endif
 #ifdef SFX_MORPH_TEXTURE
-    // Generated under an osg::TexGen on unit 0 (the prelude's sfx_texCoord0Of).
-#ifdef SFX_ALIASING
-    sfx_texCoord = sfx_texCoord0Of(vertex, p, n).xy;
-#else
+    // Generated under an osg::TexGen on unit 0 (the prelude's sfx_texCoord0Of), then through unit 0's
+    // osg::TexMat: gl_TextureMatrix in both GL modes (OSG's GL2 build applies TexMat through glLoadMatrix).
     vec4 texCoord = gl_TextureMatrix[0] * sfx_texCoord0Of(vertex, p, n);
     sfx_texCoord = texCoord.xy / texCoord.w;
-#endif
 #endif
 
 #ifdef SFX_MORPH_DEBUG

@@ -98,3 +98,16 @@ void sfx_shadowCoordinates(vec3 p)
 #endif
 #endif
 }
+
+// The eye-space position `eye` as fixed function clips it against the user's clip planes (an osg::ClipNode:
+// glClipPlane's planes are in eye space; GLSL clips against gl_ClipVertex, and without it clipping is
+// undefined: Mesa takes gl_Position, in clip space, and cuts elsewhere). Under SFX_CLIP (a clip plane on
+// where the effect draws, src/osgShaderFX/kit/DrawState.h) an effect's vertex stage calls it; both GL modes
+// (OSG's GL2 build applies osg::ClipPlane through glClipPlane).
+#pragma import_defines(SFX_CLIP)
+void sfx_clip(vec4 eye)
+{
+#ifdef SFX_CLIP
+    gl_ClipVertex = eye;
+#endif
+}

@@ -160,7 +160,9 @@ add_executable(osgShaderFXRenderTests
     render/MorphGeometryLookRenderTest.cpp
     render/MorphGeometryRenderTest.cpp
     render/OffscreenRendererTest.cpp
+    render/OptimizerRenderTest.cpp
     render/RenderToolTest.cpp
+    render/SceneStateRenderTest.cpp
     render/ShadowRenderTest.cpp
     render/ShowcaseRenderTest.cpp
     render/ThreadingRenderTest.cpp)

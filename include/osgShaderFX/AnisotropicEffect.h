@@ -28,6 +28,7 @@ namespace detail {
 struct TextureUnitUse;
 class FogStates;
 class ShadowStates;
+class FlattenGuard;
 using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
 } // namespace detail
 
@@ -226,8 +227,9 @@ protected:
     std::unique_ptr<detail::TextureUnitUse> _takenUnits; ///< those and the state's above at the last cull
     std::array<int, 4> _units{{-1, -1, -1, -1}};         ///< table, diffuse, specular, tangent map; -1: none
     mutable std::atomic<bool> _unitsRefused{false};
-    std::unique_ptr<detail::FogStates> _fog;       ///< the scene's fog above the effect
-    std::unique_ptr<detail::ShadowStates> _shadow; ///< the shadows received above the effect
+    std::unique_ptr<detail::FogStates> _fog;             ///< the scene's fog above the effect
+    std::unique_ptr<detail::ShadowStates> _shadow;       ///< the shadows received above the effect
+    std::unique_ptr<detail::FlattenGuard> _flattenGuard; ///< keeps the static transforms above
     /// @endcond
 };
 

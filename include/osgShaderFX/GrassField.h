@@ -27,6 +27,7 @@ namespace osgShaderFX {
 namespace detail {
 class FogStates;
 class ShadowStates;
+class FlattenGuard;
 struct TextureUnitUse;
 using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
 } // namespace detail
@@ -248,6 +249,7 @@ protected:
     bool _unitsRefused = false;                               ///< said once
     std::unique_ptr<detail::FogStates> _fog;                  ///< the scene's fog above the field
     std::unique_ptr<detail::ShadowStates> _shadow;            ///< the shadows received above the field
+    std::unique_ptr<detail::FlattenGuard> _flattenGuard;      ///< keeps the static transforms above
     /// @endcond
 };
 

@@ -166,6 +166,10 @@ public:
     /// update, intersection of its parent group); intersect a Geode just after building KdTrees only
     /// once a frame or a weight change has passed.
     void accept(osg::PrimitiveFunctor& functor) const override;
+    /// Gives the functor the base arrays (osg::Geometry's) and then each target's shape as vertices and
+    /// normals, stored again as displacements: what osgUtil::Optimizer's FLATTEN_STATIC_TRANSFORMS does to
+    /// the base it does to the targets.
+    void accept(osg::Drawable::AttributeFunctor& functor) override;
     using osg::Geometry::accept;
 
     /// Forwarded to the geometry and the morph's own state.

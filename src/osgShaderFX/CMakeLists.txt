@@ -36,6 +36,7 @@ add_library(osgShaderFX SHARED
     kit/EffectLights.cpp
     kit/FileVersion.cpp
     kit/FileVersion.h
+    kit/FlattenGuard.cpp
     kit/Fog.cpp
     kit/Fog.h
     kit/Shadow.cpp

@@ -139,7 +139,8 @@ osg::ref_ptr<osg::Program> userProgram()
 }
 
 // An 8 x 8 checker of 1.0 and 0.25 (grey), 2 x 2 texels a square, nearest filtered.
-osg::ref_ptr<osg::Texture2D> checkerTexture()
+// An 8 x 8 checker of 2 x 2 squares, white and grey (64/255), the grey squares' alpha `greyAlpha`.
+osg::ref_ptr<osg::Texture2D> checkerTexture(unsigned char greyAlpha = 255)
 {
     osg::ref_ptr<osg::Image> image = new osg::Image;
     image->allocateImage(8, 8, 1, GL_RGBA, GL_UNSIGNED_BYTE);
@@ -148,7 +149,7 @@ osg::ref_ptr<osg::Texture2D> checkerTexture()
         {
             unsigned char* p = image->data(x, y);
             const unsigned char v = (x / 2 + y / 2) % 2 == 0 ? 255 : 64;
-            p[0] = p[1] = p[2] = v, p[3] = 255;
+            p[0] = p[1] = p[2] = v, p[3] = v == 255 ? 255 : greyAlpha;
         }
     osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(image.get());
     texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
@@ -326,6 +327,17 @@ TEST_CASE("an AnisotropicEffect modulates its diffuse term by the child's textur
     CHECK(std::fabs(dark.r() - without.r() * 64.0f / 255.0f) <= 2.0f / 255.0f);
     CHECK(without.r() > 0.3f);
 
+    SECTION("the texel's alpha modulates the fragment's alpha, as MODULATE does")
+    {
+        // No blending: the framebuffer keeps the fragment's alpha, DiffuseColor's (1) times the texel's.
+        child->getStateSet()->setTextureAttributeAndModes(0, checkerTexture(128).get());
+        osg::ref_ptr<osg::Image> translucent = test::renderOrFail(effect.get(), settings);
+        const osg::Vec4 opaque = at(*translucent, bx, sy), half = at(*translucent, dx, sy);
+        INFO("alpha on the white square " << opaque.a() << ", on the grey square " << half.a());
+        CHECK(std::fabs(opaque.a() - 1.0f) <= 1.0f / 255.0f);
+        CHECK(std::fabs(half.a() - 128.0f / 255.0f) <= 1.0f / 255.0f);
+        CHECK(std::fabs(half.r() - dark.r()) <= 1.0f / 255.0f); // the colour as before
+    }
     SECTION("a texture set above the effect modulates the same, not hidden by the stand-in texel")
     {
         child->getStateSet()->removeTextureAttribute(0, osg::StateAttribute::TEXTURE);

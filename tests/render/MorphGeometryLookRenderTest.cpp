@@ -18,7 +18,9 @@
 #include <osg/LightModel>
 #include <osg/LightSource>
 #include <osg/Material>
+#include <osg/TexEnv>
 #include <osg/TexGen>
+#include <osg/TexMat>
 #include <osg/Texture2D>
 #include <osgDB/ReadFile>
 
@@ -385,5 +387,144 @@ TEST_CASE("under each osg::TexGen on unit 0 a morph at weight 0 textures the mod
         scene.holder->getOrCreateStateSet()->removeTextureAttribute(0, texGen.get());
         osg::ref_ptr<osg::Image> untextured = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, eye));
         CHECK(test::coveredMeanDifference(*untextured, *reference, covered) > 5.0);
+    }
+}
+
+TEST_CASE("under an osg::TexMat on unit 0 a morph at weight 0 textures the model as fixed function does",
+          "[render][MorphGeometry][texgen]")
+{
+    // The flat quad's checker turned by 90 degrees and scaled about its centre; and shifted, over
+    // coordinates from an OBJECT_LINEAR TexGen, which go through the texture matrix too (OpenGL 2.1,
+    // section 2.11.2). Affine matrices: per-vertex and per-fragment division agree.
+    struct Case
+    {
+        const char* name;
+        osg::Matrix matrix;
+        bool texGen;
+    };
+    const osg::Matrix aboutCentre = osg::Matrix::translate(-0.5, -0.5, 0.0);
+    const Case cases[] = {
+        {"turned and scaled",
+         aboutCentre * osg::Matrix::rotate(osg::PI_2, 0, 0, 1) * osg::Matrix::scale(0.7, 0.7, 1.0) *
+             osg::Matrix::translate(0.5, 0.5, 0.0),
+         false},
+        {"shifted, with a TexGen", osg::Matrix::translate(0.25, 0.125, 0.0), true},
+    };
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    const osg::Vec3d eye(0.5, -4.5, 0.8);
+    for (const Case& c : cases)
+    {
+        INFO(c.name << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing") << " mode");
+        LookScene scene = lookScene(osg::Material::OFF, false);
+        osg::ref_ptr<osg::Geometry> model = flatQuad(osg::Vec3(0, -1, 0));
+        osg::StateSet* ss = scene.holder->getOrCreateStateSet();
+        if (c.texGen)
+        {
+            osg::ref_ptr<osg::TexGen> texGen = new osg::TexGen;
+            texGen->setMode(osg::TexGen::OBJECT_LINEAR);
+            texGen->setPlane(osg::TexGen::S, osg::Plane(0.4, 0.1, 0.0, 0.5));
+            texGen->setPlane(osg::TexGen::T, osg::Plane(0.0, 0.2, 0.45, 0.5));
+            ss->setTextureAttributeAndModes(0, texGen.get());
+        }
+        osg::ref_ptr<osg::Image> untransformed = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, eye));
+        ss->setTextureAttribute(0, new osg::TexMat(c.matrix));
+        osg::ref_ptr<osg::Image> reference = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, eye));
+        osg::ref_ptr<MorphGeometry> morph = new MorphGeometry(*model, osg::CopyOp::DEEP_COPY_ARRAYS);
+        osg::ref_ptr<osg::Vec3Array> away = new osg::Vec3Array;
+        for (const osg::Vec3& p : *static_cast<const osg::Vec3Array*>(model->getVertexArray()))
+            away->push_back(p * 1.7f + osg::Vec3(0.3f, 0, 0));
+        REQUIRE(morph->addTarget(away.get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f) == 0);
+        morph->addLight(test::osgViewerHeadlight().get(), true);
+        morph->addLight(scene.light.get(), false);
+        osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), lookView(mode, eye));
+        int covered = 0;
+        const double mean = test::coveredMeanDifference(*morphed, *reference, covered);
+        INFO("mean difference " << mean << "/255 over " << covered << " pixels");
+        CHECK(covered > 1500);
+        CHECK(mean <= 3.0);
+        // Not by chance: the matrix moves the checker (OSG's own render with and without it differs).
+        int same = 0;
+        CHECK(test::coveredMeanDifference(*untransformed, *reference, same) > 5.0);
+    }
+}
+
+TEST_CASE("a morph follows osg::LightModel's local viewer and separate specular, and unit 0's osg::TexEnv",
+          "[render][MorphGeometry]")
+{
+    // Each row sets one thing on the model's StateSet; the morph at weight 0 against OSG's fixed-function
+    // render of the model with it (1/255 mean, tighter than the issue's 3: the local viewer moves the
+    // highlight by 2/255 on average), and that render against the one without it (the row
+    // changes the frame: not matched by chance). A lit, textured sphere; for DECAL and BLEND the checker
+    // gets an alpha.
+    struct Row
+    {
+        const char* name;
+        std::function<void(osg::StateSet&)> set;
+        double changes; ///< the least mean difference the row makes in OSG's render, /255
+    };
+    const auto lightModel = [](bool localViewer, bool separate) {
+        return [localViewer, separate](osg::StateSet& ss) {
+            osg::ref_ptr<osg::LightModel> model = new osg::LightModel;
+            model->setLocalViewer(localViewer);
+            if (separate) model->setColorControl(osg::LightModel::SEPARATE_SPECULAR_COLOR);
+            ss.setAttributeAndModes(model.get());
+        };
+    };
+    const auto texEnv = [](osg::TexEnv::Mode mode) {
+        return [mode](osg::StateSet& ss) {
+            osg::ref_ptr<osg::TexEnv> env = new osg::TexEnv(mode);
+            env->setColor(osg::Vec4(0.2f, 0.4f, 0.9f, 1.0f));
+            ss.setTextureAttribute(0, env.get());
+        };
+    };
+    const Row rows[] = {{"LightModel local viewer", lightModel(true, false), 0.3},
+                        {"LightModel SEPARATE_SPECULAR_COLOR", lightModel(false, true), 2.0},
+                        {"both", lightModel(true, true), 2.0},
+                        {"TexEnv REPLACE", texEnv(osg::TexEnv::REPLACE), 5.0},
+                        {"TexEnv DECAL", texEnv(osg::TexEnv::DECAL), 5.0},
+                        {"TexEnv BLEND", texEnv(osg::TexEnv::BLEND), 5.0},
+                        {"TexEnv ADD", texEnv(osg::TexEnv::ADD), 5.0}};
+    osg::ref_ptr<osg::Image> checker = new osg::Image;
+    checker->allocateImage(8, 8, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+        {
+            unsigned char* p = checker->data(x, y);
+            const bool on = (x / 2 + y / 2) % 2 == 0;
+            p[0] = on ? 230 : 60, p[1] = on ? 200 : 110, p[2] = static_cast<unsigned char>(30 + 20 * x);
+            p[3] = on ? 255 : 90;
+        }
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    const osg::Vec3d eye(2.5, -3.5, 1.5);
+    // One morph through every row: the look made for one row's state is not the next row's.
+    osg::ref_ptr<osg::Geometry> model = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24);
+    colourAndMap(*model);
+    osg::ref_ptr<MorphGeometry> morph = new MorphGeometry(*model, osg::CopyOp::DEEP_COPY_ARRAYS);
+    osg::ref_ptr<osg::Vec3Array> away = new osg::Vec3Array;
+    for (const osg::Vec3& p : *static_cast<const osg::Vec3Array*>(model->getVertexArray())) away->push_back(p * 1.7f);
+    REQUIRE(morph->addTarget(away.get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f) == 0);
+    morph->addLight(test::osgViewerHeadlight().get(), true);
+    morph->addLight(lookScene(osg::Material::OFF, false).light.get(), false); // each scene's light 1 is alike
+    for (const Row& row : rows)
+    {
+        INFO(row.name << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing") << " mode");
+        LookScene scene = lookScene(osg::Material::OFF, false, 12.0f);
+        osg::StateSet* ss = scene.holder->getOrCreateStateSet();
+        osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(checker.get());
+        texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
+        texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
+        ss->setTextureAttributeAndModes(0, texture.get());
+        osg::ref_ptr<osg::Image> without = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, eye));
+        row.set(*ss);
+        osg::ref_ptr<osg::Image> reference = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, eye));
+        osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), lookView(mode, eye));
+        int covered = 0;
+        const double mean = test::coveredMeanDifference(*morphed, *reference, covered);
+        const double made = test::coveredMeanDifference(*without, *reference, covered);
+        INFO("mean difference " << mean << "/255 over " << covered << " pixels; the row changes OSG's render by "
+                                << made << "/255");
+        CHECK(covered > 1500);
+        CHECK(mean <= 1.0); // measured 0/255 in every row and mode: the same per-vertex sums as fixed function
+        CHECK(made >= row.changes);
     }
 }

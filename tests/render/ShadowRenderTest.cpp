@@ -399,18 +399,19 @@ TEST_CASE("an AnisotropicEffect and a GrassField are shadowed where the test's r
         const char* name;
         std::function<osg::ref_ptr<osg::Node>(osg::Light*)> make;
         bool lit; ///< whether the light's share is what shadow removes (else the colour times the scene colour)
+        float intensity = 1.0f; ///< the light's diffuse scaled: above 1 the lit colour passes 1 (clamped first)
     };
-    const Receiver receivers[] = {{"AnisotropicEffect",
-                                   [](osg::Light* light) {
-                                       osg::ref_ptr<AnisotropicEffect> effect = new AnisotropicEffect;
-                                       effect->setTangentSource(AnisotropicEffect::PROCEDURAL);
-                                       effect->addLight(light, false);
-                                       osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-                                       geode->addDrawable(ground().get());
-                                       effect->addChild(geode.get());
-                                       return osg::ref_ptr<osg::Node>(effect);
-                                   },
-                                   true},
+    const auto anisotropicGround = [](osg::Light* light) {
+        osg::ref_ptr<AnisotropicEffect> effect = new AnisotropicEffect;
+        effect->setTangentSource(AnisotropicEffect::PROCEDURAL);
+        effect->addLight(light, false);
+        osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+        geode->addDrawable(ground().get());
+        effect->addChild(geode.get());
+        return osg::ref_ptr<osg::Node>(effect);
+    };
+    const Receiver receivers[] = {{"AnisotropicEffect", anisotropicGround, true},
+                                  {"AnisotropicEffect, lit past 1", anisotropicGround, true, 4.0f},
                                   {"GrassField",
                                    [](osg::Light*) {
                                        osg::ref_ptr<GrassField> field = new GrassField;
@@ -429,6 +430,8 @@ TEST_CASE("an AnisotropicEffect and a GrassField are shadowed where the test's r
         {
             INFO(r.name << " under " << techniqueName(t) << " in " << modeName(mode) << " mode");
             osg::ref_ptr<osg::Light> light = sunLight();
+            const osg::Vec4 d = light->getDiffuse();
+            light->setDiffuse(osg::Vec4(d.r() * r.intensity, d.g() * r.intensity, d.b() * r.intensity, 1.0f));
             osg::ref_ptr<osg::Node> node = r.make(light.get());
             const Frame without = render(shadowed(t, node.get(), false, light.get()).get(), mode);
             const Frame withPlate = render(shadowed(t, node.get(), true, light.get()).get(), mode);

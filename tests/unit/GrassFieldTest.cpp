@@ -539,6 +539,51 @@ TEST_CASE("picking sees the blades where they stand, never the shared template",
     }
 }
 
+TEST_CASE("rays near a blade's edges reach it: the pick tiles' bounds hold every blade whole", "[GrassField]")
+{
+    // OSG's intersector skips a drawable whose bound the ray misses: a tile bound short of its outer
+    // blades' edges (along either horizontal axis) loses hits there. For each blade, a short ray across
+    // each of its quads just inside each side edge, halfway up; where the quad is (the records alone, as
+    // expectedCrossings reads them), the ray must find it.
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setAreaMin(osg::Vec2(-6, 3));
+    f->setAreaMax(osg::Vec2(10, 19));
+    f->setCount(300);
+    f->setSeed(11);
+    f->setWidthRange(osg::Vec2(0.3f, 0.6f));
+    f->setGroundMode(GrassField::GROUND_OFF);
+    f->setTileSize(4.0f);
+    f->build();
+    REQUIRE(f->getNumObjects() == 300);
+    int rays = 0, missed = 0;
+    for (unsigned int i = 0; i < f->getNumObjects(); ++i)
+    {
+        osg::Vec4 root, size;
+        f->getObject(i, root, size);
+        const float c = root.w(), s = size.w(), w = size.x();
+        for (const osg::Vec3& axis : {osg::Vec3(c, s, 0), osg::Vec3(-s, c, 0)})
+        {
+            const osg::Vec3 across(-axis.y(), axis.x(), 0.0f);
+            for (float t : {-0.49f, 0.49f})
+            {
+                const osg::Vec3 at = osg::Vec3(root.x(), root.y(), root.z() + 0.5f * size.y()) + axis * (t * w);
+                osg::ref_ptr<osgUtil::LineSegmentIntersector> ray =
+                    new osgUtil::LineSegmentIntersector(at - across * 0.02f, at + across * 0.02f);
+                osgUtil::IntersectionVisitor visitor(ray.get());
+                f->accept(visitor);
+                bool found = false;
+                for (const auto& hit : ray->getIntersections())
+                    found = found || (osg::Vec3(hit.getWorldIntersectPoint()) - at).length() <= 1e-3f;
+                ++rays;
+                if (!found) ++missed;
+            }
+        }
+    }
+    INFO(missed << " of " << rays << " rays near blade edges found nothing there");
+    CHECK(missed == 0);
+    CHECK(rays == 1200);
+}
+
 TEST_CASE("a still field does no per-frame work, each feature is a define", "[GrassField]")
 {
     osg::ref_ptr<GrassField> f = new GrassField;

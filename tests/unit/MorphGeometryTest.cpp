@@ -10,11 +10,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <osg/FrameStamp>
 #include <osg/Geode>
 #include <osg/KdTree>
 #include <osg/MatrixTransform>
 #include <osgUtil/IntersectionVisitor>
 #include <osgUtil/LineSegmentIntersector>
+#include <osgUtil/UpdateVisitor>
 
 #include <cmath>
 #include <functional>
@@ -492,6 +494,29 @@ TEST_CASE("a morph is picked where it is drawn, at its current weights", "[Morph
         CHECK(rayHits(*geode, 0.45f + 3.0f * w, 0.55f, y)); // inside the quad where it is drawn
         CHECK(y == Approx(2.0f * w).margin(1e-5));
         if (w > 0.4f) CHECK_FALSE(rayHits(*geode, 0.45f, 0.55f, y)); // where the base shape was
+    }
+    SECTION("a TIME_DRIVEN morph is picked at the last frame's time, where that frame drew it")
+    {
+        // LINEAR_ONE_WAY over a 4 s period: at time t the weight is frac(t / 4), the quad at x in
+        // [3 f, 1 + 3 f], y = 2 f.
+        m->setWeight(0, 1.0f);
+        m->setWeightMode(MorphGeometry::TIME_DRIVEN);
+        m->setCurve(MorphGeometry::LINEAR_ONE_WAY);
+        m->setPeriod(4.0);
+        for (double t : {1.0, 7.0, 2.0})
+        {
+            const double f = t / 4.0 - std::floor(t / 4.0);
+            INFO("time " << t << " s, weight " << f);
+            osg::ref_ptr<osg::FrameStamp> stamp = new osg::FrameStamp;
+            stamp->setSimulationTime(t);
+            osgUtil::UpdateVisitor update;
+            update.setFrameStamp(stamp.get());
+            geode->accept(update);
+            float y = -1.0f;
+            CHECK(rayHits(*geode, float(0.45 + 3.0 * f), 0.55f, y));
+            CHECK(y == Approx(2.0 * f).margin(1e-5));
+            CHECK_FALSE(rayHits(*geode, 0.45f, 0.55f, y)); // not at the base shape, time 0's
+        }
     }
     SECTION("a disabled morph is picked as its base shape, which is what it draws")
     {

@@ -18,6 +18,7 @@
 #include <catch2/catch.hpp>
 
 #include <osg/Geode>
+#include <osg/MatrixTransform>
 #include <osg/ShapeDrawable>
 #include <osgDB/FileUtils>
 #include <osgDB/ObjectWrapper>
@@ -177,4 +178,90 @@ TEST_CASE("the stock osgconv writes a pseudo-loader's scene", "[stock][PseudoLoa
     CHECK(refused != 0);
     CHECK(printed.find("property Exponent: 'shiny' is not a valid value") != std::string::npos);
     CHECK_FALSE(osgDB::fileExists(dir + "/cow-bad.osgt"));
+}
+
+TEST_CASE("the stock osgconv's optimizer keeps every effect and flattens a morph with its targets",
+          "[stock][optimizer]")
+{
+    // The issue's scene: a morph beside a plain geometry in one Geode under a STATIC transform (osgconv's
+    // default passes, which osgviewer runs on every file it opens, merged the two into a plain geometry), an
+    // AnisotropicEffect and a GrassField under transforms of their own.
+    REQUIRE_FALSE(std::string(OSGSHADERFX_OSGCONV).empty());
+    const std::string dir = outputDir();
+    const osg::Matrix turn =
+        osg::Matrix::rotate(osg::DegreesToRadians(30.0), 0, 0, 1) * osg::Matrix::translate(1, 2, 3);
+    osg::ref_ptr<osg::Group> root = new osg::Group;
+    osg::ref_ptr<osg::MatrixTransform> left = new osg::MatrixTransform(turn);
+    left->setDataVariance(osg::Object::STATIC);
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    osg::ref_ptr<osg::Geometry> quad =
+        osg::createTexturedQuadGeometry(osg::Vec3(0, 0, 0), osg::Vec3(1, 0, 0), osg::Vec3(0, 0, 1));
+    osg::ref_ptr<osgShaderFX::MorphGeometry> morph = new osgShaderFX::MorphGeometry(*quad, osg::CopyOp::DEEP_COPY_ALL);
+    osg::ref_ptr<osg::Vec3Array> target = new osg::Vec3Array;
+    for (const osg::Vec3& p : *static_cast<const osg::Vec3Array*>(quad->getVertexArray()))
+        target->push_back(p + osg::Vec3(0.0f, 0.5f, 0.0f));
+    REQUIRE(morph->addTarget(target.get(), nullptr, osgShaderFX::MorphGeometry::ABSOLUTE, 0.5f) == 0);
+    geode->addDrawable(morph.get());
+    geode->addDrawable(osg::createTexturedQuadGeometry(osg::Vec3(2, 0, 0), osg::Vec3(1, 0, 0), osg::Vec3(0, 0, 1)));
+    left->addChild(geode.get());
+    root->addChild(left.get());
+    for (osg::Node* effect : {static_cast<osg::Node*>(new osgShaderFX::AnisotropicEffect),
+                              static_cast<osg::Node*>(new osgShaderFX::GrassField)})
+    {
+        osg::ref_ptr<osg::MatrixTransform> t = new osg::MatrixTransform(turn);
+        t->setDataVariance(osg::Object::STATIC);
+        if (auto* aniso = dynamic_cast<osgShaderFX::AnisotropicEffect*>(effect))
+        {
+            osg::ref_ptr<osg::Geode> child = new osg::Geode;
+            child->addDrawable(new osg::ShapeDrawable(new osg::Sphere(osg::Vec3(), 1.0f)));
+            aniso->addChild(child.get());
+        }
+        t->addChild(effect);
+        root->addChild(t.get());
+    }
+    REQUIRE(osgDB::writeNodeFile(*root, dir + "/optimized-in.osgt"));
+    const int status =
+        osgconv("'" + dir + "/optimized-in.osgt' '" + dir + "/optimized-out.osgt'", dir + "/optimized.log");
+    INFO("osgconv printed: " << readText(dir + "/optimized.log"));
+    REQUIRE(status == 0);
+    osg::ref_ptr<osg::Node> written = osgDB::readRefNodeFile(dir + "/optimized-out.osgt");
+    REQUIRE(written.valid());
+
+    struct Census : osg::NodeVisitor
+    {
+        Census() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+        void apply(osg::Node& node) override
+        {
+            if (auto* t = node.asTransform())
+                for (unsigned int i = 0; i < t->getNumChildren(); ++i)
+                {
+                    const osg::Node* c = t->getChild(i);
+                    if (dynamic_cast<const osgShaderFX::AnisotropicEffect*>(c)) ++effectsUnderTransform;
+                    if (dynamic_cast<const osgShaderFX::GrassField*>(c)) ++fieldsUnderTransform;
+                }
+            traverse(node);
+        }
+        void apply(osg::Drawable& d) override
+        {
+            if (auto* m = dynamic_cast<osgShaderFX::MorphGeometry*>(&d)) morphs.push_back(m);
+        }
+        std::vector<osgShaderFX::MorphGeometry*> morphs;
+        int effectsUnderTransform = 0, fieldsUnderTransform = 0;
+    } census;
+    written->accept(census);
+    CHECK(census.effectsUnderTransform == 1);
+    CHECK(census.fieldsUnderTransform == 1);
+    REQUIRE(census.morphs.size() == 1);
+    osgShaderFX::MorphGeometry& m = *census.morphs.front();
+    REQUIRE(m.getNumTargets() == 1);
+    CHECK(m.getWeight(0) == 0.5f);
+    // Flattened (osgconv's FLATTEN_STATIC_TRANSFORMS) or not, the target is the base moved by (0, 0.5, 0)
+    // in the quad's own space: in the file's space, that offset turned as the transform turns it.
+    const osg::Vec3 expected = osg::Matrix::transform3x3(osg::Vec3(0.0f, 0.5f, 0.0f), turn);
+    const osg::Vec3Array& d = *m.getTargetDisplacements(0);
+    bool flattened = true;
+    for (const osg::Node* p = &m; p->getNumParents() > 0; p = p->getParent(0))
+        if (p->asTransform()) flattened = false;
+    INFO((flattened ? "flattened" : "kept under its transform"));
+    for (const osg::Vec3& v : d) CHECK((v - (flattened ? expected : osg::Vec3(0.0f, 0.5f, 0.0f))).length() < 1e-5f);
 }

@@ -199,6 +199,16 @@ bool writeTargets(osgDB::OutputStream& os, const Morph& m)
     return true;
 }
 
+// A morph is DYNAMIC (its shape changes with its weights: osgUtil::Optimizer's MERGE_GEOMETRY leaves it alone); a
+// binary file written before this always holds UNSPECIFIED, the default of its time, which it reads as DYNAMIC.
+struct DynamicByDefault : osgDB::FinishedObjectReadCallback
+{
+    void objectRead(osgDB::InputStream&, osg::Object& object) override
+    {
+        if (object.getDataVariance() == osg::Object::UNSPECIFIED) object.setDataVariance(osg::Object::DYNAMIC);
+    }
+};
+
 } // namespace
 
 REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_MorphGeometry, new osgShaderFX::MorphGeometry,
@@ -207,4 +217,5 @@ REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_MorphGeometry, new osgSh
 {
     // In the table's order: the weight range comes before the targets, whose weights it clamps.
     SFX_ADD_PROPERTY_SERIALIZERS(OSGSHADERFX_MORPHGEOMETRY_PROPERTIES)
+    wrapper->addFinishedObjectReadCallback(new DynamicByDefault);
 }

@@ -6,6 +6,7 @@
 #include "kit/Cycles.h"
 #include "kit/DrawState.h"
 #include "kit/FileVersion.h"
+#include "kit/FlattenGuard.h"
 #include "kit/Fog.h"
 #include "kit/GLObjects.h"
 #include "kit/LightList.h"
@@ -61,7 +62,7 @@ osg::ref_ptr<osg::Texture2D> createMapTexture(osg::Image* image)
 
 AnisotropicEffect::AnisotropicEffect()
     : EffectLights(kOwner), _childUnits(new detail::TextureUnitUse), _takenUnits(new detail::TextureUnitUse),
-      _fog(new detail::FogStates), _shadow(new detail::ShadowStates)
+      _fog(new detail::FogStates), _shadow(new detail::ShadowStates), _flattenGuard(new detail::FlattenGuard(*this))
 {
     detail::recordFileVersionOnWrite();
 }
@@ -70,7 +71,7 @@ AnisotropicEffect::AnisotropicEffect(const AnisotropicEffect& copy, const osg::C
     : osg::Group(copy, copyop), EffectLights(copy), _properties(copy._properties), _lookupImage(copy._lookupImage),
       _tangentMap(copy._tangentMap), _diffuseMap(copy._diffuseMap), _specularMap(copy._specularMap),
       _childUnits(new detail::TextureUnitUse), _takenUnits(new detail::TextureUnitUse), _fog(new detail::FogStates),
-      _shadow(new detail::ShadowStates)
+      _shadow(new detail::ShadowStates), _flattenGuard(new detail::FlattenGuard(*this))
 {
     // Derived state is rebuilt for the copy on its first cull.
     if (getNumLights() > 0) setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + 1);
@@ -357,6 +358,7 @@ void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
 {
     const detail::ReentryGuard guard(this);
     if (guard.reentered()) return detail::warnCycleOnce(_cycleReported, kOwner, getName(), "not traversed again there");
+    _flattenGuard->apply(nv);
     if (!_properties.Enabled)
     {
         osg::Group::traverse(nv); // the children as they are

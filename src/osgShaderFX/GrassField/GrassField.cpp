@@ -12,6 +12,7 @@
 #include "kit/Cycles.h"
 #include "kit/DrawState.h"
 #include "kit/FileVersion.h"
+#include "kit/FlattenGuard.h"
 #include "kit/Fog.h"
 #include "kit/GLObjects.h"
 #include "kit/PopulatedArray.h"
@@ -76,7 +77,8 @@ private:
 
 } // namespace
 
-GrassField::GrassField() : _fog(new detail::FogStates), _shadow(new detail::ShadowStates)
+GrassField::GrassField()
+    : _fog(new detail::FogStates), _shadow(new detail::ShadowStates), _flattenGuard(new detail::FlattenGuard(*this))
 {
     Wave slow, quick;
     // Frequencies exact in float (dyadic), so whole numbers of cycles fit in round times.
@@ -89,7 +91,8 @@ GrassField::GrassField() : _fog(new detail::FogStates), _shadow(new detail::Shad
 
 GrassField::GrassField(const GrassField& c, const osg::CopyOp& copyop)
     : osg::Node(c, copyop), _properties(c._properties), _groundNode(c._groundNode), _grassImage(c._grassImage),
-      _waves(c._waves), _fog(new detail::FogStates), _shadow(new detail::ShadowStates)
+      _waves(c._waves), _fog(new detail::FogStates), _shadow(new detail::ShadowStates),
+      _flattenGuard(new detail::FlattenGuard(*this))
 {
     updateTraversalNeed();
 }
@@ -598,6 +601,7 @@ osg::BoundingSphere GrassField::computeBound() const
 
 void GrassField::traverse(osg::NodeVisitor& nv)
 {
+    _flattenGuard->apply(nv);
     if (!_properties.Enabled) return;
     const detail::ReentryGuard guard(this);
     if (guard.reentered()) return detail::warnCycleOnce(_cycleReported, kOwner, getName(), "not traversed again there");
@@ -625,9 +629,11 @@ void GrassField::traverse(osg::NodeVisitor& nv)
     // Built for the cull only (or build(), or an intersection above): a converter's or optimiser's visitor,
     // or a bound asked for, never pays for a million blades.
     osgUtil::CullVisitor* cv = nv.asCullVisitor();
+    osg::StateSet* clip = nullptr;
     if (cv)
     {
         const detail::DrawState above = detail::currentDrawState(*cv, nullptr);
+        clip = detail::clipStateFor(above);
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
         if (_dirty || !_content) rebuild();
         content = _content;
@@ -647,6 +653,7 @@ void GrassField::traverse(osg::NodeVisitor& nv)
     push.push(objects.get());
     push.push(fog.get());
     push.push(shadow.get());
+    push.push(clip);
     content->accept(nv);
 }
 

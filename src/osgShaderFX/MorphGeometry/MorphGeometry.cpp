@@ -18,6 +18,8 @@
 #include <osg/Notify>
 #include <osg/io_utils>
 #include <osgUtil/CullVisitor>
+#include <osgUtil/MeshOptimizers>
+#include <osgUtil/TriStripVisitor>
 
 #include <OpenThreads/ScopedLock>
 
@@ -48,22 +50,37 @@ std::string describe(unsigned int index, const std::string& name)
     return "target " + std::to_string(index) + (name.empty() ? std::string() : " '" + name + "'");
 }
 
+// What a new morph (not a copy) starts with.
+void initialise(MorphGeometry& m)
+{
+    m.setUseDisplayList(false);
+    m.setUseVertexBufferObjects(true);
+    // Its shape changes with its weights: osgUtil::Optimizer's MERGE_GEOMETRY leaves DYNAMIC geometry alone.
+    m.setDataVariance(osg::Object::DYNAMIC);
+    detail::recordFileVersionOnWrite();
+}
+
+// osgUtil::Optimizer's INDEX_MESH, TRISTRIP_GEOMETRY and VERTEX_PRETRANSFORM merge or reorder the vertices of
+// the geometries they visit, and know nothing of targets, which would no longer fit vertex for vertex (or be
+// dropped): a morph is not shown to them.
+bool reordersVertices(osg::NodeVisitor& nv)
+{
+    return dynamic_cast<osgUtil::IndexMeshVisitor*>(&nv) || dynamic_cast<osgUtil::TriStripVisitor*>(&nv) ||
+           dynamic_cast<osgUtil::VertexAccessOrderVisitor*>(&nv);
+}
+
 } // namespace
 
 MorphGeometry::MorphGeometry() : EffectLights(kOwner), _fog(new detail::FogStates), _shadow(new detail::ShadowStates)
 {
-    setUseDisplayList(false);
-    setUseVertexBufferObjects(true);
-    detail::recordFileVersionOnWrite();
+    initialise(*this);
 }
 
 MorphGeometry::MorphGeometry(const osg::Geometry& geometry, const osg::CopyOp& copyop)
     : osg::Geometry(geometry, copyop), EffectLights(kOwner), _fog(new detail::FogStates),
       _shadow(new detail::ShadowStates)
 {
-    setUseDisplayList(false);
-    setUseVertexBufferObjects(true);
-    detail::recordFileVersionOnWrite();
+    initialise(*this);
 }
 
 MorphGeometry::MorphGeometry(const MorphGeometry& copy, const osg::CopyOp& copyop)
@@ -519,7 +536,7 @@ const osg::StateSet* MorphGeometry::getMorphStateSet()
 
 void MorphGeometry::accept(osg::NodeVisitor& nv)
 {
-    if (!nv.validNodeMask(*this)) return;
+    if (!nv.validNodeMask(*this) || reordersVertices(nv)) return;
     nv.pushOntoNodePath(this);
     {
         // The base arrays may have been changed since addTarget: checked at every use, O(targets).
@@ -540,6 +557,7 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
     if (cv && _properties.Enabled)
     {
         osg::ref_ptr<osg::StateSet> module, aliasing, look, fog, shadow;
+        osg::StateSet* clip = nullptr;
         // What the geometry is drawn with: a program above it (an effect's, the user's) takes it over.
         const detail::DrawState drawn = detail::currentDrawState(*cv, getStateSet());
         const bool useAliasing = detail::usesAliasing(*cv);
@@ -555,6 +573,7 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
                 look = lookState(drawn, useAliasing);
                 fog = _fog->stateFor(drawn, useAliasing);
                 shadow = _shadow->stateFor(drawn, useAliasing);
+                clip = detail::clipStateFor(drawn);
             }
         }
         detail::ScopedStatePush push(*cv);
@@ -563,6 +582,7 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
         push.push(look.get());
         push.push(fog.get());
         push.push(shadow.get());
+        push.push(clip);
         nv.apply(*this);
     }
     else
@@ -597,6 +617,54 @@ void MorphGeometry::accept(osg::PrimitiveFunctor& functor) const
     }
     functor.setVertexArray(picked->size(), static_cast<const osg::Vec3*>(picked->getDataPointer()));
     for (unsigned int i = 0; i < getNumPrimitiveSets(); ++i) getPrimitiveSet(i)->accept(functor);
+}
+
+void MorphGeometry::accept(osg::Drawable::AttributeFunctor& functor)
+{
+    osg::Vec3Array* base = dynamic_cast<osg::Vec3Array*>(getVertexArray());
+    osg::Vec3Array* baseNormals = dynamic_cast<osg::Vec3Array*>(getNormalArray());
+    if (!base || _targets.empty()) return osg::Geometry::accept(functor);
+    const bool perVertexNormals = baseNormals && baseNormals->size() == base->size();
+    OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
+    // Each target as a shape, before the functor changes the base.
+    std::vector<std::vector<osg::Vec3>> shapes(_targets.size()), normalShapes(_targets.size());
+    for (std::size_t i = 0; i < _targets.size(); ++i)
+    {
+        const Target& t = _targets[i];
+        if (!fitsBase(t)) continue;
+        shapes[i].resize(base->size());
+        for (std::size_t v = 0; v < base->size(); ++v) shapes[i][v] = (*base)[v] + (*t.displacements)[v];
+        if (!t.normalDisplacements.valid() || !perVertexNormals) continue;
+        normalShapes[i].resize(base->size());
+        for (std::size_t v = 0; v < base->size(); ++v)
+            normalShapes[i][v] = (*baseNormals)[v] + (*t.normalDisplacements)[v];
+    }
+    osg::Geometry::accept(functor);
+    for (std::size_t i = 0; i < _targets.size(); ++i)
+    {
+        Target& t = _targets[i];
+        if (shapes[i].empty()) continue;
+        functor.apply(osg::Drawable::VERTICES, static_cast<unsigned int>(shapes[i].size()), shapes[i].data());
+        // New arrays: a copy of the morph (CopyOp) shares the old ones.
+        t.displacements = new osg::Vec3Array(base->size());
+        t.reach = 0.0f;
+        for (std::size_t v = 0; v < base->size(); ++v)
+        {
+            const osg::Vec3 d = shapes[i][v] - (*base)[v];
+            (*t.displacements)[v] = d;
+            t.reach = std::max({t.reach, std::fabs(d.x()), std::fabs(d.y()), std::fabs(d.z())});
+        }
+        if (normalShapes[i].empty()) continue;
+        functor.apply(osg::Drawable::NORMALS, static_cast<unsigned int>(normalShapes[i].size()),
+                      normalShapes[i].data());
+        t.normalDisplacements = new osg::Vec3Array(base->size());
+        for (std::size_t v = 0; v < base->size(); ++v)
+            (*t.normalDisplacements)[v] = normalShapes[i][v] - (*baseNormals)[v];
+    }
+    _dirty = true;
+    dirtyBound();
+    OpenThreads::ScopedLock<OpenThreads::Mutex> pickLock(_pickMutex);
+    _picked = nullptr;
 }
 
 detail::GLObjectList MorphGeometry::glObjects() const

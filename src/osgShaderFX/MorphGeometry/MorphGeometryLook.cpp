@@ -24,6 +24,9 @@ osg::StateSet* MorphGeometry::lookState(const detail::DrawState& d, bool aliasin
     if (!m) m = glDefault.get();
     const osg::Vec4 sceneAmbient = d.lightModel ? d.lightModel->getAmbientIntensity() : osg::Vec4(0.2f, 0.2f, 0.2f, 1);
     const bool twoSided = d.lighting && d.lightModel && d.lightModel->getTwoSided();
+    const bool localViewer = d.lighting && d.lightModel && d.lightModel->getLocalViewer();
+    const bool separateSpecular =
+        d.lighting && d.lightModel && d.lightModel->getColorControl() == osg::LightModel::SEPARATE_SPECULAR_COLOR;
     const int colorMode = d.lighting && d.material ? int(d.material->getColorMode()) : int(osg::Material::OFF);
     const bool texture = d.texture0 && d.texture2D;
     // Compatibility mode reads the lights OSG turned on through gl_LightSource; aliasing mode the given.
@@ -59,8 +62,30 @@ osg::StateSet* MorphGeometry::lookState(const detail::DrawState& d, bool aliasin
             break;
         }
     }
-    key << d.lighting << ' ' << numbers << ' ' << colorMode << ' ' << twoSided << ' ' << texture << ' ' << texGen << ' '
-        << aliasing;
+    // Unit 0's osg::TexEnv as the fragment stage numbers it (MODULATE, the default, needs no define).
+    int texEnv = 1;
+    if (texture && d.texEnv0)
+    {
+        switch (d.texEnv0->getMode())
+        {
+        case osg::TexEnv::REPLACE:
+            texEnv = 2;
+            break;
+        case osg::TexEnv::DECAL:
+            texEnv = 3;
+            break;
+        case osg::TexEnv::BLEND:
+            texEnv = 4;
+            break;
+        case osg::TexEnv::ADD:
+            texEnv = 5;
+            break;
+        default:
+            break;
+        }
+    }
+    key << d.lighting << ' ' << numbers << ' ' << colorMode << ' ' << twoSided << localViewer << separateSpecular << ' '
+        << texture << ' ' << texGen << ' ' << texEnv << ' ' << aliasing;
     if (aliasing && d.lighting)
         for (osg::Material::Face face : {osg::Material::FRONT, osg::Material::BACK})
             key << ' ' << m->getEmission(face) << m->getAmbient(face) << m->getDiffuse(face) << m->getSpecular(face)
@@ -99,10 +124,13 @@ osg::StateSet* MorphGeometry::lookState(const detail::DrawState& d, bool aliasin
         break;
     }
     if (twoSided) ss->setDefine("SFX_MORPH_TWO_SIDED");
+    if (localViewer) ss->setDefine("SFX_MORPH_LOCAL_VIEWER");
+    if (separateSpecular) ss->setDefine("SFX_MORPH_SEPARATE_SPECULAR");
     if (texture)
     {
         ss->setDefine("SFX_MORPH_TEXTURE");
         if (texGen) ss->setDefine("SFX_TEXGEN", std::to_string(texGen));
+        if (texEnv != 1) ss->setDefine("SFX_MORPH_TEXENV", std::to_string(texEnv));
         ss->addUniform(new osg::Uniform("sfx_morphTexture", 0));
     }
     if (aliasing && d.lighting)

@@ -43,6 +43,17 @@ struct AttributeSlot
 
 } // namespace
 
+osg::StateSet* clipStateFor(const DrawState& drawn)
+{
+    static const osg::ref_ptr<osg::StateSet> clip = [] {
+        osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
+        ss->setName("osgShaderFX clip planes");
+        ss->setDefine("SFX_CLIP");
+        return ss;
+    }();
+    return drawn.clipPlanes ? clip.get() : nullptr;
+}
+
 DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
 {
     std::vector<const osg::StateSet*> chain;
@@ -53,8 +64,8 @@ DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
 
     DrawState state;
     state.shadow = shadowReceivingAt(cv.getNodePath());
-    ModeSlot lighting, lights[8], texture2D, fog, texGenS;
-    AttributeSlot program, material, lightModel, texture, fogAttribute, texGen;
+    ModeSlot lighting, lights[8], texture2D, fog, texGenS, clipPlanes[6];
+    AttributeSlot program, material, lightModel, texture, fogAttribute, texGen, texEnv;
     for (const osg::StateSet* ss : chain)
     {
         // A shadow technique's program is its receiving shader for plain models, not one to compose with:
@@ -65,8 +76,10 @@ DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
         for (int i = 0; i < 8; ++i) lights[i].apply(ss->getMode(GLenum(GL_LIGHT0 + i)));
         texture2D.apply(ss->getTextureMode(0, GL_TEXTURE_2D));
         fog.apply(ss->getMode(GL_FOG));
+        for (int i = 0; i < 6; ++i) clipPlanes[i].apply(ss->getMode(GLenum(GL_CLIP_PLANE0 + i)));
         texGenS.apply(ss->getTextureMode(0, GL_TEXTURE_GEN_S));
         texGen.apply(ss->getTextureAttributePair(0, osg::StateAttribute::TEXGEN));
+        texEnv.apply(ss->getTextureAttributePair(0, osg::StateAttribute::TEXENV));
         fogAttribute.apply(ss->getAttributePair(osg::StateAttribute::FOG));
         material.apply(ss->getAttributePair(osg::StateAttribute::MATERIAL));
         lightModel.apply(ss->getAttributePair(osg::StateAttribute::LIGHTMODEL));
@@ -82,7 +95,10 @@ DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
     state.texture0 = texture.attribute;
     state.texture2D = texture2D.on();
     state.fog = fog.on();
+    state.clipPlanes =
+        std::any_of(std::begin(clipPlanes), std::end(clipPlanes), [](const ModeSlot& m) { return m.on(); });
     if (texGenS.on()) state.texGen0 = dynamic_cast<const osg::TexGen*>(texGen.attribute);
+    state.texEnv0 = dynamic_cast<const osg::TexEnv*>(texEnv.attribute);
     state.fogAttribute = dynamic_cast<const osg::Fog*>(fogAttribute.attribute);
     // The shadow maps' units are set on the technique's StateSet only after this cull: taken all the same.
     for (unsigned int i = 0; i < state.shadow.maps; ++i)

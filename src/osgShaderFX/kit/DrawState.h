@@ -17,6 +17,7 @@
 #include <osg/Material>
 #include <osg/Program>
 #include <osg/StateSet>
+#include <osg/TexEnv>
 #include <osg/TexGen>
 #include <osg/Texture>
 #include <osgUtil/CullVisitor>
@@ -34,8 +35,10 @@ struct DrawState
     const osg::StateAttribute* texture0 = nullptr; ///< the texture on unit 0, or null
     bool texture2D = false;                        ///< GL_TEXTURE_2D on unit 0
     const osg::TexGen* texGen0 = nullptr;          ///< the osg::TexGen on unit 0 while GL_TEXTURE_GEN_S is on there
+    const osg::TexEnv* texEnv0 = nullptr;          ///< the osg::TexEnv on unit 0, or null (MODULATE)
     bool fog = false;                              ///< GL_FOG
     const osg::Fog* fogAttribute = nullptr;        ///< the osg::Fog in effect, or null (OpenGL's defaults)
+    bool clipPlanes = false;                       ///< any of GL_CLIP_PLANE0..5 (an osg::ClipNode above)
     TextureUnitUse textureUnits;                   ///< every unit a StateSet of the chain sets a texture on,
                                                    ///< and those a shadow technique above will
     ShadowReceiving shadow;                        ///< the shadows received (Shadow.h)
@@ -44,6 +47,11 @@ struct DrawState
 /// The state at the cull visitor's current point, then `own` (a drawable's StateSet, which the visitor
 /// pushes after its drawable's accept() asks) on top, or null.
 DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own);
+
+/// For a drawable drawn under clip planes, the StateSet that defines SFX_CLIP (its vertex stage then writes
+/// gl_ClipVertex, the eye-space position fixed function clips against: the prelude's sfx_clip()); else
+/// null. One StateSet for every effect, holding nothing but the define.
+osg::StateSet* clipStateFor(const DrawState& drawn);
 
 } // namespace detail
 } // namespace osgShaderFX
