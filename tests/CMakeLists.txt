@@ -71,6 +71,7 @@ add_executable(osgShaderFXUnitTests
     unit/GoldenVersionsTest.cpp
     unit/GrassFieldReliabilityTest.cpp
     unit/GrassFieldTest.cpp
+    unit/MorphGeometryPickTest.cpp
     unit/MorphGeometryTest.cpp
     unit/ImageCompareTest.cpp
     unit/MutantListTest.cpp

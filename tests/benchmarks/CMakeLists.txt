@@ -1,6 +1,7 @@
 # Benchmarks print figures; they are not tests (not registered with CTest).
-add_library(osgShaderFXBenchmarkSupport STATIC MallocThresholds.cpp MallocThresholds.h)
+add_library(osgShaderFXBenchmarkSupport STATIC MallocThresholds.cpp MallocThresholds.h FramesInTurn.cpp FramesInTurn.h)
 target_include_directories(osgShaderFXBenchmarkSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(osgShaderFXBenchmarkSupport PUBLIC osgShaderFXOffscreen)
 
 add_executable(osgshaderfx_benchmark_offscreen OffscreenRendererBenchmark.cpp)
 target_link_libraries(osgshaderfx_benchmark_offscreen PRIVATE osgShaderFXBenchmarkSupport osgShaderFXOffscreen
@@ -21,6 +22,12 @@ target_link_libraries(osgshaderfx_benchmark_morph PRIVATE osgShaderFXBenchmarkSu
 add_executable(osgshaderfx_benchmark_grass GrassFieldBenchmark.cpp)
 # The render support's GrassField probe measures each sine method's error on the GPU.
 target_link_libraries(osgshaderfx_benchmark_grass PRIVATE osgShaderFXBenchmarkSupport osgShaderFXRenderSupport)
+
+# What fog and shadows above each effect cost (links osgShadow, as the library does).
+find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgShadow)
+add_executable(osgshaderfx_benchmark_scenestate SceneStateBenchmark.cpp)
+target_link_libraries(osgshaderfx_benchmark_scenestate PRIVATE osgShaderFXBenchmarkSupport osgShaderFXRenderSupport
+    "${OSGSHADOW_LIBRARY}")
 
 # The soak: not a test (CI runs a short version from .ci/run).
 add_executable(osgshaderfx_soak SoakProgram.cpp)

@@ -24,6 +24,7 @@
  * "covered": the fraction of the image the floors and the field draw from
  * above; they must agree, or the frame times compare different work.
  */
+#include "FramesInTurn.h"
 #include "GrassFieldProbe.h"
 #include "GrassWindReference.h"
 #include "MallocThresholds.h"
@@ -55,14 +56,12 @@
 #include <unistd.h>
 
 using namespace osgShaderFX;
+using benchmarks::framesInTurn;
+using benchmarks::median;
+using benchmarks::medianRatio;
+using benchmarks::sortedRatios;
 
 namespace {
-
-double median(std::vector<double> v)
-{
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0.0 : v[v.size() / 2];
-}
 
 double residentMiB()
 {
@@ -80,66 +79,6 @@ offscreen::CameraView fieldView(const osg::BoundingSphere& bound, double elevati
     const double distance = (v.eye - v.center).length(), e = osg::DegreesToRadians(elevation);
     v.eye = v.center + osg::Vec3d(0.0, -std::cos(e), std::sin(e)) * distance;
     return v;
-}
-
-// Shows child (frame number mod children) of a switch, and notes which each frame showed.
-class ShowInTurn : public osg::NodeCallback
-{
-public:
-    std::vector<unsigned int> shown;
-
-    void operator()(osg::Node* node, osg::NodeVisitor* nv) override
-    {
-        osg::Switch* s = static_cast<osg::Switch*>(node);
-        const unsigned int child = nv->getFrameStamp()->getFrameNumber() % s->getNumChildren();
-        s->setSingleChildOn(child);
-        shown.push_back(child);
-        traverse(node, nv);
-    }
-};
-
-// ms of `cycles` frames of each scene, drawn in turn one frame each in one context ([scene][cycle]).
-// These machines are noisy (+-5-10 % between runs of a few seconds): drawn in turn, a drift falls on
-// every scene alike, and each cycle's ratio compares frames drawn within a second of each other.
-// The first two cycles (compiling, uploading) are left out.
-std::vector<std::vector<double>> framesInTurn(const std::vector<osg::Node*>& scenes, unsigned int cycles,
-                                              const offscreen::CameraView& view)
-{
-    osg::ref_ptr<osg::Switch> inTurn = new osg::Switch;
-    for (osg::Node* n : scenes) inTurn->addChild(n, false);
-    osg::ref_ptr<ShowInTurn> turns = new ShowInTurn;
-    inTurn->setUpdateCallback(turns.get());
-    const unsigned int k = unsigned(scenes.size());
-    offscreen::RenderSettings s;
-    s.width = s.height = 512;
-    s.warmupFrames = k * (cycles + 3);
-    s.time = 3.0;
-    s.frameFromBound = false;
-    s.view = view;
-    offscreen::OffscreenRenderer renderer;
-    if (!renderer.render(inTurn.get(), s)) std::exit(1);
-    const std::vector<double>& t = renderer.frameSeconds();
-    std::vector<std::vector<double>> ms(k);
-    for (std::size_t i = 0; i < t.size() && i < turns->shown.size(); ++i)
-        if (i >= 2 * k && ms[turns->shown[i]].size() < cycles) ms[turns->shown[i]].push_back(t[i] * 1000.0);
-    for (const std::vector<double>& m : ms)
-        if (m.size() < cycles) std::exit(1);
-    return ms;
-}
-
-// Scene a's frame over scene b's in each cycle, sorted.
-std::vector<double> sortedRatios(const std::vector<double>& a, const std::vector<double>& b)
-{
-    std::vector<double> r;
-    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) r.push_back(a[i] / b[i]);
-    std::sort(r.begin(), r.end());
-    return r;
-}
-
-// Median over the cycles of scene a's frame over scene b's.
-double medianRatio(const std::vector<double>& a, const std::vector<double>& b)
-{
-    return median(sortedRatios(a, b));
 }
 
 // "lowest  q1  median  q3  highest" of the cycles' ratios a / b (quartiles by nearest rank).

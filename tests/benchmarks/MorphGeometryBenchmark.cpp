@@ -112,7 +112,7 @@ osg::ref_ptr<osg::Node> attributePath(osg::Geometry& s)
     osg::ref_ptr<osg::Program> program = new osg::Program;
     program->addShader(
         loadShader(osg::Shader::VERTEX, "MorphAttribute.vert", test::findTestShader("MorphAttribute.vert")).get());
-    program->addShader(loadShader(osg::Shader::FRAGMENT, "MorphGeometry.frag").get());
+    program->addShader(loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "Shadow.glsl", "MorphGeometry.frag"}).get());
     program->addBindAttribLocation("sfx_morphTarget", 6);
     osg::StateSet* ss = g->getOrCreateStateSet();
     ss->setAttributeAndModes(program.get());

@@ -80,36 +80,13 @@ osg::ref_ptr<osg::Group> under(osg::Node* child, osg::Fog* fog)
     return root;
 }
 
-offscreen::RenderSettings view(GLMode mode, const osg::Vec3d& eye, bool depth = false)
+offscreen::RenderSettings view(GLMode mode, const osg::Vec3d& eye)
 {
-    offscreen::RenderSettings s;
-    s.width = s.height = 96;
-    s.glMode = mode;
-    s.frameFromBound = false;
-    s.view = {eye, osg::Vec3d(0, 0, 0), osg::Vec3d(0, 0, 1)};
-    s.readDepth = depth;
-    return s;
+    return test::viewFrom(mode, eye, 96);
 }
 
-struct Frame
-{
-    osg::ref_ptr<osg::Image> color;
-    osg::ref_ptr<osg::Image> depth;
-    osg::Matrixd projection;
-};
-
-Frame renderWithDepth(osg::Node* scene, const offscreen::RenderSettings& s)
-{
-    offscreen::OffscreenRenderer renderer;
-    Frame f;
-    f.color = renderer.render(scene, s);
-    INFO(renderer.error());
-    REQUIRE(f.color.valid());
-    REQUIRE(renderer.depth() != nullptr);
-    f.depth = new osg::Image(*renderer.depth(), osg::CopyOp::DEEP_COPY_ALL);
-    f.projection = renderer.projectionMatrix();
-    return f;
-}
+using Frame = test::DepthFrame;
+using test::renderWithDepth;
 
 // A lit sphere with a material, as a plain geometry or as a morph at weight 0 of a target that would move it.
 osg::ref_ptr<osg::Geode> litSphere(bool morph, bool fogCoordinates)
@@ -245,8 +222,8 @@ TEST_CASE("an AnisotropicEffect and a GrassField are fogged by the fog's formula
         {
             INFO(s.name << " under " << c.name << " fog in " << modeName(mode) << " mode");
             osg::ref_ptr<osg::Node> node = s.make();
-            const Frame clear = renderWithDepth(under(node.get(), nullptr).get(), view(mode, s.eye, true));
-            const Frame fogged = renderWithDepth(under(node.get(), makeFog(c).get()).get(), view(mode, s.eye, true));
+            const Frame clear = renderWithDepth(under(node.get(), nullptr).get(), view(mode, s.eye));
+            const Frame fogged = renderWithDepth(under(node.get(), makeFog(c).get()).get(), view(mode, s.eye));
             const BlendError e = againstBlend(fogged, clear, c);
             INFO("against the blend: mean " << e.mean << "/255, largest " << e.largest << "/255 over " << e.covered
                                             << " pixels");

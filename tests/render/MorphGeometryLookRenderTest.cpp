@@ -130,12 +130,7 @@ osg::ref_ptr<osg::Geometry> flatQuad(const osg::Vec3& normal)
 
 offscreen::RenderSettings lookView(GLMode mode, const osg::Vec3d& eye)
 {
-    offscreen::RenderSettings settings;
-    settings.width = settings.height = 80;
-    settings.glMode = mode;
-    settings.frameFromBound = false;
-    settings.view = {eye, osg::Vec3d(0, 0, 0), osg::Vec3d(0, 0, 1)};
-    return settings;
+    return test::viewFrom(mode, eye, 80);
 }
 
 // `drawable` rendered in the look scene: by OSG's fixed function (compatibility mode), or a morph of it.
@@ -146,6 +141,21 @@ osg::ref_ptr<osg::Image> renderInLook(LookScene& scene, osg::Drawable* drawable,
     osg::ref_ptr<osg::Image> image = test::renderOrFail(scene.root.get(), s);
     scene.holder->removeDrawables(0, 1);
     return image;
+}
+
+// A morph of `model` at weight 0 of a target that would move it (its points times 1.7, plus `offset`), lit
+// in aliasing mode by osgViewer's headlight and `light` (compatibility mode reads the lights OSG applied).
+osg::ref_ptr<MorphGeometry> morphAtRest(const osg::Geometry& model, osg::Light* light,
+                                        const osg::Vec3& offset = osg::Vec3())
+{
+    osg::ref_ptr<MorphGeometry> morph = new MorphGeometry(model, osg::CopyOp::DEEP_COPY_ARRAYS);
+    osg::ref_ptr<osg::Vec3Array> away = new osg::Vec3Array;
+    for (const osg::Vec3& p : *static_cast<const osg::Vec3Array*>(model.getVertexArray()))
+        away->push_back(p * 1.7f + offset);
+    REQUIRE(morph->addTarget(away.get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f) == 0);
+    morph->addLight(test::osgViewerHeadlight().get(), true);
+    morph->addLight(light, false);
+    return morph;
 }
 
 } // namespace
@@ -199,14 +209,8 @@ TEST_CASE("at weight 0 a morph renders as OSG's fixed function renders the model
         }
         // Fixed function can only draw in compatibility mode: the reference for both.
         osg::ref_ptr<osg::Image> reference = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, c.eye));
-        osg::ref_ptr<MorphGeometry> morph = new MorphGeometry(*model, osg::CopyOp::DEEP_COPY_ARRAYS);
-        osg::ref_ptr<osg::Vec3Array> away = new osg::Vec3Array;
-        for (const osg::Vec3& p : *static_cast<const osg::Vec3Array*>(model->getVertexArray()))
-            away->push_back(p * 1.7f + osg::Vec3(0.3f, 0, 0));
-        REQUIRE(morph->addTarget(away.get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f) == 0);
         // Aliasing mode has no gl_LightSource: the morph is given the scene's lights.
-        morph->addLight(test::osgViewerHeadlight().get(), true);
-        morph->addLight(scene.light.get(), false);
+        osg::ref_ptr<MorphGeometry> morph = morphAtRest(*model, scene.light.get(), osg::Vec3(0.3f, 0, 0));
         osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), lookView(mode, c.eye));
         int covered = 0;
         const double mean = test::coveredMeanDifference(*morphed, *reference, covered);
@@ -364,13 +368,7 @@ TEST_CASE("under each osg::TexGen on unit 0 a morph at weight 0 textures the mod
         osg::ref_ptr<osg::Geometry> model = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24);
         model->setTexCoordArray(0, nullptr);
         osg::ref_ptr<osg::Image> reference = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, eye));
-        osg::ref_ptr<MorphGeometry> morph = new MorphGeometry(*model, osg::CopyOp::DEEP_COPY_ARRAYS);
-        osg::ref_ptr<osg::Vec3Array> away = new osg::Vec3Array;
-        for (const osg::Vec3& p : *static_cast<const osg::Vec3Array*>(model->getVertexArray()))
-            away->push_back(p * 1.7f);
-        REQUIRE(morph->addTarget(away.get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f) == 0);
-        morph->addLight(test::osgViewerHeadlight().get(), true);
-        morph->addLight(scene.light.get(), false);
+        osg::ref_ptr<MorphGeometry> morph = morphAtRest(*model, scene.light.get());
         osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), lookView(mode, eye));
         int covered = 0;
         const double mean = test::coveredMeanDifference(*morphed, *reference, covered);
@@ -429,13 +427,7 @@ TEST_CASE("under an osg::TexMat on unit 0 a morph at weight 0 textures the model
         osg::ref_ptr<osg::Image> untransformed = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, eye));
         ss->setTextureAttribute(0, new osg::TexMat(c.matrix));
         osg::ref_ptr<osg::Image> reference = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, eye));
-        osg::ref_ptr<MorphGeometry> morph = new MorphGeometry(*model, osg::CopyOp::DEEP_COPY_ARRAYS);
-        osg::ref_ptr<osg::Vec3Array> away = new osg::Vec3Array;
-        for (const osg::Vec3& p : *static_cast<const osg::Vec3Array*>(model->getVertexArray()))
-            away->push_back(p * 1.7f + osg::Vec3(0.3f, 0, 0));
-        REQUIRE(morph->addTarget(away.get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f) == 0);
-        morph->addLight(test::osgViewerHeadlight().get(), true);
-        morph->addLight(scene.light.get(), false);
+        osg::ref_ptr<MorphGeometry> morph = morphAtRest(*model, scene.light.get(), osg::Vec3(0.3f, 0, 0));
         osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), lookView(mode, eye));
         int covered = 0;
         const double mean = test::coveredMeanDifference(*morphed, *reference, covered);
@@ -499,12 +491,8 @@ TEST_CASE("a morph follows osg::LightModel's local viewer and separate specular,
     // One morph through every row: the look made for one row's state is not the next row's.
     osg::ref_ptr<osg::Geometry> model = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24);
     colourAndMap(*model);
-    osg::ref_ptr<MorphGeometry> morph = new MorphGeometry(*model, osg::CopyOp::DEEP_COPY_ARRAYS);
-    osg::ref_ptr<osg::Vec3Array> away = new osg::Vec3Array;
-    for (const osg::Vec3& p : *static_cast<const osg::Vec3Array*>(model->getVertexArray())) away->push_back(p * 1.7f);
-    REQUIRE(morph->addTarget(away.get(), nullptr, MorphGeometry::ABSOLUTE, 0.0f) == 0);
-    morph->addLight(test::osgViewerHeadlight().get(), true);
-    morph->addLight(lookScene(osg::Material::OFF, false).light.get(), false); // each scene's light 1 is alike
+    // Each scene's light 1 is alike: the first one's for all.
+    osg::ref_ptr<MorphGeometry> morph = morphAtRest(*model, lookScene(osg::Material::OFF, false).light.get());
     for (const Row& row : rows)
     {
         INFO(row.name << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing") << " mode");

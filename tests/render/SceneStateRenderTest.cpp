@@ -87,44 +87,22 @@ const EffectScene kEffects[] = {
 
 offscreen::RenderSettings view(GLMode mode, const osg::Vec3d& eye)
 {
-    offscreen::RenderSettings s;
-    s.width = s.height = 96;
-    s.glMode = mode;
-    s.frameFromBound = false;
-    s.view = {eye, osg::Vec3d(0, 0, 0), osg::Vec3d(0, 0, 1)};
-    s.readDepth = true;
-    return s;
+    return test::viewFrom(mode, eye, 96);
 }
 
-struct Frame
-{
-    osg::ref_ptr<osg::Image> color;
-    std::vector<float> depth;
-    osg::Matrixd toWorld; ///< window (x, y in pixels, depth in [0, 1]) to world
-    int width = 0, height = 0;
-
-    float depthAt(int x, int y) const { return depth[std::size_t(y) * width + x]; }
-    bool drawn(int x, int y) const { return depthAt(x, y) < 1.0f; }
-    osg::Vec3d worldAt(int x, int y) const
-    {
-        const osg::Vec3d ndc(2.0 * (x + 0.5) / width - 1.0, 2.0 * (y + 0.5) / height - 1.0, 2.0 * depthAt(x, y) - 1.0);
-        return ndc * toWorld;
-    }
-};
+using Frame = test::DepthFrame;
 
 Frame render(osg::Node* scene, const offscreen::RenderSettings& s)
 {
-    offscreen::OffscreenRenderer renderer;
-    Frame f;
-    f.color = renderer.render(scene, s);
-    INFO(renderer.error());
-    REQUIRE(f.color.valid());
-    REQUIRE(renderer.depth() != nullptr);
-    f.width = f.color->s(), f.height = f.color->t();
-    const float* d = reinterpret_cast<const float*>(renderer.depth()->data());
-    f.depth.assign(d, d + std::size_t(f.width) * f.height);
-    f.toWorld = osg::Matrixd::inverse(renderer.viewMatrix() * renderer.projectionMatrix());
-    return f;
+    return test::renderWithDepth(scene, s);
+}
+
+// The world point drawn at pixel (x, y) of `f`, which the caller knows to be drawn.
+osg::Vec3d worldAt(const Frame& f, int x, int y)
+{
+    osg::Vec3d p;
+    f.pointAt(x, y, p);
+    return p;
 }
 
 osg::ref_ptr<osg::Group> above(osg::Node* child, const std::function<void(osg::StateSet&)>& set)
@@ -153,12 +131,12 @@ TEST_CASE("an osg::ClipNode's plane clips every effect where the plane says", "[
         clip->addChild(node.get());
         const Frame clipped = render(clip.get(), view(mode, e.eye));
         int kept = 0, keptChanged = 0, beyond = 0, beyondDrawn = 0;
-        for (int y = 0; y < whole.height; ++y)
-            for (int x = 0; x < whole.width; ++x)
+        for (int y = 0; y < whole.color->t(); ++y)
+            for (int x = 0; x < whole.color->s(); ++x)
             {
-                if (clipped.drawn(x, y) && clipped.worldAt(x, y).x() > 0.1 + 0.02) ++beyondDrawn;
+                if (clipped.drawn(x, y) && worldAt(clipped, x, y).x() > 0.1 + 0.02) ++beyondDrawn;
                 if (!whole.drawn(x, y)) continue;
-                const double px = whole.worldAt(x, y).x();
+                const double px = worldAt(whole, x, y).x();
                 if (px < 0.1 - 0.05)
                 {
                     ++kept;
@@ -191,15 +169,15 @@ TEST_CASE("osg::PolygonMode LINE draws each effect's lines: a morph's as fixed f
         const Frame filled = render(node.get(), view(mode, e.eye));
         const Frame outlined = render(above(node.get(), lines).get(), view(mode, e.eye));
         int fill = 0, line = 0, lineOutside = 0;
-        for (int y = 0; y < filled.height; ++y)
-            for (int x = 0; x < filled.width; ++x)
+        for (int y = 0; y < filled.color->t(); ++y)
+            for (int x = 0; x < filled.color->s(); ++x)
             {
                 fill += filled.drawn(x, y);
                 line += outlined.drawn(x, y);
                 // A line's pixel lies where the filled shape is, give or take a pixel at its silhouette.
                 if (outlined.drawn(x, y) && !filled.drawn(x, y) && !(x > 0 && filled.drawn(x - 1, y)) &&
-                    !(x + 1 < filled.width && filled.drawn(x + 1, y)) && !(y > 0 && filled.drawn(x, y - 1)) &&
-                    !(y + 1 < filled.height && filled.drawn(x, y + 1)))
+                    !(x + 1 < filled.color->s() && filled.drawn(x + 1, y)) && !(y > 0 && filled.drawn(x, y - 1)) &&
+                    !(y + 1 < filled.color->t() && filled.drawn(x, y + 1)))
                     ++lineOutside;
             }
         INFO(fill << " pixels filled, " << line << " drawn as lines (" << lineOutside << " away from the shape)");
@@ -236,8 +214,8 @@ TEST_CASE("an osg::Depth's range above maps every effect's depths", "[render][sc
                 .get(),
             view(mode, e.eye));
         int drawn = 0, off = 0;
-        for (int y = 0; y < plain.height; ++y)
-            for (int x = 0; x < plain.width; ++x)
+        for (int y = 0; y < plain.color->t(); ++y)
+            for (int x = 0; x < plain.color->s(); ++x)
             {
                 if (!plain.drawn(x, y)) continue;
                 ++drawn;
@@ -300,8 +278,8 @@ TEST_CASE("an osg::BlendFunc above blends an effect's translucent fragments by i
                    s);
         int drawn = 0;
         double sum = 0.0, largest = 0.0;
-        for (int y = 0; y < opaque.height; ++y)
-            for (int x = 0; x < opaque.width; ++x)
+        for (int y = 0; y < opaque.color->t(); ++y)
+            for (int x = 0; x < opaque.color->s(); ++x)
             {
                 if (!opaque.drawn(x, y)) continue;
                 ++drawn;

@@ -201,27 +201,14 @@ offscreen::RenderSettings view(GLMode mode)
     return s;
 }
 
-struct Frame
-{
-    osg::ref_ptr<osg::Image> color;
-    osg::ref_ptr<osg::Image> depth;
-    osg::Matrixd inverseViewProjection;
-};
+using Frame = test::DepthFrame;
 
 // After one frame, or (`firstFrame`) the first frame drawn.
 Frame render(osg::Node* scene, GLMode mode, bool firstFrame = false)
 {
-    offscreen::OffscreenRenderer renderer;
-    Frame f;
     offscreen::RenderSettings s = view(mode);
     if (firstFrame) s.warmupFrames = 0;
-    f.color = renderer.render(scene, s);
-    INFO(renderer.error());
-    REQUIRE(f.color.valid());
-    REQUIRE(renderer.depth() != nullptr);
-    f.depth = new osg::Image(*renderer.depth(), osg::CopyOp::DEEP_COPY_ALL);
-    f.inverseViewProjection = osg::Matrixd::inverse(renderer.viewMatrix() * renderer.projectionMatrix());
-    return f;
+    return test::renderWithDepth(scene, s);
 }
 
 enum class Ray
@@ -237,11 +224,7 @@ enum class Ray
 // The world point drawn at pixel (x, y), from the depth read back; false for the background.
 bool pointAt(const Frame& f, int x, int y, osg::Vec3d& p)
 {
-    const float d = reinterpret_cast<const float*>(f.depth->data())[y * f.depth->s() + x];
-    if (d >= 1.0f) return false;
-    const osg::Vec3d ndc(2.0 * (x + 0.5) / f.depth->s() - 1.0, 2.0 * (y + 0.5) / f.depth->t() - 1.0, 2.0 * d - 1.0);
-    p = ndc * f.inverseViewProjection;
-    return true;
+    return f.pointAt(x, y, p);
 }
 
 Ray rayAt(const Frame& f, int x, int y, double margin = 0.07)

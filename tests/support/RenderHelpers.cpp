@@ -49,5 +49,44 @@ osg::ref_ptr<osg::Light> osgViewerHeadlight()
     return headlight;
 }
 
+offscreen::RenderSettings viewFrom(offscreen::GLMode mode, const osg::Vec3d& eye, unsigned int size)
+{
+    offscreen::RenderSettings s;
+    s.width = s.height = size;
+    s.glMode = mode;
+    s.frameFromBound = false;
+    s.view = {eye, osg::Vec3d(0, 0, 0), osg::Vec3d(0, 0, 1)};
+    return s;
+}
+
+float DepthFrame::depthAt(int x, int y) const
+{
+    return reinterpret_cast<const float*>(depth->data())[y * depth->s() + x];
+}
+
+bool DepthFrame::pointAt(int x, int y, osg::Vec3d& p) const
+{
+    const float d = depthAt(x, y);
+    if (d >= 1.0f) return false;
+    const osg::Vec3d ndc(2.0 * (x + 0.5) / depth->s() - 1.0, 2.0 * (y + 0.5) / depth->t() - 1.0, 2.0 * d - 1.0);
+    p = ndc * inverseViewProjection;
+    return true;
+}
+
+DepthFrame renderWithDepth(osg::Node* scene, offscreen::RenderSettings settings)
+{
+    settings.readDepth = true;
+    offscreen::OffscreenRenderer renderer;
+    DepthFrame f;
+    f.color = renderer.render(scene, settings);
+    INFO(renderer.error());
+    REQUIRE(f.color.valid());
+    REQUIRE(renderer.depth() != nullptr);
+    f.depth = new osg::Image(*renderer.depth(), osg::CopyOp::DEEP_COPY_ALL);
+    f.projection = renderer.projectionMatrix();
+    f.inverseViewProjection = osg::Matrixd::inverse(renderer.viewMatrix() * renderer.projectionMatrix());
+    return f;
+}
+
 } // namespace test
 } // namespace osgShaderFX

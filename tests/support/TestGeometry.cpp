@@ -24,5 +24,12 @@ osg::ref_ptr<osg::Geode> quad(float z0, float z1, bool up, float size)
     return geode;
 }
 
+osg::ref_ptr<osg::Vec3Array> scaled(const osg::Vec3Array& a, float s, const osg::Vec3& offset)
+{
+    osg::ref_ptr<osg::Vec3Array> out = new osg::Vec3Array;
+    for (const osg::Vec3& v : a) out->push_back(v * s + offset);
+    return out;
+}
+
 } // namespace test
 } // namespace osgShaderFX
