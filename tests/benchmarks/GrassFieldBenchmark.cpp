@@ -255,11 +255,8 @@ FreshBuild freshBuild(const char* self, unsigned int count)
 // tiles share (the largest tile's vertices), over the objects.
 double bytesPerObject(GrassField& field)
 {
-    if (field.getNumTiles() == 0 || field.getTileGeometry(0)->getNumParents() == 0) return 0.0;
-    const osg::StateSet* ss = field.getTileGeometry(0)->getParent(0)->getStateSet();
-    const osg::TextureBuffer* buffer =
-        ss ? dynamic_cast<const osg::TextureBuffer*>(ss->getTextureAttribute(1, osg::StateAttribute::TEXTURE))
-           : nullptr;
+    if (field.getNumTiles() == 0) return 0.0;
+    const osg::TextureBuffer* buffer = dynamic_cast<const osg::TextureBuffer*>(field.getObjectBuffer());
     if (!buffer || !buffer->getBufferData()) return 0.0;
     const double shared = field.getTileGeometry(0)->getVertexArray()->getTotalDataSize();
     return (double(buffer->getBufferData()->getTotalDataSize()) + shared) / field.getNumObjects();
