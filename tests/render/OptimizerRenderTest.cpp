@@ -111,7 +111,8 @@ osg::ref_ptr<osg::Group> optimizerScene()
         root->addChild(turned.get());
     }
 
-    // A still field on a moved patch of ground.
+    // A still field beside a plain ground of its own, both moved by one transform: the pass would flatten the
+    // ground and drop the transform, the field left behind.
     osg::ref_ptr<osg::MatrixTransform> moved = staticTransform(
         osg::Matrix::rotate(osg::DegreesToRadians(20.0), 0, 0, 1) * osg::Matrix::translate(2.6, 0, -1.2));
     osg::ref_ptr<GrassField> field = new GrassField;
@@ -119,7 +120,12 @@ osg::ref_ptr<osg::Group> optimizerScene()
     field->setAreaMax(osg::Vec2(0.8f, 0.8f));
     field->setCount(600);
     field->setWindStrength(0.0f);
+    field->setGroundMode(GrassField::GROUND_OFF);
     moved->addChild(field.get());
+    osg::ref_ptr<osg::Geode> ground = new osg::Geode;
+    ground->addDrawable(osg::createTexturedQuadGeometry(osg::Vec3(-1.0f, -1.0f, -0.01f), osg::Vec3(2.0f, 0.0f, 0.0f),
+                                                        osg::Vec3(0.0f, 2.0f, 0.0f)));
+    moved->addChild(ground.get());
     root->addChild(moved.get());
     return root;
 }
@@ -212,12 +218,13 @@ TEST_CASE("every osgUtil::Optimizer pass leaves every effect drawing what it dre
         CHECK(census.transforms == pass.transformsLeft);
         osg::ref_ptr<osg::Image> after = test::renderOrFail(scene.get(), view(mode));
         if (!pass.drawsTheSame) continue;
-        // Flattened vertices are rounded again: a pixel at a silhouette may flip, nothing more.
+        // Measured 0/255 for every pass in both modes (flattened vertices, rounded again, land where they
+        // were drawn); a few pixels at a silhouette may flip on another machine's float rounding.
         test::Tolerance t;
         t.maxDelta = 255.0;
-        t.meanDelta = 0.3;
+        t.meanDelta = 0.05;
         t.pixelThreshold = 24.0;
-        t.maxFractionOver = 0.004;
+        t.maxFractionOver = 0.001;
         const test::Comparison c = test::compareImages(*after, *before, t);
         INFO(c.summary());
         CHECK(c.passed);

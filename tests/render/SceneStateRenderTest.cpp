@@ -25,6 +25,7 @@
 #include <osg/Depth>
 #include <osg/Geode>
 #include <osg/Material>
+#include <osg/MatrixTransform>
 #include <osg/PolygonMode>
 
 #include <algorithm>
@@ -119,12 +120,15 @@ TEST_CASE("an osg::ClipNode's plane clips every effect where the plane says", "[
 {
     // The plane x = 0.1 keeps x <= 0.1 (OpenGL keeps a.p >= 0: (-1, 0, 0, 0.1)). Pixels whose point lies
     // well inside stay as they were; where it lies beyond, the clipped frame shows the background or a
-    // point (behind) on the kept side.
+    // point (behind) on the kept side. The effect turned by 30 degrees below the clip node: its own space
+    // is not the plane's.
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
     for (const EffectScene& e : kEffects)
     {
         INFO(e.name << " in " << modeName(mode) << " mode");
-        osg::ref_ptr<osg::Node> node = e.make();
+        osg::ref_ptr<osg::MatrixTransform> node = new osg::MatrixTransform(
+            osg::Matrix::rotate(osg::DegreesToRadians(30.0), 0, 0, 1) * osg::Matrix::translate(0.1, 0.0, 0.0));
+        node->addChild(e.make().get());
         const Frame whole = render(node.get(), view(mode, e.eye));
         osg::ref_ptr<osg::ClipNode> clip = new osg::ClipNode;
         clip->addClipPlane(new osg::ClipPlane(0, osg::Plane(-1.0, 0.0, 0.0, 0.1)));
