@@ -193,6 +193,7 @@ protected:
     void dirtyState() { _stateDirty = true; }
     void dirtyTable() { _tableDirty = true; }
     void rebuild();
+    void traverseChildren(osg::NodeVisitor& nv);
     void rebuildTable();
     unsigned int prepareTangentsLocked();
     bool closesCycle(const osg::Node* child, const char* call) const;
@@ -213,6 +214,7 @@ protected:
     // Derived state, rebuilt from the above; never serialized.
     mutable OpenThreads::Mutex _rebuildMutex;
     mutable std::atomic<bool> _cycleReported{false};
+    mutable std::atomic<bool> _cycleMet{false}; ///< a traversal or bound reached the effect from below itself
     bool _stateDirty = true;
     bool _tableDirty = true;
     bool _tangentsDirty = true;                 ///< children or tangent properties changed since the last preparation

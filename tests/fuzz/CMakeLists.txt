@@ -14,6 +14,13 @@ file(GLOB fuzz_inputs CONFIGURE_DEPENDS
 add_test(NAME fuzz/plugin-corpus-and-crashes COMMAND osgshaderfx_fuzz_replay ${fuzz_inputs})
 set_tests_properties(fuzz/plugin-corpus-and-crashes PROPERTIES LABELS unit TIMEOUT 300
     ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
+# Inputs that once crashed our code and whose failed read still leaks in OSG's reader (KNOWN_OSG_ISSUES.md,
+# OSG-2: a cycle closed while the read fails; the same input with osg::Group for our classes leaks alike):
+# replayed without LeakSanitizer, every other check kept.
+file(GLOB fuzz_osg_leak_inputs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/crashes/plugin-osg-leak/*")
+add_test(NAME fuzz/plugin-crashes-leaking-in-osg COMMAND osgshaderfx_fuzz_replay ${fuzz_osg_leak_inputs})
+set_tests_properties(fuzz/plugin-crashes-leaking-in-osg PROPERTIES LABELS unit TIMEOUT 300
+    ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT};ASAN_OPTIONS=detect_leaks=0:abort_on_error=0")
 
 # The pseudo-loaders' option strings: the same way.
 add_executable(osgshaderfx_fuzz_replay_pseudoloader PseudoLoaderFuzzer.cpp FuzzReplayMain.cpp)

@@ -22,8 +22,10 @@
 #include <osgUtil/LineSegmentIntersector>
 #include <osgUtil/UpdateVisitor>
 
+#include <osgShaderFX/AnisotropicEffect.h>
 #include <osgShaderFX/GrassField.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -65,8 +67,16 @@ bool reachesKnownOsgFault(osg::Node* root)
         osg::Node* node = open.back().first;
         std::vector<osg::Node*> path = open.back().second;
         open.pop_back();
-        for (osg::Node* p : path)
-            if (p == node) return true; // a cycle
+        // A cycle: OSG's own unless it runs through an AnisotropicEffect, whose traversals and bound stop
+        // there and whose next traversal removes the child that closes it.
+        const auto start = std::find(path.begin(), path.end(), node);
+        if (start != path.end())
+        {
+            if (std::none_of(start, path.end(),
+                             [](osg::Node* n) { return dynamic_cast<osgShaderFX::AnisotropicEffect*>(n) != nullptr; }))
+                return true;
+            continue;
+        }
         if (!seen.insert(node).second) continue;
         path.push_back(node);
         if (osg::Geometry* g = node->asGeometry())

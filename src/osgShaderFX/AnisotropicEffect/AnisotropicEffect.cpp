@@ -312,6 +312,7 @@ osg::BoundingSphere AnisotropicEffect::computeBound() const
 {
     const detail::ReentryGuard guard(this);
     if (!guard.reentered()) return osg::Group::computeBound();
+    _cycleMet = true; // cut at the next traversal (a bound cannot change the children)
     detail::warnCycleOnce(_cycleReported, kOwner, getName(), "not traversed again there");
     return osg::BoundingSphere();
 }
@@ -356,8 +357,30 @@ bool AnisotropicEffect::setChild(unsigned int i, osg::Node* node)
 
 void AnisotropicEffect::traverse(osg::NodeVisitor& nv)
 {
-    const detail::ReentryGuard guard(this);
-    if (guard.reentered()) return detail::warnCycleOnce(_cycleReported, kOwner, getName(), "not traversed again there");
+    {
+        const detail::ReentryGuard guard(this);
+        if (guard.reentered())
+        {
+            _cycleMet = true;
+            return detail::warnCycleOnce(_cycleReported, kOwner, getName(), "not traversed again there");
+        }
+        traverseChildren(nv);
+    }
+    // A cycle closed behind the setters' back, after the effect was read (a group of the file, still being
+    // read when the effect took it as a child, later holding the effect): the children that lead back here
+    // are removed once this traversal is over, or the cycle's references would keep every node in it alive.
+    if (!_cycleMet.exchange(false)) return;
+    for (unsigned int i = getNumChildren(); i-- > 0;)
+        if (detail::reaches(getChild(i), this))
+        {
+            OSG_WARN << "osgShaderFX::" << kOwner << " '" << getName() << "': child '" << getChild(i)->getName()
+                     << "' leads back to the effect; that child is removed" << std::endl;
+            osg::Group::removeChildren(i, 1);
+        }
+}
+
+void AnisotropicEffect::traverseChildren(osg::NodeVisitor& nv)
+{
     _flattenGuard->apply(nv);
     if (!_properties.Enabled)
     {

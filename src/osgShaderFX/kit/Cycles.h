@@ -9,6 +9,7 @@
 #ifndef OSGSHADERFX_CYCLES_H
 #define OSGSHADERFX_CYCLES_H 1
 
+#include <osg/Group>
 #include <osg/Node>
 
 #include <osg/Notify>
@@ -35,6 +36,24 @@ inline bool isAncestorOrSelf(const osg::Node* candidate, const osg::Node* node)
         if (n == candidate) return true;
         if (!seen.insert(n).second) continue;
         for (unsigned int i = 0; i < n->getNumParents(); ++i) open.push_back(n->getParent(i));
+    }
+    return false;
+}
+
+/// Whether `target` is reached going down from `node` (node itself included), through groups' children;
+/// terminates on graphs that already hold cycles.
+inline bool reaches(const osg::Node* node, const osg::Node* target)
+{
+    std::vector<const osg::Node*> open(1, node);
+    std::set<const osg::Node*> seen;
+    while (!open.empty())
+    {
+        const osg::Node* n = open.back();
+        open.pop_back();
+        if (n == target) return true;
+        if (!n || !seen.insert(n).second) continue;
+        if (const osg::Group* g = n->asGroup())
+            for (unsigned int i = 0; i < g->getNumChildren(); ++i) open.push_back(g->getChild(i));
     }
     return false;
 }
