@@ -46,6 +46,23 @@ struct LookScene
     osg::ref_ptr<osg::Light> light;  ///< light 1, also given to morphs for aliasing mode
 };
 
+// An 8 x 8 checker of 2 x 2 squares with a ramp in s (not symmetric in s and t); with `alpha` the darker
+// squares' alpha 90/255 (for DECAL and BLEND), else RGB.
+osg::ref_ptr<osg::Image> checkerImage(bool alpha)
+{
+    osg::ref_ptr<osg::Image> checker = new osg::Image;
+    checker->allocateImage(8, 8, 1, alpha ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+        {
+            unsigned char* p = checker->data(x, y);
+            const bool on = (x / 2 + y / 2) % 2 == 0;
+            p[0] = on ? 250 : 90, p[1] = on ? 240 : 120, p[2] = static_cast<unsigned char>(40 + 26 * x);
+            if (alpha) p[3] = on ? 255 : 90;
+        }
+    return checker;
+}
+
 LookScene lookScene(osg::Material::ColorMode colorMode, bool twoSided, float shininess = 24.0f,
                     float diffuseScale = 1.0f)
 {
@@ -80,17 +97,7 @@ LookScene lookScene(osg::Material::ColorMode colorMode, bool twoSided, float shi
         model->setTwoSided(true);
         ss->setAttributeAndModes(model.get());
     }
-    osg::ref_ptr<osg::Image> checker = new osg::Image;
-    checker->allocateImage(8, 8, 1, GL_RGB, GL_UNSIGNED_BYTE);
-    for (int y = 0; y < 8; ++y)
-        for (int x = 0; x < 8; ++x)
-        {
-            unsigned char* p = checker->data(x, y);
-            const bool on = (x / 2 + y / 2) % 2 == 0;
-            p[0] = on ? 250 : 90, p[1] = on ? 240 : 120,
-            p[2] = static_cast<unsigned char>(40 + 26 * x); // a ramp in s: the checker is not symmetric in s and t
-        }
-    osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(checker.get());
+    osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(checkerImage(false).get());
     texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
     texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
     ss->setTextureAttributeAndModes(0, texture.get());
@@ -476,16 +483,7 @@ TEST_CASE("a morph follows osg::LightModel's local viewer and separate specular,
                         {"TexEnv DECAL", texEnv(osg::TexEnv::DECAL), 5.0},
                         {"TexEnv BLEND", texEnv(osg::TexEnv::BLEND), 5.0},
                         {"TexEnv ADD", texEnv(osg::TexEnv::ADD), 5.0}};
-    osg::ref_ptr<osg::Image> checker = new osg::Image;
-    checker->allocateImage(8, 8, 1, GL_RGBA, GL_UNSIGNED_BYTE);
-    for (int y = 0; y < 8; ++y)
-        for (int x = 0; x < 8; ++x)
-        {
-            unsigned char* p = checker->data(x, y);
-            const bool on = (x / 2 + y / 2) % 2 == 0;
-            p[0] = on ? 230 : 60, p[1] = on ? 200 : 110, p[2] = static_cast<unsigned char>(30 + 20 * x);
-            p[3] = on ? 255 : 90;
-        }
+    const osg::ref_ptr<osg::Image> checker = checkerImage(true);
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
     const osg::Vec3d eye(2.5, -3.5, 1.5);
     // One morph through every row: the look made for one row's state is not the next row's.
