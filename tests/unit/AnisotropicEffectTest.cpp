@@ -560,23 +560,22 @@ TEST_CASE("an effect refuses a child that would make a cycle and survives one ma
     CHECK(e->getChild(0) == inner.get());
 
     // osg::Group lets the cycle close below the effect: traversals and the bound stop there, and once the
-    // traversal is over the child that leads back is removed (its references would keep the cycle alive).
+    // traversal is over the child that leads back is removed (its references would keep the cycle alive),
+    // the other child kept.
+    osg::ref_ptr<osg::Group> plain = new osg::Group;
+    REQUIRE(e->addChild(plain.get()));
     inner->addChild(e.get());
     capture.clear();
     e->dirtyBound();
     CHECK_NOTHROW(e->getBound());
-    CHECK(e->getNumChildren() == 1); // a bound changes no child
+    CHECK(e->getNumChildren() == 2); // a bound changes no child
     osg::NodeVisitor all(osg::NodeVisitor::TRAVERSE_ALL_CHILDREN);
     e->accept(all);
     CHECK(capture.contains("reached again from below itself"));
     CHECK(capture.contains("AnisotropicEffect 'fx': child '' leads back to the effect; that child is removed"));
-    CHECK(e->getNumChildren() == 0);
+    REQUIRE(e->getNumChildren() == 1);
+    CHECK(e->getChild(0) == plain.get());
     CHECK(inner->getNumChildren() == 1); // the user's group keeps the effect: nothing else changed
-    // A child that does not lead back stays.
-    osg::ref_ptr<osg::Group> plain = new osg::Group;
-    REQUIRE(e->addChild(plain.get()));
-    e->accept(all);
-    CHECK(e->getNumChildren() == 1);
     inner->removeChild(e.get());
 }
 
