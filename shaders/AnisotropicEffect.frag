@@ -23,6 +23,9 @@ uniform sampler2D sfx_specularMap;
 #ifdef SFX_ANISO_CHILD_TEXTURE
 uniform sampler2D sfx_childTexture;
 #endif
+#ifdef SFX_ANISO_CHILD_TEXCOORD
+in vec2 sfx_childTexCoord;
+#endif
 
 #ifdef SFX_ANISO_PER_VERTEX
 in vec4 sfx_lookup[SFX_ANISO_PACKED];
@@ -96,8 +99,13 @@ void main()
     vec3 ks = sfx_specular.rgb;
     vec3 color = sfx_ambient.rgb;
 #endif
-#ifdef SFX_ANISO_CHILD_TEXTURE
-    kd *= texture(sfx_childTexture, sfx_texCoordOf());
+#if defined(SFX_ANISO_CHILD_TEXCOORD)
+    vec4 texel = texture(sfx_childTexture, sfx_childTexCoord);
+#elif defined(SFX_ANISO_CHILD_TEXTURE)
+    vec4 texel = texture(sfx_childTexture, sfx_texCoordOf());
+#endif
+#if defined(SFX_ANISO_CHILD_TEXTURE) && !defined(SFX_TEXENV)
+    kd *= texel; // unit 0's osg::TexEnv MODULATE: the diffuse colour and alpha
 #endif
 #ifdef SFX_ANISO_DIFFUSE_MAP
     kd *= texture(sfx_diffuseMap, sfx_texCoordOf());
@@ -107,11 +115,13 @@ void main()
 #endif
 
     vec3 unlit = color; // what a fragment in shadow keeps under ViewDependentShadowMap's shader
+    vec3 specular = vec3(0.0);
 #ifdef SFX_ANISO_PER_VERTEX
     for (int i = 0; i < SFX_ANISO_LIGHT_COUNT; ++i)
     {
         vec4 terms = sfx_anisoTable(sfx_lookupOf(i) * 0.5 + 0.5);
-        color += kd.rgb * sfx_anisoLightDiffuse(i) * terms.rgb + ks * sfx_anisoLightSpecular(i) * terms.a;
+        color += kd.rgb * sfx_anisoLightDiffuse(i) * terms.rgb;
+        specular += ks * sfx_anisoLightSpecular(i) * terms.a;
     }
 #else
     vec3 position = sfx_positionS.xyz;
@@ -135,10 +145,19 @@ void main()
         vec3 diffuseTerm = vec3(sinL);
         float specularTerm = sfx_safePow(vr, sfx_exponent);
 #endif
-        color += kd.rgb * sfx_anisoLightDiffuse(i) * diffuseTerm + ks * sfx_anisoLightSpecular(i) * specularTerm;
+        color += kd.rgb * sfx_anisoLightDiffuse(i) * diffuseTerm;
+        specular += ks * sfx_anisoLightSpecular(i) * specularTerm;
     }
 #endif
+    vec4 lit = vec4(color, kd.a), shaded = vec4(unlit, kd.a);
+#if defined(SFX_ANISO_CHILD_TEXTURE) && defined(SFX_TEXENV)
+    // Unit 0's osg::TexEnv other than MODULATE (SFX_TEXENV, set above the effect or marked on the child's
+    // StateSet that holds it) combines the texel with the lit colour, ambient and diffuse, as fixed function
+    // does with a separate specular colour: the strand highlight is added after.
+    lit = sfx_texEnv(SFX_TEXENV, lit, texel, gl_TextureEnvColor[0].rgb);
+    shaded = sfx_texEnv(SFX_TEXENV, shaded, texel, gl_TextureEnvColor[0].rgb);
+#endif
+    lit = vec4(lit.rgb + specular, lit.a * sfx_opacity);
     // Shadow.glsl: the shadows received, then Fog.glsl: the scene's fog last.
-    vec4 lit = vec4(color, kd.a * sfx_opacity);
-    gl_FragColor = sfx_fog(sfx_shadowed(lit, vec4(unlit, lit.a)));
+    gl_FragColor = sfx_fog(sfx_shadowed(lit, vec4(shaded.rgb, lit.a)));
 }

@@ -1,6 +1,7 @@
 // Stage: vertex, osgShaderFX::AnisotropicEffect (after MorphGeometry.glsl and AnisotropicEffect.glsl).
-// Inputs: sfx_Vertex, sfx_Normal, sfx_MultiTexCoord0, sfx_Tangent (generic attribute, object space); a
-// MorphGeometry drawn under the effect morphs vertex and normal first (sfx_morph).
+// Inputs: sfx_Vertex, sfx_Normal, sfx_MultiTexCoord0 (for the child texture generated instead under
+// SFX_TEXGEN), sfx_Tangent (generic attribute, object space); a MorphGeometry drawn under the effect
+// morphs vertex and normal first (sfx_morph).
 // Uniforms: sfx_proceduralAxis, sfx_proceduralCenter (object space).
 // Outputs: the eye-space position and the strand tangent across the normal, texture coordinate 0 in their
 // fourth components (two vectors: on llvmpipe each output vector costs more than its components); with a
@@ -9,6 +10,9 @@ in vec3 sfx_Tangent;
 uniform vec3 sfx_proceduralAxis;
 uniform vec3 sfx_proceduralCenter;
 
+#ifdef SFX_ANISO_CHILD_TEXCOORD
+out vec2 sfx_childTexCoord;
+#endif
 #ifdef SFX_ANISO_PER_VERTEX
 out vec4 sfx_lookup[SFX_ANISO_PACKED]; // (L.N, N.H) of lights 2k and 2k + 1; the texture coordinate last
 #else
@@ -44,6 +48,17 @@ void main()
     vec2 texCoord = sfx_MultiTexCoord0.xy;
 #else
     vec2 texCoord = vec2(0.0);
+#endif
+#ifdef SFX_ANISO_CHILD_TEXTURE
+    // Generated under an osg::TexGen on unit 0 (the prelude's sfx_texCoord0Of: SFX_TEXGEN, set above the
+    // effect or marked on the child's StateSet that holds it), then through unit 0's osg::TexMat
+    // (gl_TextureMatrix in both GL modes).
+    vec4 childCoord = gl_TextureMatrix[0] * sfx_texCoord0Of(vertex, eyePosition, n);
+#ifdef SFX_ANISO_CHILD_TEXCOORD
+    sfx_childTexCoord = childCoord.xy / childCoord.w;
+#else
+    texCoord = childCoord.xy / childCoord.w;
+#endif
 #endif
 
 #ifdef SFX_ANISO_PER_VERTEX

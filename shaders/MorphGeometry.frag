@@ -1,5 +1,5 @@
 // Stage: fragment, osgShaderFX::MorphGeometry's own look: the lit colour of the side facing the eye,
-// combined with the texture on unit 0 as its osg::TexEnv says (OpenGL 2.1, table 3.22: SFX_MORPH_TEXENV
+// combined with the texture on unit 0 as its osg::TexEnv says (the prelude's sfx_texEnv: SFX_MORPH_TEXENV
 // 2 REPLACE, 3 DECAL, 4 BLEND with gl_TextureEnvColor, 5 ADD; MODULATE without it), then the specular
 // colour added apart under SFX_MORPH_SEPARATE_SPECULAR (section 3.9, after texturing).
 // Inputs: sfx_frontColor, sfx_backColor (two-sided), sfx_frontSpecular, sfx_backSpecular, sfx_texCoord.
@@ -39,18 +39,10 @@ void main()
     // Shadow.glsl: the shadows received; in shadow under ViewDependentShadowMap's shader the scene colour.
     color = sfx_shadowed(color, sfx_shadowSceneColorOf());
 #ifdef SFX_MORPH_TEXTURE
-    vec4 texel = texture(sfx_morphTexture, sfx_texCoord);
-#if SFX_MORPH_TEXENV == 2
-    color = texel;
-#elif SFX_MORPH_TEXENV == 3
-    color.rgb = mix(color.rgb, texel.rgb, texel.a);
-#elif SFX_MORPH_TEXENV == 4
-    color = vec4(mix(color.rgb, gl_TextureEnvColor[0].rgb, texel.rgb), color.a * texel.a);
-#elif SFX_MORPH_TEXENV == 5
-    color = clamp(vec4(color.rgb + texel.rgb, color.a * texel.a), 0.0, 1.0);
-#else
-    color *= texel;
+#ifndef SFX_MORPH_TEXENV
+#define SFX_MORPH_TEXENV 1
 #endif
+    color = sfx_texEnv(SFX_MORPH_TEXENV, color, texture(sfx_morphTexture, sfx_texCoord), gl_TextureEnvColor[0].rgb);
 #endif
 #ifdef SFX_MORPH_SEPARATE_SPECULAR
     vec3 specular = sfx_frontSpecular;

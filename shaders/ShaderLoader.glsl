@@ -25,3 +25,16 @@ float sfx_safePow(float x, float e)
 {
     return exp2(e * log2(max(x, 1e-37)));
 }
+
+// A fragment's colour combined with unit 0's texel as an osg::TexEnv in `mode` combines them (OpenGL 2.1,
+// table 3.22): 2 REPLACE, 3 DECAL, 4 BLEND with `envColor` (the caller's gl_TextureEnvColor[0]: no built-in
+// of the compatibility profile here, where every stage's prelude is), 5 ADD; any other MODULATE. Called with
+// a constant mode: the branches fold.
+vec4 sfx_texEnv(int mode, vec4 color, vec4 texel, vec3 envColor)
+{
+    if (mode == 2) return texel;
+    if (mode == 3) return vec4(mix(color.rgb, texel.rgb, texel.a), color.a);
+    if (mode == 4) return vec4(mix(color.rgb, envColor, texel.rgb), color.a * texel.a);
+    if (mode == 5) return clamp(vec4(color.rgb + texel.rgb, color.a * texel.a), 0.0, 1.0);
+    return color * texel;
+}

@@ -154,6 +154,7 @@ target_link_libraries(osgShaderFXRenderSupport PUBLIC osgShaderFXOffscreen osgSh
 add_executable(osgShaderFXRenderTests
     render/AnisotropicEffectPathsRenderTest.cpp
     render/AnisotropicEffectRenderTest.cpp
+    render/AnisotropicEffectTexGenRenderTest.cpp
     render/CompositionRenderTest.cpp
     render/FogRenderTest.cpp
     render/DiffuseSphereRenderTest.cpp

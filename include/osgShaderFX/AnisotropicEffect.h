@@ -143,7 +143,8 @@ public:
     /// then holds it, as osgUtil::TangentSpaceGenerator's users expect). Runs by itself once the effect
     /// is complete: when a file's effect has been read whole, and at the first cull after a child or a
     /// tangent property changed (never while a file is still being read); call it after changing a
-    /// child's arrays, or before intersecting. Returns the geometries seen.
+    /// child's arrays or its StateSets' unit-0 TexGen or TexEnv (which it marks for the child texture:
+    /// README, *Unit 0 below an effect*), or before intersecting. Returns the geometries seen.
     unsigned int prepareTangents();
 
     /// The table the effect samples (generated or the user's), built lazily;

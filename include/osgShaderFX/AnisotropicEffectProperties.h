@@ -54,7 +54,8 @@
     P(Enabled, BOOL, bool, (true), 0, 1, NONE, "", 1, "",                                                              \
       "`FALSE` draws the children as they are, as `osgFX::Effect` does")                                               \
     P(UseChildTexture, BOOL, bool, (true), 0, 1, NONE, "", 1, "",                                                      \
-      "the children's unit-0 texture multiplies the diffuse colour, as fixed function's MODULATE")                     \
+      "the children's unit-0 texture combined with the diffuse colour as unit 0's `osg::TexEnv` says (`MODULATE` "     \
+      "multiplies it), at the coordinates unit 0's `osg::TexGen` and `osg::TexMat` give")                              \
     P(MaterialSource, ENUM, AnisotropicEffect::MaterialSource, (AnisotropicEffect::EFFECT_MATERIAL), 0, 1, STATE, "",  \
       1, "", "`CHILD_MATERIAL` takes k_a, k_d and k_s from the children's `osg::Material`")                           \
     P(Opacity, FLOAT, float, (1.0f), 0.0f, 1.0f, STATE, "sfx_opacity", 1, "",                                          \

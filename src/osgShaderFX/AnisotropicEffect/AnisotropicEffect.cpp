@@ -429,7 +429,14 @@ void AnisotropicEffect::traverseChildren(osg::NodeVisitor& nv)
     if (texture && above.texture0) childTexture = textureAbove;
     detail::ScopedStatePush push(*cv);
     push.pushVariant(state.get(), aliasing.get());
-    if (texture) push.push(childTexture.get());
+    if (texture)
+    {
+        push.push(childTexture.get());
+        // Its coordinates generated, and it combined, as a TexGen and a TexEnv on unit 0 above the effect
+        // say; those the children set themselves mark their StateSet (AnisotropicEffectTangents.cpp).
+        push.push(detail::texGenStateFor(above));
+        push.push(detail::texEnvStateFor(above));
+    }
     push.push(fog.get());
     push.push(shadow.get());
     osg::Group::traverse(nv);

@@ -1,9 +1,12 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
  * AnisotropicEffect's preparation of its children, once the effect is complete (at the first cull after
  * they or a tangent property changed, or when asked): their tangents found on the geometry, generated
- * from texture coordinates, or reported, cleaned of wrong-sized arrays and non-finite entries. */
+ * from texture coordinates, or reported, cleaned of wrong-sized arrays and non-finite entries; the texture
+ * units their StateSets take; and their StateSets that set unit 0's osg::TexGen or osg::TexEnv marked with
+ * SFX_TEXGEN or SFX_TEXENV (kit/DrawState.h), for the child texture. */
 #include <osgShaderFX/AnisotropicEffect.h>
 
+#include "kit/DrawState.h"
 #include "kit/TextureUnits.h"
 #include "kit/Validation.h"
 
@@ -51,13 +54,17 @@ public:
     {
         if (!_seen.insert(&node).second) return;
         units.add(node.getStateSet());
+        unit0.push(node.getStateSet());
         traverse(node);
+        unit0.pop();
     }
 
     void apply(osg::Geometry& geometry) override
     {
         if (!_seen.insert(&geometry).second) return;
         units.add(geometry.getStateSet());
+        unit0.push(geometry.getStateSet());
+        unit0.pop();
         ++geometries;
         if (!_attributes) return;
         bool changed = false;
@@ -99,6 +106,7 @@ public:
 
     unsigned int geometries = 0, withTangents = 0, generatedFor = 0, without = 0;
     detail::TextureUnitUse units; ///< the units the children's own StateSets set textures on
+    detail::Unit0Marks unit0;     ///< their unit-0 TexGen and TexEnv, marked for the child texture
 
 private:
     template <class A> unsigned int zero(A& array)

@@ -40,50 +40,9 @@ osg::StateSet* MorphGeometry::lookState(const detail::DrawState& d, bool aliasin
 
     std::ostringstream key;
     // The texture coordinates generated under an osg::TexGen on unit 0: its mode as the prelude numbers it.
-    int texGen = 0;
-    if (texture && d.texGen0)
-    {
-        switch (d.texGen0->getMode())
-        {
-        case osg::TexGen::OBJECT_LINEAR:
-            texGen = 1;
-            break;
-        case osg::TexGen::EYE_LINEAR:
-            texGen = 2;
-            break;
-        case osg::TexGen::SPHERE_MAP:
-            texGen = 3;
-            break;
-        case osg::TexGen::NORMAL_MAP:
-            texGen = 4;
-            break;
-        case osg::TexGen::REFLECTION_MAP:
-            texGen = 5;
-            break;
-        }
-    }
+    const int texGen = texture ? detail::texGenNumber(d.texGen0) : 0;
     // Unit 0's osg::TexEnv as the fragment stage numbers it (MODULATE, the default, needs no define).
-    int texEnv = 1;
-    if (texture && d.texEnv0)
-    {
-        switch (d.texEnv0->getMode())
-        {
-        case osg::TexEnv::REPLACE:
-            texEnv = 2;
-            break;
-        case osg::TexEnv::DECAL:
-            texEnv = 3;
-            break;
-        case osg::TexEnv::BLEND:
-            texEnv = 4;
-            break;
-        case osg::TexEnv::ADD:
-            texEnv = 5;
-            break;
-        default:
-            break;
-        }
-    }
+    const int texEnv = texture ? detail::texEnvNumber(d.texEnv0) : 1;
     key << d.lighting << ' ' << numbers << ' ' << colorMode << ' ' << twoSided << localViewer << separateSpecular << ' '
         << texture << ' ' << texGen << ' ' << texEnv << ' ' << aliasing;
     if (aliasing && d.lighting)

@@ -4,6 +4,8 @@
 #include <osgUtil/StateGraph>
 
 #include <algorithm>
+#include <array>
+#include <string>
 #include <vector>
 
 namespace osgShaderFX {
@@ -42,6 +44,118 @@ struct AttributeSlot
 };
 
 } // namespace
+
+int texGenNumber(const osg::TexGen* texGen)
+{
+    if (!texGen) return 0;
+    switch (texGen->getMode())
+    {
+    case osg::TexGen::OBJECT_LINEAR:
+        return 1;
+    case osg::TexGen::EYE_LINEAR:
+        return 2;
+    case osg::TexGen::SPHERE_MAP:
+        return 3;
+    case osg::TexGen::NORMAL_MAP:
+        return 4;
+    case osg::TexGen::REFLECTION_MAP:
+        return 5;
+    }
+    return 0;
+}
+
+int texEnvNumber(const osg::TexEnv* texEnv)
+{
+    if (!texEnv) return 1;
+    switch (texEnv->getMode())
+    {
+    case osg::TexEnv::REPLACE:
+        return 2;
+    case osg::TexEnv::DECAL:
+        return 3;
+    case osg::TexEnv::BLEND:
+        return 4;
+    case osg::TexEnv::ADD:
+        return 5;
+    default:
+        return 1;
+    }
+}
+
+namespace {
+
+// The StateSet that defines SFX_TEXGEN (`texEnv` false) or SFX_TEXENV to `number` (1..5), one per number,
+// made once.
+osg::StateSet* numberState(bool texEnv, int number)
+{
+    using States = std::array<osg::ref_ptr<osg::StateSet>, 6>;
+    static const std::array<States, 2> states = [] {
+        std::array<States, 2> made;
+        for (int which = 0; which < 2; ++which)
+            for (int n = 1; n < 6; ++n)
+            {
+                made[which][n] = new osg::StateSet;
+                made[which][n]->setName(which ? "osgShaderFX TexEnv" : "osgShaderFX TexGen");
+                made[which][n]->setDefine(which ? "SFX_TEXENV" : "SFX_TEXGEN", std::to_string(n));
+            }
+        return made;
+    }();
+    return states[texEnv][number].get();
+}
+
+// Sets `name` on `ss` to `number`, or OFF where `number` is `none`, unless it is so already.
+void mark(osg::StateSet& ss, const char* name, int number, int none)
+{
+    const std::string value = number != none ? std::to_string(number) : std::string();
+    const osg::StateAttribute::OverrideValue on = number != none ? osg::StateAttribute::ON : osg::StateAttribute::OFF;
+    const osg::StateSet::DefinePair* current = ss.getDefinePair(name);
+    if (!current || current->first != value || current->second != on) ss.setDefine(name, value, on);
+}
+
+} // namespace
+
+osg::StateSet* texGenStateFor(const DrawState& drawn)
+{
+    const int number = texGenNumber(drawn.texGen0);
+    return number ? numberState(false, number) : nullptr;
+}
+
+osg::StateSet* texEnvStateFor(const DrawState& drawn)
+{
+    const int number = texEnvNumber(drawn.texEnv0);
+    return number != 1 ? numberState(true, number) : nullptr;
+}
+
+void Unit0Marks::push(osg::StateSet* ss)
+{
+    Level level = _levels.empty() ? Level() : _levels.back();
+    const auto take = [](Slot& slot, const osg::StateSet::RefAttributePair* pair) {
+        if (!pair || (pair->second & osg::StateAttribute::INHERIT)) return false;
+        if (replaces(slot.value, slot.attribute != nullptr, pair->second))
+            slot.attribute = pair->first.get(), slot.value = pair->second;
+        return true;
+    };
+    const osg::StateAttribute::GLModeValue mode =
+        ss ? ss->getTextureMode(0, GL_TEXTURE_GEN_S) : osg::StateAttribute::GLModeValue(osg::StateAttribute::INHERIT);
+    const bool setsMode = !(mode & osg::StateAttribute::INHERIT);
+    if (setsMode && replaces(level.mode, level.modeSet, mode)) level.mode = mode, level.modeSet = true;
+    const bool setsTexGen = ss && take(level.texGen, ss->getTextureAttributePair(0, osg::StateAttribute::TEXGEN));
+    const bool setsTexEnv = ss && take(level.texEnv, ss->getTextureAttributePair(0, osg::StateAttribute::TEXENV));
+    _levels.push_back(level);
+    // A TexGen whose GL_TEXTURE_GEN_S is set nowhere on the walk is left to the state above (not seen).
+    if ((setsMode || setsTexGen) && level.modeSet)
+        mark(*ss, "SFX_TEXGEN",
+             (level.mode & osg::StateAttribute::ON)
+                 ? texGenNumber(dynamic_cast<const osg::TexGen*>(level.texGen.attribute))
+                 : 0,
+             0);
+    if (setsTexEnv) mark(*ss, "SFX_TEXENV", texEnvNumber(dynamic_cast<const osg::TexEnv*>(level.texEnv.attribute)), 1);
+}
+
+void Unit0Marks::pop()
+{
+    if (!_levels.empty()) _levels.pop_back();
+}
 
 osg::StateSet* clipStateFor(const DrawState& drawn)
 {

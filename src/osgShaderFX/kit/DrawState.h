@@ -22,6 +22,8 @@
 #include <osg/Texture>
 #include <osgUtil/CullVisitor>
 
+#include <vector>
+
 namespace osgShaderFX {
 namespace detail {
 
@@ -47,6 +49,49 @@ struct DrawState
 /// The state at the cull visitor's current point, then `own` (a drawable's StateSet, which the visitor
 /// pushes after its drawable's accept() asks) on top, or null.
 DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own);
+
+/// The prelude's number for the mode of an osg::TexGen on unit 0 (SFX_TEXGEN, shaders/ShaderLoader.vert:
+/// 1 OBJECT_LINEAR, 2 EYE_LINEAR, 3 SPHERE_MAP, 4 NORMAL_MAP, 5 REFLECTION_MAP); 0 for none.
+int texGenNumber(const osg::TexGen* texGen);
+
+/// The prelude's number for an osg::TexEnv's mode (sfx_texEnv, shaders/ShaderLoader.glsl: 2 REPLACE, 3 DECAL,
+/// 4 BLEND, 5 ADD); 1 for MODULATE, any other mode or none.
+int texEnvNumber(const osg::TexEnv* texEnv);
+
+/// For children drawn under drawn's unit-0 osg::TexGen, the StateSet that defines SFX_TEXGEN to its number;
+/// else null. Likewise SFX_TEXENV for its osg::TexEnv other than MODULATE. One StateSet per number for
+/// every effect, holding nothing but the define.
+osg::StateSet* texGenStateFor(const DrawState& drawn);
+osg::StateSet* texEnvStateFor(const DrawState& drawn);
+
+/// Unit 0's osg::TexGen and osg::TexEnv along the StateSets below an effect, which its program's cull cannot
+/// see (they are pushed after it): a walk of the children pushes each node's StateSet, in order, and pops it
+/// after the node's subtree. A StateSet that sets unit 0's GL_TEXTURE_GEN_S or its TexGen gets SFX_TEXGEN,
+/// the define the prelude's sfx_texCoord0Of() reads: the number of the TexGen then in effect, or the define
+/// switched OFF where generation is (so one set above the effect ends there too); GL_TEXTURE_GEN_S stands
+/// for all four coordinates. A StateSet that sets unit 0's TexEnv gets SFX_TEXENV alike (OFF for MODULATE).
+/// The walk starts from nothing: a TexGen set below whose GL_TEXTURE_GEN_S is on only above the effect is
+/// not seen. A define already as it should be is left alone.
+class Unit0Marks
+{
+public:
+    void push(osg::StateSet* ss);
+    void pop();
+
+private:
+    struct Slot
+    {
+        const osg::StateAttribute* attribute = nullptr;
+        unsigned int value = 0;
+    };
+    struct Level
+    {
+        unsigned int mode = 0;
+        bool modeSet = false;
+        Slot texGen, texEnv;
+    };
+    std::vector<Level> _levels;
+};
 
 /// For a drawable drawn under clip planes, the StateSet that defines SFX_CLIP (its vertex stage then writes
 /// gl_ClipVertex, the eye-space position fixed function clips against: the prelude's sfx_clip()); else
