@@ -115,6 +115,10 @@ find_program(OSGSHADERFX_OSGVIEWER osgviewer)
 if(NOT OSGSHADERFX_OSGVIEWER)
     set(OSGSHADERFX_OSGVIEWER "")
 endif()
+# osgviewer's loading path (its optimizer) on a scene a [stock] unit case writes, captured as below.
+target_compile_definitions(osgShaderFXUnitTests PRIVATE
+    OSGSHADERFX_OSGVIEWER="${OSGSHADERFX_OSGVIEWER}"
+    OSGSHADERFX_CAPTURE_OSGVIEWER="${CMAKE_CURRENT_SOURCE_DIR}/stock/capture-osgviewer.sh")
 add_executable(osgshaderfx_stock_viewer_test stock/StockViewerTest.cpp)
 target_link_libraries(osgshaderfx_stock_viewer_test PRIVATE osgShaderFX::OpenSceneGraph)
 target_compile_options(osgshaderfx_stock_viewer_test PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

@@ -1,5 +1,12 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
+#include "SerializerRoundTrip.h"
+
+#include <osgShaderFX/MorphGeometry.h>
+
 #include <catch2/catch.hpp>
+
+#include <osg/Geode>
+#include <osg/Material>
 
 #include <osgDB/DynamicLibrary>
 #include <osgDB/FileNameUtils>
@@ -34,4 +41,46 @@ TEST_CASE("OSG finds the serializer plugin by the name it tries for class osgSha
         INFO(cls);
         CHECK(wrappers->findWrapper(cls) != nullptr);
     }
+}
+
+TEST_CASE("a morph keeps its own StateSet through every format and layout", "[SerializerPlugin][MorphGeometry]")
+{
+    // osg::Node's fields (StateSet, callbacks) are written and read for a morph whichever wrapper a process
+    // looked up first: before, where OSG's Drawable wrapper came first (an application that writes its scene
+    // with osgDB::writeNodeFile), the morph's associate osg::Node took OSG's version 154 and was compared with
+    // the osgShaderFX layout (0 or 1): the StateSet, with the user's material, was lost in every file.
+    osgDB::ObjectWrapper* wrapper =
+        osgDB::Registry::instance()->getObjectWrapperManager()->findWrapper("osgShaderFX::MorphGeometry");
+    REQUIRE(wrapper != nullptr);
+    int nodeFirst = -1;
+    for (const osgDB::ObjectWrapperAssociate& a : wrapper->getAssociates())
+        if (a._name == "osg::Node") nodeFirst = a._firstVersion;
+    CHECK(nodeFirst == 0);
+
+    osg::ref_ptr<osg::Geometry> quad =
+        osg::createTexturedQuadGeometry(osg::Vec3(), osg::Vec3(1, 0, 0), osg::Vec3(0, 0, 1));
+    osg::ref_ptr<osgShaderFX::MorphGeometry> morph = new osgShaderFX::MorphGeometry(*quad, osg::CopyOp::DEEP_COPY_ALL);
+    osg::ref_ptr<osg::Material> material = new osg::Material;
+    const osg::Vec4 tan(0.85f, 0.75f, 0.55f, 1.0f);
+    material->setDiffuse(osg::Material::FRONT_AND_BACK, tan);
+    morph->getOrCreateStateSet()->setAttribute(material.get());
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(morph.get());
+    for (const char* type : {"Ascii", "Binary"})
+        for (const std::string& domains : {std::string(OSGSHADERFX_CUSTOM_DOMAINS), std::string()})
+        {
+            INFO(type << (domains.empty() ? ", layout 0" : ", this layout"));
+            osg::ref_ptr<osg::Node> back = osgShaderFX::test::readNodeFromString(
+                osgShaderFX::test::writeNodeToString(*geode, type, domains), type);
+            REQUIRE(back.valid());
+            REQUIRE(back->asGeode());
+            REQUIRE(back->asGeode()->getNumDrawables() == 1);
+            const osg::Drawable* d = back->asGeode()->getDrawable(0);
+            REQUIRE(dynamic_cast<const osgShaderFX::MorphGeometry*>(d));
+            REQUIRE(d->getStateSet());
+            const auto* m =
+                dynamic_cast<const osg::Material*>(d->getStateSet()->getAttribute(osg::StateAttribute::MATERIAL));
+            REQUIRE(m);
+            CHECK(m->getDiffuse(osg::Material::FRONT) == tan);
+        }
 }

@@ -5,7 +5,8 @@
  * comes back is what went in, property for property (the text our writer makes of the object before, and
  * the text osgconv's process writes after, are equal line for line but for the DataVariance marks of
  * osgconv's optimizer; the object before holds every property of its class). The pseudo-loader goes through osgconv
- * too. (osgviewer, which needs a display, is tested under Xvfb by tests/stock/.)
+ * too. (osgviewer, which needs a display, is tested under Xvfb by tests/stock/; here only its loading path's
+ * optimizer, on a scene where the default passes act, captured by the same script.)
  */
 #include "EveryProperty.h"
 #include "SerializerRoundTrip.h"
@@ -18,6 +19,7 @@
 #include <catch2/catch.hpp>
 
 #include <osg/Geode>
+#include <osg/Material>
 #include <osg/MatrixTransform>
 #include <osg/ShapeDrawable>
 #include <osgDB/FileUtils>
@@ -30,6 +32,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
 #include <utility>
 #include <vector>
 
@@ -264,4 +267,84 @@ TEST_CASE("the stock osgconv's optimizer keeps every effect and flattens a morph
         if (p->asTransform()) flattened = false;
     INFO((flattened ? "flattened" : "kept under its transform"));
     for (const osg::Vec3& v : d) CHECK((v - (flattened ? expected : osg::Vec3(0.0f, 0.5f, 0.0f))).length() < 1e-5f);
+}
+
+TEST_CASE("the stock osgviewer's optimizer leaves a morph beside a plain geometry morphing", "[stock][optimizer]")
+{
+    // osgviewer runs osgUtil::Optimizer's default passes on every file it opens. The scene where they act on a
+    // morph: a tan morph at weight 1, its target 2 above its base, beside a blue plain sphere at the base's
+    // height, in one Geode under a STATIC transform. osgviewer's home view looks along +y with z up: drawn
+    // morphed, the tan lies well above the blue; merged into a plain geometry (before e592ec2) it drew at its
+    // base shape, level with the blue.
+    REQUIRE_FALSE(std::string(OSGSHADERFX_OSGVIEWER).empty());
+    for (const char* tool : {"xvfb-run", "xwd", "convert"})
+        if (std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) != 0)
+        {
+            WARN("not run: " << tool << " is not installed (.ci/install-deps installs it)");
+            return;
+        }
+    const std::string dir = outputDir();
+    // One state for both (MERGE_GEOMETRY merges only drawables that share it): a material whose colour mode
+    // takes each geometry's per-vertex colour.
+    const auto coloured = [](osg::Geometry& g, const osg::Vec4& colour) {
+        g.setColorArray(new osg::Vec4Array(g.getVertexArray()->getNumElements()), osg::Array::BIND_PER_VERTEX);
+        for (osg::Vec4& c : *static_cast<osg::Vec4Array*>(g.getColorArray())) c = colour;
+    };
+    osg::ref_ptr<osg::MatrixTransform> root = new osg::MatrixTransform(osg::Matrix::translate(0.5, 0.0, 0.0));
+    root->setDataVariance(osg::Object::STATIC);
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    // Spheres (OSG's ShapeDrawable, copied as plain geometries), so that the lit frame has the colours the
+    // capture script waits for.
+    const auto sphere = [](const osg::Vec3& centre) {
+        osg::ref_ptr<osg::ShapeDrawable> shape = new osg::ShapeDrawable(new osg::Sphere(centre, 0.5f));
+        shape->build();
+        osg::ref_ptr<osg::Geometry> g = new osg::Geometry(*shape, osg::CopyOp::DEEP_COPY_ALL);
+        g->setTexCoordArray(0, nullptr);
+        return g;
+    };
+    osg::ref_ptr<osg::Geometry> base = sphere(osg::Vec3(0, 0, 0));
+    coloured(*base, osg::Vec4(0.85f, 0.75f, 0.55f, 1.0f));
+    osg::ref_ptr<osgShaderFX::MorphGeometry> morph = new osgShaderFX::MorphGeometry(*base, osg::CopyOp::DEEP_COPY_ALL);
+    osg::ref_ptr<osg::Vec3Array> target = new osg::Vec3Array;
+    for (const osg::Vec3& p : *static_cast<const osg::Vec3Array*>(base->getVertexArray()))
+        target->push_back(p + osg::Vec3(0.0f, 0.0f, 2.0f));
+    REQUIRE(morph->addTarget(target.get(), nullptr, osgShaderFX::MorphGeometry::ABSOLUTE, 1.0f) == 0);
+    osg::ref_ptr<osg::Geometry> plain = sphere(osg::Vec3(1.5f, 0, 0));
+    coloured(*plain, osg::Vec4(0.2f, 0.3f, 0.9f, 1.0f));
+    osg::ref_ptr<osg::Material> material = new osg::Material;
+    material->setColorMode(osg::Material::AMBIENT_AND_DIFFUSE);
+    geode->getOrCreateStateSet()->setAttribute(material.get());
+    geode->addDrawable(morph.get());
+    geode->addDrawable(plain.get());
+    root->addChild(geode.get());
+    const std::string scene = dir + "/viewer-optimized.osgt", png = dir + "/viewer-optimized.png";
+    REQUIRE(osgDB::writeNodeFile(*root, scene));
+    const int status = std::system(("'" + std::string(OSGSHADERFX_CAPTURE_OSGVIEWER) + "' '" + OSGSHADERFX_OSGVIEWER +
+                                    "' '" + scene + "' '" + png + "' > '" + dir + "/viewer-optimized.log' 2>&1")
+                                       .c_str());
+    INFO("capture printed: " << readText(dir + "/viewer-optimized.log"));
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 77)
+    {
+        WARN("not run: Xvfb cannot start here");
+        return;
+    }
+    REQUIRE(status == 0);
+    osg::ref_ptr<osg::Image> image = osgDB::readRefImageFile(png);
+    REQUIRE(image.valid());
+    // The rows (from the bottom) of the tan and the blue pixels, on average.
+    double tanRows = 0.0, blueRows = 0.0;
+    int tan = 0, blue = 0;
+    for (int y = 0; y < image->t(); ++y)
+        for (int x = 0; x < image->s(); ++x)
+        {
+            const osg::Vec4 c = image->getColor(x, y);
+            if (c.r() > c.g() && c.g() > c.b() + 0.05f && c.r() > 0.3f) tanRows += y, ++tan;
+            if (c.b() > c.r() + 0.2f && c.b() > c.g() + 0.1f && c.b() > 0.5f) blueRows += y, ++blue;
+        }
+    INFO(tan << " tan pixels, " << blue << " blue; " << png);
+    REQUIRE(tan > 1000);
+    REQUIRE(blue > 1000);
+    const double rise = (tanRows / tan - blueRows / blue) / image->t();
+    INFO("the tan's mean row " << rise << " of the frame's height above the blue's");
+    CHECK(rise > 0.15);
 }

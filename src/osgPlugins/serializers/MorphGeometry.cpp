@@ -14,6 +14,7 @@
 #include <osgDB/InputStream>
 #include <osgDB/ObjectWrapper>
 #include <osgDB/OutputStream>
+#include <osgDB/Registry>
 
 #include <cmath>
 #include <cstring>
@@ -219,3 +220,27 @@ REGISTER_CUSTOM_OBJECT_WRAPPER(osgShaderFX, osgShaderFX_MorphGeometry, new osgSh
     SFX_ADD_PROPERTY_SERIALIZERS(OSGSHADERFX_MORPHGEOMETRY_PROPERTIES)
     wrapper->addFinishedObjectReadCallback(new DynamicByDefault);
 }
+
+namespace {
+
+// osg::Node's fields (StateSet, callbacks) in every layout. OSG 3.6.5's own Drawable wrapper adds that associate
+// at OSG version 154, and a wrapper takes its associates' ranges when a look-up first loads its library (not
+// when it is registered), compared later with its own domain's version (0 or 1 here). Where OSG's Drawable
+// wrapper was registered by then (an application that writes its scene with osgDB::writeNodeFile), a morph
+// was written and read without osg::Node's fields: its StateSet, with the user's material, was lost. Where it
+// was not yet (osgconv, osgviewer, a reader whose file names a morph first), with them, as the files in
+// tests/data/layouts/ hold them. Here, once the wrapper above is registered, its ranges are taken (marked
+// done, OSG does not take them again) and Node's set to start at layout 0: one layout in every process.
+const struct NodeFieldsAlways
+{
+    NodeFieldsAlways()
+    {
+        osgDB::ObjectWrapper* wrapper =
+            osgDB::Registry::instance()->getObjectWrapperManager()->findWrapper("osgShaderFX::MorphGeometry");
+        if (!wrapper) return;
+        wrapper->setupAssociatesRevisionsInheritanceIfRequired();
+        wrapper->markAssociateAsAdded("osg::Node"); // at the wrapper's version here: 0
+    }
+} nodeFieldsAlways;
+
+} // namespace

@@ -7,6 +7,9 @@
  *       Lights (MorphGeometry); a class with a property table (osgShaderFX/Properties.h) lists
  *       its properties' layouts there, in its rows
  *
+ * A MorphGeometry holds osg::Node's fields (StateSet, callbacks) in every layout: MorphGeometry.cpp says why
+ * OSG 3.6.5 left them out in some processes.
+ *
  * The newest layout is open until the next release: a property added before it joins the newest layout
  * (its row says so) and the layout's pair of files in tests/data/layouts/ is written again. A release
  * closes it; a property after that starts the next layout.
