@@ -47,6 +47,7 @@ const int kSize = 128;
 enum class Technique
 {
     VdsmFixedFunction,
+    VdsmTwoMaps, ///< fixed function, two maps per light (ShadowSettings::setNumShadowMapsPerLight)
     VdsmShader,
     ShadowMap
 };
@@ -54,6 +55,7 @@ enum class Technique
 const char* techniqueName(Technique t)
 {
     if (t == Technique::VdsmFixedFunction) return "ViewDependentShadowMap without shaders";
+    if (t == Technique::VdsmTwoMaps) return "ViewDependentShadowMap without shaders, two maps";
     if (t == Technique::VdsmShader) return "ViewDependentShadowMap with its shader";
     return "ShadowMap";
 }
@@ -155,6 +157,7 @@ osg::ref_ptr<osg::Node> shadowed(Technique t, osg::Node* receiver, bool plate, o
         scene->getShadowSettings()->setShaderHint(t == Technique::VdsmShader
                                                       ? osgShadow::ShadowSettings::PROVIDE_FRAGMENT_SHADER
                                                       : osgShadow::ShadowSettings::NO_SHADERS);
+        if (t == Technique::VdsmTwoMaps) scene->getShadowSettings()->setNumShadowMapsPerLight(2);
         scene->setShadowTechnique(new osgShadow::ViewDependentShadowMap);
     }
     osg::ref_ptr<osg::LightSource> source = new osg::LightSource;
@@ -308,12 +311,13 @@ ShadowCheck check(const Frame& withPlate, const Frame& without, const osg::Image
 // function: MODULATE by a depth texture (luminance 0), mix(scene colour, lit, 0), lit (0.3 + 0 * 0.7).
 osg::Vec3 inShadow(Technique t, const osg::Vec4& lit, const osg::Vec4& unlit)
 {
-    if (t == Technique::VdsmFixedFunction) return osg::Vec3();
+    if (t == Technique::VdsmFixedFunction || t == Technique::VdsmTwoMaps) return osg::Vec3();
     if (t == Technique::VdsmShader) return osg::Vec3(unlit.x(), unlit.y(), unlit.z());
     return osg::Vec3(lit.x(), lit.y(), lit.z()) * 0.3f;
 }
 
-const Technique kTechniques[] = {Technique::VdsmFixedFunction, Technique::VdsmShader, Technique::ShadowMap};
+const Technique kTechniques[] = {Technique::VdsmFixedFunction, Technique::VdsmTwoMaps, Technique::VdsmShader,
+                                 Technique::ShadowMap};
 
 } // namespace
 
