@@ -24,6 +24,8 @@
 #include <osg/Geometry>
 #include <osg/LightSource>
 #include <osg/Material>
+#include <osg/TexEnv>
+#include <osg/Texture2D>
 #include <osgShadow/ShadowMap>
 #include <osgShadow/ShadowedScene>
 #include <osgShadow/ViewDependentShadowMap>
@@ -397,7 +399,22 @@ TEST_CASE("an AnisotropicEffect and a GrassField are shadowed where the test's r
         effect->addChild(geode.get());
         return osg::ref_ptr<osg::Node>(effect);
     };
+    // Its child's texture by REPLACE (one texel): lit and in shadow alike the texel, as the frame with a dark
+    // light shows, then the technique's formula (the highlight added after).
+    const auto replacedGround = [anisotropicGround](osg::Light* light) {
+        osg::ref_ptr<osg::Node> effect = anisotropicGround(light);
+        osg::ref_ptr<osg::Image> texel = new osg::Image;
+        texel->allocateImage(1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+        texel->data()[0] = 60, texel->data()[1] = 170, texel->data()[2] = 220, texel->data()[3] = 255;
+        osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(texel.get());
+        texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);
+        osg::StateSet* ss = static_cast<osg::Group&>(*effect).getChild(0)->getOrCreateStateSet();
+        ss->setTextureAttributeAndModes(0, texture.get());
+        ss->setTextureAttribute(0, new osg::TexEnv(osg::TexEnv::REPLACE));
+        return effect;
+    };
     const Receiver receivers[] = {{"AnisotropicEffect", anisotropicGround, true},
+                                  {"AnisotropicEffect, its child's texture by REPLACE", replacedGround, true},
                                   {"AnisotropicEffect, lit past 1", anisotropicGround, true, 4.0f},
                                   {"GrassField",
                                    [](osg::Light*) {

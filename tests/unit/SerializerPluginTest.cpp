@@ -1,5 +1,6 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
 #include "SerializerRoundTrip.h"
+#include "TestFiles.h"
 
 #include <osgShaderFX/MorphGeometry.h>
 
@@ -7,6 +8,8 @@
 
 #include <osg/Geode>
 #include <osg/Material>
+#include <osgDB/ReadFile>
+#include <osgDB/WriteFile>
 
 #include <osgDB/DynamicLibrary>
 #include <osgDB/FileNameUtils>
@@ -15,6 +18,8 @@
 #include <osgDB/Registry>
 
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 TEST_CASE("OSG finds the serializer plugin by the name it tries for class osgShaderFX::X", "[SerializerPlugin]")
@@ -43,6 +48,26 @@ TEST_CASE("OSG finds the serializer plugin by the name it tries for class osgSha
     }
 }
 
+namespace {
+
+// A Geode holding a morph whose own StateSet has a tan osg::Material.
+osg::ref_ptr<osg::Geode> morphWithMaterial(const osg::Vec4& tan)
+{
+    osg::ref_ptr<osg::Geometry> quad =
+        osg::createTexturedQuadGeometry(osg::Vec3(), osg::Vec3(1, 0, 0), osg::Vec3(0, 0, 1));
+    osg::ref_ptr<osgShaderFX::MorphGeometry> morph = new osgShaderFX::MorphGeometry(*quad, osg::CopyOp::DEEP_COPY_ALL);
+    osg::ref_ptr<osg::Material> material = new osg::Material;
+    material->setDiffuse(osg::Material::FRONT_AND_BACK, tan);
+    morph->getOrCreateStateSet()->setAttribute(material.get());
+    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+    geode->addDrawable(morph.get());
+    return geode;
+}
+
+const osg::Vec4 kTan(0.85f, 0.75f, 0.55f, 1.0f);
+
+} // namespace
+
 TEST_CASE("a morph keeps its own StateSet through every format and layout", "[SerializerPlugin][MorphGeometry]")
 {
     // osg::Node's fields (StateSet, callbacks) are written and read for a morph whichever wrapper a process
@@ -57,15 +82,8 @@ TEST_CASE("a morph keeps its own StateSet through every format and layout", "[Se
         if (a._name == "osg::Node") nodeFirst = a._firstVersion;
     CHECK(nodeFirst == 0);
 
-    osg::ref_ptr<osg::Geometry> quad =
-        osg::createTexturedQuadGeometry(osg::Vec3(), osg::Vec3(1, 0, 0), osg::Vec3(0, 0, 1));
-    osg::ref_ptr<osgShaderFX::MorphGeometry> morph = new osgShaderFX::MorphGeometry(*quad, osg::CopyOp::DEEP_COPY_ALL);
-    osg::ref_ptr<osg::Material> material = new osg::Material;
-    const osg::Vec4 tan(0.85f, 0.75f, 0.55f, 1.0f);
-    material->setDiffuse(osg::Material::FRONT_AND_BACK, tan);
-    morph->getOrCreateStateSet()->setAttribute(material.get());
-    osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-    geode->addDrawable(morph.get());
+    const osg::Vec4 tan = kTan;
+    osg::ref_ptr<osg::Geode> geode = morphWithMaterial(tan);
     for (const char* type : {"Ascii", "Binary"})
         for (const std::string& domains : {std::string(OSGSHADERFX_CUSTOM_DOMAINS), std::string()})
         {
@@ -83,4 +101,37 @@ TEST_CASE("a morph keeps its own StateSet through every format and layout", "[Se
             REQUIRE(m);
             CHECK(m->getDiffuse(osg::Material::FRONT) == tan);
         }
+}
+
+// Run alone in a process of its own by the case below: the morph's wrapper is the first osgShaderFX one looked
+// up, after OSG's Drawable wrapper (the Geode's), so its lookup loads the plugin, as in an application.
+TEST_CASE("write a morph with a material in a fresh process", "[.morph-first]")
+{
+    const char* path = std::getenv("OSGSHADERFX_TEST_MORPH_FILE");
+    REQUIRE(path != nullptr);
+    REQUIRE(osgDB::writeNodeFile(*morphWithMaterial(kTan), path));
+}
+
+TEST_CASE("a process whose first osgShaderFX class is a morph writes its StateSet", "[SerializerPlugin][MorphGeometry]")
+{
+    // Where a lookup of the morph's wrapper loads the plugin, OSG takes the wrapper's associate ranges then,
+    // after the plugin's own correction unless the plugin took them first (src/osgPlugins/serializers/
+    // MorphGeometry.cpp): this process has loaded the plugin long ago, so a fresh one writes.
+    const std::string file = osgShaderFX::test::outputDir("serializer-plugin") + "/morph-first.osgt";
+    std::remove(file.c_str());
+    const std::string self = osgDB::getRealPath("/proc/self/exe");
+    // Leaks are this process's to report (the sanitizer suite): the child's exit status says whether it wrote.
+    const std::string command = "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" "
+                                "OSGSHADERFX_TEST_MORPH_FILE='" +
+                                file + "' '" + self + "' '[.morph-first]' > '" + file + ".log' 2>&1";
+    const int status = std::system(command.c_str());
+    std::ifstream log(file + ".log");
+    std::stringstream printed;
+    printed << log.rdbuf();
+    INFO("the fresh process printed: " << printed.str());
+    REQUIRE(status == 0);
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    CHECK(text.str().find("osg::Material") != std::string::npos);
 }
