@@ -2,7 +2,7 @@
 // Defines (set by the effect): SFX_ALIASING, SFX_ANISO_LOOKUP, SFX_ANISO_PER_VERTEX (else analytic),
 // SFX_ANISO_ANGLE, SFX_ANISO_TANGENT_MAP, SFX_ANISO_TANGENT_PROCEDURAL (else the attribute with a
 // procedural fallback), SFX_ANISO_DIFFUSE_MAP, SFX_ANISO_SPECULAR_MAP, SFX_ANISO_CHILD_TEXTURE (the
-// children's unit 0 modulates the diffuse colour), SFX_ANISO_CHILD_MATERIAL (k_a, k_d, k_s from
+// children's unit 0 combined with the diffuse colour), SFX_ANISO_CHILD_MATERIAL (k_a, k_d, k_s from
 // gl_FrontMaterial), SFX_ANISO_LIGHT_COUNT (1..8), SFX_ANISO_LIGHT_NUMBERS (the OSG light numbers,
 // "0" or "0, 3": constant indices into gl_LightSource); SFX_TEXGEN and SFX_TEXENV (unit 0's TexGen and
 // TexEnv for the child texture: src/osgShaderFX/kit/DrawState.h).
