@@ -95,9 +95,10 @@ target_compile_definitions(osgShaderFXUnitTests PRIVATE
 add_dependencies(osgShaderFXUnitTests osgdb_serializers_osgshaderfx osgdb_aniso osgdb_grass osgdb_morph)
 # -w NoTests: a test whose name does not reach Catch whole (CMake splits lists
 # at ';' and keeps an open '[' with what follows) matches nothing, and must fail
-# rather than pass having run nothing.
+# rather than pass having run nothing. Hidden cases ([.name]) are tools that a developer or another case runs
+# (the layout files' source scene, the fresh process of SerializerPluginTest): not tests of their own.
 catch_discover_tests(osgShaderFXUnitTests
-    TEST_SPEC "~[stock]"
+    TEST_SPEC "~[stock]~[.]"
     TEST_PREFIX "unit/"
     EXTRA_ARGS -w NoTests
     PROPERTIES LABELS unit ENVIRONMENT "${OSGSHADERFX_TEST_ENVIRONMENT}")
