@@ -33,6 +33,7 @@ set(OSGSHADERFX_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/${OSGSHADERFX_OSG_PL
 # The build graph points one way: library -> plugin -> (offscreen, tools) -> examples -> tests, with
 # the scenes examples and tests share beside them. Nothing depends on the examples or the tests.
 add_subdirectory(src/osgShaderFX)
+add_subdirectory(src/osgShaderFXAnimation)
 add_subdirectory(src/osgPlugins/serializers)
 add_subdirectory(src/osgPlugins/pseudoloader)
 if(OSGSHADERFX_BUILD_OFFSCREEN OR OSGSHADERFX_BUILD_EXAMPLES)

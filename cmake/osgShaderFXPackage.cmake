@@ -22,6 +22,7 @@ install(FILES
     "${PROJECT_BINARY_DIR}/cmake/install/osgShaderFXConfig.cmake"
     "${PROJECT_BINARY_DIR}/osgShaderFXConfigVersion.cmake"
     "${PROJECT_SOURCE_DIR}/cmake/osgShaderFXOpenSceneGraph.cmake"
+    "${PROJECT_SOURCE_DIR}/cmake/osgShaderFXOpenSceneGraphAnimation.cmake"
     DESTINATION "${OSGSHADERFX_CMAKE_INSTALL_DIR}")
 
 # Build tree: find_package(osgShaderFX) with osgShaderFX_DIR=<build> works
@@ -42,6 +43,10 @@ export(EXPORT osgShaderFXTargets
     FILE "${PROJECT_BINARY_DIR}/osgShaderFXTargets.cmake")
 configure_file("${PROJECT_SOURCE_DIR}/cmake/osgShaderFXOpenSceneGraph.cmake"
                "${PROJECT_BINARY_DIR}/osgShaderFXOpenSceneGraph.cmake" COPYONLY)
+configure_file("${PROJECT_SOURCE_DIR}/cmake/osgShaderFXOpenSceneGraphAnimation.cmake"
+               "${PROJECT_BINARY_DIR}/osgShaderFXOpenSceneGraphAnimation.cmake" COPYONLY)
 
 configure_file("${PROJECT_SOURCE_DIR}/cmake/osgShaderFX.pc.in" "${PROJECT_BINARY_DIR}/osgShaderFX.pc" @ONLY)
-install(FILES "${PROJECT_BINARY_DIR}/osgShaderFX.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+configure_file("${PROJECT_SOURCE_DIR}/cmake/osgShaderFXAnimation.pc.in" "${PROJECT_BINARY_DIR}/osgShaderFXAnimation.pc" @ONLY)
+install(FILES "${PROJECT_BINARY_DIR}/osgShaderFX.pc" "${PROJECT_BINARY_DIR}/osgShaderFXAnimation.pc"
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")

@@ -16,6 +16,8 @@ add_library(osgShaderFXTestSupport STATIC
     support/GrassWindReference.cpp
     support/GrassWindReference.h
     support/ImageCompare.cpp
+    support/MorphGeometryAnimationScene.cpp
+    support/MorphGeometryAnimationScene.h
     support/ImageCompare.h
     support/NotifyCapture.cpp
     support/PropertyTable.cpp
@@ -50,7 +52,7 @@ osgshaderfx_embed_shaders(osgShaderFXTestSupport
         "${PROJECT_SOURCE_DIR}/shaders/tests/SimulationTime.frag")
 target_include_directories(osgShaderFXTestSupport PUBLIC support)
 target_link_libraries(osgShaderFXTestSupport PUBLIC Catch2::Catch2 glm::glm osgShaderFXScenes osgShaderFX::osgShaderFX
-    osgShaderFX::OpenSceneGraph)
+    osgShaderFX::osgShaderFXAnimation osgShaderFX::OpenSceneGraph)
 target_compile_definitions(osgShaderFXTestSupport PUBLIC
     OSGSHADERFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     OSGSHADERFX_TEST_OUTPUT_DIR="${OSGSHADERFX_TEST_OUTPUT_DIR}")
@@ -71,6 +73,7 @@ add_executable(osgShaderFXUnitTests
     unit/GoldenVersionsTest.cpp
     unit/GrassFieldReliabilityTest.cpp
     unit/GrassFieldTest.cpp
+    unit/MorphGeometryAnimationTest.cpp
     unit/MorphGeometryPickTest.cpp
     unit/MorphGeometryTest.cpp
     unit/ImageCompareTest.cpp
@@ -164,6 +167,7 @@ add_executable(osgShaderFXRenderTests
     render/FogRenderTest.cpp
     render/DiffuseSphereRenderTest.cpp
     render/GrassFieldRenderTest.cpp
+    render/MorphGeometryAnimationRenderTest.cpp
     render/MorphGeometryLookRenderTest.cpp
     render/MorphGeometryRenderTest.cpp
     render/OffscreenRendererTest.cpp

@@ -55,7 +55,8 @@ public:
     {
         STATIC = 0,      ///< the weights as set (default): no per-frame work
         TIME_DRIVEN = 1, ///< every weight times curve(t)
-        SEQUENCE = 2     ///< curve(t) walks base -> target 0 -> target 1 -> ... in order
+        SEQUENCE = 2,    ///< curve(t) walks base -> target 0 -> target 1 -> ... in order
+        ANIMATED = 3     ///< the weights as an animation sets them each frame (osgShaderFX::UpdateMorph)
     };
 
     /// The weight over one period, t in [0, 1).

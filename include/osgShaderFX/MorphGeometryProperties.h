@@ -15,8 +15,8 @@
 #define OSGSHADERFX_MORPHGEOMETRY_PROPERTIES(P) \
     P(AllowWeightsOutsideUnitRange, BOOL_BY_HAND, bool, (false), 0, 1, STATE | BOUND, "", 0, "", \
       "`TRUE` lets weights extrapolate") \
-    P(WeightMode, ENUM, MorphGeometry::WeightMode, (MorphGeometry::STATIC), 0, 2, STATE | BOUND | TRAVERSAL, "", 0, "", \
-      "`STATIC`: the weights as set, no per-frame work; `TIME_DRIVEN`: every weight times curve(t); `SEQUENCE`: curve(t) walks base → target 0 → target 1 …") \
+    P(WeightMode, ENUM, MorphGeometry::WeightMode, (MorphGeometry::STATIC), 0, 3, STATE | BOUND | TRAVERSAL, "", 0, "", \
+      "`STATIC`: the weights as set, no per-frame work; `TIME_DRIVEN`: every weight times curve(t); `SEQUENCE`: curve(t) walks base → target 0 → target 1 …; `ANIMATED`: the weights as osgAnimation's channels set them each frame (`osgShaderFX::UpdateMorph`)") \
     P(Curve, ENUM, MorphGeometry::Curve, (MorphGeometry::SMOOTH_THERE_AND_BACK), 0, 3, NONE, "", 0, "", \
       "`SMOOTH_THERE_AND_BACK` (the thesis's), `LINEAR_THERE_AND_BACK`, `SMOOTH_ONE_WAY`, `LINEAR_ONE_WAY`") \
     P(Period, OBJECT, void, (), "double", "4", NONE, "", 0, "s", \
@@ -34,7 +34,7 @@
 /// Each enum's values by name, as files and pseudo-loader options write them: E(enum, value).
 // clang-format off
 #define OSGSHADERFX_MORPHGEOMETRY_ENUMS(E) \
-    E(WeightMode, STATIC) E(WeightMode, TIME_DRIVEN) E(WeightMode, SEQUENCE) \
+    E(WeightMode, STATIC) E(WeightMode, TIME_DRIVEN) E(WeightMode, SEQUENCE) E(WeightMode, ANIMATED) \
     E(Curve, SMOOTH_THERE_AND_BACK) E(Curve, LINEAR_THERE_AND_BACK) E(Curve, SMOOTH_ONE_WAY) E(Curve, LINEAR_ONE_WAY)
 // clang-format on
 

@@ -6,6 +6,11 @@ foreach(extension aniso grass morph)
     add_library(${target} MODULE PseudoLoader.cpp)
     target_compile_definitions(${target} PRIVATE SFX_PSEUDO_EXTENSION=${extension})
     target_link_libraries(${target} PRIVATE osgShaderFX::osgShaderFX)
+    # .morph without Target converts osgAnimation's morphs: only it links osgAnimation (and its viewer).
+    if(extension STREQUAL "morph")
+        target_link_libraries(${target} PRIVATE osgShaderFX::osgShaderFXAnimation)
+        target_compile_definitions(${target} PRIVATE SFX_PSEUDO_CONVERTS_ANIMATION)
+    endif()
     target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
     # As the serializer plugin: never unmapped (osgDB closes plugins at exit; LeakSanitizer).
     target_link_options(${target} PRIVATE "LINKER:-z,nodelete")

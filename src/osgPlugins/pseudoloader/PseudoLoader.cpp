@@ -5,7 +5,9 @@
  *
  *   MODEL.aniso  the model under an AnisotropicEffect
  *   MODEL.grass  a GrassField on the model's upward-facing surfaces, its area the model's bound, beside it
- *   MODEL.morph  every geometry of the model a MorphGeometry onto the model Target=FILE (projectOntoTarget)
+ *   MODEL.morph  every geometry of the model a MorphGeometry onto the model Target=FILE (projectOntoTarget);
+ *                without Target, the model's osgAnimation morphs converted (convertAnimationMorphs), their
+ *                animation kept
  *
  * Options are Name=Value words whose names are the serializer's property names and whose values are
  * written as in an .osgt, commas for spaces (DiffuseColor=1,0.5,0,1). They are read by the serializer
@@ -22,6 +24,11 @@
 #include <osgShaderFX/GrassField.h>
 #include <osgShaderFX/MorphGeometry.h>
 #include <osgShaderFX/Version.h>
+#ifdef SFX_PSEUDO_CONVERTS_ANIMATION
+#    include <osgShaderFX/MorphGeometryAnimation.h>
+
+#    include <osgAnimation/BasicAnimationManager>
+#endif
 
 #include <osg/ComputeBoundsVisitor>
 #include <osg/Geometry>
@@ -240,8 +247,11 @@ public:
         supportsOption("Name=Value", "a property of the effect, by its serializer name (commas for spaces)");
         if (extension() == "morph")
         {
-            supportsOption("Target=FILE", "the model to morph onto (required)");
+            supportsOption("Target=FILE", "the model to morph onto; without it the model's osgAnimation morphs are "
+                                          "converted, their animation kept");
             supportsOption("Center=x,y,z", "where the rays start (default: the centre of the model's bound)");
+            supportsOption("Play=NAME", "without Target: start the animation NAME (ALL: every one) of the file's "
+                                        "animation managers, which files do not keep playing");
             supportsOption("Weight=w", "the target's weight (default 1; with the default TIME_DRIVEN mode it "
                                        "scales the curve)");
         }
@@ -335,10 +345,13 @@ private:
         osg::Vec3 center = model.getBound().center();
         float weight = 1.0f;
         bool modeGiven = false;
+        std::string play;
         for (const Option& o : parsed.ours)
         {
             if (o.name == "Target")
                 targetName = o.value;
+            else if (o.name == "Play")
+                play = o.value;
             else if (o.name == "Center")
             {
                 if (!parseVec3(o.value, center)) return failure(file, "option Center: '" + o.value + "' is not x,y,z");
@@ -356,11 +369,21 @@ private:
                 properties.push_back(o);
             }
         }
-        if (targetName.empty()) return failure(file, "option Target=FILE (the model to morph onto) is missing");
+        std::string error;
+        if (targetName.empty())
+        {
+            for (const Option& o : parsed.ours)
+                if (o.name == "Center" || o.name == "Weight")
+                    return failure(file, "option " + o.name + " is for a Target=FILE, and none is given");
+            osg::ref_ptr<osg::Object> object = readWithProperties("osgShaderFX::MorphGeometry", properties, error);
+            osg::ref_ptr<MorphGeometry> settings = dynamic_cast<MorphGeometry*>(object.get());
+            if (!settings) return failure(file, error);
+            return convert(file, innerName, model, *settings, properties, play);
+        }
+        if (!play.empty()) return failure(file, "option Play is for a model without Target");
         // The pseudo-loader plays the morph unless told otherwise; the class's default is STATIC.
         if (!modeGiven) properties.push_back({"WeightMode", "TIME_DRIVEN"});
 
-        std::string error;
         osg::ref_ptr<osg::Object> object = readWithProperties("osgShaderFX::MorphGeometry", properties, error);
         osg::ref_ptr<MorphGeometry> settings = dynamic_cast<MorphGeometry*>(object.get());
         if (!settings) return failure(file, error);
@@ -425,6 +448,75 @@ private:
         }
         if (morphed == 0) return failure(file, "no geometry of '" + innerName + "' could be projected onto the target");
         return &model;
+    }
+
+    /// Without Target: the model's osgAnimation morphs become ours, the options given set on each.
+    static ReadResult convert(const std::string& file, const std::string& innerName, osg::Node& model,
+                              const MorphGeometry& settings, const std::vector<Option>& given, const std::string& play)
+    {
+#ifdef SFX_PSEUDO_CONVERTS_ANIMATION
+        // The animations to start, checked before anything is converted.
+        struct Managers : osg::NodeVisitor
+        {
+            Managers() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+            void apply(osg::Node& node) override
+            {
+                for (osg::Callback* c = node.getUpdateCallback(); c; c = c->getNestedCallback())
+                    if (auto* m = dynamic_cast<osgAnimation::BasicAnimationManager*>(c)) found.push_back(m);
+                traverse(node);
+            }
+            std::vector<osgAnimation::BasicAnimationManager*> found;
+        } managers;
+        std::vector<std::pair<osgAnimation::BasicAnimationManager*, osgAnimation::Animation*>> toPlay;
+        if (!play.empty())
+        {
+            model.accept(managers);
+            for (osgAnimation::BasicAnimationManager* m : managers.found)
+                for (const auto& animation : m->getAnimationList())
+                    if (play == "ALL" || animation->getName() == play) toPlay.push_back({m, animation.get()});
+            if (toPlay.empty())
+                return failure(file, "option Play: '" + innerName + "' has no animation " +
+                                         (play == "ALL" ? std::string("at all") : "named '" + play + "'"));
+        }
+        const MorphConversionReport report = convertAnimationMorphs(model);
+        if (report.converted == 0)
+            return failure(file, "option Target=FILE (the model to morph onto) is missing, and '" + innerName +
+                                     "' has no osgAnimation::MorphGeometry that could be converted");
+        for (const auto& p : toPlay) p.first->playAnimation(p.second);
+        auto isGiven = [&](const char* name) {
+            return std::any_of(given.begin(), given.end(), [&](const Option& o) { return o.name == name; });
+        };
+        struct Morphs : osg::NodeVisitor
+        {
+            Morphs() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+            void apply(osg::Drawable& drawable) override
+            {
+                if (auto* m = dynamic_cast<MorphGeometry*>(&drawable)) found.insert(m);
+            }
+            std::set<MorphGeometry*> found;
+        } morphs;
+        model.accept(morphs);
+        for (MorphGeometry* m : morphs.found)
+        {
+            // Only the settings the options gave: the rest is the conversion's (WeightMode ANIMATED where a
+            // channel drives the morph).
+#    define SFX_GIVEN_SETTING(NAME, KIND, ...) SFX_GIVEN_SETTING_##KIND(NAME)
+#    define SFX_GIVEN_SETTING_VALUE(NAME)                                                                              \
+        if (isGiven(#NAME)) m->set##NAME(settings.get##NAME());
+#    define SFX_GIVEN_SETTING_ENUM SFX_GIVEN_SETTING_VALUE
+#    define SFX_GIVEN_SETTING_BOOL SFX_GIVEN_SETTING_VALUE
+#    define SFX_GIVEN_SETTING_BOOL_BY_HAND SFX_GIVEN_SETTING_VALUE
+#    define SFX_GIVEN_SETTING_OBJECT(NAME)
+            OSGSHADERFX_MORPHGEOMETRY_PROPERTIES(SFX_GIVEN_SETTING)
+            if (isGiven("Period")) m->setPeriod(settings.getPeriod());
+        }
+        OSG_INFO << "osgShaderFX::PseudoLoader .morph: '" << innerName << "': " << report.converted
+                 << " osgAnimation morphs converted, " << report.callbacks << " UpdateMorph callbacks" << std::endl;
+        return &model;
+#else
+        (void)model, (void)settings, (void)given, (void)play;
+        return failure(file, "option Target=FILE (the model to morph onto) is missing in '" + innerName + "'");
+#endif
     }
 };
 

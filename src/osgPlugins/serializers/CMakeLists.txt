@@ -5,8 +5,9 @@ add_library(osgdb_serializers_osgshaderfx MODULE
     GrassField.cpp
     LibraryWrapper.cpp
     MorphGeometry.cpp
+    MorphGeometryAnimation.cpp
     StrictValues.h)
-target_link_libraries(osgdb_serializers_osgshaderfx PRIVATE osgShaderFX::osgShaderFX)
+target_link_libraries(osgdb_serializers_osgshaderfx PRIVATE osgShaderFX::osgShaderFX osgShaderFX::osgShaderFXAnimation)
 target_compile_options(osgdb_serializers_osgshaderfx PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 # Never unmapped: osgDB closes its plugins at exit, and each class's default object (StrictValues.h's
 # defaultObject(), made once, never destroyed) would then look leaked to LeakSanitizer.

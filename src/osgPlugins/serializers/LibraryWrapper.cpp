@@ -2,8 +2,8 @@
  *
  * osgdb_serializers_osgshaderfx: the .osgt/.osgb wrappers of the NodeKit's
  * classes, one file per class (AnisotropicEffect.cpp, MorphGeometry.cpp,
- * GrassField.cpp beside this one). OSG loads this module by name the first
- * time it meets a class `osgShaderFX::X` in a file.
+ * GrassField.cpp beside this one; MorphGeometryAnimation.cpp: osgShaderFX::UpdateMorph). OSG loads this module by name
+ * the first time it meets a class `osgShaderFX::X` in a file.
  *
  * Each wrapper is registered with
  *
@@ -33,5 +33,6 @@
 USE_SERIALIZER_WRAPPER(osgShaderFX_AnisotropicEffect)
 USE_SERIALIZER_WRAPPER(osgShaderFX_GrassField)
 USE_SERIALIZER_WRAPPER(osgShaderFX_MorphGeometry)
+USE_SERIALIZER_WRAPPER(osgShaderFX_UpdateMorph)
 
 extern "C" OSGSHADERFX_EXPORT void wrapper_serializer_library_osgshaderfx(void) {}

@@ -294,6 +294,7 @@ void MorphGeometry::setWeight(unsigned int i, float weight)
     _targets[i].weight = weight;
     dropBaseKdTree();
     if (_properties.AllowWeightsOutsideUnitRange) dirtyBound(); // the reachable box follows the weights
+    // ANIMATED: the next update traversal gives the weights to the module's DYNAMIC uniform.
     if (_properties.WeightMode == STATIC)
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
@@ -368,7 +369,7 @@ double MorphGeometry::curveValue(double simulationTime) const
 std::vector<float> MorphGeometry::effectiveWeights(double simulationTime) const
 {
     std::vector<float> weights(_targets.size(), 0.0f);
-    if (_properties.WeightMode == STATIC)
+    if (_properties.WeightMode == STATIC || _properties.WeightMode == ANIMATED)
     {
         for (std::size_t i = 0; i < _targets.size(); ++i) weights[i] = _targets[i].weight;
     }

@@ -1,0 +1,114 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * osgAnimation's morphs converted to osgShaderFX's MorphGeometry, under OSMesa: a file written with osgDB
+ * from an osgAnimation scene built in code (tests/support/MorphGeometryAnimationScene.h), read back through
+ * the .morph pseudo-loader, draws as osgAnimation's own software morph of the same scene draws it by fixed
+ * function, at several times of its animation; a RigGeometry's morph source, left to osgAnimation, draws as
+ * before the conversion.
+ */
+#include "ImageCompare.h"
+#include "MorphGeometryAnimationScene.h"
+#include "RenderHelpers.h"
+#include "TestFiles.h"
+
+#include <offscreen/OffscreenRenderer.h>
+#include <osgShaderFX/MorphGeometryAnimation.h>
+
+#include <catch2/catch.hpp>
+
+#include <osgDB/ReadFile>
+#include <osgDB/WriteFile>
+
+#include <string>
+
+using namespace osgShaderFX;
+using offscreen::GLMode;
+
+namespace {
+
+const osg::Vec3d kEye(1.2, -4.6, 1.6);
+const unsigned int kSize = 128;
+
+osg::ref_ptr<osg::Image> renderAt(osg::Node* scene, GLMode mode, double t)
+{
+    offscreen::RenderSettings settings = test::viewFrom(mode, kEye, kSize);
+    settings.time = t;
+    return test::renderOrFail(scene, settings);
+}
+
+void play(osg::Node& root)
+{
+    auto* manager = dynamic_cast<osgAnimation::BasicAnimationManager*>(root.getUpdateCallback());
+    REQUIRE(manager);
+    REQUIRE(manager->getAnimationList().size() == 1);
+    manager->playAnimation(manager->getAnimationList()[0].get());
+}
+
+} // namespace
+
+TEST_CASE("an osgAnimation file read through .morph draws as osgAnimation's own morph of it, as it plays",
+          "[render][MorphGeometry][animation]")
+{
+    const auto method = GENERATE(osgAnimation::MorphGeometry::NORMALIZED, osgAnimation::MorphGeometry::RELATIVE);
+    const std::string file = test::outputDir("animation") + "/render-morph-" +
+                             (method == osgAnimation::MorphGeometry::RELATIVE ? "relative" : "normalized") + ".osgt";
+    REQUIRE(osgDB::writeNodeFile(*test::animationMorphScene(method).root, file));
+    osg::ref_ptr<osg::Image> previous;
+    for (double t : {0.3, 0.9, 1.6, 2.7})
+    {
+        // osgAnimation's software morph, drawn by fixed function.
+        osg::ref_ptr<osg::Image> reference =
+            renderAt(test::animationMorphScene(method).root.get(), GLMode::Compatibility, t);
+        if (previous)
+        {
+            // Not by chance: the shape moves between the times compared.
+            int covered = 0;
+            const double moved = test::coveredMeanDifference(*reference, *previous, covered);
+            INFO("t = " << t << ": osgAnimation's frame moved by " << moved << "/255 since the last time");
+            CHECK(moved > 3.0);
+        }
+        previous = reference;
+        for (GLMode mode : {GLMode::Compatibility, GLMode::Aliasing})
+        {
+            osg::ref_ptr<osg::Node> converted = osgDB::readRefNodeFile(file + ".morph");
+            REQUIRE(converted);
+            play(*converted);
+            osg::ref_ptr<osg::Image> ours = renderAt(converted.get(), mode, t);
+            int covered = 0;
+            const double mean = test::coveredMeanDifference(*ours, *reference, covered);
+            INFO("t = " << t << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing")
+                        << " mode: mean difference " << mean << "/255 over " << covered << " pixels");
+            CHECK(covered > 2000);
+            CHECK(mean <= 3.0);
+        }
+    }
+}
+
+TEST_CASE("a RigGeometry whose source is an osgAnimation morph draws as before the conversion",
+          "[render][MorphGeometry][animation]")
+{
+    for (double t : {0.4, 1.0})
+    {
+        osg::ref_ptr<osg::Image> before =
+            renderAt(test::animationMorphScene(osgAnimation::MorphGeometry::NORMALIZED, true).root.get(),
+                     GLMode::Compatibility, t);
+        test::AnimationMorphScene scene = test::animationMorphScene(osgAnimation::MorphGeometry::NORMALIZED, true);
+        REQUIRE(convertAnimationMorphs(*scene.root).leftInRigs == 1);
+        osg::ref_ptr<osg::Image> after = renderAt(scene.root.get(), GLMode::Compatibility, t);
+        int covered = 0;
+        const double mean = test::coveredMeanDifference(*after, *before, covered);
+        INFO("t = " << t << ": mean difference " << mean << "/255 over " << covered << " pixels");
+        CHECK(covered > 2000);
+        CHECK(mean == 0.0);
+    }
+    // The morph shows through the rig: its two times differ.
+    int covered = 0;
+    const double moved = test::coveredMeanDifference(
+        *renderAt(test::animationMorphScene(osgAnimation::MorphGeometry::NORMALIZED, true).root.get(),
+                  GLMode::Compatibility, 0.4),
+        *renderAt(test::animationMorphScene(osgAnimation::MorphGeometry::NORMALIZED, true).root.get(),
+                  GLMode::Compatibility, 1.0),
+        covered);
+    INFO("the skinned morph moved by " << moved << "/255");
+    CHECK(moved > 3.0);
+}
