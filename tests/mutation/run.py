@@ -234,7 +234,8 @@ def main():
         print(output, file=sys.stderr)
         print("mutation: the unmutated tree does not build", file=sys.stderr)
         return 2
-    baseline = run_suite(build_dir, "*", args.timeout, False)
+    # Not "*": it selects the hidden cases ([.name]) too, tools that other cases run with their environment.
+    baseline = run_suite(build_dir, "~[.]", args.timeout, False)
     if baseline:
         print("mutation: the unmutated suite fails (%s); fix that first" % baseline, file=sys.stderr)
         return 2
