@@ -201,6 +201,8 @@ protected:
     bool fitsBase(const Target& target) const;
     void dropMismatchedTargets();
     void rebuild();
+    unsigned int weightedTargets() const;
+    void makeWeightUniforms(unsigned int slots);
     void updateWeightUniform(const std::vector<float>& weights);
     void replaceWeightUniform();
     void updateTraversalNeed();
@@ -231,7 +233,12 @@ protected:
     std::atomic<bool> _unitsRefused{false};
     std::unique_ptr<detail::FogStates> _fog;       ///< the scene's fog for the look
     std::unique_ptr<detail::ShadowStates> _shadow; ///< the shadows received by the look
-    osg::ref_ptr<osg::Uniform> _weights;
+    osg::ref_ptr<osg::Uniform> _weights;           ///< the weights of the targets in _starts, in order
+    osg::ref_ptr<osg::Uniform> _starts;            ///< the first texel of each target of non-zero weight
+    osg::ref_ptr<osg::Uniform> _activeCount;       ///< how many targets have a non-zero weight
+    unsigned int _vertexCount = 0;                 ///< of the buffers (the base's vertices at the last rebuild)
+    unsigned int _slots = 0;                       ///< the lists' length (SFX_MORPH_TARGETS) at the last rebuild
+    std::vector<int> _storedSlot;                  ///< per target its slot in the buffers, or -1 (not stored)
     osg::ref_ptr<osg::TextureBuffer> _positionBuffer, _normalBuffer;
     mutable OpenThreads::Mutex _pickMutex;
     mutable osg::ref_ptr<osg::Vec3Array> _picked; ///< the shape at _pickedWeights, for intersection

@@ -2,16 +2,16 @@
  *
  * MorphGeometry, in one run:
  *  1. ms per frame at 512x512, sphere meshes of ~100k and ~1M vertices, the
- *     weight animated: the static mesh (the floor: the same MorphGeometry and
- *     shader at weight 0), one and eight animated targets, and
- *     osgAnimation::MorphGeometry with MorphTransformSoftware, interleaved
- *     over rounds; plain fixed-function drawing beside them.
+ *     weights animated, against the same mesh as a plain osg::Geometry drawn
+ *     by fixed function: the morph at weight 0, 1, 8 and 32 animated targets,
+ *     32 of which one is weighted, and osgAnimation::MorphGeometry's software
+ *     and hardware transforms at 1, 8 and 32 targets, interleaved over rounds.
  *  2. GPU memory per vertex per target.
  *  3. The target builder's rate: a 100k-vertex source onto a 100k-triangle target.
  *  4. Stored displacement error of relative against absolute targets at
  *     large offsets, against double (both cost the same per frame).
  *
- *   osgshaderfx_benchmark_morph [--quick]
+ *   osgshaderfx_benchmark_morph [--quick] [--only TEXT]
  */
 #include "DiffuseSphere.h"
 #include "MallocThresholds.h"
@@ -25,6 +25,7 @@
 
 #include <osg/Geode>
 #include <osgAnimation/MorphGeometry>
+#include <osgAnimation/MorphTransformHardware>
 #include <osgAnimation/MorphTransformSoftware>
 
 #include <algorithm>
@@ -74,18 +75,96 @@ osg::ref_ptr<osg::Node> inGeode(osg::Drawable* d)
     return g;
 }
 
-// Animates an osgAnimation::MorphGeometry's weight from the simulation time and morphs it on the CPU.
-class SoftwareMorphDriver : public osg::Drawable::UpdateCallback
+// Animates every target weight of an osgAnimation::MorphGeometry from the simulation time (together 0..1) and
+// runs its morph implementation: the software one rewrites the arrays on the CPU, the hardware one sets its
+// weight uniform.
+class AnimationMorphDriver : public osg::Drawable::UpdateCallback
 {
 public:
     void update(osg::NodeVisitor* nv, osg::Drawable* drawable) override
     {
         auto* geometry = static_cast<osgAnimation::MorphGeometry*>(drawable);
         const double t = nv->getFrameStamp() ? nv->getFrameStamp()->getSimulationTime() : 0.0;
-        geometry->setWeight(0, float(0.5 + 0.5 * std::sin(t)));
-        geometry->transformSoftwareMethod();
+        const unsigned int n = static_cast<unsigned int>(geometry->getMorphTargetList().size());
+        for (unsigned int i = 0; i < n; ++i) geometry->setWeight(i, float((0.5 + 0.5 * std::sin(t)) / n));
+        (*geometry->getMorphTransformImplementation())(*geometry);
     }
 };
+
+// osgAnimation::MorphTransformHardware's vertex shader, which neither OSG nor Debian ships: written here from
+// the interface its init() sets up (one RGB32F buffer, target i's vertex v at 2 (i n + v) and its normal
+// after it; the first MAX_MORPHWEIGHT replaced by the target count), lit by light 0 as fixed function lights.
+const char* const kHardwareMorphShader = R"(#version 140
+#extension GL_ARB_compatibility : enable
+#define TARGETS MAX_MORPHWEIGHT
+uniform samplerBuffer morphTargets;
+uniform float morphWeights[TARGETS];
+uniform uint nbMorphVertex;
+void main()
+{
+    vec3 p = gl_Vertex.xyz, n = gl_Normal;
+    for (int i = 0; i < TARGETS; ++i)
+    {
+        float w = morphWeights[i];
+        if (w != 0.0)
+        {
+            int texel = 2 * (i * int(nbMorphVertex) + gl_VertexID);
+            p += w * texelFetch(morphTargets, texel).xyz;
+            n += w * texelFetch(morphTargets, texel + 1).xyz;
+        }
+    }
+    vec3 eyeNormal = normalize(gl_NormalMatrix * n);
+    float nl = max(dot(eyeNormal, normalize(gl_LightSource[0].position.xyz)), 0.0);
+    gl_FrontColor = gl_FrontLightModelProduct.sceneColor + gl_FrontLightProduct[0].ambient +
+                    nl * gl_FrontLightProduct[0].diffuse;
+    gl_Position = gl_ModelViewProjectionMatrix * vec4(p, 1.0);
+}
+)";
+
+// osgAnimation's morph of `targets` bulges of the sphere, animated, with its software or hardware transform.
+osg::ref_ptr<osg::Node> animationMorph(osg::Geometry& s, unsigned int targets, bool hardware)
+{
+    osg::ref_ptr<osgAnimation::MorphGeometry> m = new osgAnimation::MorphGeometry(s);
+    const osg::Vec3Array& v = *static_cast<osg::Vec3Array*>(s.getVertexArray());
+    for (unsigned int i = 0; i < targets; ++i)
+    {
+        osg::ref_ptr<osg::Geometry> target = new osg::Geometry;
+        target->setVertexArray(bulged(v, 0.1f * (i % 8 + 1)).get());
+        target->setNormalArray(s.getNormalArray(), osg::Array::BIND_PER_VERTEX);
+        m->addMorphTarget(target.get(), 0.0f);
+    }
+    if (hardware)
+    {
+        // Its init() reads the sources without setting them (a crash otherwise).
+        m->setVertexSource(new osg::Vec3Array(v.begin(), v.end()));
+        const osg::Vec3Array& n = *static_cast<osg::Vec3Array*>(s.getNormalArray());
+        m->setNormalSource(new osg::Vec3Array(n.begin(), n.end()));
+        osg::ref_ptr<osgAnimation::MorphTransformHardware> implementation = new osgAnimation::MorphTransformHardware;
+        implementation->setShader(new osg::Shader(osg::Shader::VERTEX, kHardwareMorphShader));
+        m->setMorphTransformImplementation(implementation.get());
+    }
+    else
+    {
+        m->setMorphTransformImplementation(new osgAnimation::MorphTransformSoftware);
+    }
+    m->setUseDisplayList(false);
+    m->setUseVertexBufferObjects(true);
+    m->setUpdateCallback(new AnimationMorphDriver);
+    return inGeode(m.get());
+}
+
+// Ours: `targets` bulges, the first `nonZero` of them weighted (together 1), driven by the time.
+osg::ref_ptr<osg::Node> ourMorph(osg::Geometry& s, unsigned int targets, unsigned int nonZero, bool normals = false)
+{
+    osg::ref_ptr<MorphGeometry> m = new MorphGeometry(s, osg::CopyOp::DEEP_COPY_ARRAYS);
+    const osg::Vec3Array& v = *static_cast<osg::Vec3Array*>(s.getVertexArray());
+    for (unsigned int i = 0; i < targets; ++i)
+        m->addTarget(bulged(v, 0.1f * (i % 8 + 1)).get(),
+                     normals ? static_cast<osg::Vec3Array*>(s.getNormalArray()) : nullptr, MorphGeometry::ABSOLUTE,
+                     i < nonZero ? 1.0f / nonZero : 0.0f);
+    m->setWeightMode(nonZero > 0 ? MorphGeometry::TIME_DRIVEN : MorphGeometry::STATIC);
+    return inGeode(m.get());
+}
 
 // The weight of the attribute-path variant, from the simulation time.
 class WeightFromTime : public osg::UniformCallback
@@ -130,7 +209,13 @@ osg::ref_ptr<osg::Node> attributePath(osg::Geometry& s)
 int main(int argc, char** argv)
 {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
-    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    bool quick = false;
+    const char* only = nullptr; // --only TEXT: the rows whose name holds TEXT, beside row 0 (for developers)
+    for (int i = 1; i < argc; ++i)
+    {
+        if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+        if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) only = argv[++i];
+    }
     benchmarks::keepMesaBuffersInHeap();
     const unsigned int frames = quick ? 5 : 15;
     const int rounds = quick ? 1 : 3;
@@ -140,58 +225,32 @@ int main(int argc, char** argv)
         const char* name;
         std::function<osg::ref_ptr<osg::Node>(osg::Geometry& sphere)> build;
     };
-    const std::vector<Variant> variants = {
-        {"MorphGeometry static, weight 0 (floor)",
-         [](osg::Geometry& s) -> osg::ref_ptr<osg::Node> {
-             osg::ref_ptr<MorphGeometry> m = new MorphGeometry(s, osg::CopyOp::DEEP_COPY_ARRAYS);
-             m->addTarget(bulged(*static_cast<osg::Vec3Array*>(s.getVertexArray()), 0.5f).get());
-             return inGeode(m.get());
-         }},
-        {"MorphGeometry, 1 target animated",
-         [](osg::Geometry& s) -> osg::ref_ptr<osg::Node> {
-             osg::ref_ptr<MorphGeometry> m = new MorphGeometry(s, osg::CopyOp::DEEP_COPY_ARRAYS);
-             m->addTarget(bulged(*static_cast<osg::Vec3Array*>(s.getVertexArray()), 0.5f).get(), nullptr,
-                          MorphGeometry::ABSOLUTE, 1.0f);
-             m->setWeightMode(MorphGeometry::TIME_DRIVEN);
-             return inGeode(m.get());
-         }},
-        {"1 target from a vertex attribute", [](osg::Geometry& s) { return attributePath(s); }},
-        {"MorphGeometry, 1 target + normals",
-         [](osg::Geometry& s) -> osg::ref_ptr<osg::Node> {
-             osg::ref_ptr<MorphGeometry> m = new MorphGeometry(s, osg::CopyOp::DEEP_COPY_ARRAYS);
-             const osg::Vec3Array& v = *static_cast<osg::Vec3Array*>(s.getVertexArray());
-             m->addTarget(bulged(v, 0.5f).get(), static_cast<osg::Vec3Array*>(s.getNormalArray()),
-                          MorphGeometry::ABSOLUTE, 1.0f);
-             m->setWeightMode(MorphGeometry::TIME_DRIVEN);
-             return inGeode(m.get());
-         }},
-        {"MorphGeometry, 8 targets animated",
-         [](osg::Geometry& s) -> osg::ref_ptr<osg::Node> {
-             osg::ref_ptr<MorphGeometry> m = new MorphGeometry(s, osg::CopyOp::DEEP_COPY_ARRAYS);
-             for (int i = 0; i < 8; ++i)
-                 m->addTarget(bulged(*static_cast<osg::Vec3Array*>(s.getVertexArray()), 0.1f * (i + 1)).get(), nullptr,
-                              MorphGeometry::ABSOLUTE, 0.125f);
-             m->setWeightMode(MorphGeometry::TIME_DRIVEN);
-             return inGeode(m.get());
-         }},
-        {"osgAnimation software, animated",
-         [](osg::Geometry& s) -> osg::ref_ptr<osg::Node> {
-             osg::ref_ptr<osgAnimation::MorphGeometry> m = new osgAnimation::MorphGeometry(s);
-             osg::ref_ptr<osg::Geometry> target = new osg::Geometry(s, osg::CopyOp::DEEP_COPY_ARRAYS);
-             target->setVertexArray(bulged(*static_cast<osg::Vec3Array*>(s.getVertexArray()), 0.5f).get());
-             m->addMorphTarget(target.get(), 0.0f);
-             m->setMorphTransformImplementation(new osgAnimation::MorphTransformSoftware);
-             m->setUseDisplayList(false);
-             m->setUseVertexBufferObjects(true);
-             m->setUpdateCallback(new SoftwareMorphDriver);
-             return inGeode(m.get());
-         }},
+    // Row 0 is what a user compares with: the same mesh as a plain osg::Geometry drawn by fixed function.
+    std::vector<Variant> variants = {
         {"plain osg::Geometry, fixed function",
          [](osg::Geometry& s) -> osg::ref_ptr<osg::Node> {
              return inGeode(new osg::Geometry(s, osg::CopyOp::DEEP_COPY_ARRAYS));
          }},
+        {"MorphGeometry static, weight 0", [](osg::Geometry& s) { return ourMorph(s, 1, 0); }},
+        {"MorphGeometry, 1 target animated", [](osg::Geometry& s) { return ourMorph(s, 1, 1); }},
+        {"MorphGeometry, 1 target + normals", [](osg::Geometry& s) { return ourMorph(s, 1, 1, true); }},
+        {"MorphGeometry, 8 targets animated", [](osg::Geometry& s) { return ourMorph(s, 8, 8); }},
+        {"MorphGeometry, 32 targets animated", [](osg::Geometry& s) { return ourMorph(s, 32, 32); }},
+        {"MorphGeometry, 32 targets, 1 weighted", [](osg::Geometry& s) { return ourMorph(s, 32, 1); }},
+        {"MorphGeometry, 32 targets static at 0", [](osg::Geometry& s) { return ourMorph(s, 32, 0); }},
+        {"1 target from a vertex attribute", [](osg::Geometry& s) { return attributePath(s); }},
+        {"osgAnimation software, 1 target", [](osg::Geometry& s) { return animationMorph(s, 1, false); }},
+        {"osgAnimation software, 8 targets", [](osg::Geometry& s) { return animationMorph(s, 8, false); }},
+        {"osgAnimation software, 32 targets", [](osg::Geometry& s) { return animationMorph(s, 32, false); }},
+        {"osgAnimation hardware, 1 target", [](osg::Geometry& s) { return animationMorph(s, 1, true); }},
+        {"osgAnimation hardware, 8 targets", [](osg::Geometry& s) { return animationMorph(s, 8, true); }},
+        {"osgAnimation hardware, 32 targets", [](osg::Geometry& s) { return animationMorph(s, 32, true); }},
     };
 
+    if (only)
+        variants.erase(std::remove_if(variants.begin() + 1, variants.end(),
+                                      [&](const Variant& v) { return !std::strstr(v.name, only); }),
+                       variants.end());
     const unsigned int segments[2] = {446, 1414}; // 447 x 224 = 100128 and 1415 x 708 = 1001820 vertices
     osg::ref_ptr<osg::Geometry> spheres[2];
     unsigned int vertexCounts[2];
@@ -206,8 +265,10 @@ int main(int argc, char** argv)
             for (std::size_t v = 0; v < variants.size(); ++v)
                 ms[2 * v + i].push_back(msPerFrame(variants[v].build(*spheres[i]).get(), frames));
 
-    std::printf("1. ms per frame at 512x512 (median of %u frames, median of %d rounds), ratio to the static floor\n",
-                frames, rounds);
+    std::printf(
+        "1. ms per frame at 512x512 (median of %u frames, median of %d rounds), ratio to the plain geometry drawn "
+        "by fixed function\n",
+        frames, rounds);
     std::printf("%-40s %8u vertices %7s %8u vertices %7s\n", "", vertexCounts[0], "ratio", vertexCounts[1], "ratio");
     const double floor0 = median(ms[0]), floor1 = median(ms[1]);
     test::ReportTable times("morph-frame-time",
@@ -220,8 +281,9 @@ int main(int argc, char** argv)
         times.row({variants[v].name, test::ReportTable::number(a), test::ReportTable::number(a / floor0, 3),
                    test::ReportTable::number(b), test::ReportTable::number(b / floor1, 3)});
     }
-    std::printf("osgAnimation::MorphTransformHardware: not run (it loads a morphing.vert that neither OSG nor its\n"
-                "data ship, and crashes in init() unless sources are set by hand)\n");
+    std::printf(
+        "osgAnimation::MorphTransformHardware: with a morphing.vert written here (neither OSG nor Debian ships\n"
+        "one) and its sources set by hand (its init() crashes otherwise); it fetches normals too\n");
 
     // 2. Memory.
     std::printf("\n2. GPU memory per vertex per target: positions %zu bytes (RGB32F texture buffer), with normals %zu "

@@ -192,17 +192,31 @@ TEST_CASE("a static morph does no per-frame work, a driven one asks for update t
     CHECK(geode->getNumChildrenRequiringUpdateTraversal() == 0);
 }
 
-TEST_CASE("defines: target count, normal morphing only with normals", "[MorphGeometry]")
+TEST_CASE("defines: the targets that can be weighted at once, normal morphing only with normals", "[MorphGeometry]")
 {
     osg::ref_ptr<MorphGeometry> m = sphereMorph();
     const osg::Vec3Array& base = vertices(*m);
     m->addTarget(scaled(base, 2.0f).get());
     m->addTarget(scaled(base, 3.0f).get());
     const osg::StateSet* ss = m->getMorphStateSet();
+    // Both at weight 0: nothing to blend, no buffer bound.
+    CHECK(ss->getDefinePair("SFX_MORPH_TARGETS")->first == "0");
+    CHECK(ss->getTextureAttributeList().empty());
+    m->setWeight(1, 0.5f);
+    CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_TARGETS")->first == "1");
+    m->setWeight(0, 0.5f);
+    ss = m->getMorphStateSet();
     CHECK(ss->getDefinePair("SFX_MORPH_TARGETS")->first == "2");
+    // Where the weights change by themselves, every target.
+    m->setWeight(1, 0.0f);
+    m->setWeightMode(MorphGeometry::ANIMATED);
+    CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_TARGETS")->first == "2");
+    m->setWeightMode(MorphGeometry::STATIC);
+    CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_TARGETS")->first == "1");
+    ss = m->getMorphStateSet();
     CHECK(ss->getDefinePair("SFX_MORPH_NORMALS") == nullptr);
     CHECK(ss->getDefinePair("SFX_MORPH_VERTEX_COLORS") == nullptr);
-    m->addTarget(scaled(base, 3.0f).get(), scaled(base, -1.0f).get());
+    m->addTarget(scaled(base, 3.0f).get(), scaled(base, -1.0f).get(), MorphGeometry::ABSOLUTE, 0.25f);
     CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_NORMALS") != nullptr);
     m->setMorphNormals(false);
     CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_NORMALS") == nullptr);

@@ -292,6 +292,8 @@ void MorphGeometry::setWeight(unsigned int i, float weight)
         return;
     }
     _targets[i].weight = weight;
+    // A weight for a target the buffer does not hold: the buffer and the lists are made again.
+    if (weight != 0.0f && (i >= _storedSlot.size() || _storedSlot[i] < 0)) _dirty = true;
     dropBaseKdTree();
     if (_properties.AllowWeightsOutsideUnitRange) dirtyBound(); // the reachable box follows the weights
     // ANIMATED: the next update traversal gives the weights to the module's DYNAMIC uniform.
@@ -309,9 +311,13 @@ void MorphGeometry::replaceWeightUniform()
     // which the next cull pushes; the one being drawn is left alone.
     osg::ref_ptr<osg::StateSet> next = new osg::StateSet(*_state, osg::CopyOp::SHALLOW_COPY);
     next->removeUniform(_weights.get());
-    _weights = new osg::Uniform(osg::Uniform::FLOAT, "sfx_morphWeights", int(_weights->getNumElements()));
+    next->removeUniform(_starts.get());
+    next->removeUniform(_activeCount.get());
+    makeWeightUniforms(_weights->getNumElements());
     updateWeightUniform(effectiveWeights(0.0));
     next->addUniform(_weights.get());
+    next->addUniform(_starts.get());
+    next->addUniform(_activeCount.get());
     _state = next;
     _unitStates.clear(); // made from the state before
 }
@@ -448,11 +454,48 @@ void MorphGeometry::updateTraversalNeed()
     setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + (needs ? 1 : -1));
 }
 
+unsigned int MorphGeometry::weightedTargets() const
+{
+    const unsigned int targets = getNumTargets();
+    switch (_properties.WeightMode)
+    {
+    case SEQUENCE:
+        return std::min(2u, targets); // two neighbours at a time
+    case ANIMATED:
+        return targets; // whatever the channels set next
+    default:
+        // STATIC and TIME_DRIVEN (curve(t) times each weight): the targets whose weight is not 0.
+        return static_cast<unsigned int>(
+            std::count_if(_targets.begin(), _targets.end(), [](const Target& t) { return t.weight != 0.0f; }));
+    }
+}
+
+void MorphGeometry::makeWeightUniforms(unsigned int slots)
+{
+    _weights = new osg::Uniform(osg::Uniform::FLOAT, "sfx_morphWeights", int(slots));
+    _starts = new osg::Uniform(osg::Uniform::INT, "sfx_morphStarts", int(slots));
+    _activeCount = new osg::Uniform(osg::Uniform::INT, "sfx_morphActiveCount");
+}
+
 void MorphGeometry::updateWeightUniform(const std::vector<float>& weights)
 {
     if (!_weights) return;
-    for (unsigned int i = 0; i < _weights->getNumElements(); ++i)
-        _weights->setElement(i, i < weights.size() ? weights[i] : 0.0f);
+    // The targets of non-zero weight, in order: the shader fetches only these.
+    unsigned int k = 0;
+    for (unsigned int i = 0; i < weights.size() && k < _weights->getNumElements(); ++i)
+    {
+        // One not in the buffer (weighted since it was made, which is then made again) waits for it.
+        if (weights[i] == 0.0f || i >= _storedSlot.size() || _storedSlot[i] < 0) continue;
+        _weights->setElement(k, weights[i]);
+        _starts->setElement(k, _storedSlot[i] * int(_vertexCount));
+        ++k;
+    }
+    _activeCount->set(int(k));
+    for (; k < _weights->getNumElements(); ++k)
+    {
+        _weights->setElement(k, 0.0f);
+        _starts->setElement(k, 0);
+    }
 }
 
 void MorphGeometry::rebuild()
@@ -470,46 +513,65 @@ void MorphGeometry::rebuild()
     ss->setDefine("SFX_MORPH");
     if (getColorArray()) ss->setDefine("SFX_MORPH_VERTEX_COLORS");
 
-    // All targets' displacements in one buffer: target i, vertex v at i * count + v.
-    const unsigned int slots = std::max(1u, targets);
-    osg::ref_ptr<osg::Vec3Array> positions = new osg::Vec3Array(slots * std::max(1u, count));
+    // The targets the GPU may have to fetch, in one buffer, slot s of vertex v at s * count + v: every target
+    // where the weights change by themselves (SEQUENCE, ANIMATED), else only those of non-zero weight (a
+    // setWeight of another makes the buffer again). llvmpipe pays per frame for the size of a buffer bound,
+    // read or not (the benchmark's 32 targets of which one is weighted: 1.45 against 1.07 times the plain
+    // geometry for one target), so a morph at weight 0 binds none. RGBA32F, not RGB32F: llvmpipe fetches four
+    // floats faster than three (32 targets: 2.08 against 2.90), for a third more memory.
+    const bool everyTarget = _properties.WeightMode == SEQUENCE || _properties.WeightMode == ANIMATED;
+    _storedSlot.assign(targets, -1);
+    std::vector<unsigned int> stored;
     bool anyNormals = false;
     for (unsigned int i = 0; i < targets; ++i)
     {
-        std::copy(_targets[i].displacements->begin(), _targets[i].displacements->end(), positions->begin() + i * count);
+        if (!everyTarget && _targets[i].weight == 0.0f) continue;
+        _storedSlot[i] = int(stored.size());
+        stored.push_back(i);
         anyNormals = anyNormals || _targets[i].normalDisplacements.valid();
     }
-    _positionBuffer = new osg::TextureBuffer(positions.get());
-    _positionBuffer->setInternalFormat(GL_RGB32F_ARB);
-    // Units 6 and 7: the geometry's own textures keep the low units.
-    ss->setTextureAttribute(detail::kMorphPositionUnit, _positionBuffer.get());
-    ss->addUniform(new osg::Uniform("sfx_morphPositions", detail::kMorphPositionUnit));
-    ss->addUniform(new osg::Uniform("sfx_morphVertexCount", int(count)));
-    ss->setDefine("SFX_MORPH_TARGETS", std::to_string(slots));
-
-    _normalBuffer = nullptr;
-    if (anyNormals && _properties.MorphNormals)
+    _vertexCount = count;
+    // The lists' length: the most targets of non-zero weight at once, from the weights and the mode.
+    _slots = weightedTargets();
+    ss->setDefine("SFX_MORPH_TARGETS", std::to_string(_slots));
+    _positionBuffer = _normalBuffer = nullptr;
+    if (_slots > 0 && count > 0)
     {
-        osg::ref_ptr<osg::Vec3Array> normals = new osg::Vec3Array(slots * count);
-        for (unsigned int i = 0; i < targets; ++i)
-            if (_targets[i].normalDisplacements.valid())
-                std::copy(_targets[i].normalDisplacements->begin(), _targets[i].normalDisplacements->end(),
-                          normals->begin() + i * count);
+        osg::ref_ptr<osg::Vec4Array> positions = new osg::Vec4Array(stored.size() * count);
+        for (std::size_t s = 0; s < stored.size(); ++s)
+            for (unsigned int v = 0; v < count; ++v)
+                (*positions)[s * count + v] = osg::Vec4((*_targets[stored[s]].displacements)[v], 0.0f);
+        _positionBuffer = new osg::TextureBuffer(positions.get());
+        _positionBuffer->setInternalFormat(GL_RGBA32F_ARB);
+        // Units 6 and 7: the geometry's own textures keep the low units.
+        ss->setTextureAttribute(detail::kMorphPositionUnit, _positionBuffer.get());
+        ss->addUniform(new osg::Uniform("sfx_morphPositions", detail::kMorphPositionUnit));
+    }
+    if (_positionBuffer && anyNormals && _properties.MorphNormals)
+    {
+        osg::ref_ptr<osg::Vec4Array> normals = new osg::Vec4Array(stored.size() * count);
+        for (std::size_t s = 0; s < stored.size(); ++s)
+            if (_targets[stored[s]].normalDisplacements.valid())
+                for (unsigned int v = 0; v < count; ++v)
+                    (*normals)[s * count + v] = osg::Vec4((*_targets[stored[s]].normalDisplacements)[v], 0.0f);
         _normalBuffer = new osg::TextureBuffer(normals.get());
-        _normalBuffer->setInternalFormat(GL_RGB32F_ARB);
+        _normalBuffer->setInternalFormat(GL_RGBA32F_ARB);
         ss->setTextureAttribute(detail::kMorphNormalUnit, _normalBuffer.get());
         ss->addUniform(new osg::Uniform("sfx_morphNormals", detail::kMorphNormalUnit));
         ss->setDefine("SFX_MORPH_NORMALS");
     }
 
-    _weights = new osg::Uniform(osg::Uniform::FLOAT, "sfx_morphWeights", int(slots));
+    makeWeightUniforms(std::max(1u, _slots));
     updateWeightUniform(effectiveWeights(_lastTime));
     if (_properties.WeightMode != STATIC)
     {
-        _weights->setDataVariance(osg::Object::DYNAMIC);
+        for (osg::Uniform* u : {_weights.get(), _starts.get(), _activeCount.get()})
+            u->setDataVariance(osg::Object::DYNAMIC);
         ss->setDataVariance(osg::Object::DYNAMIC);
     }
     ss->addUniform(_weights.get());
+    ss->addUniform(_starts.get());
+    ss->addUniform(_activeCount.get());
     _state = ss;
 
     // The geometry's own look, where no program above takes it over.
