@@ -197,8 +197,9 @@ is that of storing a displacement in float at the model's offset, RELATIVE (the 
 ABSOLUTE (the target's position):
 
 ${PLOT_morph-error}${MD_morph-error}
-Frame times against the static floor and the peers (`osgAnimation`'s software morph, a plain
-`osg::Geometry`):
+Frame times against what a user compares with, the same mesh as a plain `osg::Geometry` drawn by fixed
+function, beside the peers (`osgAnimation`'s software morph, and its hardware morph with a `morphing.vert`
+written for the benchmark, as neither OSG nor Debian ships one):
 
 ${MD_morph-frame-time}
 ## GrassField

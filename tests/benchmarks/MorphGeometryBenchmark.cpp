@@ -166,6 +166,33 @@ osg::ref_ptr<osg::Node> ourMorph(osg::Geometry& s, unsigned int targets, unsigne
     return inGeode(m.get());
 }
 
+// llvmpipe's own bound on the blend: ours under a program of the user's that does nothing but morph (the
+// module composed, no lighting; the fragment colour the normal), so what is left is the fetches themselves.
+osg::ref_ptr<osg::Node> bareMorph(osg::Geometry& s, unsigned int targets)
+{
+    osg::ref_ptr<osg::Node> node = ourMorph(s, targets, targets);
+    osg::ref_ptr<osg::Program> program = new osg::Program;
+    program->addShader(createShader(osg::Shader::VERTEX, "bare.vert",
+                                    "out vec3 bareNormal;\n"
+                                    "void main()\n"
+                                    "{\n"
+                                    "    vec4 vertex = sfx_Vertex;\n"
+                                    "    vec3 normal = sfx_Normal;\n"
+                                    "    sfx_morph(vertex, normal);\n"
+                                    "    bareNormal = normal;\n"
+                                    "    gl_Position = sfx_ModelViewProjectionMatrix * vertex;\n"
+                                    "}\n",
+                                    {"MorphGeometry.glsl"})
+                           .get());
+    program->addShader(createShader(osg::Shader::FRAGMENT, "bare.frag",
+                                    "in vec3 bareNormal;\n"
+                                    "void main() { gl_FragColor = vec4(normalize(bareNormal) * 0.5 + 0.5, 1.0); }\n",
+                                    {})
+                           .get());
+    node->getOrCreateStateSet()->setAttributeAndModes(program.get());
+    return node;
+}
+
 // The weight of the attribute-path variant, from the simulation time.
 class WeightFromTime : public osg::UniformCallback
 {
@@ -238,6 +265,8 @@ int main(int argc, char** argv)
         {"MorphGeometry, 32 targets animated", [](osg::Geometry& s) { return ourMorph(s, 32, 32); }},
         {"MorphGeometry, 32 targets, 1 weighted", [](osg::Geometry& s) { return ourMorph(s, 32, 1); }},
         {"MorphGeometry, 32 targets static at 0", [](osg::Geometry& s) { return ourMorph(s, 32, 0); }},
+        {"llvmpipe's bound: bare morph, 0 targets", [](osg::Geometry& s) { return bareMorph(s, 0); }},
+        {"llvmpipe's bound: bare morph, 32 targets", [](osg::Geometry& s) { return bareMorph(s, 32); }},
         {"1 target from a vertex attribute", [](osg::Geometry& s) { return attributePath(s); }},
         {"osgAnimation software, 1 target", [](osg::Geometry& s) { return animationMorph(s, 1, false); }},
         {"osgAnimation software, 8 targets", [](osg::Geometry& s) { return animationMorph(s, 8, false); }},
@@ -286,9 +315,9 @@ int main(int argc, char** argv)
         "one) and its sources set by hand (its init() crashes otherwise); it fetches normals too\n");
 
     // 2. Memory.
-    std::printf("\n2. GPU memory per vertex per target: positions %zu bytes (RGB32F texture buffer), with normals %zu "
-                "bytes (osgAnimation::MorphTransformHardware: 24)\n",
-                sizeof(osg::Vec3), 2 * sizeof(osg::Vec3));
+    std::printf("\n2. GPU memory per vertex per target that can be weighted: positions %zu bytes (RGBA32F texture "
+                "buffer), with normals %zu bytes (osgAnimation::MorphTransformHardware: 24 for every target)\n",
+                sizeof(osg::Vec4), 2 * sizeof(osg::Vec4));
 
     // 3. Builder rate.
     osg::ref_ptr<osg::Geode> target = new osg::Geode;
