@@ -258,7 +258,7 @@ def main():
             else:
                 # Without the goldens, and without the check of this list itself (which fails on any
                 # applied mutant, since the mutated file no longer holds the mutant's text).
-                by = run_suite(build_dir, "~[golden]~[mutation]", args.timeout, False)
+                by = run_suite(build_dir, "~[golden]~[mutation]~[.]", args.timeout, False)
                 if by:
                     result = "killed"
                 else:
