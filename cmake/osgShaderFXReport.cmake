@@ -132,7 +132,7 @@ plot(grass-error "GrassField: wind error of the sine methods against frame time 
 plot(morph-error "MorphGeometry: stored displacement error against the model's offset (no time trade-off)"
     "offset of the model (m)" "largest error of a 1e-3 displacement (m)" 1 "2;3" ON)
 
-foreach(t aniso-error aniso-frame-time aniso-frame-time-serial grass-error grass-frame-time morph-error morph-frame-time stability)
+foreach(t aniso-error aniso-frame-time aniso-frame-time-serial grass-error grass-frame-time morph-error morph-frame-time morph-half stability)
     markdown_table("${data}/${t}.tsv" MD_${t})
 endforeach()
 
@@ -202,6 +202,10 @@ function, beside the peers (`osgAnimation`'s software morph, and its hardware mo
 written for the benchmark, as neither OSG nor Debian ships one):
 
 ${MD_morph-frame-time}
+`TargetPrecision HALF_FLOAT` against `FULL_FLOAT`: the GPU's blended positions of the 100k-vertex sphere, 8
+targets at weight 1/8 each, read back in RGBA32F (the frame-time table has the half-float rows):
+
+${MD_morph-half}
 ## GrassField
 
 The wind's sine methods: the largest distance of a blade's top from the exact wind (in double, measured on

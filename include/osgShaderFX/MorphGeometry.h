@@ -59,6 +59,13 @@ public:
         ANIMATED = 3     ///< the weights as an animation sets them each frame (osgShaderFX::UpdateMorph)
     };
 
+    /// How the GPU stores the targets' displacements.
+    enum TargetPrecision
+    {
+        FULL_FLOAT = 0, ///< 32-bit floats (RGBA32F): exact
+        HALF_FLOAT = 1  ///< 16-bit floats (RGBA16F): half the memory, each component within 2^-11 of itself
+    };
+
     /// The weight over one period, t in [0, 1).
     enum Curve
     {
@@ -90,8 +97,8 @@ public:
 
     // setX() and getX() for every row of MorphGeometryProperties.h whose kind is ENUM or BOOL (the row says
     // its type, default, unit and what it does): WeightMode (default STATIC), Curve (default
-    // SMOOTH_THERE_AND_BACK), MorphNormals (blend normals where targets have them) and Enabled (false draws
-    // the base shape as a plain osg::Geometry would).
+    // SMOOTH_THERE_AND_BACK), MorphNormals (blend normals where targets have them), TargetPrecision (default
+    // FULL_FLOAT) and Enabled (false draws the base shape as a plain osg::Geometry would).
     OSGSHADERFX_MORPHGEOMETRY_PROPERTIES(OSGSHADERFX_PROPERTY_ACCESSORS)
 
     // The lights (EffectLights) are those the geometry's own look reads in aliasing mode; in compatibility

@@ -28,14 +28,17 @@
     P(Enabled, BOOL, bool, (true), 0, 1, NONE, "", 1, "", \
       "`FALSE` draws the base shape with the user's shading") \
     P(Lights, OBJECT, void, (), "list of `osg::Light`", "none: osgViewer's headlight values", STATE | TRAVERSAL, "", 1, "", \
-      "the lights its own look reads in aliasing mode, 1..8 (compatibility mode reads every light OSG applies)")
+      "the lights its own look reads in aliasing mode, 1..8 (compatibility mode reads every light OSG applies)") \
+    P(TargetPrecision, ENUM, MorphGeometry::TargetPrecision, (MorphGeometry::FULL_FLOAT), 0, 1, STATE, "", 1, "", \
+      "how the GPU stores the targets: `FULL_FLOAT` (16 bytes a vertex, exact) or `HALF_FLOAT` (8 bytes, each component within 2^-11 of itself; a morph with a displacement beyond 65504 stays full, with a message)")
 // clang-format on
 
 /// Each enum's values by name, as files and pseudo-loader options write them: E(enum, value).
 // clang-format off
 #define OSGSHADERFX_MORPHGEOMETRY_ENUMS(E) \
     E(WeightMode, STATIC) E(WeightMode, TIME_DRIVEN) E(WeightMode, SEQUENCE) E(WeightMode, ANIMATED) \
-    E(Curve, SMOOTH_THERE_AND_BACK) E(Curve, LINEAR_THERE_AND_BACK) E(Curve, SMOOTH_ONE_WAY) E(Curve, LINEAR_ONE_WAY)
+    E(Curve, SMOOTH_THERE_AND_BACK) E(Curve, LINEAR_THERE_AND_BACK) E(Curve, SMOOTH_ONE_WAY) E(Curve, LINEAR_ONE_WAY) \
+    E(TargetPrecision, FULL_FLOAT) E(TargetPrecision, HALF_FLOAT)
 // clang-format on
 
 #endif

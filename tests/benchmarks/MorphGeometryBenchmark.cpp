@@ -14,6 +14,7 @@
  *   osgshaderfx_benchmark_morph [--quick] [--only TEXT]
  */
 #include "DiffuseSphere.h"
+#include "ImageCompare.h"
 #include "MallocThresholds.h"
 #include "MorphScene.h"
 #include "ReportTable.h"
@@ -154,16 +155,24 @@ osg::ref_ptr<osg::Node> animationMorph(osg::Geometry& s, unsigned int targets, b
 }
 
 // Ours: `targets` bulges, the first `nonZero` of them weighted (together 1), driven by the time.
-osg::ref_ptr<osg::Node> ourMorph(osg::Geometry& s, unsigned int targets, unsigned int nonZero, bool normals = false)
+osg::ref_ptr<MorphGeometry> ourMorphGeometry(osg::Geometry& s, unsigned int targets, unsigned int nonZero,
+                                             bool normals = false, bool half = false)
 {
     osg::ref_ptr<MorphGeometry> m = new MorphGeometry(s, osg::CopyOp::DEEP_COPY_ARRAYS);
+    if (half) m->setTargetPrecision(MorphGeometry::HALF_FLOAT);
     const osg::Vec3Array& v = *static_cast<osg::Vec3Array*>(s.getVertexArray());
     for (unsigned int i = 0; i < targets; ++i)
         m->addTarget(bulged(v, 0.1f * (i % 8 + 1)).get(),
                      normals ? static_cast<osg::Vec3Array*>(s.getNormalArray()) : nullptr, MorphGeometry::ABSOLUTE,
                      i < nonZero ? 1.0f / nonZero : 0.0f);
     m->setWeightMode(nonZero > 0 ? MorphGeometry::TIME_DRIVEN : MorphGeometry::STATIC);
-    return inGeode(m.get());
+    return m;
+}
+
+osg::ref_ptr<osg::Node> ourMorph(osg::Geometry& s, unsigned int targets, unsigned int nonZero, bool normals = false,
+                                 bool half = false)
+{
+    return inGeode(ourMorphGeometry(s, targets, nonZero, normals, half).get());
 }
 
 // llvmpipe's own bound on the blend: ours under a program of the user's that does nothing but morph (the
@@ -263,6 +272,8 @@ int main(int argc, char** argv)
         {"MorphGeometry, 1 target + normals", [](osg::Geometry& s) { return ourMorph(s, 1, 1, true); }},
         {"MorphGeometry, 8 targets animated", [](osg::Geometry& s) { return ourMorph(s, 8, 8); }},
         {"MorphGeometry, 32 targets animated", [](osg::Geometry& s) { return ourMorph(s, 32, 32); }},
+        {"MorphGeometry, 8 targets, half floats", [](osg::Geometry& s) { return ourMorph(s, 8, 8, false, true); }},
+        {"MorphGeometry, 32 targets, half floats", [](osg::Geometry& s) { return ourMorph(s, 32, 32, false, true); }},
         {"MorphGeometry, 32 targets, 1 weighted", [](osg::Geometry& s) { return ourMorph(s, 32, 1); }},
         {"MorphGeometry, 32 targets static at 0", [](osg::Geometry& s) { return ourMorph(s, 32, 0); }},
         {"llvmpipe's bound: bare morph, 0 targets", [](osg::Geometry& s) { return bareMorph(s, 0); }},
@@ -333,6 +344,46 @@ int main(int argc, char** argv)
     projectOntoTarget(*spheres[0], *box, osg::Vec3(), *positions, *normals, &report);
     std::printf("   onto a 12-triangle box: %.0f vertices/s\n", report.vertices / report.seconds);
 
+    // 5 (printed after 4). Half floats against full floats, as the GPU blends them.
+    struct Positions
+    {
+        static std::vector<osg::Vec4> of(osg::Geometry& sphere, bool half, double time)
+        {
+            osg::ref_ptr<MorphGeometry> m = ourMorphGeometry(sphere, 8, 8, false, half);
+            m->removePrimitiveSet(0, m->getNumPrimitiveSets());
+            const unsigned int n = m->getVertexArray()->getNumElements(), width = 512, height = (n + width - 1) / width;
+            m->addPrimitiveSet(new osg::DrawArrays(GL_POINTS, 0, int(n)));
+            osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+            geode->addDrawable(m.get());
+            geode->getOrCreateStateSet()->setDefine("SFX_MORPH_DEBUG_POSITIONS");
+            geode->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_debugSize", int(width), int(height)));
+            offscreen::RenderSettings settings;
+            settings.width = width;
+            settings.height = height;
+            settings.pixelFormat = offscreen::PixelFormat::RGBA32F;
+            settings.time = time;
+            offscreen::OffscreenRenderer renderer;
+            osg::ref_ptr<osg::Image> image = renderer.render(geode.get(), settings);
+            std::vector<osg::Vec4> out;
+            for (unsigned int v = 0; image && v < n; ++v)
+                out.push_back(test::pixelAt(*image, int(v % width), int(v / width)));
+            return out;
+        }
+    };
+    const double halfTime = 2.0; // the curve at its top, half its period: 8 targets at weight 1/8 each
+    const std::vector<osg::Vec4> full = Positions::of(*spheres[0], false, halfTime),
+                                 half = Positions::of(*spheres[0], true, halfTime);
+    double halfMax = 0.0, halfSquares = 0.0, reach = 0.0;
+    for (std::size_t v = 0; v < full.size() && v < half.size(); ++v)
+        for (int c = 0; c < 3; ++c)
+        {
+            const double e = std::fabs(double(half[v][c]) - double(full[v][c]));
+            halfMax = std::max(halfMax, e);
+            halfSquares += e * e;
+            reach = std::max(reach, std::fabs(double(full[v][c])));
+        }
+    const double halfRms = full.empty() ? 0.0 : std::sqrt(halfSquares / (3.0 * full.size()));
+
     // 4. Relative against absolute storage.
     std::printf("\n4. stored displacement error against double, displacement 1e-3 along the offset\n");
     std::printf("%12s %16s %16s\n", "offset", "relative", "absolute");
@@ -360,5 +411,12 @@ int main(int argc, char** argv)
         storage.row(
             {test::ReportTable::number(offset), test::ReportTable::number(e[0]), test::ReportTable::number(e[1])});
     }
+    std::printf(
+        "\n5. TargetPrecision HALF_FLOAT against FULL_FLOAT, the GPU's blended positions of %u vertices, 8 targets "
+        "at weight 1/8 (coordinates up to %.2f): max %.3e, RMS %.3e; memory 8 against 16 bytes a vertex a target\n",
+        vertexCounts[0], reach, halfMax, halfRms);
+    test::ReportTable precision("morph-half", {"precision", "bytes per vertex per target", "max error", "RMS error"});
+    precision.row({"FULL_FLOAT", "16", "0", "0"});
+    precision.row({"HALF_FLOAT", "8", test::ReportTable::number(halfMax), test::ReportTable::number(halfRms)});
     return 0;
 }

@@ -198,6 +198,42 @@ TEST_CASE("morphed positions match the CPU blend at set weights", "[render][Morp
     }
 }
 
+TEST_CASE("HALF_FLOAT targets morph within a half float's rounding of each displacement", "[render][MorphGeometry]")
+{
+    // IEEE 754 half: 11 significant bits, so a displacement component d is stored within 2^-11 |d| (2^-25
+    // below the normal range); the blend of such components at weights w within sum |w| 2^-11 |d|, per
+    // component, plus float's own 4e-6 (the test above).
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    const Fixture f = makeArrays();
+    osg::ref_ptr<MorphGeometry> m = asPoints(*makeMorph(f));
+    m->setTargetPrecision(MorphGeometry::HALF_FLOAT);
+    m->setAllowWeightsOutsideUnitRange(true);
+    for (const auto& w : {std::pair<double, double>{0.5, 0.25}, {1, 1}, {-0.5, 1.5}})
+    {
+        m->setWeight(0, float(w.first));
+        m->setWeight(1, float(w.second));
+        const std::vector<osg::Vec3> got = renderPositions(*m, mode, 0.0);
+        double worst = 0.0, worstOverBound = 0.0;
+        for (std::size_t v = 0; v < got.size(); ++v)
+            for (int c = 0; c < 3; ++c)
+            {
+                const double p0 = (*f.base)[v][c], d0 = double((*f.big)[v][c]) - p0, d1 = (*f.up)[v][c];
+                const double expected = p0 + w.first * d0 + w.second * d1;
+                const double halfStep = std::ldexp(1.0, -11), tiny = std::ldexp(1.0, -25);
+                const double bound = std::fabs(w.first) * std::max(halfStep * std::fabs(d0), tiny) +
+                                     std::fabs(w.second) * std::max(halfStep * std::fabs(d1), tiny) + 4e-6;
+                const double e = std::fabs(double(got[v][c]) - expected);
+                worst = std::max(worst, std::isfinite(e) ? e : 1e30);
+                worstOverBound = std::max(worstOverBound, std::isfinite(e) ? e / bound : 1e30);
+            }
+        INFO("weights " << w.first << ", " << w.second << ": worst " << worst << ", " << worstOverBound
+                        << " of the bound");
+        CHECK(worstOverBound <= 1.0);
+        // Not by chance: in full floats the worst is under 4e-6.
+        CHECK(worst > 1e-5);
+    }
+}
+
 TEST_CASE("time-driven morphs follow the curve at its knees, also after 1e7 s", "[render][MorphGeometry]")
 {
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);

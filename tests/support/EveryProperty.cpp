@@ -70,6 +70,7 @@ osg::ref_ptr<MorphGeometry> morphGeometryWithEveryProperty()
     m->setCurve(MorphGeometry::LINEAR_ONE_WAY);
     m->setPeriod(7.25);
     m->setMorphNormals(false);
+    m->setTargetPrecision(MorphGeometry::HALF_FLOAT);
     m->setEnabled(false);
     osg::ref_ptr<osg::Light> light = new osg::Light(3);
     light->setPosition(osg::Vec4(1, -2, 3, 1));

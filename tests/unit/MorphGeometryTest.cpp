@@ -13,6 +13,7 @@
 
 #include <osg/Geode>
 #include <osg/MatrixTransform>
+#include <osg/TextureBuffer>
 
 #include <cmath>
 #include <functional>
@@ -642,4 +643,29 @@ TEST_CASE("setters after realize change no STATIC uniform in place: a draw threa
     float w = 0.0f;
     weights->getElement(0, w);
     CHECK(w == 1.5f);
+}
+
+TEST_CASE("HALF_FLOAT stores the targets in 16-bit floats, and a morph beyond 65504 in full ones, with a message",
+          "[MorphGeometry][bad-input]")
+{
+    auto formatOf = [](const osg::StateSet* ss, unsigned int unit) {
+        auto* buffer =
+            dynamic_cast<const osg::TextureBuffer*>(ss->getTextureAttribute(unit, osg::StateAttribute::TEXTURE));
+        return buffer ? GLenum(buffer->getInternalFormat()) : GLenum(0);
+    };
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    const osg::Vec3Array& base = vertices(*m);
+    REQUIRE(m->addTarget(scaled(base, 2.0f).get(), scaled(base, -1.0f).get(), MorphGeometry::ABSOLUTE, 0.5f) == 0);
+    CHECK(formatOf(m->getMorphStateSet(), 6) == GL_RGBA32F_ARB);
+    CHECK(formatOf(m->getMorphStateSet(), 7) == GL_RGBA32F_ARB);
+    m->setTargetPrecision(MorphGeometry::HALF_FLOAT);
+    CHECK(formatOf(m->getMorphStateSet(), 6) == GL_RGBA16F_ARB);
+    CHECK(formatOf(m->getMorphStateSet(), 7) == GL_RGBA16F_ARB);
+    // 7e4 is past the largest half, 65504.
+    osg::ref_ptr<osg::Vec3Array> far = scaled(base, 1.0f, osg::Vec3(7e4f, 0, 0));
+    REQUIRE(m->addTarget(far.get(), nullptr, MorphGeometry::ABSOLUTE, 0.25f, "far") == 1);
+    NotifyCapture capture;
+    CHECK(formatOf(m->getMorphStateSet(), 6) == GL_RGBA32F_ARB);
+    CHECK(capture.contains("target 1 'far' moves a vertex by 70000"));
+    CHECK(capture.contains("TargetPrecision HALF_FLOAT not used"));
 }

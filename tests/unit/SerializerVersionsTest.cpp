@@ -57,6 +57,7 @@ osg::ref_ptr<osg::Group> everyClass(bool laterProperties)
         test::resetAfterLayout<AnisotropicEffect>(*effect, 0);
         morph->setEnabled(true);
         morph->removeLights();
+        test::resetAfterLayout<MorphGeometry>(*morph, 0, "TargetPrecision");
         field->setEnabled(true);
     }
     root->addChild(effect.get());
@@ -86,7 +87,8 @@ struct Layout
     const char* type;     ///< "Ascii" or "Binary"
     bool laterProperties; ///< read with what version 1 added
     const char* why;
-    std::vector<std::string> notYet = {}; ///< AnisotropicEffect's layout-1 properties its writer did not have
+    std::vector<std::string> notYet = {};      ///< AnisotropicEffect's layout-1 properties its writer did not have
+    std::vector<std::string> morphNotYet = {}; ///< MorphGeometry's likewise
 };
 
 const Layout kLayoutFiles[] = {
@@ -96,7 +98,8 @@ const Layout kLayoutFiles[] = {
      "Ascii",
      true,
      "the later properties unscoped in version 0, found by name",
-     {"Opacity"}},
+     {"Opacity"},
+     {"TargetPrecision"}},
     {"v0-before-versions.osgb", "Binary", false,
      "version 0 by position is the first release: the later properties, written after it, are skipped"},
     {"v1.osgt", "Ascii", true, "this layout"},
@@ -118,6 +121,8 @@ TEST_CASE("a file of each layout reads to the object it meant", "[SerializerVers
         osg::ref_ptr<osg::Group> meant = everyClass(layout.laterProperties);
         for (const std::string& name : layout.notYet)
             test::resetAfterLayout<AnisotropicEffect>(*meant->getChild(0), 0, name);
+        for (const std::string& name : layout.morphNotYet)
+            test::resetAfterLayout<MorphGeometry>(*meant->getChild(1)->asGroup()->getChild(0), 0, name);
         CHECK(test::writeNodeOrFail(*node, "Ascii") == test::writeNodeOrFail(*meant, "Ascii"));
     }
 }

@@ -25,6 +25,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <sstream>
 
 namespace osgShaderFX {
@@ -43,6 +45,54 @@ double smoothstep(double e0, double e1, double x)
 {
     const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
     return t * t * (3.0 - 2.0 * t);
+}
+
+// The IEEE 754 half nearest to f (ties to even), subnormals kept; beyond 65504 infinity (callers keep such
+// values in full floats).
+unsigned short halfOf(float f)
+{
+    std::uint32_t x;
+    std::memcpy(&x, &f, sizeof x);
+    const std::uint32_t sign = (x >> 16) & 0x8000u, ax = x & 0x7fffffffu;
+    if (ax >= 0x7f800000u) return static_cast<unsigned short>(sign | 0x7c00u | (ax > 0x7f800000u ? 0x200u : 0u));
+    if (ax >= 0x477ff000u) return static_cast<unsigned short>(sign | 0x7c00u); // rounds past 65504
+    if (ax < 0x33000000u) return static_cast<unsigned short>(sign);            // below half the smallest
+    const int e = int(ax >> 23) - 127;
+    const std::uint32_t m = (ax & 0x7fffffu) | 0x800000u;
+    const int shift = e < -14 ? 13 + (-14 - e) : 13; // subnormal halves keep fewer bits
+    std::uint32_t h = e < -14 ? (m >> shift) : ((std::uint32_t(e + 15) << 10) | ((m >> 13) & 0x3ffu));
+    const std::uint32_t rest = m & ((1u << shift) - 1u), halfway = 1u << (shift - 1);
+    if (rest > halfway || (rest == halfway && (h & 1u))) ++h; // a carry rolls into the exponent, as it should
+    return static_cast<unsigned short>(sign | h);
+}
+
+// One texture buffer of the stored targets' vectors (displacements or normal displacements), four
+// components a texel, in 32- or 16-bit floats.
+osg::ref_ptr<osg::TextureBuffer> targetBuffer(const std::vector<const osg::Vec3Array*>& arrays, unsigned int count,
+                                              bool half)
+{
+    osg::ref_ptr<osg::TextureBuffer> buffer;
+    if (half)
+    {
+        osg::ref_ptr<osg::Vec4usArray> data = new osg::Vec4usArray(arrays.size() * count);
+        for (std::size_t s = 0; s < arrays.size(); ++s)
+            if (arrays[s])
+                for (unsigned int v = 0; v < count; ++v)
+                {
+                    const osg::Vec3& d = (*arrays[s])[v];
+                    (*data)[s * count + v] = osg::Vec4us(halfOf(d.x()), halfOf(d.y()), halfOf(d.z()), 0);
+                }
+        buffer = new osg::TextureBuffer(data.get());
+        buffer->setInternalFormat(GL_RGBA16F_ARB);
+        return buffer;
+    }
+    osg::ref_ptr<osg::Vec4Array> data = new osg::Vec4Array(arrays.size() * count);
+    for (std::size_t s = 0; s < arrays.size(); ++s)
+        if (arrays[s])
+            for (unsigned int v = 0; v < count; ++v) (*data)[s * count + v] = osg::Vec4((*arrays[s])[v], 0.0f);
+    buffer = new osg::TextureBuffer(data.get());
+    buffer->setInternalFormat(GL_RGBA32F_ARB);
+    return buffer;
 }
 
 std::string describe(unsigned int index, const std::string& name)
@@ -517,8 +567,9 @@ void MorphGeometry::rebuild()
     // where the weights change by themselves (SEQUENCE, ANIMATED), else only those of non-zero weight (a
     // setWeight of another makes the buffer again). llvmpipe pays per frame for the size of a buffer bound,
     // read or not (the benchmark's 32 targets of which one is weighted: 1.45 against 1.07 times the plain
-    // geometry for one target), so a morph at weight 0 binds none. RGBA32F, not RGB32F: llvmpipe fetches four
-    // floats faster than three (32 targets: 2.08 against 2.90), for a third more memory.
+    // geometry for one target), so a morph at weight 0 binds none. Four components a texel, not three:
+    // llvmpipe fetches RGBA32F faster than RGB32F (32 targets: 2.08 against 2.90), for a third more memory;
+    // TargetPrecision HALF_FLOAT halves it (RGBA16F).
     const bool everyTarget = _properties.WeightMode == SEQUENCE || _properties.WeightMode == ANIMATED;
     _storedSlot.assign(targets, -1);
     std::vector<unsigned int> stored;
@@ -535,30 +586,35 @@ void MorphGeometry::rebuild()
     _slots = weightedTargets();
     ss->setDefine("SFX_MORPH_TARGETS", std::to_string(_slots));
     _positionBuffer = _normalBuffer = nullptr;
+    // Half floats end at 65504: a morph with a displacement beyond stays in full floats.
+    bool half = _properties.TargetPrecision == HALF_FLOAT;
+    for (unsigned int i : stored)
+        if (half && !(_targets[i].reach <= 65504.0f))
+        {
+            OSG_WARN << "osgShaderFX::MorphGeometry '" << getName() << "': " << describe(i, _targets[i].name)
+                     << " moves a vertex by " << _targets[i].reach
+                     << ", beyond what a half float holds (65504); TargetPrecision HALF_FLOAT not used" << std::endl;
+            half = false;
+        }
     if (_slots > 0 && count > 0)
     {
-        osg::ref_ptr<osg::Vec4Array> positions = new osg::Vec4Array(stored.size() * count);
-        for (std::size_t s = 0; s < stored.size(); ++s)
-            for (unsigned int v = 0; v < count; ++v)
-                (*positions)[s * count + v] = osg::Vec4((*_targets[stored[s]].displacements)[v], 0.0f);
-        _positionBuffer = new osg::TextureBuffer(positions.get());
-        _positionBuffer->setInternalFormat(GL_RGBA32F_ARB);
+        std::vector<const osg::Vec3Array*> displacements, normals;
+        for (unsigned int i : stored)
+        {
+            displacements.push_back(_targets[i].displacements.get());
+            normals.push_back(_targets[i].normalDisplacements.get());
+        }
+        _positionBuffer = targetBuffer(displacements, count, half);
         // Units 6 and 7: the geometry's own textures keep the low units.
         ss->setTextureAttribute(detail::kMorphPositionUnit, _positionBuffer.get());
         ss->addUniform(new osg::Uniform("sfx_morphPositions", detail::kMorphPositionUnit));
-    }
-    if (_positionBuffer && anyNormals && _properties.MorphNormals)
-    {
-        osg::ref_ptr<osg::Vec4Array> normals = new osg::Vec4Array(stored.size() * count);
-        for (std::size_t s = 0; s < stored.size(); ++s)
-            if (_targets[stored[s]].normalDisplacements.valid())
-                for (unsigned int v = 0; v < count; ++v)
-                    (*normals)[s * count + v] = osg::Vec4((*_targets[stored[s]].normalDisplacements)[v], 0.0f);
-        _normalBuffer = new osg::TextureBuffer(normals.get());
-        _normalBuffer->setInternalFormat(GL_RGBA32F_ARB);
-        ss->setTextureAttribute(detail::kMorphNormalUnit, _normalBuffer.get());
-        ss->addUniform(new osg::Uniform("sfx_morphNormals", detail::kMorphNormalUnit));
-        ss->setDefine("SFX_MORPH_NORMALS");
+        if (anyNormals && _properties.MorphNormals)
+        {
+            _normalBuffer = targetBuffer(normals, count, half);
+            ss->setTextureAttribute(detail::kMorphNormalUnit, _normalBuffer.get());
+            ss->addUniform(new osg::Uniform("sfx_morphNormals", detail::kMorphNormalUnit));
+            ss->setDefine("SFX_MORPH_NORMALS");
+        }
     }
 
     makeWeightUniforms(std::max(1u, _slots));
