@@ -232,6 +232,19 @@ TEST_CASE("HALF_FLOAT targets morph within a half float's rounding of each displ
         // Not by chance: in full floats the worst is under 4e-6.
         CHECK(worst > 1e-5);
     }
+    // Displacements below the smallest normal half (6.1e-5) are kept as subnormal halves, not flushed to 0.
+    osg::ref_ptr<osg::Vec3Array> tiny = new osg::Vec3Array;
+    for (std::size_t v = 0; v < f.base->size(); ++v) tiny->push_back(osg::Vec3(3e-5f, -1.5e-5f, 4e-5f));
+    osg::ref_ptr<MorphGeometry> small = new MorphGeometry(*m, osg::CopyOp::SHALLOW_COPY);
+    small->removeTargets();
+    REQUIRE(small->addTarget(tiny.get(), nullptr, MorphGeometry::RELATIVE, 1.0f) == 0);
+    small->setTargetPrecision(MorphGeometry::HALF_FLOAT);
+    const std::vector<osg::Vec3> got = renderPositions(*small, mode, 0.0);
+    double worst = 0.0;
+    for (std::size_t v = 0; v < got.size(); ++v)
+        worst = std::max(worst, double((got[v] - ((*f.base)[v] + (*tiny)[v])).length()));
+    INFO("subnormal displacements: worst " << worst);
+    CHECK(worst < 6e-6);
 }
 
 TEST_CASE("time-driven morphs follow the curve at its knees, also after 1e7 s", "[render][MorphGeometry]")
