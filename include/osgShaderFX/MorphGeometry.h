@@ -33,7 +33,9 @@ using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
 
 /** An osg::Geometry whose vertices move on the GPU from their own positions towards up to 32 target shapes:
  * p = p0 + sum_i w_i d_i, normals likewise (renormalised), every primitive type as it is. Weights are set
- * (no per-frame work) or driven by the simulation time through a curve, t = fract(time / period) in double.
+ * (no per-frame work), driven by the simulation time through a curve, t = fract(time / period) in double, or
+ * set each frame by osgAnimation's channels (ANIMATED; osgShaderFX/MorphGeometryAnimation.h converts
+ * osgAnimation's morphs). Only the targets of non-zero weight are fetched.
  * A program above it (an AnisotropicEffect, or the user's own composed with the morph module by
  * createShader()) draws and morphs it; otherwise its own program lights it as fixed function would. The
  * bound covers every shape the weights can reach; intersection visitors see the current shape.
