@@ -68,8 +68,11 @@ add_library(osgShaderFX SHARED
     GrassField/GrassFieldTiles.h
     GrassField/GrassFieldWind.cpp
     MorphGeometry/MorphGeometry.cpp
+    MorphGeometry/MorphGeometryBuffers.cpp
+    MorphGeometry/MorphGeometryBuffers.h
     MorphGeometry/MorphGeometryBuilder.cpp
     MorphGeometry/MorphGeometryLook.cpp
+    MorphGeometry/MorphGeometryShape.cpp
     MorphGeometry/MorphGeometryUnits.h
     ${OSGSHADERFX_PUBLIC_HEADERS})
 add_library(osgShaderFX::osgShaderFX ALIAS osgShaderFX)

@@ -107,22 +107,22 @@ bool UpdateMorph::link(osgAnimation::Channel* channel)
 
 void UpdateMorph::drive(MorphGeometry& morph)
 {
-    const std::string who = "osgShaderFX::UpdateMorph '" + getName() + "'";
+    // Every update: no string is made unless something is said (once).
+    auto who = [this]() { return "osgShaderFX::UpdateMorph '" + getName() + "'"; };
     if (morph.getWeightMode() != MorphGeometry::ANIMATED)
     {
-        if (!_weightTargets.empty() || !_namedTargets.empty())
-            if (reportOnce("mode:" + morph.getName()))
-                OSG_WARN << who << ": MorphGeometry '" << morph.getName()
-                         << "' does not take its weights from the animation (its WeightMode is not ANIMATED)"
-                         << std::endl;
+        if ((!_weightTargets.empty() || !_namedTargets.empty()) && reportOnce("mode:" + morph.getName()))
+            OSG_WARN << who() << ": MorphGeometry '" << morph.getName()
+                     << "' does not take its weights from the animation (its WeightMode is not ANIMATED)" << std::endl;
         return;
     }
-    auto give = [&](unsigned int index, const std::string& channel, float value) {
+    // `channel` names the channel for a message: its index or its name.
+    auto give = [&](unsigned int index, const auto& channel, float value) {
         if (!std::isfinite(value))
         {
-            if (reportOnce("nan:" + channel))
-                OSG_WARN << who << ": channel '" << channel << "' gives " << value << " (NaN keys?); weight 0 instead"
-                         << std::endl;
+            if (reportOnce("nan:" + channel()))
+                OSG_WARN << who() << ": channel '" << channel() << "' gives " << value
+                         << " (NaN keys?); weight 0 instead" << std::endl;
             value = 0.0f;
         }
         // osgAnimation::UpdateMorph skips negative values.
@@ -131,28 +131,30 @@ void UpdateMorph::drive(MorphGeometry& morph)
     };
     for (const auto& linked : _weightTargets)
     {
-        const std::string channel = std::to_string(linked.first);
+        auto channel = [&]() { return std::to_string(linked.first); };
         if (linked.first < 0 || unsigned(linked.first) >= morph.getNumTargets())
         {
-            if (reportOnce("index:" + channel + ":" + morph.getName()))
-                OSG_WARN << who << ": channel '" << channel << "' names no target of MorphGeometry '" << morph.getName()
-                         << "' (" << morph.getNumTargets() << " targets); it drives nothing" << std::endl;
+            if (reportOnce("index:" + channel() + ":" + morph.getName()))
+                OSG_WARN << who() << ": channel '" << channel() << "' names no target of MorphGeometry '"
+                         << morph.getName() << "' (" << morph.getNumTargets() << " targets); it drives nothing"
+                         << std::endl;
             continue;
         }
         give(unsigned(linked.first), channel, linked.second->getValue());
     }
     for (const auto& linked : _namedTargets)
     {
+        auto channel = [&]() { return linked.first; };
         unsigned int index = 0;
         while (index < morph.getNumTargets() && morph.getTargetName(index) != linked.first) ++index;
         if (index == morph.getNumTargets())
         {
             if (reportOnce("name:" + linked.first + ":" + morph.getName()))
-                OSG_WARN << who << ": channel '" << linked.first << "' names no target of MorphGeometry '"
+                OSG_WARN << who() << ": channel '" << linked.first << "' names no target of MorphGeometry '"
                          << morph.getName() << "'; it drives nothing" << std::endl;
             continue;
         }
-        give(index, linked.first, linked.second->getValue());
+        give(index, channel, linked.second->getValue());
     }
 }
 

@@ -68,18 +68,26 @@ osg::ref_ptr<osg::Geometry> scaledShape(const osg::Geometry& sphere, const osg::
     return target;
 }
 
-osgAnimation::FloatLinearChannel* channel(const char* name, std::initializer_list<std::pair<double, float>> keys)
+} // namespace
+
+osgAnimation::FloatLinearChannel* floatChannel(const std::string& name, const std::string& target,
+                                               std::initializer_list<std::pair<double, float>> keys)
 {
     auto* c = new osgAnimation::FloatLinearChannel;
     c->setName(name);
-    c->setTargetName("MorphCallback");
+    c->setTargetName(target);
     for (const auto& k : keys)
         c->getOrCreateSampler()->getOrCreateKeyframeContainer()->push_back(
             osgAnimation::FloatKeyframe(k.first, k.second));
     return c;
 }
 
-} // namespace
+osgAnimation::FloatKeyframeContainer& channelKeys(AnimationMorphScene& scene, unsigned int i)
+{
+    return *static_cast<osgAnimation::FloatLinearChannel*>(scene.animation->getChannels().at(i).get())
+                ->getOrCreateSampler()
+                ->getOrCreateKeyframeContainer();
+}
 
 double keyedWeight(unsigned int target, double t)
 {
@@ -132,8 +140,8 @@ AnimationMorphScene animationMorphScene(osgAnimation::MorphGeometry::Method meth
 
     scene.animation = new osgAnimation::Animation;
     scene.animation->setName("breathe");
-    scene.animation->addChannel(channel("0", {{0.0, 0.0f}, {1.0, 1.0f}, {2.0, 0.0f}}));
-    scene.animation->addChannel(channel("1", {{0.0, 0.1f}, {2.0, 0.7f}}));
+    scene.animation->addChannel(floatChannel("0", "MorphCallback", {{0.0, 0.0f}, {1.0, 1.0f}, {2.0, 0.0f}}));
+    scene.animation->addChannel(floatChannel("1", "MorphCallback", {{0.0, 0.1f}, {2.0, 0.7f}}));
     scene.animation->computeDuration();
     scene.animation->setPlayMode(osgAnimation::Animation::LOOP);
     scene.manager = new osgAnimation::BasicAnimationManager;

@@ -5,7 +5,12 @@
 #include <osg/Geode>
 #include <osg/Group>
 #include <osgAnimation/BasicAnimationManager>
+#include <osgAnimation/Channel>
 #include <osgAnimation/MorphGeometry>
+
+#include <initializer_list>
+#include <string>
+#include <utility>
 
 namespace osgShaderFX {
 namespace test {
@@ -23,6 +28,13 @@ struct AnimationMorphScene
     osg::ref_ptr<osgAnimation::BasicAnimationManager> manager;
     osg::ref_ptr<osgAnimation::Animation> animation;
 };
+
+/// A linear float channel named `name` for the callback `target`, keys (time, value).
+osgAnimation::FloatLinearChannel* floatChannel(const std::string& name, const std::string& target,
+                                               std::initializer_list<std::pair<double, float>> keys);
+
+/// The keys of the scene's channel `i` (0 or 1), to change them.
+osgAnimation::FloatKeyframeContainer& channelKeys(AnimationMorphScene& scene, unsigned int i);
 
 /// The scene above; `rig`: the morph is a one-bone osgAnimation::RigGeometry's source, under a Skeleton.
 AnimationMorphScene animationMorphScene(osgAnimation::MorphGeometry::Method method, bool rig = false);

@@ -214,16 +214,8 @@ TEST_CASE("osgShaderFX::UpdateMorph drives a MorphGeometry by target index and b
     update->addTarget("cb");
     geode->addUpdateCallback(update.get());
     osg::ref_ptr<osgAnimation::Animation> animation = new osgAnimation::Animation;
-    auto* byIndex = new osgAnimation::FloatLinearChannel;
-    byIndex->setName("0");
-    byIndex->setTargetName("cb");
-    byIndex->getOrCreateSampler()->getOrCreateKeyframeContainer()->push_back(osgAnimation::FloatKeyframe(0, 0.0f));
-    byIndex->getOrCreateSampler()->getOrCreateKeyframeContainer()->push_back(osgAnimation::FloatKeyframe(4, 1.0f));
-    auto* byName = new osgAnimation::FloatLinearChannel;
-    byName->setName("down");
-    byName->setTargetName("cb");
-    byName->getOrCreateSampler()->getOrCreateKeyframeContainer()->push_back(osgAnimation::FloatKeyframe(0, 1.0f));
-    byName->getOrCreateSampler()->getOrCreateKeyframeContainer()->push_back(osgAnimation::FloatKeyframe(4, 0.2f));
+    auto* byIndex = osgShaderFX::test::floatChannel("0", "cb", {{0, 0.0f}, {4, 1.0f}});
+    auto* byName = osgShaderFX::test::floatChannel("down", "cb", {{0, 1.0f}, {4, 0.2f}});
     animation->addChannel(byIndex);
     animation->addChannel(byName);
     animation->setPlayMode(osgAnimation::Animation::STAY);
@@ -298,12 +290,7 @@ TEST_CASE("bad osgAnimation morphs and channels get one message each and draw th
         AnimationMorphScene scene = animationMorphScene(NORMALIZED);
         for (const char* name : {"2", "wobble"})
         {
-            auto* c = new osgAnimation::FloatLinearChannel;
-            c->setName(name);
-            c->setTargetName("MorphCallback");
-            c->getOrCreateSampler()->getOrCreateKeyframeContainer()->push_back(osgAnimation::FloatKeyframe(0, 1.0f));
-            c->getOrCreateSampler()->getOrCreateKeyframeContainer()->push_back(osgAnimation::FloatKeyframe(2, 1.0f));
-            scene.animation->addChannel(c);
+            scene.animation->addChannel(osgShaderFX::test::floatChannel(name, "MorphCallback", {{0, 1.0f}, {2, 1.0f}}));
         }
         osgShaderFX::convertAnimationMorphs(*scene.root);
         NotifyCapture capture;
@@ -318,10 +305,8 @@ TEST_CASE("bad osgAnimation morphs and channels get one message each and draw th
     SECTION("NaN keys")
     {
         AnimationMorphScene scene = animationMorphScene(NORMALIZED);
-        auto* keys = static_cast<osgAnimation::FloatLinearChannel*>(scene.animation->getChannels()[0].get())
-                         ->getOrCreateSampler()
-                         ->getOrCreateKeyframeContainer();
-        for (auto& key : *keys) key.setValue(std::numeric_limits<float>::quiet_NaN());
+        for (auto& key : osgShaderFX::test::channelKeys(scene, 0))
+            key.setValue(std::numeric_limits<float>::quiet_NaN());
         osgShaderFX::convertAnimationMorphs(*scene.root);
         NotifyCapture capture;
         for (int i = 0; i < 10; ++i) updateAt(*scene.root, 0.1 * i);
@@ -335,11 +320,7 @@ TEST_CASE("bad osgAnimation morphs and channels get one message each and draw th
     SECTION("negative channel values are skipped, as osgAnimation skips them")
     {
         AnimationMorphScene scene = animationMorphScene(NORMALIZED);
-        auto* keys = static_cast<osgAnimation::FloatLinearChannel*>(scene.animation->getChannels()[1].get())
-                         ->getOrCreateSampler()
-                         ->getOrCreateKeyframeContainer();
-        (*keys)[0].setValue(-0.5f);
-        (*keys)[1].setValue(-0.5f);
+        for (auto& key : osgShaderFX::test::channelKeys(scene, 1)) key.setValue(-0.5f);
         osgShaderFX::convertAnimationMorphs(*scene.root);
         MorphGeometry* m = ourMorph(*scene.root);
         REQUIRE(m);

@@ -2,6 +2,7 @@
 #include <osgShaderFX/MorphGeometry.h>
 #include <osgShaderFX/ShaderLoader.h>
 
+#include "MorphGeometryBuffers.h"
 #include "MorphGeometryUnits.h"
 #include "kit/DrawState.h"
 #include "kit/FileVersion.h"
@@ -25,8 +26,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <sstream>
 
 namespace osgShaderFX {
@@ -45,54 +44,6 @@ double smoothstep(double e0, double e1, double x)
 {
     const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
     return t * t * (3.0 - 2.0 * t);
-}
-
-// The IEEE 754 half nearest to f (ties to even), subnormals kept; beyond 65504 infinity (callers keep such
-// values in full floats).
-unsigned short halfOf(float f)
-{
-    std::uint32_t x;
-    std::memcpy(&x, &f, sizeof x);
-    const std::uint32_t sign = (x >> 16) & 0x8000u, ax = x & 0x7fffffffu;
-    if (ax >= 0x7f800000u) return static_cast<unsigned short>(sign | 0x7c00u | (ax > 0x7f800000u ? 0x200u : 0u));
-    if (ax >= 0x477ff000u) return static_cast<unsigned short>(sign | 0x7c00u); // rounds past 65504
-    if (ax < 0x33000000u) return static_cast<unsigned short>(sign);            // below half the smallest
-    const int e = int(ax >> 23) - 127;
-    const std::uint32_t m = (ax & 0x7fffffu) | 0x800000u;
-    const int shift = e < -14 ? 13 + (-14 - e) : 13; // subnormal halves keep fewer bits
-    std::uint32_t h = e < -14 ? (m >> shift) : ((std::uint32_t(e + 15) << 10) | ((m >> 13) & 0x3ffu));
-    const std::uint32_t rest = m & ((1u << shift) - 1u), halfway = 1u << (shift - 1);
-    if (rest > halfway || (rest == halfway && (h & 1u))) ++h; // a carry rolls into the exponent, as it should
-    return static_cast<unsigned short>(sign | h);
-}
-
-// One texture buffer of the stored targets' vectors (displacements or normal displacements), four
-// components a texel, in 32- or 16-bit floats.
-osg::ref_ptr<osg::TextureBuffer> targetBuffer(const std::vector<const osg::Vec3Array*>& arrays, unsigned int count,
-                                              bool half)
-{
-    osg::ref_ptr<osg::TextureBuffer> buffer;
-    if (half)
-    {
-        osg::ref_ptr<osg::Vec4usArray> data = new osg::Vec4usArray(arrays.size() * count);
-        for (std::size_t s = 0; s < arrays.size(); ++s)
-            if (arrays[s])
-                for (unsigned int v = 0; v < count; ++v)
-                {
-                    const osg::Vec3& d = (*arrays[s])[v];
-                    (*data)[s * count + v] = osg::Vec4us(halfOf(d.x()), halfOf(d.y()), halfOf(d.z()), 0);
-                }
-        buffer = new osg::TextureBuffer(data.get());
-        buffer->setInternalFormat(GL_RGBA16F_ARB);
-        return buffer;
-    }
-    osg::ref_ptr<osg::Vec4Array> data = new osg::Vec4Array(arrays.size() * count);
-    for (std::size_t s = 0; s < arrays.size(); ++s)
-        if (arrays[s])
-            for (unsigned int v = 0; v < count; ++v) (*data)[s * count + v] = osg::Vec4((*arrays[s])[v], 0.0f);
-    buffer = new osg::TextureBuffer(data.get());
-    buffer->setInternalFormat(GL_RGBA32F_ARB);
-    return buffer;
 }
 
 std::string describe(unsigned int index, const std::string& name)
@@ -446,53 +397,6 @@ std::vector<float> MorphGeometry::effectiveWeights(double simulationTime) const
     return weights;
 }
 
-osg::Vec3 MorphGeometry::blendedPosition(unsigned int v, const std::vector<float>& weights) const
-{
-    const osg::Vec3Array* base = dynamic_cast<const osg::Vec3Array*>(getVertexArray());
-    if (!base || v >= base->size()) return osg::Vec3();
-    osg::Vec3 p = (*base)[v];
-    for (std::size_t i = 0; i < _targets.size() && i < weights.size(); ++i)
-        if (fitsBase(_targets[i])) p += (*_targets[i].displacements)[v] * weights[i];
-    return p;
-}
-
-osg::BoundingBox MorphGeometry::computeBoundingBox() const
-{
-    const osg::Vec3Array* base = dynamic_cast<const osg::Vec3Array*>(getVertexArray());
-    if (!base || _targets.empty()) return osg::Geometry::computeBoundingBox();
-    // Over every vertex, not through the primitive sets: their indices may lie past a base array changed
-    // since addTarget (osg::Geometry's bound would read beyond it), and the box stays conservative.
-    osg::BoundingBox box;
-    // Weight range each target can take: [0,1], or wider when weights may leave it.
-    std::vector<std::pair<float, float>> range(_targets.size(), {0.0f, 1.0f});
-    if (_properties.AllowWeightsOutsideUnitRange && _properties.WeightMode != SEQUENCE)
-        for (std::size_t i = 0; i < _targets.size(); ++i)
-            range[i] = {std::min(0.0f, _targets[i].weight), std::max(1.0f, _targets[i].weight)};
-    // Per vertex the reachable set is a box sum: per axis, add each target's extreme.
-    // A target the base arrays no longer fit (they were changed after addTarget) is dropped at the next
-    // traversal; until then it is left out, never read past its end.
-    std::vector<std::size_t> fitting;
-    for (std::size_t i = 0; i < _targets.size(); ++i)
-        if (fitsBase(_targets[i])) fitting.push_back(i);
-    for (std::size_t v = 0; v < base->size(); ++v)
-    {
-        osg::Vec3 lo = (*base)[v], hi = (*base)[v];
-        for (std::size_t i : fitting)
-        {
-            const osg::Vec3& d = (*_targets[i].displacements)[v];
-            for (int c = 0; c < 3; ++c)
-            {
-                const float a = d[c] * range[i].first, b = d[c] * range[i].second;
-                lo[c] += std::min(a, b);
-                hi[c] += std::max(a, b);
-            }
-        }
-        box.expandBy(lo);
-        box.expandBy(hi);
-    }
-    return box;
-}
-
 void MorphGeometry::updateTraversalNeed()
 {
     // A driven morph's weights and the given lights' uniforms change each frame.
@@ -604,13 +508,13 @@ void MorphGeometry::rebuild()
             displacements.push_back(_targets[i].displacements.get());
             normals.push_back(_targets[i].normalDisplacements.get());
         }
-        _positionBuffer = targetBuffer(displacements, count, half);
+        _positionBuffer = detail::targetBuffer(displacements, count, half);
         // Units 6 and 7: the geometry's own textures keep the low units.
         ss->setTextureAttribute(detail::kMorphPositionUnit, _positionBuffer.get());
         ss->addUniform(new osg::Uniform("sfx_morphPositions", detail::kMorphPositionUnit));
         if (anyNormals && _properties.MorphNormals)
         {
-            _normalBuffer = targetBuffer(normals, count, half);
+            _normalBuffer = detail::targetBuffer(normals, count, half);
             ss->setTextureAttribute(detail::kMorphNormalUnit, _normalBuffer.get());
             ss->addUniform(new osg::Uniform("sfx_morphNormals", detail::kMorphNormalUnit));
             ss->setDefine("SFX_MORPH_NORMALS");
@@ -709,81 +613,6 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
         nv.apply(*this);
     }
     nv.popFromNodePath();
-}
-
-void MorphGeometry::accept(osg::PrimitiveFunctor& functor) const
-{
-    const osg::Vec3Array* base = dynamic_cast<const osg::Vec3Array*>(getVertexArray());
-    std::vector<float> weights = effectiveWeights(_lastTime);
-    const bool morphed =
-        _properties.Enabled && base && std::any_of(weights.begin(), weights.end(), [](float w) { return w != 0.0f; });
-    if (!morphed)
-    {
-        osg::Geometry::accept(functor);
-        return;
-    }
-    osg::ref_ptr<osg::Vec3Array> picked;
-    {
-        OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_pickMutex);
-        if (!_picked || _pickedWeights != weights || _picked->size() != base->size())
-        {
-            osg::ref_ptr<osg::Vec3Array> blend = new osg::Vec3Array(base->size());
-            for (unsigned int v = 0; v < base->size(); ++v) (*blend)[v] = blendedPosition(v, weights);
-            _picked = blend;
-            _pickedWeights = weights;
-        }
-        picked = _picked;
-    }
-    functor.setVertexArray(picked->size(), static_cast<const osg::Vec3*>(picked->getDataPointer()));
-    for (unsigned int i = 0; i < getNumPrimitiveSets(); ++i) getPrimitiveSet(i)->accept(functor);
-}
-
-void MorphGeometry::accept(osg::Drawable::AttributeFunctor& functor)
-{
-    osg::Vec3Array* base = dynamic_cast<osg::Vec3Array*>(getVertexArray());
-    osg::Vec3Array* baseNormals = dynamic_cast<osg::Vec3Array*>(getNormalArray());
-    if (!base || _targets.empty()) return osg::Geometry::accept(functor);
-    const bool perVertexNormals = baseNormals && baseNormals->size() == base->size();
-    OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
-    // Each target as a shape, before the functor changes the base.
-    std::vector<std::vector<osg::Vec3>> shapes(_targets.size()), normalShapes(_targets.size());
-    for (std::size_t i = 0; i < _targets.size(); ++i)
-    {
-        const Target& t = _targets[i];
-        if (!fitsBase(t)) continue;
-        shapes[i].resize(base->size());
-        for (std::size_t v = 0; v < base->size(); ++v) shapes[i][v] = (*base)[v] + (*t.displacements)[v];
-        if (!t.normalDisplacements.valid() || !perVertexNormals) continue;
-        normalShapes[i].resize(base->size());
-        for (std::size_t v = 0; v < base->size(); ++v)
-            normalShapes[i][v] = (*baseNormals)[v] + (*t.normalDisplacements)[v];
-    }
-    osg::Geometry::accept(functor);
-    for (std::size_t i = 0; i < _targets.size(); ++i)
-    {
-        Target& t = _targets[i];
-        if (shapes[i].empty()) continue;
-        functor.apply(osg::Drawable::VERTICES, static_cast<unsigned int>(shapes[i].size()), shapes[i].data());
-        // New arrays: a copy of the morph (CopyOp) shares the old ones.
-        t.displacements = new osg::Vec3Array(base->size());
-        t.reach = 0.0f;
-        for (std::size_t v = 0; v < base->size(); ++v)
-        {
-            const osg::Vec3 d = shapes[i][v] - (*base)[v];
-            (*t.displacements)[v] = d;
-            t.reach = std::max({t.reach, std::fabs(d.x()), std::fabs(d.y()), std::fabs(d.z())});
-        }
-        if (normalShapes[i].empty()) continue;
-        functor.apply(osg::Drawable::NORMALS, static_cast<unsigned int>(normalShapes[i].size()),
-                      normalShapes[i].data());
-        t.normalDisplacements = new osg::Vec3Array(base->size());
-        for (std::size_t v = 0; v < base->size(); ++v)
-            (*t.normalDisplacements)[v] = normalShapes[i][v] - (*baseNormals)[v];
-    }
-    _dirty = true;
-    dirtyBound();
-    OpenThreads::ScopedLock<OpenThreads::Mutex> pickLock(_pickMutex);
-    _picked = nullptr;
 }
 
 detail::GLObjectList MorphGeometry::glObjects() const
