@@ -40,9 +40,14 @@ vec2 sfx_lookupOf(int i)
 #else
 in vec4 sfx_positionS;
 in vec4 sfx_tangentT;
+#ifdef SFX_ANISO_NORMAL
+in vec3 sfx_eyeNormal;
+#endif
+#ifdef SFX_ANISO_MODEL_MAP
+uniform sampler2D sfx_modelMap; // HAIR: R the shift + 0.5, G the noise; GGX: RG the direction, B the strength
+#endif
 #ifdef SFX_ANISO_TANGENT_MAP
 uniform sampler2D sfx_tangentMap;
-in vec3 sfx_eyeNormal;
 in vec3 sfx_objectToEye0;
 in vec3 sfx_objectToEye1;
 in vec3 sfx_objectToEye2;
@@ -110,8 +115,10 @@ void main()
 #ifdef SFX_ANISO_DIFFUSE_MAP
     kd *= texture(sfx_diffuseMap, sfx_texCoordOf());
 #endif
+    float specularMask = 1.0;
 #ifdef SFX_ANISO_SPECULAR_MAP
-    ks *= texture(sfx_specularMap, sfx_texCoordOf()).a;
+    specularMask = texture(sfx_specularMap, sfx_texCoordOf()).a;
+    ks *= specularMask;
 #endif
 
     vec3 unlit = color; // what a fragment in shadow keeps under ViewDependentShadowMap's shader
@@ -127,6 +134,48 @@ void main()
     vec3 position = sfx_positionS.xyz;
     vec3 t = sfx_anisoTangent();
     vec3 v = sfx_safeNormalize(-position);
+#ifdef SFX_ANISO_SURFACE_MODEL
+    // The models that read the surface: its normal (turned to the viewer on back faces) and a frame around it.
+    vec3 n = sfx_safeNormalize(sfx_eyeNormal);
+    if (!gl_FrontFacing) n = -n;
+    if (dot(n, n) < 0.5) n = v; // a zero normal: lit as if facing the eye
+    vec3 b;
+    sfx_anisoFrame(n, t, t, b);
+#ifdef SFX_ANISO_MODEL_MAP
+    vec4 modelTexel = texture(sfx_modelMap, sfx_texCoordOf());
+#endif
+#if defined(SFX_ANISO_HAIR) && defined(SFX_ANISO_MODEL_MAP)
+    float shiftOffset = modelTexel.r - 0.5, hairMask = mix(1.0, modelTexel.g, sfx_hair.w);
+#elif defined(SFX_ANISO_HAIR)
+    float shiftOffset = 0.0, hairMask = 1.0;
+#endif
+#ifdef SFX_ANISO_GGX
+#ifdef SFX_ANISO_MODEL_MAP
+    vec3 direction = vec3(modelTexel.rg * 2.0 - 1.0, modelTexel.b);
+#else
+    vec3 direction = vec3(1.0, 0.0, 1.0);
+#endif
+    vec2 dir;
+    float strength;
+    sfx_ggxDirection(direction, dir, strength);
+    vec3 ta = normalize(dir.x * t + dir.y * b), ba = cross(n, ta);
+#endif
+    for (int i = 0; i < SFX_ANISO_LIGHT_COUNT; ++i)
+    {
+        vec3 l = sfx_anisoLightVector(i, position);
+        vec3 diffuseTerm, specularTerm;
+#if defined(SFX_ANISO_HAIR)
+        sfx_hairTerms(n, t, l, v, ks, sfx_exponent, shiftOffset, hairMask * specularMask, diffuseTerm, specularTerm);
+#elif defined(SFX_ANISO_GGX)
+        sfx_ggxTerms(n, ta, ba, l, v, strength, kd.rgb, diffuseTerm, specularTerm);
+        specularTerm *= specularMask;
+#else
+        sfx_wardTerms(n, t, b, l, v, ks, diffuseTerm, specularTerm);
+#endif
+        color += kd.rgb * sfx_anisoLightDiffuse(i) * diffuseTerm;
+        specular += sfx_anisoLightSpecular(i) * specularTerm;
+    }
+#else
     float vt = sfx_clampedDot(v, t);
     for (int i = 0; i < SFX_ANISO_LIGHT_COUNT; ++i)
     {
@@ -148,6 +197,7 @@ void main()
         color += kd.rgb * sfx_anisoLightDiffuse(i) * diffuseTerm;
         specular += ks * sfx_anisoLightSpecular(i) * specularTerm;
     }
+#endif
 #endif
     vec4 lit = vec4(color, kd.a), shaded = vec4(unlit, kd.a);
 #if defined(SFX_ANISO_CHILD_TEXTURE) && defined(SFX_TEXENV)

@@ -5,9 +5,11 @@
 // children's unit 0 combined with the diffuse colour), SFX_ANISO_CHILD_MATERIAL (k_a, k_d, k_s from
 // gl_FrontMaterial), SFX_ANISO_LIGHT_COUNT (1..8), SFX_ANISO_LIGHT_NUMBERS (the OSG light numbers,
 // "0" or "0, 3": constant indices into gl_LightSource); SFX_TEXGEN and SFX_TEXENV (unit 0's TexGen and
-// TexEnv for the child texture: src/osgShaderFX/kit/DrawState.h).
+// TexEnv for the child texture: src/osgShaderFX/kit/DrawState.h); the model other than the strands'
+// (SFX_ANISO_HAIR, SFX_ANISO_GGX, SFX_ANISO_WARD: AnisotropicEffectModels.glsl) and its map
+// (SFX_ANISO_MODEL_MAP: HAIR's shift map, GGX's direction texture).
 // Uniforms: the lights (gl_LightSource by number, or the effect's own in aliasing mode).
-#pragma import_defines(SFX_ALIASING, SFX_ANISO_LOOKUP, SFX_ANISO_PER_VERTEX, SFX_ANISO_ANGLE, SFX_ANISO_TANGENT_MAP, SFX_ANISO_TANGENT_PROCEDURAL, SFX_ANISO_DIFFUSE_MAP, SFX_ANISO_SPECULAR_MAP, SFX_ANISO_CHILD_TEXTURE, SFX_ANISO_CHILD_MATERIAL, SFX_ANISO_LIGHT_COUNT, SFX_ANISO_LIGHT_NUMBERS, SFX_TEXENV)
+#pragma import_defines(SFX_ALIASING, SFX_ANISO_LOOKUP, SFX_ANISO_PER_VERTEX, SFX_ANISO_ANGLE, SFX_ANISO_TANGENT_MAP, SFX_ANISO_TANGENT_PROCEDURAL, SFX_ANISO_DIFFUSE_MAP, SFX_ANISO_SPECULAR_MAP, SFX_ANISO_CHILD_TEXTURE, SFX_ANISO_CHILD_MATERIAL, SFX_ANISO_LIGHT_COUNT, SFX_ANISO_LIGHT_NUMBERS, SFX_TEXENV, SFX_ANISO_HAIR, SFX_ANISO_GGX, SFX_ANISO_WARD, SFX_ANISO_MODEL_MAP)
 
 #ifndef SFX_ANISO_LIGHT_COUNT
 #define SFX_ANISO_LIGHT_COUNT 1
@@ -15,13 +17,19 @@
 #ifndef SFX_ANISO_LIGHT_NUMBERS
 #define SFX_ANISO_LIGHT_NUMBERS 0
 #endif
-#if defined(SFX_ANISO_DIFFUSE_MAP) || defined(SFX_ANISO_SPECULAR_MAP) || defined(SFX_ANISO_TANGENT_MAP) || defined(SFX_ANISO_CHILD_TEXTURE)
+#if defined(SFX_ANISO_HAIR) || defined(SFX_ANISO_GGX) || defined(SFX_ANISO_WARD)
+#define SFX_ANISO_SURFACE_MODEL // lit with the normal as well as the tangent
+#endif
+#if defined(SFX_ANISO_TANGENT_MAP) || defined(SFX_ANISO_SURFACE_MODEL)
+#define SFX_ANISO_NORMAL // the fragment stage reads the interpolated normal
+#endif
+#if defined(SFX_ANISO_DIFFUSE_MAP) || defined(SFX_ANISO_SPECULAR_MAP) || defined(SFX_ANISO_TANGENT_MAP) || defined(SFX_ANISO_CHILD_TEXTURE) || defined(SFX_ANISO_MODEL_MAP)
 #define SFX_ANISO_TEXCOORD
 #endif
 // The children's texture reads unit 0's coordinate as fixed function makes it (generated under unit 0's
 // osg::TexGen, through its osg::TexMat); the effect's maps read the model's own. With both, the child's
 // goes apart.
-#if defined(SFX_ANISO_CHILD_TEXTURE) && (defined(SFX_ANISO_DIFFUSE_MAP) || defined(SFX_ANISO_SPECULAR_MAP) || defined(SFX_ANISO_TANGENT_MAP))
+#if defined(SFX_ANISO_CHILD_TEXTURE) && (defined(SFX_ANISO_DIFFUSE_MAP) || defined(SFX_ANISO_SPECULAR_MAP) || defined(SFX_ANISO_TANGENT_MAP) || defined(SFX_ANISO_MODEL_MAP))
 #define SFX_ANISO_CHILD_TEXCOORD
 #endif
 // Per vertex, the lights' lookup coordinates (and the texture coordinate after them) two to a vec4:

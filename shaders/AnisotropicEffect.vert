@@ -18,8 +18,10 @@ out vec4 sfx_lookup[SFX_ANISO_PACKED]; // (L.N, N.H) of lights 2k and 2k + 1; th
 #else
 out vec4 sfx_positionS; // eye-space position; texture coordinate s
 out vec4 sfx_tangentT;  // the strand tangent, eye space, across the normal; texture coordinate t
-#ifdef SFX_ANISO_TANGENT_MAP
+#ifdef SFX_ANISO_NORMAL
 out vec3 sfx_eyeNormal;
+#endif
+#ifdef SFX_ANISO_TANGENT_MAP
 out vec3 sfx_objectToEye0;
 out vec3 sfx_objectToEye1;
 out vec3 sfx_objectToEye2;
@@ -92,8 +94,10 @@ void main()
     }
     sfx_positionS = vec4(eyePosition, texCoord.x);
     sfx_tangentT = vec4(t, texCoord.y);
-#ifdef SFX_ANISO_TANGENT_MAP
+#ifdef SFX_ANISO_NORMAL
     sfx_eyeNormal = n;
+#endif
+#ifdef SFX_ANISO_TANGENT_MAP
     sfx_objectToEye0 = objectToEye[0];
     sfx_objectToEye1 = objectToEye[1];
     sfx_objectToEye2 = objectToEye[2];

@@ -9,6 +9,8 @@ set(OSGSHADERFX_TEST_OUTPUT_DIR "${PROJECT_BINARY_DIR}/tests/output")
 
 # Test support without a GL context: references, the image comparator, round trips, the Catch main.
 add_library(osgShaderFXTestSupport STATIC
+    support/AnisotropicModelsReference.cpp
+    support/AnisotropicModelsReference.h
     support/AnisotropicReference.cpp
     support/AnisotropicReference.h
     support/EveryProperty.cpp
@@ -67,6 +69,7 @@ set(OSGSHADERFX_TEST_ENVIRONMENT
     "OSG_NOTIFY_LEVEL=WARN")
 
 add_executable(osgShaderFXUnitTests
+    unit/AnisotropicEffectModelsTest.cpp
     unit/AnisotropicEffectTest.cpp
     unit/BadInputCatalogueTest.cpp
     unit/EffectLightsTest.cpp
@@ -160,6 +163,7 @@ add_library(osgShaderFXRenderSupport STATIC
 target_link_libraries(osgShaderFXRenderSupport PUBLIC osgShaderFXOffscreen osgShaderFXTestSupport)
 
 add_executable(osgShaderFXRenderTests
+    render/AnisotropicEffectModelsRenderTest.cpp
     render/AnisotropicEffectPathsRenderTest.cpp
     render/AnisotropicEffectRenderTest.cpp
     render/AnisotropicEffectTexGenRenderTest.cpp

@@ -40,7 +40,9 @@ using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
  *     I    = ambient + sum over lights ( diffuse Id L.N' + specular Is max(V.R', 0)^exponent )
  *
  * evaluated per fragment exactly (ANALYTIC, the default), per fragment from a table (LOOKUP_TEXTURE) or
- * per vertex from a Blinn-Phong table (PER_VERTEX). The children keep their unit-0 texture (it multiplies
+ * per vertex from a Blinn-Phong table (PER_VERTEX). setModel() picks a different model for the same tangents,
+ * evaluated per fragment: HAIR (Kajiya-Kay with Scheuermann's shifted lobes), GGX (glTF's
+ * KHR_materials_anisotropy) or WARD. The children keep their unit-0 texture (it multiplies
  * the diffuse colour) and, with CHILD_MATERIAL, their materials; a child's own program wins; a
  * MorphGeometry below morphs and is lit by the effect. Each option is a shader define, and a static effect
  * does no per-frame work. setEnabled(false) draws the children as they are, as osgFX::Effect does.
@@ -76,6 +78,15 @@ public:
     {
         LINEAR = 0, ///< bilinear (default)
         NEAREST = 1
+    };
+
+    /// The lighting model (README, *Lighting models*); only the chosen one is in the program.
+    enum Model
+    {
+        STRAND = 0, ///< Banks / Heidrich-Seidel strands, above (default); the only one with tables
+        HAIR = 1,   ///< Kajiya-Kay diffuse and Scheuermann's two shifted, tinted specular lobes
+        GGX = 2,    ///< anisotropic GGX with Smith visibility, parameterised as glTF's KHR_materials_anisotropy
+        WARD = 3    ///< Ward's anisotropic Gaussian lobe with a Lambertian diffuse
     };
 
     /// Where the strand tangent comes from.
@@ -132,6 +143,17 @@ public:
     void setSpecularMap(osg::Image* image);
     /// The specular map, or null.
     osg::Image* getSpecularMap() const { return _specularMap.get(); }
+
+    /// HAIR's shift map (texture coordinate 0): R - 0.5 is added to both lobes' shifts, G is the noise that
+    /// masks the secondary lobe (HairNoise says how much); default none.
+    void setHairShiftMap(osg::Image* image);
+    /// The hair shift map, or null.
+    osg::Image* getHairShiftMap() const { return _hairShiftMap.get(); }
+    /// GGX's direction texture as glTF's anisotropyTexture (texture coordinate 0): RG the direction in
+    /// tangent, bitangent space as (x + 1) / 2, B multiplying AnisotropyStrength; default none.
+    void setAnisotropyTexture(osg::Image* image);
+    /// The anisotropy texture, or null.
+    osg::Image* getAnisotropyTexture() const { return _anisotropyTexture.get(); }
 
     // The lights (EffectLights): summed, 1..8; in compatibility mode gl_LightSource[n] for each given
     // light's number n (osgviewer's headlight is light 0), in aliasing mode the given lights' values.
@@ -198,7 +220,9 @@ protected:
     void rebuildTable();
     unsigned int prepareTangentsLocked();
     bool closesCycle(const osg::Node* child, const char* call) const;
-    std::array<int, 4> assignUnits() const;
+    std::array<int, 5> assignUnits() const;
+    void addModelState(osg::StateSet& ss) const;
+    osg::Image* modelMap() const;
     void propertyChanged(unsigned int rebuilds);
     void lightsChanged(bool hadLights) override;
     detail::GLObjectList glObjects() const;
@@ -211,6 +235,8 @@ protected:
     osg::ref_ptr<osg::Image> _tangentMap;
     osg::ref_ptr<osg::Image> _diffuseMap;
     osg::ref_ptr<osg::Image> _specularMap;
+    osg::ref_ptr<osg::Image> _hairShiftMap;
+    osg::ref_ptr<osg::Image> _anisotropyTexture;
 
     // Derived state, rebuilt from the above; never serialized.
     mutable OpenThreads::Mutex _rebuildMutex;
@@ -228,7 +254,7 @@ protected:
     osg::ref_ptr<osg::Texture2D> _tableTexture;
     std::unique_ptr<detail::TextureUnitUse> _childUnits; ///< the units the children's own StateSets take
     std::unique_ptr<detail::TextureUnitUse> _takenUnits; ///< those and the state's above at the last cull
-    std::array<int, 4> _units{{-1, -1, -1, -1}};         ///< table, diffuse, specular, tangent map; -1: none
+    std::array<int, 5> _units{{-1, -1, -1, -1, -1}};     ///< table, diffuse, specular, tangent, model map; -1: none
     mutable std::atomic<bool> _unitsRefused{false};
     std::unique_ptr<detail::FogStates> _fog;             ///< the scene's fog above the effect
     std::unique_ptr<detail::ShadowStates> _shadow;       ///< the shadows received above the effect

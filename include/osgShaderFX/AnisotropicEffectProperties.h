@@ -59,7 +59,38 @@
     P(MaterialSource, ENUM, AnisotropicEffect::MaterialSource, (AnisotropicEffect::EFFECT_MATERIAL), 0, 1, STATE, "",  \
       1, "", "`CHILD_MATERIAL` takes k_a, k_d and k_s from the children's `osg::Material`")                           \
     P(Opacity, FLOAT, float, (1.0f), 0.0f, 1.0f, STATE, "sfx_opacity", 1, "",                                          \
-      "multiplies the fragments' alpha, 0..1: under an `osg::BlendFunc` the children fade")
+      "multiplies the fragments' alpha, 0..1: under an `osg::BlendFunc` the children fade")                          \
+    P(Model, ENUM, AnisotropicEffect::Model, (AnisotropicEffect::STRAND), 0, 3, STATE | TABLE, "", 1, "",              \
+      "`STRAND` (the thesis's, above); `HAIR`: Kajiya-Kay with two shifted lobes; `GGX`: anisotropic GGX as "         \
+      "glTF's `KHR_materials_anisotropy`; `WARD`: Ward's anisotropic Gaussian (*Lighting models*)")                 \
+    P(HairPrimaryShift, FLOAT, float, (0.1f), -4.0f, 4.0f, STATE, "", 1, "along the normal",           \
+      "`HAIR`: the primary lobe's tangent T + s N, towards the tip for s > 0; -4..4")                                 \
+    P(HairSecondaryShift, FLOAT, float, (-0.15f), -4.0f, 4.0f, STATE, "", 1, "along the normal",       \
+      "`HAIR`: the secondary lobe's tangent T + s N; -4..4")                                                          \
+    P(HairSecondaryExponent, FLOAT, float, (12.0f), 0.0f, 10000.0f, STATE, "", 1, "",       \
+      "`HAIR`: the secondary lobe's exponent (the primary's is `Exponent`), 0..10000")                                \
+    P(HairSecondaryTint, VEC4, osg::Vec4, (osg::Vec4(0.75f, 0.55f, 0.35f, 1.0f)), 0, 0, STATE, "", 1,      \
+      "linear RGBA", "`HAIR`: the secondary lobe's colour (the primary's is `SpecularColor`)")                        \
+    P(HairShiftMap, IMAGE, osg::Image, (nullptr), "no shift or noise is added", "", STATE, "", 1, "",                  \
+      "`HAIR`: R - 0.5 added to both shifts, G the noise that masks the secondary lobe; texture coordinate 0")        \
+    P(HairNoise, FLOAT, float, (0.5f), 0.0f, 1.0f, STATE, "", 1, "",                                      \
+      "`HAIR`: the secondary lobe times mix(1, G, noise) of `HairShiftMap`'s G; 0..1")                                \
+    P(Metallic, FLOAT, float, (1.0f), 0.0f, 1.0f, STATE, "", 1, "",                                     \
+      "`GGX`: glTF's metallic factor, 0..1 (the base colour is `DiffuseColor`)")                                     \
+    P(Roughness, FLOAT, float, (0.4f), 0.0f, 1.0f, STATE, "", 1, "",                                    \
+      "`GGX`: glTF's perceptual roughness, 0..1; alpha = roughness^2, at least 10^-3")                               \
+    P(AnisotropyStrength, FLOAT, float, (0.6f), -1.0f, 1.0f, STATE, "", 1, "",                          \
+      "`GGX`: glTF's anisotropyStrength, -1..1: 0 is isotropic; below 0 stretches across the direction (glTF: 0..1)") \
+    P(AnisotropyRotation, FLOAT, float, (0.0f), -100.0f, 100.0f, STATE, "", 1, "radians",               \
+      "`GGX`: glTF's anisotropyRotation, counter-clockwise from the tangent about the normal")                        \
+    P(AnisotropyTexture, IMAGE, osg::Image, (nullptr), "the direction is the tangent's", "", STATE, "", 1, "",         \
+      "`GGX`: glTF's anisotropyTexture: RG the direction ((x + 1) / 2 in tangent, bitangent), B times the strength")  \
+    P(DielectricF0, FLOAT, float, (0.04f), 0.0f, 1.0f, STATE, "", 1, "",                                      \
+      "`GGX`: the reflectance at normal incidence of the non-metal part (glTF: 0.04, IOR 1.5)")                      \
+    P(WardRoughnessX, FLOAT, float, (0.1f), 0.0001f, 1.0f, STATE, "", 1, "",                          \
+      "`WARD`: alpha_x, the highlight's spread along the tangent, 0.0001..1")                                         \
+    P(WardRoughnessY, FLOAT, float, (0.35f), 0.0001f, 1.0f, STATE, "", 1, "",                         \
+      "`WARD`: alpha_y, its spread across the tangent, 0.0001..1")
 // clang-format on
 
 /// Each enum's values by name, as files and pseudo-loader options write them: E(enum, value).
@@ -70,7 +101,8 @@
     E(TableFilter, LINEAR) E(TableFilter, NEAREST)                                                                     \
     E(TangentSource, AUTOMATIC) E(TangentSource, TANGENT_ATTRIBUTE) E(TangentSource, TANGENT_MAP)                      \
     E(TangentSource, PROCEDURAL)                                                                                       \
-    E(MaterialSource, EFFECT_MATERIAL) E(MaterialSource, CHILD_MATERIAL)
+    E(MaterialSource, EFFECT_MATERIAL) E(MaterialSource, CHILD_MATERIAL)                                               \
+    E(Model, STRAND) E(Model, HAIR) E(Model, GGX) E(Model, WARD)
 // clang-format on
 
 #endif

@@ -12,6 +12,7 @@ set(OSGSHADERFX_SHADERS
     "${PROJECT_SOURCE_DIR}/shaders/AnisotropicEffect.glsl"
     "${PROJECT_SOURCE_DIR}/shaders/AnisotropicEffect.vert"
     "${PROJECT_SOURCE_DIR}/shaders/AnisotropicEffect.frag"
+    "${PROJECT_SOURCE_DIR}/shaders/AnisotropicEffectModels.glsl"
     "${PROJECT_SOURCE_DIR}/shaders/Fog.glsl"
     "${PROJECT_SOURCE_DIR}/shaders/GrassField.vert"
     "${PROJECT_SOURCE_DIR}/shaders/GrassField.frag"

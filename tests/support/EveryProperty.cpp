@@ -49,6 +49,21 @@ osg::ref_ptr<AnisotropicEffect> anisotropicEffectWithEveryProperty()
     e->setUseChildTexture(false);
     e->setMaterialSource(AnisotropicEffect::CHILD_MATERIAL);
     e->setOpacity(0.75f);
+    e->setModel(AnisotropicEffect::GGX);
+    e->setHairPrimaryShift(0.25f);
+    e->setHairSecondaryShift(-0.5f);
+    e->setHairSecondaryExponent(20.0f);
+    e->setHairSecondaryTint(osg::Vec4(0.4f, 0.3f, 0.2f, 0.9f));
+    e->setHairShiftMap(patternImage(2, 4, 5).get());
+    e->setHairNoise(0.25f);
+    e->setMetallic(0.5f);
+    e->setRoughness(0.125f);
+    e->setAnisotropyStrength(-0.75f);
+    e->setAnisotropyRotation(1.5f);
+    e->setAnisotropyTexture(patternImage(4, 2, 6).get());
+    e->setDielectricF0(0.08f);
+    e->setWardRoughnessX(0.2f);
+    e->setWardRoughnessY(0.05f);
     return e;
 }
 

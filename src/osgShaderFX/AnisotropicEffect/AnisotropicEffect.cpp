@@ -70,6 +70,7 @@ AnisotropicEffect::AnisotropicEffect()
 AnisotropicEffect::AnisotropicEffect(const AnisotropicEffect& copy, const osg::CopyOp& copyop)
     : osg::Group(copy, copyop), EffectLights(copy), _properties(copy._properties), _lookupImage(copy._lookupImage),
       _tangentMap(copy._tangentMap), _diffuseMap(copy._diffuseMap), _specularMap(copy._specularMap),
+      _hairShiftMap(copy._hairShiftMap), _anisotropyTexture(copy._anisotropyTexture),
       _childUnits(new detail::TextureUnitUse), _takenUnits(new detail::TextureUnitUse), _fog(new detail::FogStates),
       _shadow(new detail::ShadowStates), _flattenGuard(new detail::FlattenGuard(*this))
 {
@@ -155,6 +156,28 @@ void AnisotropicEffect::setSpecularMap(osg::Image* image)
     dirtyState();
 }
 
+void AnisotropicEffect::setHairShiftMap(osg::Image* image)
+{
+    if (image == _hairShiftMap) return;
+    _hairShiftMap = image;
+    dirtyState();
+}
+
+void AnisotropicEffect::setAnisotropyTexture(osg::Image* image)
+{
+    if (image == _anisotropyTexture) return;
+    _anisotropyTexture = image;
+    dirtyState();
+}
+
+// The chosen model's own texture: HAIR's shift map or GGX's direction texture.
+osg::Image* AnisotropicEffect::modelMap() const
+{
+    if (_properties.Model == HAIR) return _hairShiftMap.get();
+    if (_properties.Model == GGX) return _anisotropyTexture.get();
+    return nullptr;
+}
+
 void AnisotropicEffect::lightsChanged(bool hadLights)
 {
     // The given lights' uniforms are copied in each update traversal.
@@ -167,7 +190,7 @@ void AnisotropicEffect::lightsChanged(bool hadLights)
 osg::Image* AnisotropicEffect::getTable()
 {
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_rebuildMutex);
-    if (_properties.Evaluation == ANALYTIC) return nullptr;
+    if (_properties.Evaluation == ANALYTIC || _properties.Model != STRAND) return nullptr;
     if (_tableDirty) rebuildTable();
     return _lookupImage.valid() ? _lookupImage.get() : _generatedTable.get();
 }
@@ -182,7 +205,7 @@ const osg::StateSet* AnisotropicEffect::getEffectStateSet()
 void AnisotropicEffect::rebuildTable()
 {
     _tableDirty = false;
-    if (_properties.Evaluation == ANALYTIC)
+    if (_properties.Evaluation == ANALYTIC || _properties.Model != STRAND)
     {
         _generatedTable = nullptr;
         _tableTexture = nullptr;
@@ -199,12 +222,14 @@ void AnisotropicEffect::rebuildTable()
     _stateDirty = true; // the texture and its size go into the StateSet
 }
 
-std::array<int, 4> AnisotropicEffect::assignUnits() const
+std::array<int, 5> AnisotropicEffect::assignUnits() const
 {
-    // The textures the state holds, in this order: the table, the diffuse, specular and tangent maps.
-    const bool wanted[4] = {_properties.Evaluation != ANALYTIC, _diffuseMap.valid(), _specularMap.valid(),
-                            _properties.TangentSource == TANGENT_MAP && _tangentMap.valid()};
-    const unsigned int count = unsigned(std::count(wanted, wanted + 4, true));
+    // The textures the state holds, in this order: the table, the diffuse, specular and tangent maps, the
+    // model's map.
+    const bool wanted[5] = {_properties.Evaluation != ANALYTIC && _properties.Model == STRAND, _diffuseMap.valid(),
+                            _specularMap.valid(), _properties.TangentSource == TANGENT_MAP && _tangentMap.valid(),
+                            modelMap() != nullptr};
+    const unsigned int count = unsigned(std::count(wanted, wanted + 5, true));
     std::vector<int> units;
     if (!detail::allocateTextureUnits(*_takenUnits, unsigned(_properties.FirstTextureUnit), count, units))
     {
@@ -216,8 +241,8 @@ std::array<int, 4> AnisotropicEffect::assignUnits() const
                      << " on, which the lower StateSets override. Taken: " << _takenUnits->describe(1) << std::endl;
         for (unsigned int i = 0; i < count; ++i) units.push_back(_properties.FirstTextureUnit + int(i));
     }
-    std::array<int, 4> assigned{{-1, -1, -1, -1}};
-    for (unsigned int slot = 0, next = 0; slot < 4; ++slot)
+    std::array<int, 5> assigned{{-1, -1, -1, -1, -1}};
+    for (unsigned int slot = 0, next = 0; slot < 5; ++slot)
         if (wanted[slot]) assigned[slot] = units[next++];
     return assigned;
 }
@@ -235,9 +260,10 @@ void AnisotropicEffect::rebuild()
         _program->addShader(loadShaderFiles(osg::Shader::VERTEX,
                                             {"MorphGeometry.glsl", "AnisotropicEffect.glsl", "AnisotropicEffect.vert"})
                                 .get());
-        _program->addShader(loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "Shadow.glsl", "AnisotropicEffect.glsl",
-                                                                    "AnisotropicEffect.frag"})
-                                .get());
+        _program->addShader(
+            loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "Shadow.glsl", "AnisotropicEffect.glsl",
+                                                    "AnisotropicEffectModels.glsl", "AnisotropicEffect.frag"})
+                .get());
         _program->addBindAttribLocation("sfx_Tangent", static_cast<GLuint>(_properties.TangentAttributeIndex));
     }
 
@@ -249,11 +275,17 @@ void AnisotropicEffect::rebuild()
     OSGSHADERFX_ANISOTROPICEFFECT_PROPERTIES(SFX_ADD_PROPERTY_UNIFORM)
 
     _units = assignUnits();
-    if (_properties.Evaluation == LOOKUP_TEXTURE) ss->setDefine("SFX_ANISO_LOOKUP");
-    if (_properties.Evaluation == PER_VERTEX) ss->setDefine("SFX_ANISO_PER_VERTEX");
-    if (_properties.Evaluation == LOOKUP_TEXTURE && _properties.TableIndexing == ANGLE)
+    const bool strand = _properties.Model == STRAND;
+    if (!strand && _properties.Evaluation != ANALYTIC)
+        OSG_NOTICE << "osgShaderFX::AnisotropicEffect '" << getName() << "': Evaluation "
+                   << (_properties.Evaluation == LOOKUP_TEXTURE ? "LOOKUP_TEXTURE" : "PER_VERTEX")
+                   << " tables the STRAND model only; this Model is evaluated per fragment (ANALYTIC)" << std::endl;
+    if (strand && _properties.Evaluation == LOOKUP_TEXTURE) ss->setDefine("SFX_ANISO_LOOKUP");
+    if (strand && _properties.Evaluation == PER_VERTEX) ss->setDefine("SFX_ANISO_PER_VERTEX");
+    if (strand && _properties.Evaluation == LOOKUP_TEXTURE && _properties.TableIndexing == ANGLE)
         ss->setDefine("SFX_ANISO_ANGLE");
-    if (_properties.Evaluation != ANALYTIC && _tableTexture.valid())
+    addModelState(*ss);
+    if (strand && _properties.Evaluation != ANALYTIC && _tableTexture.valid())
     {
         ss->setTextureAttribute(_units[0], _tableTexture.get());
         ss->addUniform(new osg::Uniform("sfx_table", _units[0]));
@@ -306,6 +338,39 @@ void AnisotropicEffect::rebuild()
     childTexture = new osg::StateSet(*childTexture, osg::CopyOp::SHALLOW_COPY);
     childTexture->setTextureAttribute(0, createWhiteTexture().get());
     _childTextureState = childTexture;
+}
+
+// The chosen model's define, uniforms and map; nothing of the others.
+void AnisotropicEffect::addModelState(osg::StateSet& ss) const
+{
+    const Properties& p = _properties;
+    if (p.Model == HAIR)
+    {
+        ss.setDefine("SFX_ANISO_HAIR");
+        ss.addUniform(new osg::Uniform(
+            "sfx_hair", osg::Vec4(p.HairPrimaryShift, p.HairSecondaryShift, p.HairSecondaryExponent, p.HairNoise)));
+        ss.addUniform(new osg::Uniform("sfx_hairTint", p.HairSecondaryTint));
+    }
+    else if (p.Model == GGX)
+    {
+        ss.setDefine("SFX_ANISO_GGX");
+        ss.addUniform(
+            new osg::Uniform("sfx_ggx", osg::Vec4(p.Metallic, p.Roughness, p.AnisotropyStrength, p.DielectricF0)));
+        // The rotation as its cosine and sine, once here rather than per fragment.
+        ss.addUniform(new osg::Uniform("sfx_ggxRotation",
+                                       osg::Vec2(std::cos(p.AnisotropyRotation), std::sin(p.AnisotropyRotation))));
+    }
+    else if (p.Model == WARD)
+    {
+        ss.setDefine("SFX_ANISO_WARD");
+        ss.addUniform(new osg::Uniform("sfx_ward", osg::Vec2(p.WardRoughnessX, p.WardRoughnessY)));
+    }
+    if (osg::Image* map = modelMap())
+    {
+        ss.setDefine("SFX_ANISO_MODEL_MAP");
+        ss.setTextureAttribute(_units[4], createMapTexture(map).get());
+        ss.addUniform(new osg::Uniform("sfx_modelMap", _units[4]));
+    }
 }
 
 osg::BoundingSphere AnisotropicEffect::computeBound() const
