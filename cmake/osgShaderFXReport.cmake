@@ -170,7 +170,8 @@ Frame times are the CPU rasteriser's (llvmpipe): compare ratios within one table
 
 Error of each evaluation against a double-precision evaluation of the strand model on the same sphere
 (colour units, 0..1), its frame time, and the ratio to a pass-through shader on the same mesh measured in
-the same run.
+the same run; the HAIR, GGX and WARD rows against their own double references, written from the papers
+(`tests/support/AnisotropicModelsReference.h`), all per fragment.
 
 ${PLOT_aniso-error}${MD_aniso-error}
 Frame times against the pass-through floor and the peer, `osgFX::AnisotropicLighting` (which renders a flat

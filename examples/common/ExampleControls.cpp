@@ -271,7 +271,14 @@ std::string Controls::text() const
 Controls controlsFor(osg::Node& scene)
 {
     Controls c;
-    addAnisotropicControls(c, findAll<AnisotropicEffect>(scene));
+    // The keys change the strand model's evaluation and tables: the effects with another Model have neither.
+    std::vector<osg::ref_ptr<AnisotropicEffect>> strands = findAll<AnisotropicEffect>(scene);
+    strands.erase(std::remove_if(strands.begin(), strands.end(),
+                                 [](const osg::ref_ptr<AnisotropicEffect>& e) {
+                                     return e->getModel() != AnisotropicEffect::STRAND;
+                                 }),
+                  strands.end());
+    addAnisotropicControls(c, strands);
     addMorphControls(c, findAll<MorphGeometry>(scene));
     addGrassControls(c, findAll<GrassField>(scene));
     return c;

@@ -130,6 +130,14 @@ osg::ref_ptr<osg::MatrixTransform> createShowcaseScene(unsigned int grassCount)
     steel->setExponent(24.0f);
     steel->addChild(standing(morph.get(), 2.9f, 0.8f, 2.0f).get());
     root->addChild(steel.get());
+
+    // Beyond the strands: a tuft of hair cards (HAIR) in front and a brushed disc (GGX) on the right.
+    root->addChild(standing(createHairTuft().get(), 0.9f, -3.4f, -0.05f).get());
+    osg::ref_ptr<osg::MatrixTransform> disc =
+        new osg::MatrixTransform(osg::Matrix::rotate(osg::DegreesToRadians(-50.0), osg::X_AXIS) *
+                                 osg::Matrix::rotate(osg::DegreesToRadians(-25.0), osg::Z_AXIS));
+    disc->addChild(createBrushedDisc().get());
+    root->addChild(standing(disc.get(), 4.1f, -2.8f, 1.0f).get());
     return root;
 }
 

@@ -6,7 +6,8 @@
  * and angle indexed, nearest and linear; per vertex), the max and RMS error
  * of a 512x512 RGBA32F render against the double-precision reference of the
  * strand model (per vertex: against its own Blinn-Phong model), with the
- * median frame time of the same scene.
+ * median frame time of the same scene; and the other models (HAIR, GGX, WARD) against their own double
+ * references (tests/support/AnisotropicModelsReference.h).
  * Part 2: frame time at 512x512 on spheres of about 100k and 1M triangles,
  * as ratios to the same geometry drawn by a pass-through shader (the floor, rendered just before and
  * just after each row: the ratio is to their mean), of wall time and of the process's CPU time; a second
@@ -27,6 +28,7 @@
  * the scheduling of three threads on two cores; the table is then aniso-frame-time-serial. Each frame's
  * CPU time is checked to stay within its wall time, else the run fails (the threads were not off).
  */
+#include "AnisotropicModelsReference.h"
 #include "AnisotropicReference.h"
 #include "AnisotropicTestScene.h"
 #include "DiffuseSphere.h"
@@ -135,7 +137,16 @@ Error measureError(const test::ReferenceScene& scene)
             const test::SphereHit h = test::castToUnitSphere(view, x, y);
             // Off the silhouette's last pixels and the poles, where pixel footprint and tangent turn fast.
             if (!h.hit || h.facing < 0.1 || h.aroundAxis < 0.05) continue;
-            const glm::dvec3 expected = test::anisotropicReference(*scene.effect, h, light, false);
+            glm::dvec3 expected;
+            if (scene.effect->getModel() == Effect::STRAND)
+                expected = test::anisotropicReference(*scene.effect, h, light, false);
+            else
+            {
+                test::SurfacePoint s;
+                s.p = h.p, s.n = h.n, s.v = h.v, s.tangent = h.t;
+                expected =
+                    glm::dvec3(test::modelReference(*scene.effect, s, {test::ReferenceLight::from(light)}, nullptr));
+            }
             const osg::Vec4 got = test::pixelAt(*image, x, y);
             for (int c = 0; c < 3; ++c)
             {
@@ -322,6 +333,15 @@ int main(int argc, char** argv)
                 });
             }
     row("per vertex, table 256 (Blinn-Phong)", Effect::PER_VERTEX, [](Effect&) {});
+    // The other models, per fragment, against their references written from the papers.
+    row("HAIR (defaults)", Effect::ANALYTIC, [](Effect& e) { e.setModel(Effect::HAIR); });
+    row("GGX (defaults: metal, roughness 0.4)", Effect::ANALYTIC, [](Effect& e) { e.setModel(Effect::GGX); });
+    row("GGX roughness 0.1, strength 1", Effect::ANALYTIC, [](Effect& e) {
+        e.setModel(Effect::GGX);
+        e.setRoughness(0.1f);
+        e.setAnisotropyStrength(1.0f);
+    });
+    row("WARD (defaults)", Effect::ANALYTIC, [](Effect& e) { e.setModel(Effect::WARD); });
     if (!timesOnly)
     {
         const double floorAfter = floorMs(), floor = 0.5 * (floorBefore + floorAfter);
@@ -360,6 +380,27 @@ int main(int argc, char** argv)
         {"AnisotropicEffect per vertex",
          [](unsigned int s) -> osg::ref_ptr<osg::Node> {
              return test::createReferenceScene(Effect::PER_VERTEX, sphere(s)->getDrawable(0)->asGeometry()).root;
+         }},
+        {"AnisotropicEffect HAIR",
+         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
+             test::ReferenceScene r =
+                 test::createReferenceScene(Effect::ANALYTIC, sphere(s)->getDrawable(0)->asGeometry());
+             r.effect->setModel(Effect::HAIR);
+             return r.root;
+         }},
+        {"AnisotropicEffect GGX",
+         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
+             test::ReferenceScene r =
+                 test::createReferenceScene(Effect::ANALYTIC, sphere(s)->getDrawable(0)->asGeometry());
+             r.effect->setModel(Effect::GGX);
+             return r.root;
+         }},
+        {"AnisotropicEffect WARD",
+         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
+             test::ReferenceScene r =
+                 test::createReferenceScene(Effect::ANALYTIC, sphere(s)->getDrawable(0)->asGeometry());
+             r.effect->setModel(Effect::WARD);
+             return r.root;
          }},
         {"analytic, UseChildTexture off",
          [](unsigned int s) -> osg::ref_ptr<osg::Node> {

@@ -7,6 +7,7 @@
  */
 #include "AnisotropicModelsReference.h"
 #include "AnisotropicReference.h"
+#include "AnisotropicScene.h"
 #include "AnisotropicTestScene.h"
 #include "DiffuseSphere.h"
 #include "ImageCompare.h"
@@ -23,6 +24,7 @@
 
 #include <osg/Geode>
 #include <osg/Geometry>
+#include <osgDB/ReadFile>
 
 #include <algorithm>
 #include <cstdlib>
@@ -196,16 +198,11 @@ TEST_CASE("HAIR, GGX and WARD match their double references in both GL modes", "
         if (std::getenv("OSGSHADERFX_REPORT"))
             WARN(c.name << ": worst " << worst * 255.0 << "/255, RMS " << std::sqrt(sumSquares / probes) * 255.0
                         << "/255, largest tolerance " << worstAllowed * 255.0 << "/255");
-        if (glMode == GLMode::Compatibility)
-            test::ReportTable("models-render", {"case", "probes", "worst /255", "RMS /255", "largest tolerance /255"},
-                              true)
-                .row({c.name, std::to_string(probes), test::ReportTable::number(worst * 255.0),
-                      test::ReportTable::number(std::sqrt(sumSquares / probes) * 255.0),
-                      test::ReportTable::number(worstAllowed * 255.0)});
     }
 }
 
-TEST_CASE("the models stay finite on stiff and extreme inputs", "[render][AnisotropicEffect][models][RGBA32F]")
+TEST_CASE("every lighting model stays finite on stiff and extreme inputs",
+          "[render][AnisotropicEffect][models][RGBA32F]")
 {
     struct StiffCase
     {
@@ -280,4 +277,82 @@ TEST_CASE("the models stay finite on stiff and extreme inputs", "[render][Anisot
             .row({"AnisotropicEffect", c.name, "ANALYTIC", test::ReportTable::number(high), "finite",
                   std::to_string(scan.nanTexels + scan.infTexels)});
     }
+}
+
+TEST_CASE("the brushed disc matches the GGX reference on its circling tangents in both GL modes",
+          "[render][AnisotropicEffect][models]")
+{
+    // The example's disc (radius 1 in the x-z plane, facing -y, tangents circling +y, the anisotropy turned a
+    // quarter turn) under one directional light, seen off its axis.
+    const GLMode glMode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    INFO((glMode == GLMode::Compatibility ? "compatibility" : "aliasing"));
+    osg::ref_ptr<osg::Group> root = new osg::Group;
+    const test::DirectionalLight light{glm::normalize(glm::dvec3(0.3, -1.0, 0.45)), glm::dvec3(0.8), glm::dvec3(1.0)};
+    osg::Light* l = test::addDirectionalLight(*root, 0, light);
+    osg::ref_ptr<Effect> disc = scenes::createBrushedDisc();
+    disc->addLight(l);
+    root->addChild(disc.get());
+    const glm::dvec3 eye(0.6, -3.6, 0.9);
+    offscreen::RenderSettings settings = probeSettings(glMode);
+    settings.view = {osg::Vec3d(eye.x, eye.y, eye.z), osg::Vec3d(0, 0, 0), osg::Vec3d(0, 0, 1)};
+    settings.fovy = 40.0;
+    osg::ref_ptr<osg::Image> image = test::renderOrFail(root.get(), settings);
+
+    const glm::dmat4 inverse = glm::inverse(glm::perspective(glm::radians(40.0), 1.0, 0.1, 100.0) *
+                                            glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(0, 0, 1)));
+    int probes = 0, bright = 0;
+    double worst = 0.0;
+    for (int y = 3; y < kSize; y += 5)
+        for (int x = 3; x < kSize; x += 5)
+        {
+            const glm::dvec4 far = inverse * glm::dvec4((x + 0.5) / kSize * 2 - 1, (y + 0.5) / kSize * 2 - 1, 1, 1);
+            const glm::dvec3 d = glm::normalize(glm::dvec3(far) / far.w - eye);
+            const double along = -eye.y / d.y; // the plane y = 0
+            const glm::dvec3 p = eye + along * d;
+            const double r = glm::length(p);
+            // Off the rim's pixels and the centre, where the circling tangent turns fastest.
+            if (r > 0.95 || r < 0.15) continue;
+            test::SurfacePoint s;
+            s.p = p, s.n = glm::dvec3(0, -1, 0), s.v = -d;
+            s.tangent = glm::cross(glm::dvec3(0, 1, 0), p);
+            const glm::dvec3 expected =
+                glm::clamp(glm::dvec3(test::modelReference(*disc, s, {test::ReferenceLight::from(light)})), 0.0, 1.0);
+            const osg::Vec4 got = test::pixelAt(*image, x, y);
+            const double off = std::max(
+                {std::fabs(got.r() - expected.r), std::fabs(got.g() - expected.g), std::fabs(got.b() - expected.b)});
+            INFO("pixel (" << x << ", " << y << ") at r " << r << ": expected " << expected.r << ", got " << got.r());
+            CHECK(off <= 3.0 / 255.0);
+            worst = std::max(worst, off);
+            ++probes;
+            bright += expected.r > 0.3;
+        }
+    INFO(probes << " probes, " << bright << " bright, worst " << worst * 255.0 << "/255");
+    CHECK(probes >= 200);
+    CHECK(bright >= 10);
+}
+
+TEST_CASE("the models' .osgt renders as the scene built in code", "[render][AnisotropicEffect][models]")
+{
+    osg::ref_ptr<osg::Node> loaded =
+        osgDB::readRefNodeFile(std::string(OSGSHADERFX_EXAMPLE_DATA_DIR) + "/anisotropic-models.osgt");
+    REQUIRE(loaded.valid());
+    offscreen::RenderSettings settings;
+    settings.width = 320, settings.height = 150;
+    osg::ref_ptr<osg::Image> fromFile = test::renderOrFail(loaded.get(), settings);
+    osg::ref_ptr<osg::Image> built = test::renderOrFail(scenes::createAnisotropicModelsScene().get(), settings);
+    const test::Comparison c = test::compareImages(*fromFile, *built, test::Tolerance());
+    INFO(c.summary());
+    CHECK(c.passed);
+    // Both models drew: hair's brown on the left half, the disc's bright highlight on the right.
+    int hair = 0, highlight = 0;
+    for (int y = 0; y < built->t(); ++y)
+        for (int x = 0; x < built->s(); ++x)
+        {
+            const osg::Vec4 p = test::pixelAt(*built, x, y);
+            if (x < built->s() / 2) hair += p.r() > p.g() + 0.05f && p.g() > p.b() && p.r() > 0.15f;
+            if (x >= built->s() / 2) highlight += p.r() > 0.8f && p.g() > 0.8f && p.b() > 0.8f;
+        }
+    INFO("hair pixels " << hair << ", highlight pixels " << highlight);
+    CHECK(hair > 300);
+    CHECK(highlight > 20);
 }

@@ -158,7 +158,7 @@ TEST_CASE("the README's pictures are what the command renders", "[render][tool][
         CHECK(c.passed);
         ++pictures;
     }
-    CHECK(pictures == 4); // the showcase and one per effect
+    CHECK(pictures == 5); // the showcase, one per effect and the anisotropic models
 }
 
 TEST_CASE("osgshaderfx_render fails with one line and no PNG on bad input", "[render][tool]")
