@@ -11,6 +11,7 @@
 #include "AnisotropicTestScene.h"
 #include "DiffuseSphere.h"
 #include "ImageCompare.h"
+#include "NotifyCapture.h"
 #include "RenderHelpers.h"
 #include "ReportTable.h"
 
@@ -355,4 +356,64 @@ TEST_CASE("the models' .osgt renders as the scene built in code", "[render][Anis
     INFO("hair pixels " << hair << ", highlight pixels " << highlight);
     CHECK(hair > 300);
     CHECK(highlight > 20);
+}
+
+TEST_CASE("every model compiles and draws with every option of the effect in both GL modes",
+          "[render][AnisotropicEffect][models]")
+{
+    const GLMode glMode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    struct Option
+    {
+        const char* name;
+        std::function<void(Effect&)> setup;
+    };
+    const Option options[] = {
+        {"a tangent map",
+         [](Effect& e) {
+             e.setTangentSource(Effect::TANGENT_MAP);
+             e.setTangentMap(flatImage(255, 128, 128, 255).get());
+         }},
+        {"diffuse and specular maps",
+         [](Effect& e) {
+             e.setDiffuseMap(flatImage(200, 220, 255, 255).get());
+             e.setSpecularMap(flatImage(0, 0, 0, 128).get());
+         }},
+        {"the child's material", [](Effect& e) { e.setMaterialSource(Effect::CHILD_MATERIAL); }},
+        {"the model's map",
+         [](Effect& e) {
+             e.setHairShiftMap(flatImage(160, 90, 0, 255).get());
+             e.setAnisotropyTexture(flatImage(200, 128, 255, 255).get());
+         }},
+        {"three lights",
+         [](Effect& e) {
+             for (int i = 0; i < 2; ++i)
+             {
+                 osg::ref_ptr<osg::Light> l = new osg::Light(0);
+                 l->setPosition(osg::Vec4(float(i) - 0.5f, -1.0f, 0.3f, 0.0f));
+                 l->setDiffuse(osg::Vec4(0.3f, 0.3f, 0.3f, 1.0f));
+                 l->setSpecular(osg::Vec4(0.5f, 0.5f, 0.5f, 1.0f));
+                 e.addLight(l.get());
+             }
+         }},
+        {"a per-vertex Evaluation (the model per fragment)", [](Effect& e) { e.setEvaluation(Effect::PER_VERTEX); }},
+    };
+    for (Effect::Model model : {Effect::HAIR, Effect::GGX, Effect::WARD})
+        for (const Option& o : options)
+        {
+            INFO("model " << int(model) << " with " << o.name << " in "
+                          << (glMode == GLMode::Compatibility ? "compatibility" : "aliasing") << " mode");
+            test::ReferenceScene scene = test::createReferenceScene(Effect::ANALYTIC, nullptr, kLight);
+            scene.effect->setModel(model);
+            o.setup(*scene.effect);
+            offscreen::RenderSettings settings = probeSettings(glMode);
+            settings.width = settings.height = 64;
+            test::NotifyCapture capture;
+            osg::ref_ptr<osg::Image> image = test::renderOrFail(scene.root.get(), settings);
+            CHECK_FALSE(capture.contains("glCompileShader"));
+            CHECK_FALSE(capture.contains("glLinkProgram"));
+            int lit = 0;
+            for (int y = 0; y < image->t(); ++y)
+                for (int x = 0; x < image->s(); ++x) lit += test::pixelAt(*image, x, y).r() > 0.1f;
+            CHECK(lit > 300);
+        }
 }

@@ -413,7 +413,14 @@ TEST_CASE("an AnisotropicEffect and a GrassField are shadowed where the test's r
         ss->setTextureAttribute(0, new osg::TexEnv(osg::TexEnv::REPLACE));
         return effect;
     };
+    // The models through the same shadow module: WARD's light share is what shadow removes, as the strands'.
+    const auto wardGround = [anisotropicGround](osg::Light* light) {
+        osg::ref_ptr<osg::Node> effect = anisotropicGround(light);
+        static_cast<AnisotropicEffect&>(*effect).setModel(AnisotropicEffect::WARD);
+        return effect;
+    };
     const Receiver receivers[] = {{"AnisotropicEffect", anisotropicGround, true},
+                                  {"AnisotropicEffect, Model WARD", wardGround, true},
                                   {"AnisotropicEffect, its child's texture by REPLACE", replacedGround, true},
                                   {"AnisotropicEffect, lit past 1", anisotropicGround, true, 4.0f},
                                   {"GrassField",
