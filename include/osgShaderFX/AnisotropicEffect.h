@@ -145,12 +145,14 @@ public:
     osg::Image* getSpecularMap() const { return _specularMap.get(); }
 
     /// HAIR's shift map (texture coordinate 0): R - 0.5 is added to both lobes' shifts, G is the noise that
-    /// masks the secondary lobe (HairNoise says how much); default none.
+    /// masks the secondary lobe (HairNoise says how much); default none. An image without pixels is refused
+    /// with a message.
     void setHairShiftMap(osg::Image* image);
     /// The hair shift map, or null.
     osg::Image* getHairShiftMap() const { return _hairShiftMap.get(); }
     /// GGX's direction texture as glTF's anisotropyTexture (texture coordinate 0): RG the direction in
-    /// tangent, bitangent space as (x + 1) / 2, B multiplying AnisotropyStrength; default none.
+    /// tangent, bitangent space as (x + 1) / 2, B multiplying AnisotropyStrength; default none. An image
+    /// without pixels is refused with a message.
     void setAnisotropyTexture(osg::Image* image);
     /// The anisotropy texture, or null.
     osg::Image* getAnisotropyTexture() const { return _anisotropyTexture.get(); }
@@ -170,7 +172,7 @@ public:
     unsigned int prepareTangents();
 
     /// The table the effect samples (generated or the user's), built lazily;
-    /// null in ANALYTIC mode.
+    /// null in ANALYTIC mode and with a Model other than STRAND.
     osg::Image* getTable();
 
     /// The StateSet the effect pushes for its children (program, uniforms,

@@ -112,6 +112,18 @@ std::vector<Row> rows()
                      e->setTangentAttributeIndex(2);
                      return e->getTangentAttributeIndex() == 6;
                  }});
+    r.push_back({"AnisotropicEffect", "`setHairShiftMap(new osg::Image)` (no pixels)",
+                 "HairShiftMap '' holds no pixels", "no map", [] {
+                     osg::ref_ptr<Effect> e = new Effect;
+                     e->setHairShiftMap(new osg::Image);
+                     return e->getHairShiftMap() == nullptr;
+                 }});
+    r.push_back({"AnisotropicEffect", "`setAnisotropyTexture(new osg::Image)` (no pixels)",
+                 "AnisotropyTexture '' holds no pixels", "no texture: the tangent's direction", [] {
+                     osg::ref_ptr<Effect> e = new Effect;
+                     e->setAnisotropyTexture(new osg::Image);
+                     return e->getAnisotropyTexture() == nullptr;
+                 }});
     r.push_back({"AnisotropicEffect", "`addLight(nullptr)`", "addLight(null) ignored", "no light", [] {
                      osg::ref_ptr<Effect> e = new Effect;
                      e->addLight(nullptr);
@@ -454,7 +466,8 @@ std::vector<Row> rows()
             osg::ref_ptr<osg::Node> n =
                 readAs<osg::Node>(cls, std::string(property) + " ClassName osg::Image UniqueID 1");
             if (Effect* e = dynamic_cast<Effect*>(n.get()))
-                return !e->getLookupImage() && !e->getTangentMap() && !e->getDiffuseMap() && !e->getSpecularMap();
+                return !e->getLookupImage() && !e->getTangentMap() && !e->getDiffuseMap() && !e->getSpecularMap() &&
+                       !e->getHairShiftMap() && !e->getAnisotropyTexture();
             Field* f = dynamic_cast<Field*>(n.get());
             return f && !f->getGrassImage();
         };
@@ -463,7 +476,9 @@ std::vector<Row> rows()
         {"LookupImage", "`LookupImage` naming the effect's own UniqueID"},
         {"TangentMap", "`TangentMap` likewise"},
         {"DiffuseMap", "`DiffuseMap` likewise"},
-        {"SpecularMap", "`SpecularMap` likewise"}};
+        {"SpecularMap", "`SpecularMap` likewise"},
+        {"HairShiftMap", "`HairShiftMap` likewise"},
+        {"AnisotropyTexture", "`AnisotropyTexture` likewise"}};
     for (const auto& map : maps)
         r.push_back({"AnisotropicEffect file", map.second, "names an osgShaderFX::AnisotropicEffect here, not an image",
                      "no image", aliasedImage("AnisotropicEffect", map.first)});

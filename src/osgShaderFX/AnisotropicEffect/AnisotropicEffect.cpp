@@ -156,8 +156,18 @@ void AnisotropicEffect::setSpecularMap(osg::Image* image)
     dirtyState();
 }
 
+// A model's map without pixels is refused (one message), as LookupImage is: it would bind an empty texture.
+static bool refuseEmptyMap(osg::Image*& image, const char* property, const char* without)
+{
+    if (!image || (image->s() >= 1 && image->t() >= 1 && image->data())) return false;
+    detail::refuse(kOwner, property) << "'" << image->getFileName() << "' holds no pixels; " << without << std::endl;
+    image = nullptr;
+    return true;
+}
+
 void AnisotropicEffect::setHairShiftMap(osg::Image* image)
 {
+    refuseEmptyMap(image, "HairShiftMap", "no shift or noise is added");
     if (image == _hairShiftMap) return;
     _hairShiftMap = image;
     dirtyState();
@@ -165,6 +175,7 @@ void AnisotropicEffect::setHairShiftMap(osg::Image* image)
 
 void AnisotropicEffect::setAnisotropyTexture(osg::Image* image)
 {
+    refuseEmptyMap(image, "AnisotropyTexture", "the direction is the tangent's");
     if (image == _anisotropyTexture) return;
     _anisotropyTexture = image;
     dirtyState();
