@@ -132,7 +132,7 @@ plot(grass-error "GrassField: wind error of the sine methods against frame time 
 plot(morph-error "MorphGeometry: stored displacement error against the model's offset (no time trade-off)"
     "offset of the model (m)" "largest error of a 1e-3 displacement (m)" 1 "2;3" ON)
 
-foreach(t aniso-error aniso-frame-time aniso-frame-time-serial grass-error grass-frame-time morph-error morph-frame-time morph-half stability)
+foreach(t aniso-error aniso-frame-time aniso-frame-time-serial grass-error grass-frame-time grass-yield morph-error morph-frame-time morph-half stability)
     markdown_table("${data}/${t}.tsv" MD_${t})
 endforeach()
 
@@ -216,6 +216,10 @@ ${PLOT_grass-error}${MD_grass-error}
 Frame times against static geometry and the thesis's design (one Geode per object), from 30 degrees above:
 
 ${MD_grass-frame-time}
+What yielding costs: the field with 0, 1, 4 and 16 spheres among its blades (the vertex stage's work does not
+depend on whether they move), drawn in turn with the same quads as static geometry:
+
+${MD_grass-yield}
 ## Stability catalogue
 
 Stiff and extreme inputs rendered to RGBA32F, every texel checked: ${cases} cases, ${dirty} with a

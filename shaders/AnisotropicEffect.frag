@@ -4,7 +4,9 @@
 // gl_FrontMaterial with SFX_ANISO_CHILD_MATERIAL), sfx_exponent, sfx_table, sfx_tableSize, sfx_diffuseMap,
 // sfx_specularMap, sfx_tangentMap, sfx_childTexture (unit 0: the children's texture, white where none).
 // Outputs: gl_FragColor = ambient + sum over lights (k_d I_d L.N' + k_s I_s max(V.R', 0)^n), alpha of k_d,
-// shadowed and fogged (after Shadow.glsl and Fog.glsl).
+// shadowed and fogged (after Shadow.glsl and Fog.glsl); with another model (SFX_ANISO_HAIR, _GGX, _WARD:
+// AnisotropicEffectModels.glsl, the normal sfx_eyeNormal and its map sfx_modelMap) ambient + sum over lights
+// (k_d I_d diffuse + I_s specular) of that model's terms.
 uniform vec4 sfx_ambient;
 uniform vec4 sfx_diffuse;
 uniform vec4 sfx_specular;

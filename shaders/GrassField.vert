@@ -5,8 +5,12 @@
 // word), sfx_grassFirstObject (per tile), sfx_grassWind (direction xy, strength), sfx_grassWaves[]
 // (amplitude, 2 pi / wavelength, phase wrapped on the CPU), sfx_grassFade (start, end). Outputs:
 // sfx_blade (texture coordinate, sway at this height, brightness), fade (fading without thinning).
+// With SFX_GRASS_OBSTACLES (how many, 1..16) and SFX_GRASS_TRAIL (samples of each one's path):
+// sfx_grassObstacles[] ((start, radius), (end, 0) per obstacle), sfx_grassTrails[] ((centre, weight) per
+// sample, newest first), sfx_grassObstacleReach[] (a sphere holding each one's reach): the blades bend away
+// from them (GrassField.h, Obstacle).
 // SFX_GRASS_DEBUG_PROBE (tests only, never set by the library): N points per object drawn at pixels.
-#pragma import_defines(SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_DEBUG_PROBE)
+#pragma import_defines(SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_DEBUG_PROBE, SFX_GRASS_OBSTACLES, SFX_GRASS_TRAIL, SFX_GRASS_NEAR)
 
 #ifndef SFX_GRASS_WAVES
 #define SFX_GRASS_WAVES 1
@@ -27,6 +31,16 @@ uniform vec4 sfx_grassWaves[SFX_GRASS_WAVES];
 #endif
 #ifdef SFX_GRASS_FADE
 uniform vec2 sfx_grassFade;
+#endif
+// The obstacles' work only in tiles one of them reaches (SFX_GRASS_NEAR, set per tile at each update), and in
+// the tests' probe.
+#if defined(SFX_GRASS_OBSTACLES) && !defined(SFX_GRASS_NEAR) && !defined(SFX_GRASS_DEBUG_PROBE)
+#undef SFX_GRASS_OBSTACLES
+#endif
+#ifdef SFX_GRASS_OBSTACLES
+uniform vec4 sfx_grassObstacles[2 * SFX_GRASS_OBSTACLES];
+uniform vec4 sfx_grassTrails[SFX_GRASS_OBSTACLES * SFX_GRASS_TRAIL];
+uniform vec4 sfx_grassObstacleReach[SFX_GRASS_OBSTACLES]; // a sphere beyond which obstacle k and its path push nothing
 #endif
 #ifdef SFX_GRASS_DEBUG_PROBE
 uniform ivec2 sfx_debugSize;
@@ -78,6 +92,54 @@ float sfx_grassTint(int id)
     return float(int((uint(id) * 0x9E3779B1u) >> 8)) * (1.0 / 16777216.0);
 }
 
+#ifdef SFX_GRASS_OBSTACLES
+// The parameter of the point of segment [a, b] nearest p (0 where the segment is a point).
+float sfx_grassNearest(vec3 p, vec3 a, vec3 b)
+{
+    vec3 ab = b - a;
+    float l2 = dot(ab, ab);
+    return l2 > 1e-12 ? clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+}
+
+// The push on a blade of height h whose middle is m from point q of an obstacle of radius r at weight w,
+// kept in `best` (away.xy, push) when it is stronger.
+void sfx_grassPushBy(vec3 m, vec3 q, float r, float h, float w, inout vec3 best)
+{
+    vec3 d = m - q;
+    float push = w * (1.0 - smoothstep(r, r + h, length(d)));
+    if (push > best.z)
+    {
+        float l2 = dot(d.xy, d.xy);
+        best = vec3(l2 > 1e-12 ? d.xy * inversesqrt(l2) : vec2(1.0, 0.0), push);
+    }
+}
+
+// The strongest push on the blade: each obstacle where it is, then along its centre's path from where it
+// is now, the weight interpolated along each stretch.
+vec3 sfx_grassPush(vec3 m, float h)
+{
+    vec3 best = vec3(1.0, 0.0, 0.0);
+    for (int k = 0; k < SFX_GRASS_OBSTACLES; ++k)
+    {
+        // Beyond this sphere neither the obstacle nor its path pushes (on a GPU the work is skipped).
+        vec4 reach = sfx_grassObstacleReach[k];
+        vec3 toReach = m - reach.xyz;
+        if (dot(toReach, toReach) > reach.w * reach.w) continue;
+        vec4 a = sfx_grassObstacles[2 * k], b = sfx_grassObstacles[2 * k + 1];
+        sfx_grassPushBy(m, mix(a.xyz, b.xyz, sfx_grassNearest(m, a.xyz, b.xyz)), a.w, h, 1.0, best);
+        vec4 from = vec4(0.5 * (a.xyz + b.xyz), 1.0);
+        for (int j = 0; j < SFX_GRASS_TRAIL; ++j)
+        {
+            vec4 to = sfx_grassTrails[k * SFX_GRASS_TRAIL + j];
+            vec4 q = mix(from, to, sfx_grassNearest(m, from.xyz, to.xyz));
+            sfx_grassPushBy(m, q.xyz, a.w, h, q.w, best);
+            from = to;
+        }
+    }
+    return best;
+}
+#endif
+
 void main()
 {
 #ifdef SFX_GRASS_DEBUG_PROBE
@@ -109,6 +171,20 @@ void main()
     // Never past horizontal: the top stays above its root.
     sway = clamp(sway * sfx_grassWind.z, -0.985, 0.985);
     top = vec3(direction * sway, sqrt(1.0 - sway * sway)) * height;
+#endif
+#ifdef SFX_GRASS_OBSTACLES
+    // The wind's bend plus the strongest push away from an obstacle, no longer than the clamp.
+#ifdef SFX_GRASS_WIND
+    vec2 bend = direction * sway;
+#else
+    vec2 bend = vec2(0.0);
+#endif
+    vec3 push = sfx_grassPush(root + vec3(0.0, 0.0, 0.5 * height), max(height, 1e-6));
+    bend += push.xy * (0.985 * push.z);
+    float bent = length(bend);
+    if (bent > 0.985) bend *= 0.985 / bent;
+    sway = min(bent, 0.985);
+    top = vec3(bend, sqrt(max(0.0, 1.0 - dot(bend, bend)))) * height;
 #endif
     // The rotation is in [0, pi): its sine is the cosine's complement. The second quad is the first
     // turned by 90 degrees: (c, s) -> (-s, c). No trigonometry per vertex.

@@ -17,6 +17,8 @@ add_library(osgShaderFXTestSupport STATIC
     support/EveryProperty.h
     support/GrassWindReference.cpp
     support/GrassWindReference.h
+    support/GrassYieldReference.cpp
+    support/GrassYieldReference.h
     support/ImageCompare.cpp
     support/MorphGeometryAnimationScene.cpp
     support/MorphGeometryAnimationScene.h
@@ -171,6 +173,7 @@ add_executable(osgShaderFXRenderTests
     render/FogRenderTest.cpp
     render/DiffuseSphereRenderTest.cpp
     render/GrassFieldRenderTest.cpp
+    render/GrassFieldYieldRenderTest.cpp
     render/MorphGeometryAnimationRenderTest.cpp
     render/MorphGeometryLookRenderTest.cpp
     render/MorphGeometryRenderTest.cpp

@@ -87,6 +87,33 @@ public:
         float phase = 0.0f;
     };
 
+    /// Something the grass yields to: a capsule from `start` to `end` (the field's coordinates) of `radius`,
+    /// a sphere where the two meet. A blade of height h rooted at r is pushed by the obstacle's point q
+    /// nearest its middle m = r + (0, 0, h/2):
+    ///
+    ///     push = w (1 - smoothstep(radius, radius + h, |m - q|)),  away = normalize((m - q).xy)
+    ///
+    /// with w = 1 for the obstacle where it is. Where it was, its centre's path pushes too: the field's update
+    /// traversal takes a sample of the centre (its simulation time t_j) whenever getYieldRecovery() /
+    /// getTrailLength() seconds have passed since the last (the first at once), keeping the newest
+    /// getTrailLength(); the path runs from the centre now (w = 1) through the samples, newest first, each
+    /// at w_j = clamp(1 - (t - t_j) / recovery, 0, 1), and q is the point of each stretch nearest m, w
+    /// interpolated along it. Time run backwards empties the path; a recovery of 0 keeps none. A blade takes the
+    /// strongest push of all, and its bend vector is the wind's sway along the wind plus that push, 0.985 push along
+    /// `away`, its length clamped to 0.985: v = d s + 0.985 push away, top = (v, sqrt(1 - |v|^2)) h (the wind's
+    /// formula, below, when nothing pushes).
+    struct Obstacle
+    {
+        osg::Vec3 start;     ///< one end of the capsule's axis
+        osg::Vec3 end;       ///< the other end (the same point: a sphere)
+        float radius = 0.5f; ///< m, 0 < radius <= 1e6
+    };
+
+    /// Obstacles at most: 16.
+    static unsigned int getMaxObstacles() { return 16u; }
+    /// The samples of each obstacle's path kept for the recovery: 8.
+    static unsigned int getTrailLength() { return 8u; }
+
     /// The clamp of the sway (the bend's sine): short of horizontal, so a top stays above its root.
     static double getMaxSway() { return 0.985; }
 
@@ -162,6 +189,19 @@ public:
     /// The waves summed.
     const std::vector<Wave>& getWaves() const { return _waves; }
 
+    /// The obstacles the blades bend away from (at most getMaxObstacles(); default none). One with a
+    /// non-finite coordinate or a radius outside (0, 1e6] is dropped with a message naming it, and those
+    /// past 16. Changing how many there are compiles another program variant (SFX_GRASS_OBSTACLES); moving
+    /// them is setObstacle(). Their paths start afresh.
+    void setObstacles(const std::vector<Obstacle>& obstacles);
+    /// The obstacles.
+    const std::vector<Obstacle>& getObstacles() const { return _obstacles; }
+    /// Moves obstacle `index` (an existing one; else refused with a message): for every frame, from the
+    /// user's update callback or between frames. No rebuild: the field's update traversal hands the
+    /// obstacles and their paths to the shader (work per obstacle, none per blade). A bad value is refused
+    /// with a message and the obstacle stays.
+    void setObstacle(unsigned int index, const Obstacle& obstacle);
+
     /// Order of the TAYLOR polynomial, odd, 1..15; default 7.
     void setTaylorOrder(int order);
     /// The order of the TAYLOR polynomial.
@@ -199,7 +239,8 @@ public:
     /// The field uses it unless blending.
     static osg::ref_ptr<osg::Image> createCoverageMipmaps(const osg::Image& source, float cutoff);
 
-    /// Update: the wind's phases for this frame; cull: builds if needed and draws the tiles it sees.
+    /// Update: the wind's phases and the obstacles' paths for this frame; cull: builds if needed and draws
+    /// the tiles it sees.
     void traverse(osg::NodeVisitor& nv) override;
     /// From the parameters alone (no build): the area, or the ground model's bound, grown by what a blade reaches.
     osg::BoundingSphere computeBound() const override;
@@ -218,6 +259,8 @@ protected:
     void place(const std::function<void(const osg::Vec4&, const osg::Vec4&)>& emit);
     osg::Vec3 objectRoot(unsigned int i) const;
     void updateWind(double simulationTime);
+    void updateObstacles(double simulationTime);
+    static bool usableObstacle(const Obstacle& o);
     void updateTraversalNeed();
     void propertyChanged(unsigned int rebuilds);
     detail::GLObjectList glObjects() const;
@@ -231,6 +274,7 @@ protected:
     osg::ref_ptr<osg::Node> _groundNode;
     osg::ref_ptr<osg::Image> _grassImage;
     std::vector<Wave> _waves;
+    std::vector<Obstacle> _obstacles;
 
     // Derived, rebuilt from the above; never serialized.
     mutable OpenThreads::Mutex _mutex;
@@ -244,6 +288,13 @@ protected:
     std::vector<osg::ref_ptr<osg::Geometry>> _tiles;
     osg::ref_ptr<osg::Vec4uiArray> _objects; ///< one RGBA32UI texel per object, sorted by tile
     osg::ref_ptr<osg::Uniform> _phases;
+    osg::ref_ptr<osg::Uniform> _obstacleUniform; ///< (start, radius), (end, 0) per obstacle
+    osg::ref_ptr<osg::Uniform> _trailUniform;    ///< (centre, weight) per path sample, newest first
+    osg::ref_ptr<osg::Uniform> _reachUniform;    ///< per obstacle a sphere beyond which it pushes nothing
+    /// Each tile's StateSet far from every obstacle and near one (SFX_GRASS_NEAR), swapped at each update.
+    std::vector<std::pair<osg::ref_ptr<osg::StateSet>, osg::ref_ptr<osg::StateSet>>> _tileStates;
+    /// Each obstacle's path: (centre, simulation time) samples, newest first, at most getTrailLength().
+    std::vector<std::vector<std::pair<osg::Vec3, double>>> _trails;
     osg::ref_ptr<osg::StateAttribute> _objectBuffer;          ///< the objects' texture buffer
     std::map<int, osg::ref_ptr<osg::StateSet>> _objectStates; ///< it on each unit it was drawn from
     bool _unitsRefused = false;                               ///< said once

@@ -60,7 +60,11 @@
     P(TileSize, FLOAT, float, (8.0f), 0.5f, 1000.0f, STATE, "", 0, "m", \
       "side of a tile (one draw each), 0.5..1000") \
     P(Enabled, BOOL, bool, (true), 0, 1, TRAVERSAL, "", 1, "", \
-      "`FALSE` draws, picks and builds nothing")
+      "`FALSE` draws, picks and builds nothing") \
+    P(Obstacles, OBJECT, void, (), "list", "none", STATE | TRAVERSAL, "", 1, "m", \
+      "up to 16 spheres or capsules (start, end, radius) the blades bend away from (*Grass that yields*)") \
+    P(YieldRecovery, FLOAT, float, (2.0f), 0.0f, 60.0f, STATE, "", 1, "s", \
+      "how long a blade takes to stand up again after an obstacle passed, 0..60")
 // clang-format on
 
 /// Each enum's values by name, as files and pseudo-loader options write them: E(enum, value).

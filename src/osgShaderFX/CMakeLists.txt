@@ -68,6 +68,7 @@ add_library(osgShaderFX SHARED
     GrassField/GrassFieldTextures.h
     GrassField/GrassFieldTiles.h
     GrassField/GrassFieldWind.cpp
+    GrassField/GrassFieldYield.cpp
     MorphGeometry/MorphGeometry.cpp
     MorphGeometry/MorphGeometryBuffers.cpp
     MorphGeometry/MorphGeometryBuffers.h

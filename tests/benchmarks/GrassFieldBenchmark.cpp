@@ -12,7 +12,7 @@
  * method's top error measured on the GPU (the probe mode against the CPU
  * wind in double).
  *
- *   osgshaderfx_benchmark_grass [--quick] [--count N [--variant DIR]] [--images DIR]
+ *   osgshaderfx_benchmark_grass [--quick] [--count N [--variant DIR]] [--images DIR] [--yield]
  *     --count N: only the row of N objects (1000, 10000, 100000 or 1000000), no sine methods
  *     --variant DIR: also a field whose shaders are DIR/shaders/osgShaderFX/GrassField.{vert,frag}
  *       (an edited copy of the library's), drawn in turn with the upright floor and the library's
@@ -20,6 +20,7 @@
  *       drawing thread, and the ratios are of all the work, steadier than with threads competing
  *       for the two cores.
  *     --images DIR: each scene's last frame, from above
+ *     --yield: only the last table, what obstacles cost (the field with 0, 1, 4 and 16 spheres)
  *
  * "covered": the fraction of the image the floors and the field draw from
  * above; they must agree, or the frame times compare different work.
@@ -267,6 +268,49 @@ template <typename T> double msSince(T start)
     return osg::Timer::instance()->delta_m(start, osg::Timer::instance()->tick());
 }
 
+// What yielding costs: the same field with 0, 1, 4 and 16 spheres among the blades (the shader's cost does not
+// depend on whether they move), drawn in turn with its static floor.
+int yieldCosts(bool quick, unsigned int cycles)
+{
+    const unsigned int yieldCount = quick ? 100000u : 1000000u;
+    std::printf("\nObstacles at %u objects, from above: the field with n spheres among the blades, drawn in turn "
+                "with the same quads as static geometry:\n",
+                yieldCount);
+    std::printf("%-12s %12s %15s %15s\n", "obstacles", "ms/frame", "ratio to floor", "ratio to none");
+    std::vector<osg::ref_ptr<GrassField>> yielding;
+    std::vector<osg::Node*> yieldScenes;
+    const unsigned int obstacleCounts[] = {0u, 1u, 4u, 16u};
+    for (unsigned int n : obstacleCounts)
+    {
+        yielding.push_back(makeField(yieldCount));
+        std::vector<GrassField::Obstacle> spheres;
+        const float half = yielding.back()->getAreaMax().x();
+        for (unsigned int k = 0; k < n; ++k)
+        {
+            GrassField::Obstacle o;
+            o.start = o.end = osg::Vec3(half * (0.8f * std::cos(0.39f * k)), half * (0.8f * std::sin(0.39f * k)), 0.5f);
+            o.radius = 0.5f;
+            spheres.push_back(o);
+        }
+        yielding.back()->setObstacles(spheres);
+        yieldScenes.push_back(yielding.back().get());
+    }
+    yielding[0]->build();
+    osg::ref_ptr<osg::Node> yieldFloor = staticFloor(*yielding[0], false);
+    yieldScenes.push_back(yieldFloor.get());
+    const std::vector<std::vector<double>> yieldMs =
+        framesInTurn(yieldScenes, cycles, fieldView(yielding[0]->getBound(), 30.0));
+    test::ReportTable yieldTable("grass-yield", {"obstacles", "ms/frame", "ratio to floor", "ratio to none"});
+    for (std::size_t i = 0; i < yielding.size(); ++i)
+    {
+        const double toFloor = medianRatio(yieldMs[i], yieldMs.back()), toNone = medianRatio(yieldMs[i], yieldMs[0]);
+        std::printf("%-12u %12.2f %14.3fx %14.3fx\n", obstacleCounts[i], median(yieldMs[i]), toFloor, toNone);
+        yieldTable.row({std::to_string(obstacleCounts[i]), test::ReportTable::number(median(yieldMs[i])),
+                        test::ReportTable::number(toFloor, 3), test::ReportTable::number(toNone, 3)});
+    }
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -282,13 +326,15 @@ int main(int argc, char** argv)
         std::printf("%f %f\n", residentMiB() - before, ms);
         return 0;
     }
-    bool quick = false;
+    bool quick = false, yieldOnly = false;
     unsigned int only = 0;
     std::string variant;
     for (int i = 1; i < argc; ++i)
     {
         if (std::strcmp(argv[i], "--quick") == 0)
             quick = true;
+        else if (std::strcmp(argv[i], "--yield") == 0)
+            yieldOnly = true;
         else if (std::strcmp(argv[i], "--count") == 0 && i + 1 < argc)
             only = static_cast<unsigned int>(std::strtoul(argv[++i], nullptr, 10));
         else if (std::strcmp(argv[i], "--variant") == 0 && i + 1 < argc)
@@ -297,7 +343,7 @@ int main(int argc, char** argv)
             imageDirectory = argv[++i];
         else
         {
-            std::fprintf(stderr, "usage: %s [--quick] [--count N [--variant DIR]] [--images DIR]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--quick] [--count N [--variant DIR]] [--images DIR] [--yield]\n", argv[0]);
             return 2;
         }
     }
@@ -321,6 +367,7 @@ int main(int argc, char** argv)
     }
     benchmarks::keepMesaBuffersInHeap();
     const unsigned int cycles = quick ? 5 : 25;
+    if (yieldOnly) return yieldCosts(quick, cycles);
 
     std::printf("GrassField at 512x512, ~15 objects per square metre, the whole field in view. The scenes of a row are "
                 "drawn in turn,\none frame each, %u times; ms/frame: the median, ratio: the median of the turns' "
@@ -483,5 +530,6 @@ int main(int argc, char** argv)
                        test::ReportTable::number(median(ms[i]) / floorMs, 3)});
     }
     std::printf("floor (the first field's quads as static geometry): %.2f ms\n", floorMs);
-    return 0;
+
+    return yieldCosts(quick, cycles);
 }

@@ -123,6 +123,13 @@ osg::ref_ptr<GrassField> grassFieldWithEveryProperty(osg::Node* ground)
     f->setTransparency(GrassField::SORTED_BLEND);
     f->setAlphaCutoff(0.3f);
     f->setFadeRange(osg::Vec2(10, 20));
+    GrassField::Obstacle ball, leg;
+    ball.start = ball.end = osg::Vec3(1.5f, -2.0f, 0.5f);
+    ball.radius = 0.5f;
+    leg.start = osg::Vec3(-3.0f, 1.0f, 0.0f), leg.end = osg::Vec3(-3.0f, 1.25f, 0.9f);
+    leg.radius = 0.125f;
+    f->setObstacles({ball, leg});
+    f->setYieldRecovery(3.5f);
     f->setThinning(true);
     f->setTileSize(4.0f);
     if (ground) f->setGroundNode(ground);

@@ -30,7 +30,7 @@ std::vector<osg::Vec3> GrassProbe::rootTopAndCorners()
 }
 
 bool probeGrass(GrassField& field, double time, offscreen::GLMode mode, GrassProbe& probe, std::string& error,
-                const std::vector<osg::Vec3>& points)
+                const std::vector<osg::Vec3>& points, unsigned int frames, double interval)
 {
     probe = GrassProbe();
     probe.points = points;
@@ -75,6 +75,8 @@ bool probeGrass(GrassField& field, double time, offscreen::GLMode mode, GrassPro
     settings.height = unsigned(height);
     settings.pixelFormat = offscreen::PixelFormat::RGBA32F;
     settings.time = time;
+    settings.warmupFrames = frames;
+    settings.frameInterval = interval;
     settings.glMode = mode;
     settings.clearColor = osg::Vec4(std::nanf(""), 0, 0, 0); // a point not drawn shows
     offscreen::OffscreenRenderer renderer;

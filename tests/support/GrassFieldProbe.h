@@ -37,8 +37,10 @@ struct GrassProbe
 
 /// Renders `field` at `time` with the probe (the field is built first, and not changed). Returns
 /// false, with the renderer's error in `error`, when no image came back.
+/// `frames` frames run before it, `interval` seconds apart (the field's update traversal sees each).
 bool probeGrass(GrassField& field, double time, offscreen::GLMode mode, GrassProbe& probe, std::string& error,
-                const std::vector<osg::Vec3>& points = GrassProbe::rootTopAndCorners());
+                const std::vector<osg::Vec3>& points = GrassProbe::rootTopAndCorners(), unsigned int frames = 1,
+                double interval = 1.0 / 60.0);
 
 /// The largest distance of a probed top from the wind reference (GrassWindReference, in double), as a
 /// fraction of each object's height; infinite where one is not finite.

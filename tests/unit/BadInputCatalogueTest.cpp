@@ -399,6 +399,43 @@ std::vector<Row> rows()
                      f->setWaves(std::vector<Field::Wave>(9));
                      return f->getWaves().size() == 8;
                  }});
+    auto ball = [](float x, float radius) {
+        Field::Obstacle o;
+        o.start = o.end = osg::Vec3(x, 0.0f, 0.5f);
+        o.radius = radius;
+        return o;
+    };
+    r.push_back({"GrassField", "an obstacle with a NaN coordinate", "obstacle 0 (start nan", "dropped: the others kept",
+                 [ball] {
+                     osg::ref_ptr<Field> f = new Field;
+                     f->setObstacles({ball(std::nanf(""), 0.5f), ball(1.0f, 0.5f)});
+                     return f->getObstacles().size() == 1 && f->getObstacles()[0].start.x() == 1.0f;
+                 }});
+    r.push_back({"GrassField", "an obstacle of radius 0",
+                 "needs finite coordinates within 1e7 m and a radius in (0, 1e6]", "dropped", [ball] {
+                     osg::ref_ptr<Field> f = new Field;
+                     f->setObstacles({ball(1.0f, 0.0f)});
+                     return f->getObstacles().empty();
+                 }});
+    r.push_back({"GrassField", "seventeen obstacles", "holds at most 16 obstacles", "the first sixteen", [ball] {
+                     osg::ref_ptr<Field> f = new Field;
+                     f->setObstacles(std::vector<Field::Obstacle>(17, ball(0.0f, 0.5f)));
+                     return f->getObstacles().size() == 16;
+                 }});
+    r.push_back({"GrassField", "`setObstacle(3, ...)` of a field with one", "setObstacle(3): the field has 1 obstacles",
+                 "ignored", [ball] {
+                     osg::ref_ptr<Field> f = new Field;
+                     f->setObstacles({ball(1.0f, 0.5f)});
+                     f->setObstacle(3, ball(2.0f, 0.5f));
+                     return f->getObstacles().size() == 1 && f->getObstacles()[0].start.x() == 1.0f;
+                 }});
+    r.push_back({"GrassField", "`setObstacle(0, ...)` with a radius of 1e30", "the obstacle stays where it was",
+                 "the obstacle stays", [ball] {
+                     osg::ref_ptr<Field> f = new Field;
+                     f->setObstacles({ball(1.0f, 0.5f)});
+                     f->setObstacle(0, ball(2.0f, 1e30f));
+                     return f->getObstacles()[0].start.x() == 1.0f && f->getObstacles()[0].radius == 0.5f;
+                 }});
     r.push_back({"GrassField", "`setTaylorOrder(4)`", "TaylorOrder 4 must be odd, 1..15; using 5", "5", [] {
                      osg::ref_ptr<Field> f = new Field;
                      f->setTaylorOrder(4);
@@ -446,6 +483,11 @@ std::vector<Row> rows()
                  [] { return readAs<Field>("GrassField", "WindStrength nan")->getWindStrength() == 1.0f; }});
     r.push_back({"GrassField file", "`Waves 4000000000 { }`", "4000000000 waves is absurd", "the default waves",
                  [] { return readAs<Field>("GrassField", "Waves 4000000000 {\n }")->getWaves().size() == 2; }});
+    r.push_back({"GrassField file", "`Obstacles 4000000000 { }`", "4000000000 obstacles is absurd", "none",
+                 [] { return readAs<Field>("GrassField", "Obstacles 4000000000 {\n }")->getObstacles().empty(); }});
+    r.push_back({"GrassField file", "`Obstacles 1 { 0 0 x 0 0 1 0.5 }`", "property Obstacles", "none", [] {
+                     return readAs<Field>("GrassField", "Obstacles 1 {\n 0 0 x 0 0 1 0.5\n }")->getObstacles().empty();
+                 }});
     r.push_back({"GrassField file", "`SineMethod WOBBLY`", "property SineMethod: 'WOBBLY'", "POLYNOMIAL", [] {
                      return readAs<Field>("GrassField", "SineMethod WOBBLY")->getSineMethod() == Field::POLYNOMIAL;
                  }});

@@ -59,6 +59,8 @@ osg::ref_ptr<osg::Group> everyClass(bool laterProperties)
         morph->removeLights();
         test::resetAfterLayout<MorphGeometry>(*morph, 0, "TargetPrecision");
         field->setEnabled(true);
+        test::resetAfterLayout<GrassField>(*field, 0);
+        field->setObstacles({});
     }
     root->addChild(effect.get());
     root->addChild(morphs.get());
@@ -89,6 +91,7 @@ struct Layout
     const char* why;
     std::vector<std::string> notYet = {};      ///< AnisotropicEffect's layout-1 properties its writer did not have
     std::vector<std::string> morphNotYet = {}; ///< MorphGeometry's likewise
+    std::vector<std::string> grassNotYet = {}; ///< GrassField's likewise
 };
 
 const Layout kLayoutFiles[] = {
@@ -101,7 +104,8 @@ const Layout kLayoutFiles[] = {
      {"Opacity", "Model", "HairPrimaryShift", "HairSecondaryShift", "HairSecondaryExponent", "HairSecondaryTint",
       "HairShiftMap", "HairNoise", "Metallic", "Roughness", "AnisotropyStrength", "AnisotropyRotation",
       "AnisotropyTexture", "DielectricF0", "WardRoughnessX", "WardRoughnessY"},
-     {"TargetPrecision"}},
+     {"TargetPrecision"},
+     {"Obstacles", "YieldRecovery"}},
     {"v0-before-versions.osgb", "Binary", false,
      "version 0 by position is the first release: the later properties, written after it, are skipped"},
     {"v1.osgt", "Ascii", true, "this layout"},
@@ -125,6 +129,12 @@ TEST_CASE("a file of each layout reads to the object it meant", "[SerializerVers
             test::resetAfterLayout<AnisotropicEffect>(*meant->getChild(0), 0, name);
         for (const std::string& name : layout.morphNotYet)
             test::resetAfterLayout<MorphGeometry>(*meant->getChild(1)->asGroup()->getChild(0), 0, name);
+        for (const std::string& name : layout.grassNotYet)
+        {
+            auto& field = static_cast<GrassField&>(*meant->getChild(2));
+            test::resetAfterLayout<GrassField>(field, 0, name);
+            if (name == "Obstacles") field.setObstacles({});
+        }
         CHECK(test::writeNodeOrFail(*node, "Ascii") == test::writeNodeOrFail(*meant, "Ascii"));
     }
 }

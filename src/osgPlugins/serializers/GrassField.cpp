@@ -27,7 +27,7 @@ const Field& defaults()
     return defaultObject<Field>();
 }
 
-// The wrapper is made from the class's table (osgShaderFX/GrassFieldProperties.h); GroundNode and Waves are
+// The wrapper is made from the class's table (osgShaderFX/GrassFieldProperties.h); GroundNode, Waves and Obstacles are
 // written here.
 SFX_NAME_ENUMS(OSGSHADERFX_GRASSFIELD_ENUMS)
 OSGSHADERFX_GRASSFIELD_PROPERTIES(SFX_PROPERTY_FUNCTIONS)
@@ -103,6 +103,52 @@ bool writeWaves(osgDB::OutputStream& os, const Field& f)
     for (const Field::Wave& w : waves)
     {
         for (float v : {w.amplitude, w.frequency, w.wavelength, w.phase}) writeNumber<float>(os, v);
+        os << std::endl;
+    }
+    os << os.END_BRACKET << std::endl;
+    return true;
+}
+
+// Obstacles N { start.x start.y start.z end.x end.y end.z radius ... }
+bool checkObstacles(const Field& f)
+{
+    return !f.getObstacles().empty();
+}
+
+bool readObstacles(osgDB::InputStream& is, Field& f)
+{
+    unsigned int count = 0;
+    is >> count >> is.BEGIN_BRACKET;
+    if (count > 1024)
+    {
+        OSG_WARN << "osgShaderFX::" << kOwner << ": property Obstacles: " << count
+                 << " obstacles is absurd (16 are used); keeping none" << std::endl;
+        is.advanceToCurrentEndBracket();
+        return true;
+    }
+    std::vector<Field::Obstacle> obstacles(count);
+    bool ok = true;
+    for (Field::Obstacle& o : obstacles)
+    {
+        float values[7] = {0, 0, 0, 0, 0, 0, 0};
+        ok = readFloats<7>(is, values, kOwner, "Obstacles") && ok;
+        o.start.set(values[0], values[1], values[2]);
+        o.end.set(values[3], values[4], values[5]);
+        o.radius = values[6];
+    }
+    is >> is.END_BRACKET;
+    if (ok) f.setObstacles(obstacles); // the setter drops (and names) an obstacle with bad values
+    return true;
+}
+
+bool writeObstacles(osgDB::OutputStream& os, const Field& f)
+{
+    const std::vector<Field::Obstacle>& obstacles = f.getObstacles();
+    os << static_cast<unsigned int>(obstacles.size()) << os.BEGIN_BRACKET << std::endl;
+    for (const Field::Obstacle& o : obstacles)
+    {
+        for (float v : {o.start.x(), o.start.y(), o.start.z(), o.end.x(), o.end.y(), o.end.z(), o.radius})
+            writeNumber<float>(os, v);
         os << std::endl;
     }
     os << os.END_BRACKET << std::endl;

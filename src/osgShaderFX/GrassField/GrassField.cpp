@@ -91,8 +91,8 @@ GrassField::GrassField()
 
 GrassField::GrassField(const GrassField& c, const osg::CopyOp& copyop)
     : osg::Node(c, copyop), _properties(c._properties), _groundNode(c._groundNode), _grassImage(c._grassImage),
-      _waves(c._waves), _fog(new detail::FogStates), _shadow(new detail::ShadowStates),
-      _flattenGuard(new detail::FlattenGuard(*this))
+      _waves(c._waves), _obstacles(c._obstacles), _trails(c._obstacles.size()), _fog(new detail::FogStates),
+      _shadow(new detail::ShadowStates), _flattenGuard(new detail::FlattenGuard(*this))
 {
     updateTraversalNeed();
 }
@@ -288,7 +288,9 @@ void GrassField::setFadeRange(const osg::Vec2& startEnd)
 
 void GrassField::updateTraversalNeed()
 {
-    const bool needs = _properties.Enabled && _properties.WindStrength > 0.0f && !_waves.empty();
+    // The wind's phases and the obstacles' paths change with every frame.
+    const bool needs =
+        _properties.Enabled && ((_properties.WindStrength > 0.0f && !_waves.empty()) || !_obstacles.empty());
     if (needs == _needsUpdate) return;
     _needsUpdate = needs;
     setNumChildrenRequiringUpdateTraversal(getNumChildrenRequiringUpdateTraversal() + (needs ? 1 : -1));
@@ -393,7 +395,8 @@ void GrassField::rebuild()
     const bool wind = _properties.WindStrength > 0.0f && !_waves.empty();
     float maxAmplitude = 0.0f;
     for (const Wave& w : _waves) maxAmplitude += std::fabs(w.amplitude);
-    const float maxSway = wind ? float(std::min(getMaxSway(), double(maxAmplitude * _properties.WindStrength))) : 0.0f;
+    float maxSway = wind ? float(std::min(getMaxSway(), double(maxAmplitude * _properties.WindStrength))) : 0.0f;
+    if (!_obstacles.empty()) maxSway = float(getMaxSway()); // a push bends a blade up to the clamp
     const float reach = _properties.HeightRange.y() * maxSway + 0.5f * _properties.WidthRange.y();
 
     osg::ref_ptr<osg::Group> content = new osg::Group;
@@ -488,6 +491,34 @@ void GrassField::rebuild()
         ss->setDataVariance(osg::Object::DYNAMIC);
         ss->addUniform(_phases.get());
         updateWind(_windTime);
+    }
+
+    // The obstacles and their paths, handed over at each update.
+    _obstacleUniform = _trailUniform = _reachUniform = nullptr;
+    _tileStates.clear();
+    if (!_obstacles.empty())
+    {
+        const int n = int(_obstacles.size()), length = int(getTrailLength());
+        ss->setDefine("SFX_GRASS_OBSTACLES", std::to_string(n));
+        ss->setDefine("SFX_GRASS_TRAIL", std::to_string(length));
+        _obstacleUniform = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_grassObstacles", 2 * n);
+        _trailUniform = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_grassTrails", n * length);
+        _reachUniform = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_grassObstacleReach", n);
+        for (osg::Uniform* u : {_obstacleUniform.get(), _trailUniform.get(), _reachUniform.get()})
+        {
+            u->setDataVariance(osg::Object::DYNAMIC);
+            ss->addUniform(u);
+        }
+        ss->setDataVariance(osg::Object::DYNAMIC);
+        // Each tile drawn without the obstacles' work while none reaches it (updateObstacles swaps them): on a
+        // CPU rasteriser both sides of a branch run, so the work is left out by a define, a tile at a time.
+        for (const osg::ref_ptr<osg::Geometry>& tile : _tiles)
+        {
+            osg::ref_ptr<osg::StateSet> near = new osg::StateSet(*tile->getStateSet(), osg::CopyOp::SHALLOW_COPY);
+            near->setDefine("SFX_GRASS_NEAR");
+            _tileStates.push_back({tile->getStateSet(), near});
+        }
+        updateObstacles(_windTime);
     }
 
     // The ground quad.
@@ -623,6 +654,7 @@ void GrassField::traverse(osg::NodeVisitor& nv)
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
         _windTime = nv.getFrameStamp()->getSimulationTime();
         updateWind(_windTime);
+        updateObstacles(_windTime);
     }
     osg::ref_ptr<osg::Group> content;
     osg::ref_ptr<osg::StateSet> objects, fog, shadow;
