@@ -2,7 +2,10 @@
  *
  * osgshaderfx_grass: the thesis's wind-swept field, one draw per tile.
  *
- *   osgshaderfx_grass [--count N] [--ground model.osgt] [--offscreen OUT.png --time SECONDS] [--write scene.osgt]
+ *   osgshaderfx_grass [--count N] [--ground model.osgt] [--ball] [--offscreen OUT.png --time SECONDS]
+ *                     [--write scene.osgt]
+ *
+ * --ball rolls a ball through the field, and the blades yield to it.
  */
 #include "ExampleMain.h"
 #include "GrassScene.h"
@@ -35,6 +38,7 @@ int main(int argc, char** argv)
                                     osg::ref_ptr<osg::Group> root = new osg::Group;
                                     if (ground) root->addChild(ground.get());
                                     root->addChild(field.get());
+                                    if (arguments.read("--ball")) root->addChild(scenes::createRollingBall(*field));
                                     if (arguments.read("--write", out) && !osgDB::writeNodeFile(*root, out))
                                     {
                                         std::cerr << "osgshaderfx_grass: could not write " << out << std::endl;

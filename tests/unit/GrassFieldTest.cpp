@@ -1,5 +1,6 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
 #include "EveryProperty.h"
+#include "GrassScene.h"
 #include "GrassWindReference.h"
 #include "NotifyCapture.h"
 #include "SerializerRoundTrip.h"
@@ -12,6 +13,7 @@
 
 #include <osg/FrameStamp>
 #include <osg/Geode>
+#include <osg/MatrixTransform>
 #include <osg/TextureBuffer>
 #include <osgUtil/IntersectionVisitor>
 #include <osgUtil/LineSegmentIntersector>
@@ -796,4 +798,29 @@ TEST_CASE("obstacles: a program variant only with them, moved without a rebuild,
     field->build();
     CHECK(field->getTileGeometry(0)->getParent(0)->getStateSet()->getDefinePair("SFX_GRASS_OBSTACLES") == nullptr);
     CHECK(field->getNumChildrenRequiringUpdateTraversal() == 0);
+}
+
+TEST_CASE("the example's rolling ball keeps the field's obstacle where it draws the ball", "[GrassField][yield]")
+{
+    osg::ref_ptr<GrassField> field = osgShaderFX::scenes::createGrassScene(500);
+    osg::ref_ptr<osg::MatrixTransform> ball = osgShaderFX::scenes::createRollingBall(*field, 0.6f);
+    REQUIRE(field->getObstacles().size() == 1);
+    osg::ref_ptr<osg::Group> root = new osg::Group;
+    root->addChild(field.get());
+    root->addChild(ball.get());
+    for (double t : {0.0, 1.5, 7.25})
+    {
+        osg::ref_ptr<osg::FrameStamp> stamp = new osg::FrameStamp;
+        stamp->setSimulationTime(t);
+        osgUtil::UpdateVisitor update;
+        update.setFrameStamp(stamp.get());
+        root->accept(update);
+        // On the circle of 6 m about the field's centre, resting on its ground, once round in 12 s.
+        const double angle = 2.0 * 3.14159265358979323846 * t / 12.0;
+        const osg::Vec3 expected(float(6.0 * std::cos(angle)), float(6.0 * std::sin(angle)), 0.6f);
+        INFO("t = " << t);
+        CHECK((field->getObstacles()[0].start - expected).length() < 1e-5f);
+        CHECK(field->getObstacles()[0].end == field->getObstacles()[0].start);
+        CHECK((ball->getMatrix().getTrans() - osg::Vec3d(expected)).length() < 1e-5);
+    }
 }
