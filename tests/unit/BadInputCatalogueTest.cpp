@@ -113,13 +113,13 @@ std::vector<Row> rows()
                      return e->getTangentAttributeIndex() == 6;
                  }});
     r.push_back({"AnisotropicEffect", "`setHairShiftMap(new osg::Image)` (no pixels)",
-                 "HairShiftMap '' holds no pixels", "no map", [] {
+                 "HairShiftMap '' holds no pixels", "no map (the image freed)", [] {
                      osg::ref_ptr<Effect> e = new Effect;
                      e->setHairShiftMap(new osg::Image);
                      return e->getHairShiftMap() == nullptr;
                  }});
     r.push_back({"AnisotropicEffect", "`setAnisotropyTexture(new osg::Image)` (no pixels)",
-                 "AnisotropyTexture '' holds no pixels", "no texture: the tangent's direction", [] {
+                 "AnisotropyTexture '' holds no pixels", "no texture: the tangent's direction (the image freed)", [] {
                      osg::ref_ptr<Effect> e = new Effect;
                      e->setAnisotropyTexture(new osg::Image);
                      return e->getAnisotropyTexture() == nullptr;

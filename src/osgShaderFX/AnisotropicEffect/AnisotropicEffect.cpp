@@ -94,6 +94,7 @@ void AnisotropicEffect::propertyChanged(unsigned int rebuilds)
 
 void AnisotropicEffect::setLookupImage(osg::Image* image)
 {
+    const osg::ref_ptr<osg::Image> held = image; // a refused image made with new by the caller is freed
     if (image && (image->s() < 1 || image->t() < 1 || !image->data()))
     {
         detail::refuse(kOwner, "LookupImage")
@@ -167,6 +168,7 @@ static bool refuseEmptyMap(osg::Image*& image, const char* property, const char*
 
 void AnisotropicEffect::setHairShiftMap(osg::Image* image)
 {
+    const osg::ref_ptr<osg::Image> held = image; // a refused image made with new by the caller is freed
     refuseEmptyMap(image, "HairShiftMap", "no shift or noise is added");
     if (image == _hairShiftMap) return;
     _hairShiftMap = image;
@@ -175,6 +177,7 @@ void AnisotropicEffect::setHairShiftMap(osg::Image* image)
 
 void AnisotropicEffect::setAnisotropyTexture(osg::Image* image)
 {
+    const osg::ref_ptr<osg::Image> held = image; // a refused image made with new by the caller is freed
     refuseEmptyMap(image, "AnisotropyTexture", "the direction is the tangent's");
     if (image == _anisotropyTexture) return;
     _anisotropyTexture = image;
