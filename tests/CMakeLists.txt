@@ -78,6 +78,7 @@ add_executable(osgShaderFXUnitTests
     unit/GoldenVersionsTest.cpp
     unit/GrassFieldReliabilityTest.cpp
     unit/GrassFieldTest.cpp
+    unit/GrassFieldYieldTest.cpp
     unit/MorphGeometryAnimationTest.cpp
     unit/MorphGeometryPickTest.cpp
     unit/MorphGeometryTest.cpp

@@ -260,6 +260,8 @@ protected:
     osg::Vec3 objectRoot(unsigned int i) const;
     void updateWind(double simulationTime);
     void updateObstacles(double simulationTime);
+    /// The obstacles' defines and uniforms on the tiles' shared state, each tile's near state; none without them.
+    void addObstacleState(osg::StateSet& ss);
     static bool usableObstacle(const Obstacle& o);
     void updateTraversalNeed();
     void propertyChanged(unsigned int rebuilds);

@@ -493,33 +493,8 @@ void GrassField::rebuild()
         updateWind(_windTime);
     }
 
-    // The obstacles and their paths, handed over at each update.
-    _obstacleUniform = _trailUniform = _reachUniform = nullptr;
-    _tileStates.clear();
-    if (!_obstacles.empty())
-    {
-        const int n = int(_obstacles.size()), length = int(getTrailLength());
-        ss->setDefine("SFX_GRASS_OBSTACLES", std::to_string(n));
-        ss->setDefine("SFX_GRASS_TRAIL", std::to_string(length));
-        _obstacleUniform = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_grassObstacles", 2 * n);
-        _trailUniform = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_grassTrails", n * length);
-        _reachUniform = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_grassObstacleReach", n);
-        for (osg::Uniform* u : {_obstacleUniform.get(), _trailUniform.get(), _reachUniform.get()})
-        {
-            u->setDataVariance(osg::Object::DYNAMIC);
-            ss->addUniform(u);
-        }
-        ss->setDataVariance(osg::Object::DYNAMIC);
-        // Each tile drawn without the obstacles' work while none reaches it (updateObstacles swaps them): on a
-        // CPU rasteriser both sides of a branch run, so the work is left out by a define, a tile at a time.
-        for (const osg::ref_ptr<osg::Geometry>& tile : _tiles)
-        {
-            osg::ref_ptr<osg::StateSet> near = new osg::StateSet(*tile->getStateSet(), osg::CopyOp::SHALLOW_COPY);
-            near->setDefine("SFX_GRASS_NEAR");
-            _tileStates.push_back({tile->getStateSet(), near});
-        }
-        updateObstacles(_windTime);
-    }
+    // The obstacles and their paths, handed over at each update (GrassFieldYield.cpp).
+    addObstacleState(*ss);
 
     // The ground quad.
     const bool ground = _properties.GroundMode == GROUND_ON || (_properties.GroundMode == GROUND_AUTO && !_groundNode);

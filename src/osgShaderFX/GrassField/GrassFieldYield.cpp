@@ -6,12 +6,16 @@
 #include "kit/Validation.h"
 
 #include <osg/BoundingSphere>
+#include <osg/Geometry>
+#include <osg/StateSet>
+#include <osg/Uniform>
 
 #include <OpenThreads/ScopedLock>
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
 
 namespace osgShaderFX {
 
@@ -87,6 +91,34 @@ void GrassField::setObstacle(unsigned int index, const Obstacle& obstacle)
     }
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
     _obstacles[index] = obstacle;
+}
+
+void GrassField::addObstacleState(osg::StateSet& ss)
+{
+    _obstacleUniform = _trailUniform = _reachUniform = nullptr;
+    _tileStates.clear();
+    if (_obstacles.empty()) return;
+    const int n = int(_obstacles.size()), length = int(getTrailLength());
+    ss.setDefine("SFX_GRASS_OBSTACLES", std::to_string(n));
+    ss.setDefine("SFX_GRASS_TRAIL", std::to_string(length));
+    _obstacleUniform = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_grassObstacles", 2 * n);
+    _trailUniform = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_grassTrails", n * length);
+    _reachUniform = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_grassObstacleReach", n);
+    for (osg::Uniform* u : {_obstacleUniform.get(), _trailUniform.get(), _reachUniform.get()})
+    {
+        u->setDataVariance(osg::Object::DYNAMIC);
+        ss.addUniform(u);
+    }
+    ss.setDataVariance(osg::Object::DYNAMIC);
+    // Each tile drawn without the obstacles' work while none reaches it (updateObstacles swaps them): on a
+    // CPU rasteriser both sides of a branch run, so the work is left out by a define, a tile at a time.
+    for (const osg::ref_ptr<osg::Geometry>& tile : _tiles)
+    {
+        osg::ref_ptr<osg::StateSet> near = new osg::StateSet(*tile->getStateSet(), osg::CopyOp::SHALLOW_COPY);
+        near->setDefine("SFX_GRASS_NEAR");
+        _tileStates.push_back({tile->getStateSet(), near});
+    }
+    updateObstacles(_windTime);
 }
 
 void GrassField::updateObstacles(double t)
