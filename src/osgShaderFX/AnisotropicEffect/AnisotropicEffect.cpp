@@ -92,18 +92,29 @@ void AnisotropicEffect::propertyChanged(unsigned int rebuilds)
     if (rebuilds & detail::rebuilds::TANGENTS) _tangentsDirty = true;
 }
 
-void AnisotropicEffect::setLookupImage(osg::Image* image)
+namespace {
+
+// Takes `image` as the map `property` unless it holds no pixels (it would bind an empty texture): then one
+// message and no map, the image freed if the caller made it with new. Returns whether the map changed.
+bool takeMap(osg::ref_ptr<osg::Image>& map, osg::Image* image, const char* property, const char* without)
 {
-    const osg::ref_ptr<osg::Image> held = image; // a refused image made with new by the caller is freed
+    const osg::ref_ptr<osg::Image> held = image;
     if (image && (image->s() < 1 || image->t() < 1 || !image->data()))
     {
-        detail::refuse(kOwner, "LookupImage")
-            << "'" << image->getFileName() << "' holds no pixels; generating the table instead" << std::endl;
+        detail::refuse(kOwner, property) << "'" << image->getFileName() << "' holds no pixels; " << without
+                                         << std::endl;
         image = nullptr;
     }
-    if (image == _lookupImage) return;
-    _lookupImage = image;
-    dirtyTable();
+    if (image == map) return false;
+    map = image;
+    return true;
+}
+
+} // namespace
+
+void AnisotropicEffect::setLookupImage(osg::Image* image)
+{
+    if (takeMap(_lookupImage, image, "LookupImage", "generating the table instead")) dirtyTable();
 }
 
 void AnisotropicEffect::setTangentAttributeIndex(int index)
@@ -157,31 +168,14 @@ void AnisotropicEffect::setSpecularMap(osg::Image* image)
     dirtyState();
 }
 
-// A model's map without pixels is refused (one message), as LookupImage is: it would bind an empty texture.
-static bool refuseEmptyMap(osg::Image*& image, const char* property, const char* without)
-{
-    if (!image || (image->s() >= 1 && image->t() >= 1 && image->data())) return false;
-    detail::refuse(kOwner, property) << "'" << image->getFileName() << "' holds no pixels; " << without << std::endl;
-    image = nullptr;
-    return true;
-}
-
 void AnisotropicEffect::setHairShiftMap(osg::Image* image)
 {
-    const osg::ref_ptr<osg::Image> held = image; // a refused image made with new by the caller is freed
-    refuseEmptyMap(image, "HairShiftMap", "no shift or noise is added");
-    if (image == _hairShiftMap) return;
-    _hairShiftMap = image;
-    dirtyState();
+    if (takeMap(_hairShiftMap, image, "HairShiftMap", "no shift or noise is added")) dirtyState();
 }
 
 void AnisotropicEffect::setAnisotropyTexture(osg::Image* image)
 {
-    const osg::ref_ptr<osg::Image> held = image; // a refused image made with new by the caller is freed
-    refuseEmptyMap(image, "AnisotropyTexture", "the direction is the tangent's");
-    if (image == _anisotropyTexture) return;
-    _anisotropyTexture = image;
-    dirtyState();
+    if (takeMap(_anisotropyTexture, image, "AnisotropyTexture", "the direction is the tangent's")) dirtyState();
 }
 
 // The chosen model's own texture: HAIR's shift map or GGX's direction texture.
