@@ -362,6 +362,15 @@ int main(int argc, char** argv)
         const char* name;
         std::function<osg::ref_ptr<osg::Node>(unsigned int segments)> build;
     };
+    // The reference sphere lit by another model, per fragment.
+    auto withModel = [](Effect::Model model) {
+        return [model](unsigned int s) -> osg::ref_ptr<osg::Node> {
+            test::ReferenceScene r =
+                test::createReferenceScene(Effect::ANALYTIC, sphere(s)->getDrawable(0)->asGeometry());
+            r.effect->setModel(model);
+            return r.root;
+        };
+    };
     std::vector<Variant> variants = {
         {"pass-through (floor)", [](unsigned int s) { return sphereUnder(s, "Passthrough.vert", "Constant.frag"); }},
         {"normal in, vec4 out (floor 2)",
@@ -381,27 +390,9 @@ int main(int argc, char** argv)
          [](unsigned int s) -> osg::ref_ptr<osg::Node> {
              return test::createReferenceScene(Effect::PER_VERTEX, sphere(s)->getDrawable(0)->asGeometry()).root;
          }},
-        {"AnisotropicEffect HAIR",
-         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
-             test::ReferenceScene r =
-                 test::createReferenceScene(Effect::ANALYTIC, sphere(s)->getDrawable(0)->asGeometry());
-             r.effect->setModel(Effect::HAIR);
-             return r.root;
-         }},
-        {"AnisotropicEffect GGX",
-         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
-             test::ReferenceScene r =
-                 test::createReferenceScene(Effect::ANALYTIC, sphere(s)->getDrawable(0)->asGeometry());
-             r.effect->setModel(Effect::GGX);
-             return r.root;
-         }},
-        {"AnisotropicEffect WARD",
-         [](unsigned int s) -> osg::ref_ptr<osg::Node> {
-             test::ReferenceScene r =
-                 test::createReferenceScene(Effect::ANALYTIC, sphere(s)->getDrawable(0)->asGeometry());
-             r.effect->setModel(Effect::WARD);
-             return r.root;
-         }},
+        {"AnisotropicEffect HAIR", withModel(Effect::HAIR)},
+        {"AnisotropicEffect GGX", withModel(Effect::GGX)},
+        {"AnisotropicEffect WARD", withModel(Effect::WARD)},
         {"analytic, UseChildTexture off",
          [](unsigned int s) -> osg::ref_ptr<osg::Node> {
              test::ReferenceScene r =

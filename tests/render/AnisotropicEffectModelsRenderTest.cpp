@@ -10,6 +10,7 @@
 #include "AnisotropicScene.h"
 #include "AnisotropicTestScene.h"
 #include "DiffuseSphere.h"
+#include "EveryProperty.h"
 #include "ImageCompare.h"
 #include "NotifyCapture.h"
 #include "RenderHelpers.h"
@@ -62,18 +63,6 @@ offscreen::RenderSettings probeSettings(GLMode mode)
     return settings;
 }
 
-osg::ref_ptr<osg::Image> flatImage(unsigned char r, unsigned char g, unsigned char b, unsigned char a)
-{
-    osg::ref_ptr<osg::Image> image = new osg::Image;
-    image->allocateImage(4, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE);
-    for (unsigned int i = 0; i < 16; ++i)
-    {
-        unsigned char* p = image->data() + 4 * i;
-        p[0] = r, p[1] = g, p[2] = b, p[3] = a;
-    }
-    return image;
-}
-
 glm::dvec3 rotated(const glm::dvec3& w, const glm::dvec3& axis, double angle)
 {
     return glm::dvec3(glm::rotate(glm::dmat4(1.0), angle, axis) * glm::dvec4(w, 0.0));
@@ -100,7 +89,7 @@ std::vector<ModelCase> modelCases()
                         e.setExponent(60.0f);
                     }};
         c.texel = glm::dvec4(179, 64, 0, 255) / 255.0;
-        c.map = [] { return flatImage(179, 64, 0, 255); };
+        c.map = [] { return test::flatImage(179, 64, 0, 255); };
         cases.push_back(c);
     }
     cases.push_back({"GGX metal, rotated 0.7", [](Effect& e) {
@@ -117,7 +106,7 @@ std::vector<ModelCase> modelCases()
                     }};
         // (cos 30, sin 30) as (x + 1) / 2 in 8 bits: 238, 191.
         c.texel = glm::dvec4(238, 191, 191, 255) / 255.0;
-        c.map = [] { return flatImage(238, 191, 191, 255); };
+        c.map = [] { return test::flatImage(238, 191, 191, 255); };
         cases.push_back(c);
     }
     cases.push_back({"GGX at strength 0 (isotropic), roughness 0.35, a white metal", [](Effect& e) {
@@ -226,7 +215,7 @@ TEST_CASE("every lighting model stays finite on stiff and extreme inputs",
         {"GGX a zero direction texel",
          [](Effect& e) {
              e.setModel(Effect::GGX);
-             e.setAnisotropyTexture(flatImage(128, 128, 255, 255).get());
+             e.setAnisotropyTexture(test::flatImage(128, 128, 255, 255).get());
          }},
         {"GGX tangents along the normal (axis through the view)", [](Effect& e) { e.setModel(Effect::GGX); },
          kLightDirection, osg::Vec3(0, 1, 0)},
@@ -371,18 +360,18 @@ TEST_CASE("every model compiles and draws with every option of the effect in bot
         {"a tangent map",
          [](Effect& e) {
              e.setTangentSource(Effect::TANGENT_MAP);
-             e.setTangentMap(flatImage(255, 128, 128, 255).get());
+             e.setTangentMap(test::flatImage(255, 128, 128, 255).get());
          }},
         {"diffuse and specular maps",
          [](Effect& e) {
-             e.setDiffuseMap(flatImage(200, 220, 255, 255).get());
-             e.setSpecularMap(flatImage(0, 0, 0, 128).get());
+             e.setDiffuseMap(test::flatImage(200, 220, 255, 255).get());
+             e.setSpecularMap(test::flatImage(0, 0, 0, 128).get());
          }},
         {"the child's material", [](Effect& e) { e.setMaterialSource(Effect::CHILD_MATERIAL); }},
         {"the model's map",
          [](Effect& e) {
-             e.setHairShiftMap(flatImage(160, 90, 0, 255).get());
-             e.setAnisotropyTexture(flatImage(200, 128, 255, 255).get());
+             e.setHairShiftMap(test::flatImage(160, 90, 0, 255).get());
+             e.setAnisotropyTexture(test::flatImage(200, 128, 255, 255).get());
          }},
         {"three lights",
          [](Effect& e) {

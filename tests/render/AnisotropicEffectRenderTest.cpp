@@ -9,6 +9,7 @@
 #include "AnisotropicScene.h"
 #include "AnisotropicTestScene.h"
 #include "DiffuseSphere.h"
+#include "EveryProperty.h"
 #include "ImageCompare.h"
 #include "NotifyCapture.h"
 #include "RenderHelpers.h"
@@ -332,18 +333,6 @@ osg::ref_ptr<osg::Geometry> sphereWithTangents(const std::function<osg::Vec3(con
     return g;
 }
 
-osg::ref_ptr<osg::Image> flatImage(unsigned char r, unsigned char g, unsigned char b, unsigned char a)
-{
-    osg::ref_ptr<osg::Image> image = new osg::Image;
-    image->allocateImage(4, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE);
-    for (unsigned int i = 0; i < 16; ++i)
-    {
-        unsigned char* p = image->data() + 4 * i;
-        p[0] = r, p[1] = g, p[2] = b, p[3] = a;
-    }
-    return image;
-}
-
 struct StabilityCase
 {
     const char* name;
@@ -403,11 +392,11 @@ std::vector<StabilityCase> stabilityCases()
          [](Effect& e) { e.setProceduralAxis(osg::Vec3(0, 1, 0)); }});
     add({"tangent map of zero vectors", kLightDirection, [](Effect& e) {
              e.setTangentSource(Effect::TANGENT_MAP);
-             e.setTangentMap(flatImage(128, 128, 128, 255).get());
+             e.setTangentMap(test::flatImage(128, 128, 128, 255).get());
          }});
     add({"black and white maps", kLightDirection, [](Effect& e) {
-             e.setDiffuseMap(flatImage(255, 0, 255, 255).get());
-             e.setSpecularMap(flatImage(0, 0, 0, 255).get());
+             e.setDiffuseMap(test::flatImage(255, 0, 255, 255).get());
+             e.setSpecularMap(test::flatImage(0, 0, 0, 255).get());
          }});
     add({"eight lights", kLightDirection, [](Effect& e) {
              for (int i = 1; i < 8; ++i)

@@ -205,40 +205,24 @@ TEST_CASE("an AnisotropicEffect and a GrassField are fogged by the fog's formula
         std::function<osg::ref_ptr<osg::Node>()> make;
         osg::Vec3d eye;
     };
-    const Scene scenes[] = {{"AnisotropicEffect",
-                             [] {
-                                 osg::ref_ptr<AnisotropicEffect> effect = new AnisotropicEffect;
-                                 effect->setTangentSource(AnisotropicEffect::PROCEDURAL);
-                                 osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-                                 geode->addDrawable(scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24).get());
-                                 effect->addChild(geode.get());
-                                 return osg::ref_ptr<osg::Node>(effect);
-                             },
-                             osg::Vec3d(3.0, -4.5, 2.0)},
-                            // The models through the same fog module: GGX and HAIR read the normal as well.
-                            {"AnisotropicEffect, Model GGX",
-                             [] {
-                                 osg::ref_ptr<AnisotropicEffect> effect = new AnisotropicEffect;
-                                 effect->setTangentSource(AnisotropicEffect::PROCEDURAL);
-                                 effect->setModel(AnisotropicEffect::GGX);
-                                 effect->setMetallic(0.2f);
-                                 osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-                                 geode->addDrawable(scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24).get());
-                                 effect->addChild(geode.get());
-                                 return osg::ref_ptr<osg::Node>(effect);
-                             },
-                             osg::Vec3d(3.0, -4.5, 2.0)},
-                            {"AnisotropicEffect, Model HAIR",
-                             [] {
-                                 osg::ref_ptr<AnisotropicEffect> effect = new AnisotropicEffect;
-                                 effect->setTangentSource(AnisotropicEffect::PROCEDURAL);
-                                 effect->setModel(AnisotropicEffect::HAIR);
-                                 osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-                                 geode->addDrawable(scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24).get());
-                                 effect->addChild(geode.get());
-                                 return osg::ref_ptr<osg::Node>(effect);
-                             },
-                             osg::Vec3d(3.0, -4.5, 2.0)},
+    // A sphere under an effect with procedural tangents; the other models through the same fog module (GGX
+    // and HAIR read the normal as well; GGX part dielectric, so its diffuse shows).
+    const auto sphereUnder = [](AnisotropicEffect::Model model) {
+        return [model] {
+            osg::ref_ptr<AnisotropicEffect> effect = new AnisotropicEffect;
+            effect->setTangentSource(AnisotropicEffect::PROCEDURAL);
+            effect->setModel(model);
+            if (model == AnisotropicEffect::GGX) effect->setMetallic(0.2f);
+            osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+            geode->addDrawable(scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24).get());
+            effect->addChild(geode.get());
+            return osg::ref_ptr<osg::Node>(effect);
+        };
+    };
+    const osg::Vec3d sphereEye(3.0, -4.5, 2.0);
+    const Scene scenes[] = {{"AnisotropicEffect", sphereUnder(AnisotropicEffect::STRAND), sphereEye},
+                            {"AnisotropicEffect, Model GGX", sphereUnder(AnisotropicEffect::GGX), sphereEye},
+                            {"AnisotropicEffect, Model HAIR", sphereUnder(AnisotropicEffect::HAIR), sphereEye},
                             {"GrassField", [] { return osg::ref_ptr<osg::Node>(scenes::createGrassScene(800)); },
                              osg::Vec3d(0.0, -8.0, 3.0)}};
     for (const Scene& s : scenes)

@@ -16,6 +16,18 @@ osg::ref_ptr<osg::Image> patternImage(int w, int h, unsigned char seed)
     return image;
 }
 
+osg::ref_ptr<osg::Image> flatImage(unsigned char r, unsigned char g, unsigned char b, unsigned char a)
+{
+    osg::ref_ptr<osg::Image> image = new osg::Image;
+    image->allocateImage(4, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+    for (unsigned int i = 0; i < 16; ++i)
+    {
+        unsigned char* p = image->data() + 4 * i;
+        p[0] = r, p[1] = g, p[2] = b, p[3] = a;
+    }
+    return image;
+}
+
 osg::ref_ptr<AnisotropicEffect> anisotropicEffectWithEveryProperty()
 {
     osg::ref_ptr<AnisotropicEffect> e = new AnisotropicEffect;

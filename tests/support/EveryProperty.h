@@ -17,6 +17,8 @@ namespace test {
 
 /// A w x h RGBA image whose bytes are seed + 7 i.
 osg::ref_ptr<osg::Image> patternImage(int w, int h, unsigned char seed);
+/// A 4 x 4 RGBA8 image of one texel value: a map the same at every texture coordinate.
+osg::ref_ptr<osg::Image> flatImage(unsigned char r, unsigned char g, unsigned char b, unsigned char a);
 
 /// An effect with every property changed, lookup images, tangent map, maps and two lights included.
 osg::ref_ptr<AnisotropicEffect> anisotropicEffectWithEveryProperty();
