@@ -78,6 +78,7 @@ add_executable(osgShaderFXUnitTests
     unit/GoldenVersionsTest.cpp
     unit/GrassFieldReliabilityTest.cpp
     unit/GrassFieldTest.cpp
+    unit/GrassFieldPagesTest.cpp
     unit/GrassFieldYieldTest.cpp
     unit/MorphGeometryAnimationTest.cpp
     unit/MorphGeometryPickTest.cpp
@@ -174,6 +175,7 @@ add_executable(osgShaderFXRenderTests
     render/FogRenderTest.cpp
     render/DiffuseSphereRenderTest.cpp
     render/GrassFieldRenderTest.cpp
+    render/GrassFieldPagesRenderTest.cpp
     render/GrassFieldYieldRenderTest.cpp
     render/MorphGeometryAnimationRenderTest.cpp
     render/MorphGeometryLookRenderTest.cpp

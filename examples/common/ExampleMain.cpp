@@ -9,6 +9,7 @@
 #include "ExampleControls.h"
 
 #include <osg/Group>
+#include <osg/ValueObject>
 #include <osgGA/TrackballManipulator>
 #include <osgViewer/Viewer>
 #include <osgViewer/ViewerEventHandlers>
@@ -111,7 +112,19 @@ int runExample(int argc, char** argv, const std::string& description, const Scen
         return 2;
     }
 
+    // A scene may name the view it starts from and the near/far ratio it needs (a field of kilometres).
+    osg::Vec3d homeEye, homeCenter;
+    const bool home = scene->getUserValue("osgShaderFX_homeEye", homeEye) &&
+                      scene->getUserValue("osgShaderFX_homeCenter", homeCenter);
+    double nearFarRatio = 0.0;
+    scene->getUserValue("osgShaderFX_nearFarRatio", nearFarRatio);
 #ifdef OSGSHADERFX_HAVE_OFFSCREEN
+    if (home && settings.frameFromBound)
+    {
+        settings.view = {homeEye, homeCenter, osg::Vec3d(0.0, 0.0, 1.0)};
+        settings.frameFromBound = false;
+    }
+    if (nearFarRatio > 0.0) settings.nearFarRatio = nearFarRatio;
     if (toFile) return renderOffscreen(name, *scene, settings, output);
 #endif
     if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
@@ -129,7 +142,9 @@ int runExample(int argc, char** argv, const std::string& description, const Scen
     osg::ref_ptr<osgGA::TrackballManipulator> trackball = new osgGA::TrackballManipulator;
     viewer.setCameraManipulator(trackball.get());
     trackball->setNode(scene.get()); // the home position frames the scene, not the overlay
+    if (home) trackball->setHomePosition(homeEye, homeCenter, osg::Vec3d(0.0, 0.0, 1.0));
     trackball->home(0.0);
+    if (nearFarRatio > 0.0) viewer.getCamera()->setNearFarRatio(nearFarRatio);
     viewer.addEventHandler(createKeyHandler(controls).get());
     viewer.addEventHandler(new osgViewer::HelpHandler(usage));
     viewer.addEventHandler(new osgViewer::StatsHandler);

@@ -2,10 +2,11 @@
  *
  * osgshaderfx_grass: the thesis's wind-swept field, one draw per tile.
  *
- *   osgshaderfx_grass [--count N] [--ground model.osgt] [--ball] [--offscreen OUT.png --time SECONDS]
- *                     [--write scene.osgt]
+ *   osgshaderfx_grass [--count N] [--ground model.osgt] [--ball] [--area METRES [--fly]]
+ *                     [--offscreen OUT.png --time SECONDS] [--write scene.osgt]
  *
- * --ball rolls a ball through the field, and the blades yield to it.
+ * --ball rolls a ball through the field, and the blades yield to it. --area makes a paged field that many
+ * metres square at 50 blades per m^2, seen from 1.5 m above it; --fly carries the view across it at 50 m/s.
  */
 #include "ExampleMain.h"
 #include "GrassScene.h"
@@ -23,6 +24,23 @@ int main(int argc, char** argv)
                                     unsigned int count = 6000;
                                     arguments.read("--count", count);
                                     std::string groundFile, out;
+                                    double area = 0.0;
+                                    if (arguments.read("--area", area))
+                                    {
+                                        const bool fly = arguments.read("--fly");
+                                        if (!(area > 0.0 && area <= 2e6))
+                                        {
+                                            std::cerr << "osgshaderfx_grass: --area must be 0..2e6 m" << std::endl;
+                                            return nullptr;
+                                        }
+                                        osg::ref_ptr<osg::Node> terrain = scenes::createGrassTerrain(area, fly);
+                                        if (arguments.read("--write", out) && !osgDB::writeNodeFile(*terrain, out))
+                                        {
+                                            std::cerr << "osgshaderfx_grass: could not write " << out << std::endl;
+                                            return nullptr;
+                                        }
+                                        return terrain;
+                                    }
                                     osg::ref_ptr<osg::Node> ground;
                                     if (arguments.read("--ground", groundFile))
                                     {

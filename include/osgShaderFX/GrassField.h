@@ -5,6 +5,7 @@
 #include <osgShaderFX/Export.h>
 #include <osgShaderFX/GrassFieldProperties.h>
 
+#include <osg/BoundingSphere>
 #include <osg/Geode>
 #include <osg/Geometry>
 #include <osg/Image>
@@ -20,6 +21,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace osgShaderFX {
@@ -31,6 +33,9 @@ class FlattenGuard;
 struct TextureUnitUse;
 using GLObjectList = std::vector<osg::ref_ptr<osg::Object>>;
 } // namespace detail
+namespace grass {
+class PageSet;
+} // namespace grass
 
 /** A field of grass objects (two alpha-textured quads crossing at their centre, the thesis's) on a rectangle
  * or on the upward-facing surface of a ground node, whose tops sway in a sum-of-sines wind and turn yellower
@@ -65,6 +70,14 @@ public:
         GROUND_AUTO = 0, ///< the textured ground quad when no ground node is given (default)
         GROUND_ON = 1,
         GROUND_OFF = 2
+    };
+
+    /// Whether the field is built whole or in pages near the eye (README "Grass over a terrain").
+    enum Paging
+    {
+        PAGING_AUTO = 0, ///< paged when the whole field's blades would not fit getMemoryBudget() (default)
+        PAGING_OFF = 1,  ///< built whole, at most getMaxCount() objects
+        PAGING_ON = 2
     };
 
     /// One wave of the wind: amplitude (the top's sideways sway as a fraction
@@ -150,7 +163,7 @@ public:
     float getGroundHeight() const { return _properties.GroundHeight; }
 
     /// A model to grow on: objects sit where rays cast down over the area
-    /// meet its upward-facing surface (normal z > 0.5). Default none. The field
+    /// meet its surface where it is no steeper than SlopeLimit (normal z > cos SlopeLimit). Default none. The field
     /// itself, or a node that holds it, is refused with a message (a cycle);
     /// one made later is survived: the bound falls back to the rectangle.
     void setGroundNode(osg::Node* node);
@@ -188,6 +201,14 @@ public:
     void setWaves(const std::vector<Wave>& waves);
     /// The waves summed.
     const std::vector<Wave>& getWaves() const { return _waves; }
+
+    /// Density over the area (AreaMin at its first texel's corner, AreaMax at the last's): the first channel,
+    /// 0..1, bilinear between texel centres, scales Density (0: bare ground). Default none. Copied when the
+    /// field is built (a later change to the image needs setDensityImage again). An image without pixels,
+    /// compressed, of depth above 1 or wider or taller than 4096 texels is refused with a message.
+    void setDensityImage(osg::Image* image);
+    /// The density image, or null.
+    osg::Image* getDensityImage() const { return _densityImage.get(); }
 
     /// The obstacles the blades bend away from (at most getMaxObstacles(); default none). One with a
     /// non-finite coordinate or a radius outside (0, 1e6] is dropped with a message naming it, and those
@@ -231,6 +252,29 @@ public:
     /// sfx_grassObjects from a unit free above the field, chosen at each cull (builds first).
     osg::StateAttribute* getObjectBuffer();
 
+    // --- paged fields (README "Grass over a terrain") --------------------
+    /// Whether the field is paged (builds first): Paging, or PAGING_AUTO and a field beyond the budget.
+    bool isPaged();
+    /// A paged field's pages held now (requested or built), and of them those built (builds first).
+    unsigned int getNumPages();
+    /// The pages built and held now.
+    unsigned int getNumPagesBuilt();
+    /// The pages the budget holds at most (per view), and the bytes the pages built hold as the budget
+    /// counts them (32 bytes per blade, 16 KiB per page).
+    unsigned int getPageBudget();
+    /// The bytes the pages built hold, as the budget counts them.
+    double getPagedBytes();
+    /// The distance (m) from the eye within which pages are built (PageRange, or what the budget holds).
+    double getPageReach();
+    /// The indices (ix, iy) of the pages built and held now.
+    void getPagesBuilt(std::vector<std::pair<int, int>>& pages);
+    /// How long the pages built since the field was built took, each (ms; the last 4096).
+    void getPageBuildTimes(std::vector<double>& milliseconds);
+    /// Page (ix, iy) covers [ix, ix + 1) x [iy, iy + 1) PageSize of the field's coordinates, clipped to the
+    /// area. Its objects, as getObject() gives them, made now from the seed and the index alone, the pager's
+    /// way: the same on every machine whatever pages were made before. Empty for a page off the area.
+    void getPageObjects(int ix, int iy, std::vector<osg::Vec4>& rootRotation, std::vector<osg::Vec4>& size);
+
     /// The wave phases at `time`: 2 pi f t + phase, wrapped to [-pi, pi) in double.
     std::vector<double> wavePhases(double simulationTime) const;
     /// `source` (RGBA8, power-of-two sides, no mipmaps of its own) with mipmap levels whose alpha is
@@ -255,6 +299,16 @@ protected:
 
     void dirty();
     void rebuild();
+    /// The paged field's build: its pages' common state, the ground quad; the pages follow the eye.
+    void rebuildPaged();
+    /// Whether the field is built in pages (Paging, or PAGING_AUTO and beyond the budget).
+    bool wantsPaging() const;
+    /// What a blade reaches sideways from its root: its sway and half its width (m).
+    float bladeReach() const;
+    /// The tiles' common state: program, texture, wind, look and the obstacles' (everything but the objects).
+    void addTileState(osg::StateSet* ss);
+    /// The ground quad (where drawn) into `content`, and the pick group: it and `pickTiles`.
+    void finishBuild(osg::Group* content, osg::Node* pickTiles);
     /// Calls `emit((root, rotation angle), (width, height, 0, 0))` for every object, in the seed's order.
     void place(const std::function<void(const osg::Vec4&, const osg::Vec4&)>& emit);
     osg::Vec3 objectRoot(unsigned int i) const;
@@ -268,6 +322,8 @@ protected:
     detail::GLObjectList glObjects() const;
     /// The objects' texture buffer on the first unit from 1 up free in `used`, or null (with one message).
     osg::StateSet* objectStateFor(const detail::TextureUnitUse& used);
+    /// That unit, or -1 (with the message).
+    int objectUnitFor(const detail::TextureUnitUse& used);
 
     struct Properties
     {
@@ -275,6 +331,7 @@ protected:
     } _properties; ///< the values of the table's rows
     osg::ref_ptr<osg::Node> _groundNode;
     osg::ref_ptr<osg::Image> _grassImage;
+    osg::ref_ptr<osg::Image> _densityImage;
     std::vector<Wave> _waves;
     std::vector<Obstacle> _obstacles;
 
@@ -303,6 +360,10 @@ protected:
     std::unique_ptr<detail::FogStates> _fog;                  ///< the scene's fog above the field
     std::unique_ptr<detail::ShadowStates> _shadow;            ///< the shadows received above the field
     std::unique_ptr<detail::FlattenGuard> _flattenGuard;      ///< keeps the static transforms above
+    std::unique_ptr<grass::PageSet> _pages;                   ///< a paged field's pages, else null
+    osg::ref_ptr<osg::StateSet> _pageState;    ///< a paged field's shared state (the tiles' geode's otherwise)
+    osg::ref_ptr<osg::StateSet> _pageNear;     ///< SFX_GRASS_NEAR, pushed for a page an obstacle reaches
+    std::vector<osg::BoundingSphere> _reaches; ///< each obstacle's reach, from the last update
     /// @endcond
 };
 

@@ -64,7 +64,19 @@
     P(Obstacles, OBJECT, void, (), "list", "none", STATE | TRAVERSAL, "", 1, "m", \
       "up to 16 spheres or capsules (start, end, radius) the blades bend away from (*Grass that yields*)") \
     P(YieldRecovery, FLOAT, float, (2.0f), 0.0f, 60.0f, STATE, "", 1, "s", \
-      "how long a blade takes to stand up again after an obstacle passed, 0..60")
+      "how long a blade takes to stand up again after an obstacle passed, 0..60") \
+    P(Paging, ENUM, GrassField::Paging, (GrassField::PAGING_AUTO), 0, 2, STATE, "", 1, "", \
+      "`PAGING_AUTO` (paged when the whole field would pass the budget), `PAGING_OFF`, `PAGING_ON` (*Grass over a terrain*)") \
+    P(MemoryBudget, FLOAT, float, (256.0f), 1.0f, 65536.0f, STATE, "", 1, "MiB", \
+      "what a paged field's pages may hold, 32 bytes per blade and 16 KiB per page, 1..65536") \
+    P(PageRange, FLOAT, float, (0.0f), 0.0f, 1e6f, STATE, "", 1, "m", \
+      "a paged field's pages are built within this distance of the eye; 0: as far as the budget holds") \
+    P(PageSize, FLOAT, float, (32.0f), 4.0f, 4096.0f, STATE, "", 1, "m", \
+      "side of a page (one pager request each), 4..4096") \
+    P(DensityImage, IMAGE, osg::Image, (nullptr), "the density is the same everywhere", "", STATE, "", 1, "", \
+      "density over the area: its first channel, 0..1, scales Density (0: bare)") \
+    P(SlopeLimit, FLOAT, float, (60.0f), 0.0f, 90.0f, STATE, "", 1, "°", \
+      "on a ground model no blades where the ground is steeper, 0..90")
 // clang-format on
 
 /// Each enum's values by name, as files and pseudo-loader options write them: E(enum, value).
@@ -72,7 +84,8 @@
 #define OSGSHADERFX_GRASSFIELD_ENUMS(E)                                                                                \
     E(GroundMode, GROUND_AUTO) E(GroundMode, GROUND_ON) E(GroundMode, GROUND_OFF)                                      \
     E(SineMethod, NATIVE_SINE) E(SineMethod, TAYLOR) E(SineMethod, POLYNOMIAL)                                         \
-    E(Transparency, ALPHA_TEST) E(Transparency, ALPHA_TO_COVERAGE) E(Transparency, SORTED_BLEND)
+    E(Transparency, ALPHA_TEST) E(Transparency, ALPHA_TO_COVERAGE) E(Transparency, SORTED_BLEND)                   \
+    E(Paging, PAGING_AUTO) E(Paging, PAGING_OFF) E(Paging, PAGING_ON)
 // clang-format on
 
 #endif

@@ -3,10 +3,12 @@
 
 #include <GL/osmesa.h>
 
+#include <OpenThreads/Thread>
 #include <osg/GLExtensions>
 #include <osg/GraphicsContext>
 #include <osg/Notify>
 #include <osg/Timer>
+#include <osgDB/DatabasePager>
 #include <osgDB/WriteFile>
 #include <osgViewer/CompositeViewer>
 #include <osgViewer/Viewer>
@@ -155,6 +157,7 @@ void setUpCamera(osg::Camera& camera, const RenderSettings& settings, const Came
     const double zNear = std::max(1e-3 * (distance + radius), distance - radius);
     const double zFar = std::max(2.0 * zNear, distance + radius);
     camera.setClearColor(settings.clearColor);
+    camera.setNearFarRatio(settings.nearFarRatio);
     camera.setViewport(x, 0, width, height);
     camera.setProjectionMatrixAsPerspective(settings.fovy, aspect, zNear, zFar);
     camera.setViewMatrixAsLookAt(view.eye, view.center, view.up);
@@ -417,19 +420,45 @@ void OffscreenRenderer::runFrames(osgViewer::ViewerBase& viewer, const RenderSet
 {
     _frameSeconds.clear();
     _frameCpuSeconds.clear();
-    for (unsigned int frame = 0; frame <= settings.warmupFrames; ++frame)
-    {
-        const double lag = (settings.warmupFrames - frame) * settings.frameInterval;
+    _pagerWaitSeconds = 0.0;
+    _pagerWaitFrames = 0;
+    _pagerFinished = true;
+    auto drawFrame = [&](double time) {
         const osg::Timer_t start = osg::Timer::instance()->tick();
         const double cpuStart = processCpuSeconds();
-        viewer.frame(std::max(0.0, settings.time - lag));
+        viewer.frame(time);
         if (finishEachFrame) glFinish(); // the context is current here: the frame's time includes its drawing
-
         recordFrameTime(osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()),
                         processCpuSeconds() - cpuStart);
-        if (settings.betweenFrames && frame < settings.warmupFrames && settings.threading == Threading::SingleThreaded)
+    };
+    for (unsigned int frame = 0; frame < settings.warmupFrames; ++frame)
+    {
+        drawFrame(std::max(0.0, settings.time - (settings.warmupFrames - frame) * settings.frameInterval));
+        if (settings.betweenFrames && settings.threading == Threading::SingleThreaded)
             settings.betweenFrames(frame, states);
     }
+    drawFrame(settings.time);
+    // The pager's requests are made by the cull: a frame at the final time, then more while any is in progress.
+    osgViewer::ViewerBase::Views views;
+    viewer.getViews(views);
+    auto paging = [&] {
+        for (osgViewer::View* view : views)
+            if (view->getDatabasePager() && view->getDatabasePager()->getRequestsInProgress()) return true;
+        return false;
+    };
+    const osg::Timer_t waitStart = osg::Timer::instance()->tick();
+    while (settings.pagerTimeLimit > 0.0 && paging())
+    {
+        if (osg::Timer::instance()->delta_s(waitStart, osg::Timer::instance()->tick()) >= settings.pagerTimeLimit)
+        {
+            _pagerFinished = false;
+            break;
+        }
+        OpenThreads::Thread::microSleep(2000);
+        drawFrame(settings.time);
+        ++_pagerWaitFrames;
+    }
+    _pagerWaitSeconds = osg::Timer::instance()->delta_s(waitStart, osg::Timer::instance()->tick());
 }
 
 void OffscreenRenderer::recordFrameTime(double seconds, double cpuSeconds)

@@ -73,6 +73,9 @@ struct RenderSettings
     CameraView view;
     /// Vertical field of view, degrees.
     double fovy = 30.0;
+    /// The cameras' near/far ratio (osg::CullSettings; OSG's default 0.0005 puts the near plane 3.5 m out
+    /// when the far one is 7 km away).
+    double nearFarRatio = 0.0005;
 
     /// Simulation time of the frame that is read back, seconds.
     double time = 0.0;
@@ -100,6 +103,11 @@ struct RenderSettings
     /// Called after every frame but the last (SingleThreaded only), with the contexts' states and the
     /// frame's context current: for releasing or resizing GL objects between frames, or reading pixels.
     std::function<void(unsigned int frame, const std::vector<osg::State*>& states)> betweenFrames;
+
+    /// An offline render lets osgDB::DatabasePager finish what the frame read back needs (a paged GrassField's
+    /// pages, any PagedLOD's tiles): before it, frames are drawn at `time` until the pager has nothing in
+    /// progress, at most this long (seconds; 0: no wait, as an interactive frame has none).
+    double pagerTimeLimit = 60.0;
 
     osg::Vec4 clearColor = osg::Vec4(0.0f, 0.0f, 0.0f, 1.0f);
     /// osgViewer's headlight (light 0 at the eye), as osgviewer has it.
@@ -145,6 +153,11 @@ public:
     /// The process's CPU time over each of those frames (all threads, llvmpipe's included), seconds:
     /// the work a frame costs, steadier than its wall time where other processes share the cores.
     const std::vector<double>& frameCpuSeconds() const { return _frameCpuSeconds; }
+    /// How long the last render waited for the database pager (seconds), the frames it drew meanwhile, and
+    /// whether the pager finished within RenderSettings::pagerTimeLimit.
+    double pagerWaitSeconds() const { return _pagerWaitSeconds; }
+    unsigned int pagerWaitFrames() const { return _pagerWaitFrames; }
+    bool pagerFinished() const { return _pagerFinished; }
 
 private:
     osg::ref_ptr<osg::Image> renderThroughContexts(osg::Node* scene, const RenderSettings& settings);
@@ -160,6 +173,9 @@ private:
     osg::ref_ptr<osg::Image> _depth;
     std::vector<double> _frameSeconds;
     std::vector<double> _frameCpuSeconds;
+    double _pagerWaitSeconds = 0.0;
+    unsigned int _pagerWaitFrames = 0;
+    bool _pagerFinished = true;
 };
 
 /// The RGB of an 8-bit RGBA render, alpha dropped, so a PNG shows what the

@@ -57,6 +57,9 @@ void describeRenderOptions(osg::ApplicationUsage& usage)
     usage.addCommandLineOption("--size <W>x<H>", "Image size, 1..8192 each");
     usage.addCommandLineOption("--time <seconds>", "Simulation time of the frame written (default 0)");
     usage.addCommandLineOption("--frames <N>", "Frames rendered up to it, the last one written (default 2)");
+    usage.addCommandLineOption(
+        "--pager-limit <seconds>",
+        "Longest wait for the database pager's pages before the frame written (default 60; 0: none)");
     usage.addCommandLineOption("--aliasing", "Vertex attribute aliasing and osg_ matrix uniforms on (GL3 style)");
     usage.addCommandLineOption("--eye <x,y,z> --center <x,y,z> --up <x,y,z>",
                                "The camera (default: osgviewer's home position framing the scene)");
@@ -109,6 +112,12 @@ bool readRenderOptions(osg::ArgumentParser& arguments, RenderSettings& settings,
             const unsigned int frames = parseCount("--frames", value, 10000);
             if (frames == 0) throw BadValue{"--frames must be at least 1"};
             settings.warmupFrames = frames - 1;
+        }
+        if (read("--pager-limit"))
+        {
+            settings.pagerTimeLimit = parseNumber("--pager-limit", value);
+            if (!(settings.pagerTimeLimit >= 0.0) || settings.pagerTimeLimit > 3600.0)
+                throw BadValue{"--pager-limit must be 0..3600 seconds"};
         }
         while (arguments.read("--aliasing")) settings.glMode = GLMode::Aliasing;
         CameraView view = settings.view;

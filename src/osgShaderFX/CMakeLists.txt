@@ -59,6 +59,8 @@ add_library(osgShaderFX SHARED
     GrassField/GrassField.cpp
     GrassField/GrassFieldGround.cpp
     GrassField/GrassFieldGround.h
+    GrassField/GrassFieldPages.cpp
+    GrassField/GrassFieldPages.h
     GrassField/GrassFieldPick.cpp
     GrassField/GrassFieldPick.h
     GrassField/GrassFieldPlacement.cpp
@@ -66,6 +68,7 @@ add_library(osgShaderFX SHARED
     GrassField/GrassFieldRecord.h
     GrassField/GrassFieldTextures.cpp
     GrassField/GrassFieldTextures.h
+    GrassField/GrassFieldTiles.cpp
     GrassField/GrassFieldTiles.h
     GrassField/GrassFieldWind.cpp
     GrassField/GrassFieldYield.cpp

@@ -4,6 +4,7 @@
 #include <osg/Geode>
 #include <osg/NodeCallback>
 #include <osg/ShapeDrawable>
+#include <osg/ValueObject>
 #include <osg/observer_ptr>
 
 #include <cmath>
@@ -72,6 +73,53 @@ osg::ref_ptr<osg::MatrixTransform> createRollingBall(GrassField& field, float ra
     transform->addChild(geode.get());
     transform->setUpdateCallback(new RollBall(field, radius));
     return transform;
+}
+
+namespace {
+
+// Carries the world back along -x at `speed` m/s of simulation time.
+class Fly : public osg::NodeCallback
+{
+public:
+    explicit Fly(double speed) : _speed(speed) {}
+    void operator()(osg::Node* node, osg::NodeVisitor* nv) override
+    {
+        if (nv->getFrameStamp())
+            static_cast<osg::MatrixTransform*>(node)->setMatrix(
+                osg::Matrix::translate(-_speed * nv->getFrameStamp()->getSimulationTime(), 0.0, 0.0));
+        traverse(node, nv);
+    }
+
+private:
+    double _speed;
+};
+
+} // namespace
+
+osg::ref_ptr<osg::Node> createGrassTerrain(double side, bool fly, double speed)
+{
+    osg::ref_ptr<GrassField> field = new GrassField;
+    field->setName("GrassTerrain");
+    const float half = float(0.5 * side);
+    field->setAreaMin(osg::Vec2(-half, -half));
+    field->setAreaMax(osg::Vec2(half, half));
+    field->setDensity(50.0f);
+    field->setSeed(1);
+    field->setPaging(GrassField::PAGING_ON);
+    field->setPageRange(60.0f);
+    field->setFadeRange(osg::Vec2(40.0f, 60.0f));
+    osg::ref_ptr<osg::MatrixTransform> root = new osg::MatrixTransform;
+    root->setName("GrassTerrain world");
+    root->addChild(field.get());
+    if (fly)
+    {
+        root->setDataVariance(osg::Object::DYNAMIC);
+        root->setUpdateCallback(new Fly(speed));
+    }
+    root->setUserValue("osgShaderFX_homeEye", osg::Vec3d(0.0, 0.0, 1.5));
+    root->setUserValue("osgShaderFX_homeCenter", osg::Vec3d(20.0, 0.0, 0.5));
+    root->setUserValue("osgShaderFX_nearFarRatio", 1e-5);
+    return root;
 }
 
 } // namespace scenes

@@ -20,6 +20,14 @@ osg::ref_ptr<GrassField> createGrassScene(unsigned int count = 6000, osg::Node* 
 /// field's obstacles are set to that one ball). Add it beside the field.
 osg::ref_ptr<osg::MatrixTransform> createRollingBall(GrassField& field, float radius = 0.6f);
 
+/// A paged field `side` m square about the origin at 50 blades per m^2 (PAGING_ON, pages within 60 m, fading
+/// from 40 m), for the example's --area. With `fly`, under a transform whose update callback carries the world
+/// back along -x at `speed` m/s: a camera standing still flies over the field along +x. The returned node
+/// carries the view the example starts from (user values osgShaderFX_homeEye, osgShaderFX_homeCenter: 1.5 m
+/// above the ground looking along +x) and the near/far ratio a view across kilometres needs
+/// (osgShaderFX_nearFarRatio).
+osg::ref_ptr<osg::Node> createGrassTerrain(double side, bool fly, double speed = 50.0);
+
 /// Where createRollingBall's ball is at simulation time t (its centre, the field's coordinates).
 osg::Vec3 rollingBallCentre(const GrassField& field, float radius, double t);
 

@@ -142,6 +142,15 @@ osg::ref_ptr<GrassField> grassFieldWithEveryProperty(osg::Node* ground)
     leg.radius = 0.125f;
     f->setObstacles({ball, leg});
     f->setYieldRecovery(3.5f);
+    f->setPaging(GrassField::PAGING_OFF);
+    f->setMemoryBudget(96.5f);
+    f->setPageRange(75.0f);
+    f->setPageSize(12.5f);
+    osg::ref_ptr<osg::Image> density = new osg::Image;
+    density->allocateImage(4, 2, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE);
+    for (unsigned int i = 0; i < density->getTotalSizeInBytes(); ++i) density->data()[i] = (unsigned char)(37 * i + 3);
+    f->setDensityImage(density.get());
+    f->setSlopeLimit(35.0f);
     f->setThinning(true);
     f->setTileSize(4.0f);
     if (ground) f->setGroundNode(ground);

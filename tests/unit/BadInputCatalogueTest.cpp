@@ -405,6 +405,43 @@ std::vector<Row> rows()
         o.radius = radius;
         return o;
     };
+    auto densityImage = [](int s, int t, int r, GLenum format) {
+        osg::ref_ptr<osg::Image> image = new osg::Image;
+        image->allocateImage(s, t, r, format, GL_UNSIGNED_BYTE);
+        return image;
+    };
+    r.push_back({"GrassField", "`setDensityImage(new osg::Image)` (no pixels)", "DensityImage '' has no pixels",
+                 "no density image (the image freed)", [] {
+                     osg::ref_ptr<Field> f = new Field;
+                     f->setDensityImage(new osg::Image);
+                     return f->getDensityImage() == nullptr;
+                 }});
+    r.push_back({"GrassField", "a density image of 5000 x 2 texels", "is 5000x2, beyond 4096 texels a side",
+                 "keeps the previous one", [densityImage] {
+                     osg::ref_ptr<Field> f = new Field;
+                     f->setDensityImage(densityImage(5000, 2, 1, GL_LUMINANCE).get());
+                     return f->getDensityImage() == nullptr;
+                 }});
+    r.push_back({"GrassField", "a 3D density image", "is 3D (depth 4)", "keeps the previous one", [densityImage] {
+                     osg::ref_ptr<Field> f = new Field;
+                     f->setDensityImage(densityImage(4, 4, 4, GL_LUMINANCE).get());
+                     return f->getDensityImage() == nullptr;
+                 }});
+    r.push_back(
+        {"GrassField", "a compressed (DXT1) density image", "is compressed", "keeps the previous one", [densityImage] {
+             osg::ref_ptr<Field> f = new Field;
+             f->setDensityImage(densityImage(4, 4, 1, GL_COMPRESSED_RGB_S3TC_DXT1_EXT).get());
+             return f->getDensityImage() == nullptr;
+         }});
+    r.push_back({"GrassField", "`setMemoryBudget(1)` at 50 blades per m² in pages of 32 m",
+                 "1 MiB holds no page of 51200 blades", "no blades drawn", [] {
+                     osg::ref_ptr<Field> f = new Field;
+                     f->setAreaMin(osg::Vec2(-5000.0f, -5000.0f));
+                     f->setAreaMax(osg::Vec2(5000.0f, 5000.0f));
+                     f->setDensity(50.0f);
+                     f->setMemoryBudget(1.0f);
+                     return f->isPaged() && f->getPageBudget() == 0 && f->getNumPages() == 0;
+                 }});
     r.push_back({"GrassField", "an obstacle with a NaN coordinate", "obstacle 0 (start nan", "dropped: the others kept",
                  [ball] {
                      osg::ref_ptr<Field> f = new Field;

@@ -105,7 +105,7 @@ const Layout kLayoutFiles[] = {
       "HairShiftMap", "HairNoise", "Metallic", "Roughness", "AnisotropyStrength", "AnisotropyRotation",
       "AnisotropyTexture", "DielectricF0", "WardRoughnessX", "WardRoughnessY"},
      {"TargetPrecision"},
-     {"Obstacles", "YieldRecovery"}},
+     {"Obstacles", "YieldRecovery", "Paging", "MemoryBudget", "PageRange", "PageSize", "DensityImage", "SlopeLimit"}},
     {"v0-before-versions.osgb", "Binary", false,
      "version 0 by position is the first release: the later properties, written after it, are skipped"},
     {"v1.osgt", "Ascii", true, "this layout"},

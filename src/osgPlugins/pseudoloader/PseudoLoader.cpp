@@ -76,9 +76,9 @@ struct LoadOptions
 };
 
 /// Properties that are objects or lists in an .osgt: no single word holds them.
-const std::set<std::string> kNotAsOptions = {"LookupImage",  "TangentMap",        "DiffuseMap", "SpecularMap",
-                                             "HairShiftMap", "AnisotropyTexture", "Lights",     "GrassImage",
-                                             "Waves",        "GroundNode",        "Targets",    "Obstacles"};
+const std::set<std::string> kNotAsOptions = {
+    "LookupImage", "TangentMap", "DiffuseMap", "SpecularMap", "HairShiftMap", "AnisotropyTexture", "Lights",
+    "GrassImage",  "Waves",      "GroundNode", "Targets",     "Obstacles",    "DensityImage"};
 
 osgDB::ReaderWriter::ReadResult failure(const std::string& file, const std::string& why)
 {

@@ -5,6 +5,7 @@
 #include <osgShaderFX/ShaderLoader.h>
 
 #include "GrassFieldGround.h"
+#include "GrassFieldPages.h"
 #include "GrassFieldPick.h"
 #include "GrassFieldRecord.h"
 #include "GrassFieldTextures.h"
@@ -44,10 +45,8 @@ namespace {
 const char* const kOwner = "GrassField";
 const unsigned int kMaxWaves = 8;
 const unsigned int kObjectUnit = 1; // the objects' texture buffer's first choice; the blade texture is unit 0
-// Objects per drawable at most: a denser tile is drawn in several, so the
-// shared template (8 vertices per object of the largest) stays under 400 KiB.
-const unsigned int kMaxDrawObjects = 4096;
 
+using grass::kMaxDrawObjects;
 using grass::kObjectBytes;
 
 // The largest |coordinate| of the area and the ground height (m): beyond it a float cannot place a
@@ -63,17 +62,6 @@ void warn(const char* property, const std::string& what)
 {
     detail::refuse(kOwner, property) << what << std::endl;
 }
-
-// The tile's bound, not the template's: a ComputeBoundingBoxCallback.
-class TileBound : public osg::Drawable::ComputeBoundingBoxCallback
-{
-public:
-    explicit TileBound(const osg::BoundingBox& box) : _box(box) {}
-    osg::BoundingBox computeBound(const osg::Drawable&) const override { return _box; }
-
-private:
-    osg::BoundingBox _box;
-};
 
 } // namespace
 
@@ -300,6 +288,9 @@ void GrassField::rebuild()
 {
     const osg::Timer_t start = osg::Timer::instance()->tick();
     _dirty = false;
+    _pages.reset();
+    _pageState = _pageNear = nullptr;
+    if (wantsPaging()) return rebuildPaged();
     // Placement is deterministic, so it runs twice instead of buffering: once
     // to count objects per tile, once to write each straight into its slot
     // (one 16-byte record per object is all that is ever allocated for it).
@@ -380,66 +371,52 @@ void GrassField::rebuild()
         });
     }
 
-    // The template, shared by the drawables: the largest one's objects, two
-    // quads crossing at each object's centre, drawn as GL_QUADS without
-    // indices or instances (in llvmpipe indices, triangles and instancing all
-    // cost more per vertex; the shaders need a compatibility context anyway).
-    // Vertex 8 k + j is corner j of the drawable's object k.
-    osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;
-    corners->reserve(8 * std::size_t(largestDraw));
-    for (unsigned int k = 0; k < largestDraw; ++k)
-        for (float quad : {0.0f, 1.0f})
-            for (const osg::Vec2& c : {osg::Vec2(0, 0), osg::Vec2(1, 0), osg::Vec2(1, 1), osg::Vec2(0, 1)})
-                corners->push_back(osg::Vec3(c.x() - 0.5f, quad, c.y()));
+    // The template, shared by the drawables: the largest one's objects.
+    osg::ref_ptr<osg::Vec3Array> corners = grass::createTemplate(largestDraw);
 
-    const bool wind = _properties.WindStrength > 0.0f && !_waves.empty();
-    float maxAmplitude = 0.0f;
-    for (const Wave& w : _waves) maxAmplitude += std::fabs(w.amplitude);
-    float maxSway = wind ? float(std::min(getMaxSway(), double(maxAmplitude * _properties.WindStrength))) : 0.0f;
-    if (!_obstacles.empty()) maxSway = float(getMaxSway()); // a push bends a blade up to the clamp
-    const float reach = _properties.HeightRange.y() * maxSway + 0.5f * _properties.WidthRange.y();
+    const float reach = bladeReach();
 
     osg::ref_ptr<osg::Group> content = new osg::Group;
-    osg::ref_ptr<osg::Geode> tilesGeode = new osg::Geode;
-    osg::ref_ptr<osg::Geode> pickGeode = new osg::Geode;
-    pickGeode->setName("GrassField pick tiles");
-    _tiles.clear();
-    for (int t = 0; t + 1 < int(tileStart.size()); ++t)
-        for (unsigned int first = tileStart[t]; first < tileStart[t + 1]; first += kMaxDrawObjects)
-        {
-            const unsigned int count = std::min(kMaxDrawObjects, tileStart[t + 1] - first);
-            osg::BoundingBox box;
-            for (unsigned int i = first; i < first + count; ++i) box.expandBy(objectRoot(i));
-            // Grown by what a blade can reach: its height up, its sway and half width sideways.
-            box.expandBy(osg::Vec3(box.xMin() - reach, box.yMin() - reach, box.zMin()));
-            box.expandBy(osg::Vec3(box.xMax() + reach, box.yMax() + reach, box.zMax() + _properties.HeightRange.y()));
-            osg::ref_ptr<osg::Geometry> tile = new osg::Geometry;
-            tile->setName("GrassField tile " + std::to_string(index.cellOfTile(t)));
-            tile->setUseDisplayList(false);
-            tile->setUseVertexBufferObjects(true);
-            tile->setVertexArray(corners.get());
-            tile->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, int(8 * count)));
-            tile->setComputeBoundingBoxCallback(new TileBound(box));
-            tile->getOrCreateStateSet()->addUniform(new osg::Uniform("sfx_grassFirstObject", int(first)));
-            tilesGeode->addDrawable(tile.get());
-            _tiles.push_back(tile);
-            pickGeode->addDrawable(new grass::PickTile(_objects.get(), first, count, scale));
-        }
+    std::vector<std::int64_t> cells;
+    for (unsigned int t = 0; t + 1 < tileStart.size(); ++t) cells.push_back(index.cellOfTile(t));
+    grass::TileDrawables drawables = grass::buildTiles(_objects.get(), tileStart, cells, corners.get(), scale, reach,
+                                                       _properties.HeightRange.y(), "GrassField tile ");
+    osg::ref_ptr<osg::Geode> tilesGeode = drawables.draw, pickGeode = drawables.pick;
+    _tiles = drawables.tiles;
     content->addChild(tilesGeode.get());
 
-    // Shared state: program, object buffer, texture, wind and look.
-    osg::StateSet* ss = tilesGeode->getOrCreateStateSet();
-    osg::ref_ptr<osg::Program> program = new osg::Program;
-    program->setName("osgShaderFX::GrassField");
-    program->addShader(loadShader(osg::Shader::VERTEX, "GrassField.vert").get());
-    program->addShader(loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "Shadow.glsl", "GrassField.frag"}).get());
-    ss->setAttributeAndModes(program.get());
     osg::ref_ptr<osg::TextureBuffer> objectBuffer = new osg::TextureBuffer(_objects.get());
     objectBuffer->setInternalFormat(GL_RGBA32UI_EXT);
     // On a unit free above the field, chosen at each cull (objectStateFor()).
     _objectBuffer = objectBuffer;
     _objectStates.clear();
-    ss->addUniform(new osg::Uniform("sfx_grassShape", scale));
+    // Shared state: program, texture, wind and look.
+    addTileState(tilesGeode->getOrCreateStateSet());
+
+    finishBuild(content.get(), pickGeode.get());
+    OSG_INFO << "osgShaderFX::GrassField: built " << n << " objects in " << _tiles.size() << " tiles in "
+             << osg::Timer::instance()->delta_m(start, osg::Timer::instance()->tick()) << " ms" << std::endl;
+}
+
+float GrassField::bladeReach() const
+{
+    const bool wind = _properties.WindStrength > 0.0f && !_waves.empty();
+    float maxAmplitude = 0.0f;
+    for (const Wave& w : _waves) maxAmplitude += std::fabs(w.amplitude);
+    float maxSway = wind ? float(std::min(getMaxSway(), double(maxAmplitude * _properties.WindStrength))) : 0.0f;
+    if (!_obstacles.empty()) maxSway = float(getMaxSway()); // a push bends a blade up to the clamp
+    return _properties.HeightRange.y() * maxSway + 0.5f * _properties.WidthRange.y();
+}
+
+void GrassField::addTileState(osg::StateSet* ss)
+{
+    osg::ref_ptr<osg::Program> program = new osg::Program;
+    program->setName("osgShaderFX::GrassField");
+    program->addShader(loadShader(osg::Shader::VERTEX, "GrassField.vert").get());
+    program->addShader(loadShaderFiles(osg::Shader::FRAGMENT, {"Fog.glsl", "Shadow.glsl", "GrassField.frag"}).get());
+    ss->setAttributeAndModes(program.get());
+    ss->addUniform(
+        new osg::Uniform("sfx_grassShape", grass::shapeScale(_properties.WidthRange, _properties.HeightRange)));
     // Alpha tested, the blades keep their coverage in the far mipmap levels (plain box-filtered
     // levels average the alpha below the cut-off and distant grass vanishes).
     // The user's image, checked again here: its pixels may have gone since setGrassImage().
@@ -479,7 +456,7 @@ void GrassField::rebuild()
             ss->setMode(GL_SAMPLE_ALPHA_TO_COVERAGE_ARB, osg::StateAttribute::ON);
     }
     _phases = nullptr;
-    if (wind)
+    if (_properties.WindStrength > 0.0f && !_waves.empty())
     {
         ss->setDefine("SFX_GRASS_WIND");
         ss->setDefine("SFX_GRASS_WAVES", std::to_string(_waves.size()));
@@ -495,7 +472,10 @@ void GrassField::rebuild()
 
     // The obstacles and their paths, handed over at each update (GrassFieldYield.cpp).
     addObstacleState(*ss);
+}
 
+void GrassField::finishBuild(osg::Group* content, osg::Node* pickTiles)
+{
     // The ground quad.
     const bool ground = _properties.GroundMode == GROUND_ON || (_properties.GroundMode == GROUND_AUTO && !_groundNode);
     osg::ref_ptr<osg::Group> pick = new osg::Group;
@@ -506,11 +486,9 @@ void GrassField::rebuild()
         content->insertChild(0, groundQuad.get());
         pick->addChild(groundQuad.get());
     }
-    pick->addChild(pickGeode.get());
+    if (pickTiles) pick->addChild(pickTiles);
     _content = content;
     _pick = pick;
-    OSG_INFO << "osgShaderFX::GrassField: built " << n << " objects in " << _tiles.size() << " tiles in "
-             << osg::Timer::instance()->delta_m(start, osg::Timer::instance()->tick()) << " ms" << std::endl;
 }
 
 void GrassField::build()
@@ -614,13 +592,17 @@ void GrassField::traverse(osg::NodeVisitor& nv)
     if (nv.getVisitorType() == osg::NodeVisitor::INTERSECTION_VISITOR)
     {
         // The blades where they stand, built now if no frame was drawn yet; never the template.
+        // A paged field's: the pages built now.
         osg::ref_ptr<osg::Group> pick;
+        std::vector<osg::ref_ptr<grass::Page>> pages;
         {
             OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
             if (_dirty || !_content) rebuild();
             pick = _pick;
+            if (_pages) pages = _pages->built();
         }
         if (pick.valid()) pick->accept(nv);
+        for (const auto& page : pages) page->accept(nv);
         return;
     }
     if (nv.getVisitorType() == osg::NodeVisitor::UPDATE_VISITOR && _needsUpdate && nv.getFrameStamp())
@@ -632,7 +614,10 @@ void GrassField::traverse(osg::NodeVisitor& nv)
         updateObstacles(_windTime);
     }
     osg::ref_ptr<osg::Group> content;
-    osg::ref_ptr<osg::StateSet> objects, fog, shadow;
+    osg::ref_ptr<osg::StateSet> objects, fog, shadow, pageState;
+    std::vector<osg::ref_ptr<osg::PagedLOD>> pages;
+    std::vector<osg::BoundingSphere> reaches;
+    grass::PageCull paged;
     // Built for the cull only (or build(), or an intersection above): a converter's or optimiser's visitor,
     // or a bound asked for, never pays for a million blades.
     osgUtil::CullVisitor* cv = nv.asCullVisitor();
@@ -644,8 +629,22 @@ void GrassField::traverse(osg::NodeVisitor& nv)
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
         if (_dirty || !_content) rebuild();
         content = _content;
-        objects = objectStateFor(above.textureUnits);
-        if (!objects) return;
+        if (_pages)
+        {
+            // The pages near this eye; the pager builds those missing (none without a pager: built here).
+            paged.unit = objectUnitFor(above.textureUnits);
+            if (paged.unit < 0) return;
+            const osg::FrameStamp* stamp = cv->getFrameStamp();
+            pages = _pages->select(cv->getEyeLocal(), stamp ? stamp->getFrameNumber() : 0u,
+                                   cv->getDatabaseRequestHandler() != nullptr);
+            pageState = _pageState;
+            reaches = _reaches;
+            paged.reaches = &reaches;
+            paged.near = _pageNear.get();
+        }
+        else
+            objects = objectStateFor(above.textureUnits);
+        if (!objects && !_pages) return;
         fog = _fog->stateFor(above, detail::usesAliasing(*cv));
         shadow = _shadow->stateFor(above, detail::usesAliasing(*cv));
     }
@@ -662,9 +661,12 @@ void GrassField::traverse(osg::NodeVisitor& nv)
     push.push(shadow.get());
     push.push(clip);
     content->accept(nv);
+    if (pages.empty()) return;
+    push.push(pageState.get());
+    grass::cullPages(*cv, pages, paged);
 }
 
-osg::StateSet* GrassField::objectStateFor(const detail::TextureUnitUse& used)
+int GrassField::objectUnitFor(const detail::TextureUnitUse& used)
 {
     std::vector<int> units;
     if (!detail::allocateTextureUnits(used, kObjectUnit, 1, units))
@@ -673,15 +675,22 @@ osg::StateSet* GrassField::objectStateFor(const detail::TextureUnitUse& used)
             warn("its objects' texture buffer",
                  "every texture unit from 1 up is taken: " + used.describe(1) + "; the field is not drawn");
         _unitsRefused = true;
-        return nullptr;
+        return -1;
     }
-    osg::ref_ptr<osg::StateSet>& ss = _objectStates[units[0]];
+    return units[0];
+}
+
+osg::StateSet* GrassField::objectStateFor(const detail::TextureUnitUse& used)
+{
+    const int unit = objectUnitFor(used);
+    if (unit < 0) return nullptr;
+    osg::ref_ptr<osg::StateSet>& ss = _objectStates[unit];
     if (!ss)
     {
         ss = new osg::StateSet;
         ss->setName("osgShaderFX::GrassField objects");
-        ss->setTextureAttribute(units[0], _objectBuffer.get());
-        ss->addUniform(new osg::Uniform("sfx_grassObjects", units[0]));
+        ss->setTextureAttribute(unit, _objectBuffer.get());
+        ss->addUniform(new osg::Uniform("sfx_grassObjects", unit));
     }
     return ss.get();
 }
@@ -689,8 +698,10 @@ osg::StateSet* GrassField::objectStateFor(const detail::TextureUnitUse& used)
 detail::GLObjectList GrassField::glObjects() const
 {
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
-    detail::GLObjectList list = detail::glObjectList(_content.get(), _pick.get());
+    detail::GLObjectList list = detail::glObjectList(_content.get(), _pick.get(), _pageState.get());
     for (const auto& s : _objectStates) detail::addGLObject(list, s.second.get());
+    if (_pages)
+        for (const auto& lod : _pages->all()) detail::addGLObject(list, lod.get());
     return list;
 }
 

@@ -3,6 +3,7 @@
  * ground model's upward-facing surface. */
 #include <osgShaderFX/GrassField.h>
 
+#include "GrassFieldPages.h"
 #include "GrassFieldRandom.h"
 #include "GrassFieldRecord.h"
 
@@ -12,6 +13,7 @@
 #include <osgUtil/LineSegmentIntersector>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace osgShaderFX {
@@ -47,12 +49,19 @@ void GrassField::place(const std::function<void(const osg::Vec4&, const osg::Vec
         ++placed;
     };
 
+    // A density image keeps each object with the density where it falls (one more draw per object, only then).
+    const grass::DensityGrid grid(
+        _densityImage.valid() && grass::DensityGrid::refusal(*_densityImage).empty() ? _densityImage.get() : nullptr);
+    const osg::Vec2 extent = hi - lo;
+    auto kept = [&](float x, float y) {
+        return grid.empty() || random.unit() < grid.at((x - lo.x()) / extent.x(), (y - lo.y()) / extent.y());
+    };
     if (!_groundNode)
     {
         for (unsigned int i = 0; i < count; ++i)
         {
             const float x = random.between(lo.x(), hi.x()), y = random.between(lo.y(), hi.y());
-            push(osg::Vec3(x, y, _properties.GroundHeight));
+            if (kept(x, y)) push(osg::Vec3(x, y, _properties.GroundHeight));
         }
         return;
     }
@@ -66,6 +75,7 @@ void GrassField::place(const std::function<void(const osg::Vec4&, const osg::Vec
     }
     const float top = bound.center().z() + bound.radius() + 1.0f, bottom = bound.center().z() - bound.radius() - 1.0f;
     const unsigned int attempts = count * 4 + 64;
+    const float minNormalZ = float(std::cos(osg::DegreesToRadians(double(_properties.SlopeLimit))));
     unsigned int tried = 0;
     while (placed < count && tried < attempts)
     {
@@ -75,6 +85,7 @@ void GrassField::place(const std::function<void(const osg::Vec4&, const osg::Vec
         for (unsigned int i = 0; i < batch; ++i)
         {
             const float x = random.between(lo.x(), hi.x()), y = random.between(lo.y(), hi.y());
+            if (!kept(x, y)) continue;
             rays.push_back(new osgUtil::LineSegmentIntersector(osg::Vec3(x, y, top), osg::Vec3(x, y, bottom)));
             group->addIntersector(rays.back().get());
         }
@@ -88,7 +99,7 @@ void GrassField::place(const std::function<void(const osg::Vec4&, const osg::Vec
             const auto& hit = ray->getFirstIntersection();
             osg::Vec3 normal = hit.getWorldIntersectNormal();
             normal.normalize();
-            if (normal.z() > 0.5f) push(hit.getWorldIntersectPoint());
+            if (normal.z() > minNormalZ) push(hit.getWorldIntersectPoint());
         }
     }
     if (placed == 0)

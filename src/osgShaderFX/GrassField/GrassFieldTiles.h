@@ -8,8 +8,13 @@
 #ifndef OSGSHADERFX_GRASSFIELDTILES_H
 #define OSGSHADERFX_GRASSFIELDTILES_H 1
 
+#include <osg/Array>
+#include <osg/Geode>
+#include <osg/Geometry>
+
 #include <algorithm>
 #include <cstdint>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -80,6 +85,30 @@ private:
     std::unordered_map<std::int64_t, unsigned int> _sparse; // sparse: the same, per non-empty cell
     std::vector<std::int64_t> _tileCells;
 };
+
+/// Objects per drawable at most: a denser tile is drawn in several, so the shared template (8 vertices per
+/// object of the largest) stays under 400 KiB.
+const unsigned int kMaxDrawObjects = 4096;
+
+/// The template the drawables share: `objects` objects, two quads crossing at each object's centre, drawn as
+/// GL_QUADS without indices or instances (in llvmpipe indices, triangles and instancing all cost more per
+/// vertex; the shaders need a compatibility context anyway). Vertex 8 k + j is corner j of object k.
+osg::ref_ptr<osg::Vec3Array> createTemplate(unsigned int objects);
+
+/// What a run of tiles is drawn and picked with.
+struct TileDrawables
+{
+    osg::ref_ptr<osg::Geode> draw; ///< one drawable per run of at most kMaxDrawObjects objects of a tile
+    osg::ref_ptr<osg::Geode> pick; ///< a PickTile beside each
+    std::vector<osg::ref_ptr<osg::Geometry>> tiles;
+};
+
+/// The drawables of `objects` (sorted by tile, tile t's from start[t] to start[t + 1], its grid cell
+/// cells[t]), drawing `corners` and reading the objects from sfx_grassFirstObject on; each bounded by its
+/// blades' roots grown by `reach` sideways and `height` up. Named `name` and the cell.
+TileDrawables buildTiles(const osg::Vec4uiArray* objects, const std::vector<unsigned int>& start,
+                         const std::vector<std::int64_t>& cells, osg::Vec3Array* corners, const osg::Vec4& scale,
+                         float reach, float height, const std::string& name);
 
 } // namespace grass
 } // namespace osgShaderFX

@@ -97,6 +97,7 @@ void GrassField::addObstacleState(osg::StateSet& ss)
 {
     _obstacleUniform = _trailUniform = _reachUniform = nullptr;
     _tileStates.clear();
+    _reaches.clear();
     if (_obstacles.empty()) return;
     const int n = int(_obstacles.size()), length = int(getTrailLength());
     ss.setDefine("SFX_GRASS_OBSTACLES", std::to_string(n));
@@ -163,6 +164,7 @@ void GrassField::updateObstacles(double t)
         }
         _reachUniform->setElement(unsigned(k), osg::Vec4(reaches.back().center(), reaches.back().radius()));
     }
+    _reaches = reaches; // a paged field's pages test theirs at the cull
     // The tiles some obstacle reaches draw with its work, the others without (their bounds hold every blade's
     // middle): per tile and obstacle one test, none per blade.
     for (std::size_t i = 0; i < _tileStates.size() && i < _tiles.size(); ++i)

@@ -2,7 +2,7 @@
  *
  * osgshaderfx_render: renders a scene file offscreen (OSMesa) to a PNG.
  *
- *   osgshaderfx_render SCENE -o OUT.png [--size WxH] [--time SECONDS] [--frames N]
+ *   osgshaderfx_render SCENE -o OUT.png [--size WxH] [--time SECONDS] [--frames N] [--pager-limit SECONDS]
  *                      [--aliasing] [--eye x,y,z --center x,y,z --up x,y,z]
  */
 #include <offscreen/OffscreenRenderer.h>
@@ -246,6 +246,11 @@ int run(int argc, char** argv)
         std::cerr << "osgshaderfx_render: could not write " << args.output << std::endl;
         return 1;
     }
+    if (renderer.pagerWaitFrames() > 0 || !renderer.pagerFinished())
+        std::cout << "waited " << renderer.pagerWaitSeconds() << " s (" << renderer.pagerWaitFrames()
+                  << " frames) for the database pager"
+                  << (renderer.pagerFinished() ? "" : ": the limit passed with pages still loading; written as it was")
+                  << std::endl;
     std::cout << "wrote " << args.output << " (" << image->s() << "x" << image->t() << ", " << renderer.glDescription()
               << ")" << std::endl;
     return 0;

@@ -1,0 +1,202 @@
+/* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE).
+ *
+ * A paged GrassField under OSMesa and osgViewer's own DatabasePager: an offline render waits for the pages the
+ * frame needs and draws them; the blades the pager built are the page's, from the seed and the index (picked where
+ * getPageObjects() puts them), what is not built is not picked; flying across a field of 10 km at 50 m/s the
+ * pages held never pass the budget and follow the eye.
+ */
+#include "ImageCompare.h"
+#include "RenderHelpers.h"
+
+#include <offscreen/OffscreenRenderer.h>
+#include <osgShaderFX/GrassField.h>
+
+#include <catch2/catch.hpp>
+
+#include <osg/MatrixTransform>
+#include <osg/NodeCallback>
+#include <osgUtil/IntersectionVisitor>
+#include <osgUtil/LineSegmentIntersector>
+
+#include <OpenThreads/Thread>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace osgShaderFX;
+using offscreen::GLMode;
+
+namespace {
+
+osg::ref_ptr<GrassField> terrain(float half = 5000.0f)
+{
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setAreaMin(osg::Vec2(-half, -half));
+    f->setAreaMax(osg::Vec2(half, half));
+    f->setDensity(50.0f);
+    f->setWindStrength(0.0f);
+    f->setGroundMode(GrassField::GROUND_OFF); // blades alone on black: what is drawn is the pages'
+    return f;
+}
+
+offscreen::RenderSettings groundView(unsigned int size)
+{
+    offscreen::RenderSettings s;
+    s.width = s.height = size;
+    s.frameFromBound = false;
+    s.view = {osg::Vec3d(0.0, 0.0, 1.5), osg::Vec3d(20.0, 0.0, 0.0), osg::Vec3d(0.0, 0.0, 1.0)};
+    s.headlight = false;
+    s.nearFarRatio = 1e-5;
+    return s;
+}
+
+double drawnFraction(const osg::Image& image, int rows)
+{
+    int drawn = 0;
+    for (int y = 0; y < rows; ++y)
+        for (int x = 0; x < image.s(); ++x)
+        {
+            const osg::Vec4 p = test::pixelAt(image, x, y);
+            drawn += osg::Vec3(p.r(), p.g(), p.b()).length2() > 1e-4f;
+        }
+    return double(drawn) / (rows * image.s());
+}
+
+// Carries the field back along -x at `speed` m/s: the camera flies along +x over it.
+class Carry : public osg::NodeCallback
+{
+public:
+    explicit Carry(double speed) : _speed(speed) {}
+    void operator()(osg::Node* node, osg::NodeVisitor* nv) override
+    {
+        static_cast<osg::MatrixTransform*>(node)->setMatrix(
+            osg::Matrix::translate(-_speed * nv->getFrameStamp()->getSimulationTime(), 0.0, 0.0));
+        traverse(node, nv);
+    }
+
+private:
+    double _speed;
+};
+
+} // namespace
+
+TEST_CASE("an offline render waits for the pager's pages and draws them, an interactive first frame has none",
+          "[render][GrassField][pages]")
+{
+    osg::ref_ptr<GrassField> field = terrain();
+    field->setPageRange(40.0f);
+    REQUIRE(field->isPaged());
+    offscreen::RenderSettings settings = groundView(96);
+    settings.warmupFrames = 0;
+    settings.pagerTimeLimit = 0.0; // as an interactive frame: nothing waits
+    offscreen::OffscreenRenderer renderer;
+    osg::ref_ptr<osg::Image> first = renderer.render(field.get(), settings);
+    REQUIRE(first.valid());
+    CHECK(drawnFraction(*first, 48) == 0.0); // the pages were only asked for
+    CHECK(field->getNumPages() > 0u);
+
+    osg::ref_ptr<GrassField> again = terrain();
+    again->setPageRange(40.0f);
+    settings.pagerTimeLimit = 60.0;
+    osg::ref_ptr<osg::Image> waited = renderer.render(again.get(), settings);
+    REQUIRE(waited.valid());
+    INFO(renderer.pagerWaitSeconds() << " s, " << renderer.pagerWaitFrames() << " frames");
+    CHECK(renderer.pagerFinished());
+    CHECK(renderer.pagerWaitFrames() > 0u);
+    // Those in view are built; those held behind the eye are asked for only once they are in view.
+    CHECK(again->getNumPagesBuilt() >= 4u);
+    CHECK(again->getNumPages() <= again->getPageBudget());
+    // The lower half looks at the ground from 1.5 m: solid grass.
+    CHECK(drawnFraction(*waited, 48) > 0.9);
+    std::vector<double> times;
+    again->getPageBuildTimes(times);
+    CHECK(times.size() >= again->getNumPagesBuilt());
+}
+
+TEST_CASE("the pages built are picked where their blades stand, what is not built is not",
+          "[render][GrassField][pages]")
+{
+    osg::ref_ptr<GrassField> field = terrain();
+    field->setPageRange(40.0f);
+    field->setGroundMode(GrassField::GROUND_ON);
+    offscreen::RenderSettings settings = groundView(64);
+    test::renderOrFail(field.get(), settings);
+    REQUIRE(field->getNumPagesBuilt() > 0u);
+
+    std::vector<osg::Vec4> roots, sizes;
+    field->getPageObjects(0, 0, roots, sizes); // the eye's page: built
+    REQUIRE(roots.size() > 1000u);
+    auto pick = [&](const osg::Vec3& from, const osg::Vec3& to, osg::Vec3& hit) {
+        osg::ref_ptr<osgUtil::LineSegmentIntersector> ray = new osgUtil::LineSegmentIntersector(from, to);
+        osgUtil::IntersectionVisitor visitor(ray.get());
+        field->accept(visitor);
+        if (ray->containsIntersections()) hit = ray->getFirstIntersection().getWorldIntersectPoint();
+        return ray->containsIntersections();
+    };
+    // A segment of 4 cm across a blade's root, 0.1 m up, crosses that blade's two quads (at rest, upright) there.
+    int onBlades = 0;
+    for (std::size_t i = 0; i < roots.size(); i += roots.size() / 50)
+    {
+        const osg::Vec3 root(roots[i].x(), roots[i].y(), 0.1f);
+        osg::Vec3 hit;
+        onBlades += pick(root - osg::Vec3(0.02f, 0.0f, 0.0f), root + osg::Vec3(0.02f, 0.0f, 0.0f), hit) &&
+                    std::fabs(hit.y() - root.y()) < 1e-4f;
+    }
+    CHECK(onBlades >= 48);
+    // 3 km away nothing was built: no blade there, the ground quad below.
+    osg::Vec3 hit;
+    CHECK_FALSE(pick(osg::Vec3(2999.98f, 1234.5f, 0.1f), osg::Vec3(3000.02f, 1234.5f, 0.1f), hit));
+    REQUIRE(pick(osg::Vec3(3000.0f, 1234.5f, 10.0f), osg::Vec3(3000.0f, 1234.5f, -10.0f), hit));
+    CHECK(hit.z() == Approx(0.0f).margin(1e-4));
+}
+
+TEST_CASE("flying across 10 km at 50 m/s the pages held keep to the budget and follow the eye",
+          "[render][GrassField][pages]")
+{
+    osg::ref_ptr<GrassField> field = terrain();
+    field->setMemoryBudget(16.0f); // 10 pages of 51 200 blades (1.58 MiB each)
+    field->setPageSize(32.0f);
+    REQUIRE(field->getPageBudget() == 10u);
+    const double budget = 16.0 * 1048576.0;
+    osg::ref_ptr<osg::MatrixTransform> world = new osg::MatrixTransform;
+    world->setDataVariance(osg::Object::DYNAMIC);
+    world->setUpdateCallback(new Carry(50.0));
+    world->addChild(field.get());
+    offscreen::RenderSettings settings = groundView(48);
+    settings.warmupFrames = 60; // 3 s: 150 m, 2.5 m a frame
+    settings.frameInterval = 1.0 / 20.0;
+    settings.time = 3.0;
+    unsigned int mostPages = 0;
+    double mostBytes = 0.0;
+    settings.betweenFrames = [&](unsigned int, const std::vector<osg::State*>&) {
+        mostPages = std::max(mostPages, field->getNumPages());
+        mostBytes = std::max(mostBytes, field->getPagedBytes());
+        // The pager's threads work beside the frames: a frame of 25 ms (this one is far quicker) gives them
+        // the time an interactive viewer's frames would.
+        OpenThreads::Thread::microSleep(25000);
+    };
+    test::renderOrFail(world.get(), settings);
+    INFO("at most " << mostPages << " pages, " << mostBytes / 1048576.0 << " MiB");
+    CHECK(mostPages <= 10u);
+    CHECK(mostBytes <= budget);
+    std::vector<double> times;
+    field->getPageBuildTimes(times);
+    CHECK(times.size() > 10u); // pages were let go and others built as the eye went
+    // The eye is at x = 150 m of the field now: every page built is within the reach of it (a page held stays
+    // to 1.1 times the reach), and the nearest are among them.
+    std::vector<std::pair<int, int>> built;
+    field->getPagesBuilt(built);
+    const double reach = field->getPageReach();
+    auto distance = [](int ix, int iy) {
+        const double dx = std::max({ix * 32.0 - 150.0, 0.0, 150.0 - (ix + 1) * 32.0});
+        const double dy = std::max({iy * 32.0, 0.0, -(iy + 1) * 32.0});
+        return std::sqrt(dx * dx + dy * dy + 1.5 * 1.5);
+    };
+    for (const auto& page : built)
+    {
+        INFO("page " << page.first << " " << page.second);
+        CHECK(distance(page.first, page.second) <= reach * 1.1 + 1e-6);
+    }
+    CHECK(std::find(built.begin(), built.end(), std::make_pair(5, 0)) != built.end()); // ahead of the eye
+    CHECK(field->getNumPagesBuilt() > 0u);
+}
