@@ -132,7 +132,15 @@ plot(grass-error "GrassField: wind error of the sine methods against frame time 
 plot(morph-error "MorphGeometry: stored displacement error against the model's offset (no time trade-off)"
     "offset of the model (m)" "largest error of a 1e-3 displacement (m)" 1 "2;3" ON)
 
-foreach(t aniso-error aniso-frame-time aniso-frame-time-serial grass-error grass-frame-time grass-yield morph-error morph-frame-time morph-half stability)
+plot(grass-page-memory "GrassField paged at 50 blades per m2: resident memory against the area" "area (m2)"
+    "MiB" 1 "2;5" ON)
+plot(grass-page-frame-time "GrassField paged: frame time against the blades in the pages built" "blades built"
+    "ms/frame (256x256)" 1 "2" ON)
+plot(grass-lod "GrassField distance LOD (1M objects): image difference against frame time" "ms/frame (512x512)"
+    "difference from the full field (/255)" 2 "5;7" OFF)
+
+foreach(t aniso-error aniso-frame-time aniso-frame-time-serial grass-error grass-frame-time grass-yield grass-lod
+        grass-page-memory grass-page-frame-time grass-page-fly morph-error morph-frame-time morph-half stability)
     markdown_table("${data}/${t}.tsv" MD_${t})
 endforeach()
 
@@ -220,6 +228,19 @@ What yielding costs: the field with 0, 1, 4 and 16 spheres among its blades (the
 depend on whether they move), drawn in turn with the same quads as static geometry:
 
 ${MD_grass-yield}
+Distance LOD (`LodDistance`): the example's view of the field with fewer, wider blades far off, drawn in turn
+with the full field and its static floor; the frame's difference from the full field's, per pixel and of
+8x8-pixel block means (/255):
+
+${PLOT_grass-lod}${MD_grass-lod}
+A paged field (README, *Grass over a terrain*) at 50 blades per m²: the resident memory a fresh process adds
+for the field against its area (the pages held are those the budget holds; those built, the ones in view),
+then frame time against the blades built, then flying at 50 m/s against a still eye (no frame waits for a
+page; the pager's threads share the cores with llvmpipe's):
+
+${PLOT_grass-page-memory}${MD_grass-page-memory}
+${PLOT_grass-page-frame-time}${MD_grass-page-frame-time}
+${MD_grass-page-fly}
 ## Stability catalogue
 
 Stiff and extreme inputs rendered to RGBA32F, every texel checked: ${cases} cases, ${dirty} with a

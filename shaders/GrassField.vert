@@ -10,7 +10,7 @@
 // sample, newest first), sfx_grassObstacleReach[] (a sphere holding each one's reach): the blades bend away
 // from them (GrassField.h, Obstacle).
 // SFX_GRASS_DEBUG_PROBE (tests only, never set by the library): N points per object drawn at pixels.
-#pragma import_defines(SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_DEBUG_PROBE, SFX_GRASS_OBSTACLES, SFX_GRASS_TRAIL, SFX_GRASS_NEAR)
+#pragma import_defines(SFX_GRASS_WIND, SFX_GRASS_WAVES, SFX_GRASS_SINE, SFX_GRASS_TAYLOR_ORDER, SFX_GRASS_FADE, SFX_GRASS_THINNING, SFX_GRASS_DEBUG_PROBE, SFX_GRASS_OBSTACLES, SFX_GRASS_TRAIL, SFX_GRASS_NEAR, SFX_GRASS_LOD)
 
 #ifndef SFX_GRASS_WAVES
 #define SFX_GRASS_WAVES 1
@@ -25,6 +25,9 @@
 uniform usamplerBuffer sfx_grassObjects;
 uniform vec4 sfx_grassShape;
 uniform int sfx_grassFirstObject;
+#ifdef SFX_GRASS_LOD
+uniform float sfx_grassWiden; // a far level's blades: 1 / the fraction of them it draws
+#endif
 #ifdef SFX_GRASS_WIND
 uniform vec3 sfx_grassWind;
 uniform vec4 sfx_grassWaves[SFX_GRASS_WAVES];
@@ -155,6 +158,9 @@ void main()
     float cosine = float(int(object.w & 1023u)) * (2.0 / 1022.0) - 1.0;
     float width = sfx_grassShape.x + float(int((object.w >> 10) & 2047u)) * sfx_grassShape.y;
     float height = sfx_grassShape.z + float(int(object.w >> 21)) * sfx_grassShape.w;
+#ifdef SFX_GRASS_LOD
+    width *= sfx_grassWiden; // fewer blades, as much grass: their coverage kept
+#endif
 
     float sway = 0.0;
     vec3 top = vec3(0.0, 0.0, height);

@@ -78,6 +78,7 @@ add_executable(osgShaderFXUnitTests
     unit/GoldenVersionsTest.cpp
     unit/GrassFieldReliabilityTest.cpp
     unit/GrassFieldTest.cpp
+    unit/GrassFieldLodTest.cpp
     unit/GrassFieldPagesTest.cpp
     unit/GrassFieldYieldTest.cpp
     unit/MorphGeometryAnimationTest.cpp
@@ -175,6 +176,7 @@ add_executable(osgShaderFXRenderTests
     render/FogRenderTest.cpp
     render/DiffuseSphereRenderTest.cpp
     render/GrassFieldRenderTest.cpp
+    render/GrassFieldLodRenderTest.cpp
     render/GrassFieldPagesRenderTest.cpp
     render/GrassFieldYieldRenderTest.cpp
     render/MorphGeometryAnimationRenderTest.cpp

@@ -345,6 +345,7 @@ protected:
     osg::ref_ptr<osg::Group> _content; ///< tiles and the ground quad, traversed but not a child
     osg::ref_ptr<osg::Group> _pick;    ///< pick tiles and the ground quad, for intersection visitors
     std::vector<osg::ref_ptr<osg::Geometry>> _tiles;
+    std::vector<std::vector<osg::ref_ptr<osg::Geometry>>> _tileLevels; ///< each tile's far levels (LodDistance)
     osg::ref_ptr<osg::Vec4uiArray> _objects; ///< one RGBA32UI texel per object, sorted by tile
     osg::ref_ptr<osg::Uniform> _phases;
     osg::ref_ptr<osg::Uniform> _obstacleUniform; ///< (start, radius), (end, 0) per obstacle

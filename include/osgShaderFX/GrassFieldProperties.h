@@ -76,7 +76,9 @@
     P(DensityImage, IMAGE, osg::Image, (nullptr), "the density is the same everywhere", "", STATE, "", 1, "", \
       "density over the area: its first channel, 0..1, scales Density (0: bare)") \
     P(SlopeLimit, FLOAT, float, (60.0f), 0.0f, 90.0f, STATE, "", 1, "°", \
-      "on a ground model no blades where the ground is steeper, 0..90")
+      "on a ground model no blades where the ground is steeper, 0..90") \
+    P(LodDistance, FLOAT, float, (0.0f), 0.0f, 1e6f, STATE, "", 1, "m", \
+      "from here each doubling of the distance draws half the blades, twice as wide (down to 1/8); 0: all everywhere")
 // clang-format on
 
 /// Each enum's values by name, as files and pseudo-loader options write them: E(enum, value).

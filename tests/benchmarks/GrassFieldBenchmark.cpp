@@ -12,7 +12,7 @@
  * method's top error measured on the GPU (the probe mode against the CPU
  * wind in double).
  *
- *   osgshaderfx_benchmark_grass [--quick] [--count N [--variant DIR]] [--images DIR] [--yield]
+ *   osgshaderfx_benchmark_grass [--quick] [--count N [--variant DIR]] [--images DIR] [--yield] [--lod] [--pages]
  *     --count N: only the row of N objects (1000, 10000, 100000 or 1000000), no sine methods
  *     --variant DIR: also a field whose shaders are DIR/shaders/osgShaderFX/GrassField.{vert,frag}
  *       (an edited copy of the library's), drawn in turn with the upright floor and the library's
@@ -20,7 +20,10 @@
  *       drawing thread, and the ratios are of all the work, steadier than with threads competing
  *       for the two cores.
  *     --images DIR: each scene's last frame, from above
- *     --yield: only the last table, what obstacles cost (the field with 0, 1, 4 and 16 spheres)
+ *     --yield: only the table of what obstacles cost (the field with 0, 1, 4 and 16 spheres)
+ *     --lod: only the table of distance LOD (LodDistance): frame time and image difference from the full field
+ *     --pages: only the paged fields' tables: resident memory against area, frame time against blades built,
+ *       flying at 50 m/s against a still eye
  *
  * "covered": the fraction of the image the floors and the field draw from
  * above; they must agree, or the frame times compare different work.
@@ -38,6 +41,8 @@
 #include <osg/BlendFunc>
 #include <osg/Depth>
 #include <osg/Geode>
+#include <osg/MatrixTransform>
+#include <osg/NodeCallback>
 #include <osg/Switch>
 #include <osg/Texture2D>
 #include <osg/TextureBuffer>
@@ -311,11 +316,250 @@ int yieldCosts(bool quick, unsigned int cycles)
     return 0;
 }
 
+// The image difference of `a` from `b` (RGBA8, the same size): per pixel the largest channel's |a - b|, 0..255;
+// its mean and 99th percentile.
+// With `block` > 1, of the means of block x block pixels.
+std::pair<double, double> imageDifference(const osg::Image& a, const osg::Image& b, int block = 1)
+{
+    std::vector<double> d;
+    for (int y = 0; y + block <= a.t(); y += block)
+        for (int x = 0; x + block <= a.s(); x += block)
+        {
+            double p[3] = {0, 0, 0}, q[3] = {0, 0, 0};
+            for (int j = 0; j < block; ++j)
+                for (int i = 0; i < block; ++i)
+                    for (int c = 0; c < 3; ++c) p[c] += a.data(x + i, y + j)[c], q[c] += b.data(x + i, y + j)[c];
+            double worst = 0.0;
+            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(p[c] - q[c]) / (block * block));
+            d.push_back(worst);
+        }
+    double sum = 0.0;
+    for (double v : d) sum += v;
+    std::sort(d.begin(), d.end());
+    return {sum / d.size(), d[std::min(d.size() - 1, d.size() * 99 / 100)]};
+}
+
+osg::ref_ptr<osg::Image> frameOf(osg::Node* scene, const offscreen::CameraView& view)
+{
+    offscreen::RenderSettings s;
+    s.width = s.height = 512;
+    s.warmupFrames = 2;
+    s.time = 3.0;
+    s.frameFromBound = false;
+    s.view = view;
+    offscreen::OffscreenRenderer renderer;
+    osg::ref_ptr<osg::Image> image = renderer.render(scene, s);
+    if (!image) std::exit(1);
+    return image;
+}
+
+// Distance LOD: the example's view of the field with LodDistance L, drawn in turn with the full field and its
+// static floor, and each frame's difference from the full field's.
+int lodCosts(bool quick, unsigned int cycles)
+{
+    const unsigned int count = quick ? 100000u : 1000000u;
+    std::printf("\nDistance LOD at %u objects, the example's view (30 degrees above): the field with LodDistance L "
+                "drawn in turn with\nthe full field and its static floor; the difference of its frame from the full "
+                "field's, /255, per pixel and\nof 8x8-pixel block means (what is seen of grass farther than its "
+                "blades resolve):\n",
+                count);
+    const float distances[] = {0.0f, 800.0f, 400.0f, 200.0f, 100.0f};
+    std::vector<osg::ref_ptr<GrassField>> fields;
+    std::vector<osg::Node*> scenes;
+    for (float d : distances)
+    {
+        fields.push_back(makeField(count));
+        fields.back()->setLodDistance(d);
+        fields.back()->build();
+        scenes.push_back(fields.back().get());
+    }
+    osg::ref_ptr<osg::Node> floor = staticFloor(*fields[0], false);
+    scenes.push_back(floor.get());
+    const offscreen::CameraView view = fieldView(fields[0]->getBound(), 30.0);
+    std::printf("(the eye is %.0f m from the field's centre)\n", (view.eye - view.center).length());
+    const std::vector<std::vector<double>> ms = framesInTurn(scenes, cycles, view);
+    osg::ref_ptr<osg::Image> full = frameOf(fields[0].get(), view);
+    std::printf("%-14s %10s %15s %15s %10s %10s %12s %12s\n", "LodDistance m", "ms/frame", "ratio to floor",
+                "ratio to full", "mean", "p99", "8x8 mean", "8x8 p99");
+    test::ReportTable table("grass-lod",
+                            {"LodDistance m", "ms/frame", "ratio to floor", "ratio to full", "mean difference /255",
+                             "99th percentile /255", "8x8 blocks: mean /255", "8x8 blocks: 99th percentile /255"});
+    for (std::size_t i = 0; i < fields.size(); ++i)
+    {
+        osg::ref_ptr<osg::Image> frame = frameOf(fields[i].get(), view);
+        const std::pair<double, double> diff = imageDifference(*frame, *full),
+                                        blocks = imageDifference(*frame, *full, 8);
+        const double toFloor = medianRatio(ms[i], ms.back()), toFull = medianRatio(ms[i], ms[0]);
+        const std::string name = distances[i] > 0.0f ? std::to_string(int(distances[i])) : std::string("0 (off)");
+        std::printf("%-14s %10.2f %14.3fx %14.3fx %10.2f %10.0f %12.2f %12.2f\n", name.c_str(), median(ms[i]), toFloor,
+                    toFull, diff.first, diff.second, blocks.first, blocks.second);
+        table.row({name, test::ReportTable::number(median(ms[i])), test::ReportTable::number(toFloor, 3),
+                   test::ReportTable::number(toFull, 3), test::ReportTable::number(diff.first),
+                   test::ReportTable::number(diff.second, 0), test::ReportTable::number(blocks.first),
+                   test::ReportTable::number(blocks.second)});
+    }
+    std::printf("floor: %.2f ms/frame\n", median(ms.back()));
+    return 0;
+}
+
+// A paged terrain of side x side m at 50 blades per m^2, blades only (no ground quad), no wind.
+osg::ref_ptr<GrassField> pagedTerrain(double side, float pageRange, float lodDistance)
+{
+    osg::ref_ptr<GrassField> f = new GrassField;
+    f->setGrassImage(bladeImage());
+    const float half = float(side / 2.0);
+    f->setAreaMin(osg::Vec2(-half, -half));
+    f->setAreaMax(osg::Vec2(half, half));
+    f->setDensity(50.0f);
+    f->setPaging(GrassField::PAGING_ON);
+    f->setPageRange(pageRange);
+    f->setLodDistance(lodDistance);
+    f->setWindStrength(0.0f);
+    f->setGroundMode(GrassField::GROUND_OFF);
+    return f;
+}
+
+// 1.5 m above the ground looking along +x, `flown` metres from the origin.
+offscreen::RenderSettings groundLevel(double flown)
+{
+    offscreen::RenderSettings s;
+    s.width = s.height = 256;
+    s.frameFromBound = false;
+    s.view = {osg::Vec3d(flown, 0.0, 1.5), osg::Vec3d(flown + 20.0, 0.0, 0.0), osg::Vec3d(0.0, 0.0, 1.0)};
+    s.nearFarRatio = 1e-5;
+    return s;
+}
+
+// In a fresh process (`--page-memory SIDE`): the resident memory a paged terrain of SIDE m adds, its pages
+// built for the eye at the origin, a frame drawn.
+int pageMemory(double side)
+{
+    benchmarks::keepMesaBuffersInHeap();
+    const double before = residentMiB();
+    osg::ref_ptr<GrassField> field = pagedTerrain(std::max(side, 1.0), 0.0f, 0.0f);
+    offscreen::RenderSettings s = groundLevel(0.0);
+    s.warmupFrames = 1;
+    offscreen::OffscreenRenderer renderer;
+    // Side 0: the context and a frame of nothing, what every row holds besides the field.
+    osg::ref_ptr<osg::Node> scene = side > 0.0 ? static_cast<osg::Node*>(field.get()) : new osg::Group;
+    if (!renderer.render(scene.get(), s)) return 1;
+    if (side <= 0.0)
+    {
+        std::printf("%f 0 0 0 0 1\n", residentMiB() - before);
+        return 0;
+    }
+    std::printf("%f %u %u %f %f %d\n", residentMiB() - before, field->getNumPages(), field->getNumPagesBuilt(),
+                field->getPagedBytes() / 1048576.0, renderer.pagerWaitSeconds(), renderer.pagerFinished() ? 1 : 0);
+    return 0;
+}
+
+// A paged terrain: resident memory against its area (fresh processes), frame time against the blades the
+// pages hold, and the pages' build time and the largest frame while flying at 50 m/s against a still eye.
+int pageCosts(const char* self, bool quick)
+{
+    std::printf("\nPaged fields at 50 blades per m^2, 256x256, 1.5 m above the ground looking along it, blades only, "
+                "MemoryBudget 256 MiB:\n");
+    std::printf("%-14s %14s %8s %8s %16s %12s\n", "area", "resident MiB", "pages", "built", "pages' MiB", "pager s");
+    test::ReportTable memory("grass-page-memory",
+                             {"area m2", "resident MiB", "pages held", "pages built", "pages MiB (budget)", "pager s"});
+    for (double side : {0.0, 10.0, 1000.0, 10000.0, 100000.0})
+    {
+        const std::string command = std::string("'") + self + "' --page-memory " + std::to_string(side);
+        FILE* pipe = popen(command.c_str(), "r");
+        double mib = 0.0, pagedMiB = 0.0, wait = 0.0;
+        unsigned int held = 0, built = 0;
+        int finished = 0;
+        const bool read =
+            pipe && std::fscanf(pipe, "%lf %u %u %lf %lf %d", &mib, &held, &built, &pagedMiB, &wait, &finished) == 6;
+        if (pipe) pclose(pipe);
+        if (!read) return 1;
+        char area[32];
+        std::snprintf(area, sizeof(area), side > 0.0 ? "%.0e m2" : "none", side * side);
+        std::printf("%-14s %14.1f %8u %8u %16.1f %12.2f%s\n", area, mib, held, built, pagedMiB, wait,
+                    finished ? "" : " (limit)");
+        if (side <= 0.0) continue; // the plot's axis is logarithmic: the baseline is printed, not plotted
+        memory.row({test::ReportTable::number(side * side, 0), test::ReportTable::number(mib), std::to_string(held),
+                    std::to_string(built), test::ReportTable::number(pagedMiB), test::ReportTable::number(wait)});
+    }
+
+    // Frame time against the blades held: PageRange from 15 to 120 m (pages built to the pager's end).
+    std::printf("\nFrame time against the blades in the pages built (10 km field, the eye still):\n");
+    std::printf("%-14s %10s %14s %10s\n", "PageRange m", "pages", "blades", "ms/frame");
+    test::ReportTable frames("grass-page-frame-time", {"blades built", "ms/frame", "PageRange m", "pages built"});
+    for (float range : quick ? std::vector<float>{15.0f, 60.0f} : std::vector<float>{15.0f, 30.0f, 60.0f, 120.0f})
+    {
+        osg::ref_ptr<GrassField> field = pagedTerrain(10000.0, range, 0.0f);
+        offscreen::RenderSettings s = groundLevel(0.0);
+        s.warmupFrames = 1;
+        offscreen::OffscreenRenderer renderer;
+        if (!renderer.render(field.get(), s)) return 1;
+        const double blades = (field->getPagedBytes() - field->getNumPagesBuilt() * 16384.0) / 32.0;
+        std::vector<osg::Node*> scenes = {field.get()};
+        const std::vector<std::vector<double>> ms = framesInTurn(scenes, quick ? 5 : 15, s.view);
+        std::printf("%-14.0f %10u %14.0f %10.2f\n", range, field->getNumPagesBuilt(), blades, median(ms[0]));
+        frames.row({test::ReportTable::number(blades, 0), test::ReportTable::number(median(ms[0])),
+                    test::ReportTable::number(range, 0), std::to_string(field->getNumPagesBuilt())});
+    }
+
+    // Flying at 50 m/s against a still eye: frames at 30 per second of simulation, the pager's threads
+    // beside them; the largest frame and the pages' build times.
+    const unsigned int frames30 = quick ? 90u : 300u;
+    std::printf("\nFlying at 50 m/s against a still eye (10 km field, PageRange 60 m, fading 40-60 m, LodDistance 20 "
+                "m), %u frames at 1/30 s:\n",
+                frames30);
+    std::printf("%-8s %12s %12s %12s %10s %14s %14s\n", "camera", "median ms", "p99 ms", "largest ms", "pages",
+                "page build ms", "largest build");
+    test::ReportTable fly("grass-page-fly", {"camera", "median ms/frame", "99th percentile ms", "largest ms/frame",
+                                             "pages built", "page build ms (median)", "largest page build ms"});
+    for (bool moving : {false, true})
+    {
+        osg::ref_ptr<GrassField> field = pagedTerrain(10000.0, 60.0f, 20.0f);
+        field->setFadeRange(osg::Vec2(40.0f, 60.0f));
+        osg::ref_ptr<osg::MatrixTransform> world = new osg::MatrixTransform;
+        world->addChild(field.get());
+        world->setDataVariance(osg::Object::DYNAMIC);
+        struct Carry : public osg::NodeCallback
+        {
+            void operator()(osg::Node* node, osg::NodeVisitor* nv) override
+            {
+                static_cast<osg::MatrixTransform*>(node)->setMatrix(
+                    osg::Matrix::translate(-50.0 * nv->getFrameStamp()->getSimulationTime(), 0.0, 0.0));
+                traverse(node, nv);
+            }
+        };
+        world->setUpdateCallback(moving ? new Carry : nullptr);
+        offscreen::RenderSettings s = groundLevel(0.0);
+        s.warmupFrames = frames30;
+        s.frameInterval = 1.0 / 30.0;
+        s.time = frames30 / 30.0;
+        s.pagerTimeLimit = 0.0; // interactive: no frame waits
+        offscreen::OffscreenRenderer renderer;
+        if (!renderer.render(world.get(), s)) return 1;
+        std::vector<double> ms(renderer.frameSeconds().begin() + 2, renderer.frameSeconds().end());
+        for (double& m : ms) m *= 1000.0;
+        std::vector<double> builds;
+        field->getPageBuildTimes(builds);
+        std::vector<double> sorted = ms;
+        std::sort(sorted.begin(), sorted.end());
+        const double p99 = sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)];
+        const double buildMedian = builds.empty() ? 0.0 : median(builds);
+        const double buildMax = builds.empty() ? 0.0 : *std::max_element(builds.begin(), builds.end());
+        std::printf("%-8s %12.2f %12.2f %12.2f %10zu %14.2f %14.2f\n", moving ? "flying" : "still", median(ms), p99,
+                    sorted.back(), builds.size(), buildMedian, buildMax);
+        fly.row({moving ? "flying 50 m/s" : "still", test::ReportTable::number(median(ms)),
+                 test::ReportTable::number(p99), test::ReportTable::number(sorted.back()),
+                 std::to_string(builds.size()), test::ReportTable::number(buildMedian),
+                 test::ReportTable::number(buildMax)});
+    }
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
+    if (argc > 2 && std::strcmp(argv[1], "--page-memory") == 0) return pageMemory(std::atof(argv[2]));
     if (argc > 2 && std::strcmp(argv[1], "--fresh-build") == 0)
     {
         const double before = residentMiB();
@@ -326,7 +570,7 @@ int main(int argc, char** argv)
         std::printf("%f %f\n", residentMiB() - before, ms);
         return 0;
     }
-    bool quick = false, yieldOnly = false;
+    bool quick = false, yieldOnly = false, lodOnly = false, pagesOnly = false;
     unsigned int only = 0;
     std::string variant;
     for (int i = 1; i < argc; ++i)
@@ -335,6 +579,10 @@ int main(int argc, char** argv)
             quick = true;
         else if (std::strcmp(argv[i], "--yield") == 0)
             yieldOnly = true;
+        else if (std::strcmp(argv[i], "--lod") == 0)
+            lodOnly = true;
+        else if (std::strcmp(argv[i], "--pages") == 0)
+            pagesOnly = true;
         else if (std::strcmp(argv[i], "--count") == 0 && i + 1 < argc)
             only = static_cast<unsigned int>(std::strtoul(argv[++i], nullptr, 10));
         else if (std::strcmp(argv[i], "--variant") == 0 && i + 1 < argc)
@@ -343,7 +591,9 @@ int main(int argc, char** argv)
             imageDirectory = argv[++i];
         else
         {
-            std::fprintf(stderr, "usage: %s [--quick] [--count N [--variant DIR]] [--images DIR] [--yield]\n", argv[0]);
+            std::fprintf(stderr,
+                         "usage: %s [--quick] [--count N [--variant DIR]] [--images DIR] [--yield] [--lod] [--pages]\n",
+                         argv[0]);
             return 2;
         }
     }
@@ -368,6 +618,8 @@ int main(int argc, char** argv)
     benchmarks::keepMesaBuffersInHeap();
     const unsigned int cycles = quick ? 5 : 25;
     if (yieldOnly) return yieldCosts(quick, cycles);
+    if (lodOnly) return lodCosts(quick, cycles);
+    if (pagesOnly) return pageCosts(argv[0], quick);
 
     std::printf("GrassField at 512x512, ~15 objects per square metre, the whole field in view. The scenes of a row are "
                 "drawn in turn,\none frame each, %u times; ms/frame: the median, ratio: the median of the turns' "
@@ -531,5 +783,6 @@ int main(int argc, char** argv)
     }
     std::printf("floor (the first field's quads as static geometry): %.2f ms\n", floorMs);
 
-    return yieldCosts(quick, cycles);
+    if (yieldCosts(quick, cycles) != 0 || lodCosts(quick, cycles) != 0) return 1;
+    return pageCosts(argv[0], quick);
 }

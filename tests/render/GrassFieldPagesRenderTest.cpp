@@ -15,6 +15,7 @@
 
 #include <osg/MatrixTransform>
 #include <osg/NodeCallback>
+#include <osg/Texture2D>
 #include <osgUtil/IntersectionVisitor>
 #include <osgUtil/LineSegmentIntersector>
 
@@ -199,4 +200,38 @@ TEST_CASE("flying across 10 km at 50 m/s the pages held keep to the budget and f
     }
     CHECK(std::find(built.begin(), built.end(), std::make_pair(5, 0)) != built.end()); // ahead of the eye
     CHECK(field->getNumPagesBuilt() > 0u);
+}
+
+TEST_CASE("a paged field's blades yield to an obstacle near them, and a texture above on unit 1 changes nothing",
+          "[render][GrassField][pages]")
+{
+    offscreen::RenderSettings settings = groundView(96);
+    settings.view = {osg::Vec3d(0.0, 0.0, 1.5), osg::Vec3d(5.0, 0.0, 0.0), osg::Vec3d(0.0, 0.0, 1.0)};
+    auto frame = [&](float ballX, bool textureAbove) {
+        osg::ref_ptr<GrassField> field = terrain();
+        field->setPageRange(20.0f);
+        GrassField::Obstacle ball;
+        ball.start = ball.end = osg::Vec3(ballX, 0.0f, 0.3f);
+        ball.radius = 0.6f;
+        field->setObstacles({ball});
+        osg::ref_ptr<osg::Group> root = new osg::Group;
+        root->addChild(field.get());
+        if (textureAbove)
+        {
+            osg::ref_ptr<osg::Image> white = new osg::Image;
+            white->allocateImage(1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE);
+            std::fill(white->data(), white->data() + 4, 255);
+            root->getOrCreateStateSet()->setTextureAttributeAndModes(1, new osg::Texture2D(white.get()));
+        }
+        return test::renderOrFail(root.get(), settings);
+    };
+    osg::ref_ptr<osg::Image> far = frame(3000.0f, false), near = frame(5.0f, false), under = frame(3000.0f, true);
+    const test::Comparison pushed = test::compareImages(*near, *far, test::Tolerance::identical());
+    INFO("pushed: " << pushed.summary());
+    CHECK(pushed.fractionOver > 0.01);
+    CHECK(drawnFraction(*far, 40) > 0.9);
+    // The objects' buffer moves to unit 2 under a texture on unit 1, and the frame stays the same.
+    const test::Comparison moved = test::compareImages(*under, *far, test::Tolerance::identical());
+    INFO("under a texture on unit 1: " << moved.summary());
+    CHECK(moved.passed);
 }

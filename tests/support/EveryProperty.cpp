@@ -151,6 +151,7 @@ osg::ref_ptr<GrassField> grassFieldWithEveryProperty(osg::Node* ground)
     for (unsigned int i = 0; i < density->getTotalSizeInBytes(); ++i) density->data()[i] = (unsigned char)(37 * i + 3);
     f->setDensityImage(density.get());
     f->setSlopeLimit(35.0f);
+    f->setLodDistance(42.5f);
     f->setThinning(true);
     f->setTileSize(4.0f);
     if (ground) f->setGroundNode(ground);

@@ -80,6 +80,27 @@ TEST_CASE("a page's blades come from the seed and its index alone, whatever was 
     const Blades neighbour = pageOf(*a, 4, -2);
     REQUIRE(!neighbour.roots.empty());
     CHECK(neighbour.roots[0].x() - first.roots[0].x() != Approx(32.0f));
+    const Blades above = pageOf(*a, 3, -1);
+    REQUIRE(!above.roots.empty());
+    CHECK(above.roots[0].y() - first.roots[0].y() != Approx(32.0f));
+}
+
+TEST_CASE("a page's fraction of a blade is one blade as often as the fraction says", "[unit][GrassField][pages]")
+{
+    // 0.2505 per m^2 over a page of 32 m x 32 m is 256.512 blades: 256 or 257, 257 in about 51 % of pages.
+    osg::ref_ptr<GrassField> f = pagedField(0.2505f, osg::Vec2(0, 0), osg::Vec2(32, 32 * 400));
+    const double expected = double(0.2505f) * 32.0 * 32.0;
+    int more = 0;
+    for (int iy = 0; iy < 400; ++iy)
+    {
+        const std::size_t n = pageOf(*f, 0, iy).roots.size();
+        REQUIRE(double(n) >= std::floor(expected));
+        REQUIRE(double(n) <= std::floor(expected) + 1.0);
+        more += double(n) > std::floor(expected);
+    }
+    // Binomial(400, 0.512): 205 +- 10; 5 sigma either way.
+    const double p = expected - std::floor(expected);
+    CHECK(std::fabs(more - 400.0 * p) < 5.0 * std::sqrt(400.0 * p * (1.0 - p)));
 }
 
 TEST_CASE("a page holds its density times its area, within its square clipped to the area", "[unit][GrassField][pages]")
@@ -259,6 +280,10 @@ TEST_CASE("the field pages past its budget, and its budget and reach are the doc
         *reinterpret_cast<float*>(half->data()) = 0.5f;
         f->setDensityImage(half.get());
         CHECK(f->getPageBudget() == unsigned(std::floor(64.0 * 1048576.0 / budgetBytes(25.0 * 32 * 32))));
+        // A page's own 16 KiB count: 1 MiB at 1 per m^2 holds 21 pages of 1024 blades, not 32.
+        osg::ref_ptr<GrassField> sparse = pagedField(1.0f, osg::Vec2(-5000, -5000), osg::Vec2(5000, 5000));
+        sparse->setMemoryBudget(1.0f);
+        CHECK(sparse->getPageBudget() == 21u);
         // The count over the area where the density is 0 (PAGING_ON).
         osg::ref_ptr<GrassField> counted = pagedField(0.0f, osg::Vec2(0, 0), osg::Vec2(100, 100));
         counted->setCount(20000);

@@ -379,10 +379,13 @@ void GrassField::rebuild()
     osg::ref_ptr<osg::Group> content = new osg::Group;
     std::vector<std::int64_t> cells;
     for (unsigned int t = 0; t + 1 < tileStart.size(); ++t) cells.push_back(index.cellOfTile(t));
-    grass::TileDrawables drawables = grass::buildTiles(_objects.get(), tileStart, cells, corners.get(), scale, reach,
-                                                       _properties.HeightRange.y(), "GrassField tile ");
-    osg::ref_ptr<osg::Geode> tilesGeode = drawables.draw, pickGeode = drawables.pick;
+    grass::TileDrawables drawables =
+        grass::buildTiles(_objects.get(), tileStart, cells, corners.get(), scale, reach, _properties.HeightRange.y(),
+                          "GrassField tile ", _properties.LodDistance);
+    osg::ref_ptr<osg::Group> tilesGeode = drawables.draw;
+    osg::ref_ptr<osg::Geode> pickGeode = drawables.pick;
     _tiles = drawables.tiles;
+    _tileLevels = drawables.levels;
     content->addChild(tilesGeode.get());
 
     osg::ref_ptr<osg::TextureBuffer> objectBuffer = new osg::TextureBuffer(_objects.get());
@@ -436,6 +439,7 @@ void GrassField::addTileState(osg::StateSet* ss)
     if (_properties.SineMethod == TAYLOR)
         ss->setDefine("SFX_GRASS_TAYLOR_ORDER", std::to_string(_properties.TaylorOrder));
     if (_properties.ColorShift > 0.0f) ss->setDefine("SFX_GRASS_COLOR_SHIFT");
+    if (_properties.LodDistance > 0.0f) ss->setDefine("SFX_GRASS_LOD");
     if (_properties.FadeRange.y() > 0.0f)
     {
         ss->setDefine("SFX_GRASS_FADE");

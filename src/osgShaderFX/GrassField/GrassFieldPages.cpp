@@ -255,7 +255,7 @@ Page::Page(const PageSpec& spec, int ix, int iy)
                         encodeShape(std::cos(r.w()), size.x(), size.y(), spec.scale, perStep));
     }
     TileDrawables drawables = buildTiles(_objects.get(), start, cells, spec.corners.get(), spec.scale, spec.reach,
-                                         spec.heightRange.y(), getName() + " tile ");
+                                         spec.heightRange.y(), getName() + " tile ", spec.lodDistance);
     _draw = drawables.draw;
     _pick = drawables.pick;
     for (const auto& t : drawables.tiles) _box.expandBy(t->getBoundingBox());
@@ -540,6 +540,7 @@ void GrassField::rebuildPaged()
     spec->heightRange = _properties.HeightRange;
     spec->scale = grass::shapeScale(_properties.WidthRange, _properties.HeightRange);
     spec->reach = bladeReach();
+    spec->lodDistance = _properties.LodDistance;
     spec->zMin = spec->zMax = _properties.GroundHeight;
     if (_groundNode.valid())
     {

@@ -71,6 +71,7 @@ struct PageSpec : public osg::Referenced
     osg::Vec2 widthRange, heightRange;
     osg::Vec4 scale;    ///< sfx_grassShape
     float reach = 0.0f; ///< what a blade reaches sideways
+    float lodDistance = 0.0f;
     osg::ref_ptr<osg::Node> ground;
     float minNormalZ = 0.5f;              ///< cos(SlopeLimit)
     float zMin = 0.0f, zMax = 0.0f;       ///< where roots can be
@@ -126,7 +127,8 @@ protected:
     osg::StateSet* stateFor(int unit);
 
     osg::ref_ptr<osg::Vec4uiArray> _objects;
-    osg::ref_ptr<osg::Geode> _draw, _pick;
+    osg::ref_ptr<osg::Group> _draw;
+    osg::ref_ptr<osg::Geode> _pick;
     osg::ref_ptr<osg::StateAttribute> _buffer;
     osg::BoundingBox _box;
     OpenThreads::Mutex _mutex;

@@ -95,20 +95,28 @@ const unsigned int kMaxDrawObjects = 4096;
 /// vertex; the shaders need a compatibility context anyway). Vertex 8 k + j is corner j of object k.
 osg::ref_ptr<osg::Vec3Array> createTemplate(unsigned int objects);
 
+/// Distance levels of a tile with LodDistance: level l draws the first 1 / 2^l of its objects (placement order:
+/// a uniform subset), each 2^l times as wide.
+const unsigned int kLodLevels = 4;
+
 /// What a run of tiles is drawn and picked with.
 struct TileDrawables
 {
-    osg::ref_ptr<osg::Geode> draw; ///< one drawable per run of at most kMaxDrawObjects objects of a tile
-    osg::ref_ptr<osg::Geode> pick; ///< a PickTile beside each
-    std::vector<osg::ref_ptr<osg::Geometry>> tiles;
+    /// One drawable per run of at most kMaxDrawObjects objects of a tile; with levels, one osg::LOD per run
+    /// holding a Geode per level.
+    osg::ref_ptr<osg::Group> draw;
+    osg::ref_ptr<osg::Geode> pick;                                ///< a PickTile beside each
+    std::vector<osg::ref_ptr<osg::Geometry>> tiles;               ///< the runs (level 0)
+    std::vector<std::vector<osg::ref_ptr<osg::Geometry>>> levels; ///< each run's levels 1.. (sharing its state)
 };
 
 /// The drawables of `objects` (sorted by tile, tile t's from start[t] to start[t + 1], its grid cell
 /// cells[t]), drawing `corners` and reading the objects from sfx_grassFirstObject on; each bounded by its
-/// blades' roots grown by `reach` sideways and `height` up. Named `name` and the cell.
+/// blades' roots grown by `reach` sideways and `height` up. Named `name` and the cell. With `lodDistance` > 0,
+/// level l from lodDistance * 2^(l - 1) on.
 TileDrawables buildTiles(const osg::Vec4uiArray* objects, const std::vector<unsigned int>& start,
                          const std::vector<std::int64_t>& cells, osg::Vec3Array* corners, const osg::Vec4& scale,
-                         float reach, float height, const std::string& name);
+                         float reach, float height, const std::string& name, float lodDistance = 0.0f);
 
 } // namespace grass
 } // namespace osgShaderFX

@@ -180,7 +180,10 @@ void GrassField::updateObstacles(double t)
             near = near || (closest - c).length2() <= r.radius() * r.radius();
         }
         osg::StateSet* wanted = near ? _tileStates[i].second.get() : _tileStates[i].first.get();
-        if (_tiles[i]->getStateSet() != wanted) _tiles[i]->setStateSet(wanted);
+        if (_tiles[i]->getStateSet() == wanted) continue;
+        _tiles[i]->setStateSet(wanted);
+        if (i < _tileLevels.size())
+            for (const osg::ref_ptr<osg::Geometry>& level : _tileLevels[i]) level->setStateSet(wanted);
     }
 }
 
