@@ -43,7 +43,9 @@ class PageSet;
  * alike on every machine, alpha-tested by default; wind phases are wrapped in double. Intersection visitors
  * see the blades at rest and the ground quad, tile by tile. The field has its own program, so an effect
  * above it leaves its look alone. setEnabled(false) draws nothing and costs nothing. README.md
- * ("GrassField") says how it differs from the thesis's field.
+ * ("GrassField") says how it differs from the thesis's field. A field past its MemoryBudget is paged: pages near
+ * the eye built by osgDB::DatabasePager's threads, far ones let go (README "Grass over a terrain"); far tiles
+ * may draw fewer, wider blades (LodDistance, README "Distance LOD").
  */
 class OSGSHADERFX_EXPORT GrassField : public osg::Node
 {
@@ -236,13 +238,13 @@ public:
     // --- derived, for inspection and tests ------------------------------
     /// Builds the field now if a setter changed something (otherwise on the first cull).
     void build();
-    /// The objects placed (builds first).
+    /// The objects placed (builds first); 0 for a paged field, whose pages hold them (getPageObjects()).
     unsigned int getNumObjects();
     /// Object i: root (x, y, z) and cos(rotation); width, height, tint, sin(rotation), as the shader
     /// reads them. Stored are the root (three floats) and one word (16 bytes): the cosine in 1022 steps
     /// of [-1, 1], width and height in 2047 steps of their ranges; tint and sine are derived.
     void getObject(unsigned int i, osg::Vec4& rootRotation, osg::Vec4& size);
-    /// The drawables: tiles, or parts of denser tiles (builds first).
+    /// The drawables: tiles, or parts of denser tiles (builds first); 0 for a paged field.
     unsigned int getNumTiles();
     /// Drawable i, a tile or (where a tile holds more than 4096 objects) part of one: the shared template
     /// (8 vertices per object of the largest) and one DrawArrays(GL_QUADS) of 8 x its objects, which are a

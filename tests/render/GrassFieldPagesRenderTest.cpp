@@ -13,9 +13,14 @@
 
 #include <catch2/catch.hpp>
 
+#include <osg/Geode>
+#include <osg/Geometry>
 #include <osg/MatrixTransform>
 #include <osg/NodeCallback>
+#include <osg/PagedLOD>
 #include <osg/Texture2D>
+#include <osgDB/Callbacks>
+#include <osgDB/Options>
 #include <osgUtil/IntersectionVisitor>
 #include <osgUtil/LineSegmentIntersector>
 
@@ -202,7 +207,7 @@ TEST_CASE("flying across 10 km at 50 m/s the pages held keep to the budget and f
     CHECK(field->getNumPagesBuilt() > 0u);
 }
 
-TEST_CASE("a paged field's blades yield to an obstacle near them, and a texture above on unit 1 changes nothing",
+TEST_CASE("a paged field's blades yield to an obstacle near them, and a texture forced on unit 1 above changes nothing",
           "[render][GrassField][pages]")
 {
     offscreen::RenderSettings settings = groundView(96);
@@ -221,7 +226,9 @@ TEST_CASE("a paged field's blades yield to an obstacle near them, and a texture 
             osg::ref_ptr<osg::Image> white = new osg::Image;
             white->allocateImage(1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE);
             std::fill(white->data(), white->data() + 4, 255);
-            root->getOrCreateStateSet()->setTextureAttributeAndModes(1, new osg::Texture2D(white.get()));
+            // OVERRIDE, as a user's state that must win below: the objects' buffer must go to another unit.
+            root->getOrCreateStateSet()->setTextureAttributeAndModes(
+                1, new osg::Texture2D(white.get()), osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
         }
         return test::renderOrFail(root.get(), settings);
     };
@@ -230,8 +237,90 @@ TEST_CASE("a paged field's blades yield to an obstacle near them, and a texture 
     INFO("pushed: " << pushed.summary());
     CHECK(pushed.fractionOver > 0.01);
     CHECK(drawnFraction(*far, 40) > 0.9);
-    // The objects' buffer moves to unit 2 under a texture on unit 1, and the frame stays the same.
+    // The objects' buffer moves to unit 2 under a texture forced on unit 1, and the frame stays the same.
     const test::Comparison moved = test::compareImages(*under, *far, test::Tolerance::identical());
     INFO("under a texture on unit 1: " << moved.summary());
     CHECK(moved.passed);
+}
+
+namespace {
+
+// A paged ground: one PagedLOD whose tile, a flat quad at z = 2 over [0, 64] x [0, 32], the pager reads from a
+// ReadFileCallback that takes `delay` seconds (a terrain tile from a disc), so the grass's pages asked for in the
+// same frame are built before it arrives.
+class SlowGroundTile : public osgDB::ReadFileCallback
+{
+public:
+    osgDB::ReaderWriter::ReadResult readNode(const std::string&, const osgDB::Options*) override
+    {
+        OpenThreads::Thread::microSleep(300000);
+        osg::ref_ptr<osg::Geometry> quad = new osg::Geometry;
+        osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
+        for (const osg::Vec3& p : {osg::Vec3(0, 0, 2), osg::Vec3(64, 0, 2), osg::Vec3(64, 32, 2), osg::Vec3(0, 32, 2)})
+            v->push_back(p);
+        quad->setVertexArray(v.get());
+        quad->setNormalArray(new osg::Vec3Array(1, &osg::Z_AXIS), osg::Array::BIND_OVERALL);
+        quad->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, 4));
+        osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+        geode->addDrawable(quad.get());
+        return osgDB::ReaderWriter::ReadResult(geode.get());
+    }
+};
+
+} // namespace
+
+TEST_CASE("on a paged ground the blades appear when their ground does", "[render][GrassField][pages]")
+{
+    osg::ref_ptr<osg::PagedLOD> ground = new osg::PagedLOD;
+    ground->setCenterMode(osg::LOD::USER_DEFINED_CENTER);
+    ground->setCenter(osg::Vec3(32.0f, 16.0f, 2.0f));
+    ground->setRadius(40.0f);
+    ground->setFileName(0, "slow ground tile");
+    ground->setRange(0, 0.0f, 1e6f);
+    osg::ref_ptr<osgDB::Options> options = new osgDB::Options;
+    options->setReadFileCallback(new SlowGroundTile);
+    ground->setDatabaseOptions(options.get());
+
+    osg::ref_ptr<GrassField> field = new GrassField;
+    field->setAreaMin(osg::Vec2(0, 0));
+    field->setAreaMax(osg::Vec2(64, 32));
+    field->setDensity(2.0f);
+    field->setPaging(GrassField::PAGING_ON);
+    field->setWindStrength(0.0f);
+    field->setGroundNode(ground.get());
+    osg::ref_ptr<osg::Group> root = new osg::Group;
+    root->addChild(ground.get());
+    root->addChild(field.get());
+
+    offscreen::RenderSettings settings = groundView(64);
+    settings.view = {osg::Vec3d(32.0, -30.0, 12.0), osg::Vec3d(32.0, 16.0, 2.0), osg::Vec3d(0.0, 0.0, 1.0)};
+    settings.warmupFrames = 0;
+    offscreen::OffscreenRenderer renderer;
+    REQUIRE(renderer.render(root.get(), settings).valid());
+    INFO("waited " << renderer.pagerWaitSeconds() << " s");
+    CHECK(renderer.pagerFinished());
+    REQUIRE(ground->getNumChildren() == 1u); // the tile arrived
+    std::vector<double> builds;
+    field->getPageBuildTimes(builds);
+    CHECK(builds.size() > field->getNumPagesBuilt()); // built before the ground, and again on it
+
+    // Each page's blades stand on the tile now: a segment of 4 cm across a root, 0.1 m above the ground, meets one.
+    int onBlades = 0, tried = 0;
+    for (int ix : {0, 1})
+    {
+        std::vector<osg::Vec4> roots, sizes;
+        field->getPageObjects(ix, 0, roots, sizes);
+        REQUIRE(roots.size() > 1000u);
+        for (std::size_t i = 0; i < roots.size(); i += roots.size() / 20, ++tried)
+        {
+            CHECK(roots[i].z() == Approx(2.0f));
+            const osg::Vec3 at(roots[i].x(), roots[i].y(), 2.1f);
+            osg::ref_ptr<osgUtil::LineSegmentIntersector> ray = new osgUtil::LineSegmentIntersector(
+                at - osg::Vec3(0.02f, 0.0f, 0.0f), at + osg::Vec3(0.02f, 0.0f, 0.0f));
+            osgUtil::IntersectionVisitor visitor(ray.get());
+            field->accept(visitor);
+            onBlades += ray->containsIntersections();
+        }
+    }
+    CHECK(onBlades >= tried - 2);
 }

@@ -433,6 +433,13 @@ std::vector<Row> rows()
              f->setDensityImage(densityImage(4, 4, 1, GL_COMPRESSED_RGB_S3TC_DXT1_EXT).get());
              return f->getDensityImage() == nullptr;
          }});
+    r.push_back({"GrassField", "an area of 10⁷ m (`setAreaMin(-5e6, -5e6)`, `setAreaMax(5e6, 5e6)`)",
+                 "must be finite and within +-1e6 m", "keeps (-10, -10)..(10, 10)", [] {
+                     osg::ref_ptr<Field> f = new Field;
+                     f->setAreaMin(osg::Vec2(-5e6f, -5e6f));
+                     f->setAreaMax(osg::Vec2(5e6f, 5e6f));
+                     return f->getAreaMin() == osg::Vec2(-10, -10) && f->getAreaMax() == osg::Vec2(10, 10);
+                 }});
     r.push_back({"GrassField", "`setMemoryBudget(1)` at 50 blades per m² in pages of 32 m",
                  "1 MiB holds no page of 51200 blades", "no blades drawn", [] {
                      osg::ref_ptr<Field> f = new Field;

@@ -15,6 +15,8 @@
 #include <osg/Geode>
 #include <osg/Geometry>
 #include <osg/Math>
+#include <osg/Shape>
+#include <osg/ShapeDrawable>
 
 #include <cmath>
 #include <vector>
@@ -298,5 +300,27 @@ TEST_CASE("the field pages past its budget, and its budget and reach are the doc
                                         osg::Vec3(-5000, 4000, 0)})
             CHECK((corner - bound.center()).length() <= bound.radius());
         CHECK(f->getNumPages() == 0u); // nothing culled yet
+    }
+}
+
+TEST_CASE("pages grow on an osg::HeightField at its height", "[unit][GrassField][pages]")
+{
+    // A height field over [0, 64] x [0, 32] rising as z = 0.25 x + 3: its triangles are the plane itself.
+    osg::ref_ptr<osg::HeightField> heights = new osg::HeightField;
+    heights->allocate(9, 5);
+    heights->setOrigin(osg::Vec3(0.0f, 0.0f, 3.0f));
+    heights->setXInterval(8.0f);
+    heights->setYInterval(8.0f);
+    for (unsigned int r = 0; r < 5; ++r)
+        for (unsigned int c = 0; c < 9; ++c) heights->setHeight(c, r, 0.25f * 8.0f * c);
+    osg::ref_ptr<osg::Geode> ground = new osg::Geode;
+    ground->addDrawable(new osg::ShapeDrawable(heights.get()));
+    osg::ref_ptr<GrassField> f = pagedField(2.0f, osg::Vec2(0, 0), osg::Vec2(64, 32));
+    f->setGroundNode(ground.get());
+    for (int ix : {0, 1})
+    {
+        const Blades p = pageOf(*f, ix, 0);
+        CHECK(std::fabs(double(p.roots.size()) - 2.0 * 32 * 32) <= 1.0); // 14 degrees: under the slope limit
+        for (const osg::Vec4& r : p.roots) REQUIRE(r.z() == Approx(0.25f * r.x() + 3.0f).margin(1e-3));
     }
 }

@@ -566,7 +566,12 @@ osg::BoundingSphere GrassField::computeBound() const
         // bounding sphere, which is as tall as the ground is wide) clipped to the rectangle.
         osg::ComputeBoundsVisitor bounds;
         _groundNode->accept(bounds);
-        const osg::BoundingBox& g = bounds.getBoundingBox();
+        osg::BoundingBox g = bounds.getBoundingBox();
+        // A paged terrain whose tiles are not loaded yet: its bounding sphere (its PagedLODs' centres and radii).
+        const osg::BoundingSphere sphere = _groundNode->getBound();
+        if (!g.valid() && sphere.valid())
+            g.set(sphere.center() - osg::Vec3(sphere.radius(), sphere.radius(), sphere.radius()),
+                  sphere.center() + osg::Vec3(sphere.radius(), sphere.radius(), sphere.radius()));
         if (!g.valid()) return osg::BoundingSphere();
         const osg::Vec2 lo(std::min(_properties.AreaMin.x(), _properties.AreaMax.x()),
                            std::min(_properties.AreaMin.y(), _properties.AreaMax.y()));

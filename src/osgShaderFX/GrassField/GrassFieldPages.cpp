@@ -143,9 +143,89 @@ bool PageSpec::pageRect(int ix, int iy, osg::Vec2d& a, osg::Vec2d& b) const
     return a.x() < b.x() && a.y() < b.y();
 }
 
+// --- the ground as loaded ---------------------------------------------------
+
+namespace {
+
+// Collects the Geodes and Drawables over a rectangle, with their matrices, taking each PagedLOD's finest child
+// loaded and pruning by bounds.
+class GroundCollector : public osg::NodeVisitor
+{
+public:
+    GroundCollector(const osg::Vec2d& lo, const osg::Vec2d& hi)
+        : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), _lo(lo), _hi(hi)
+    {
+        _matrices.push_back(osg::Matrixd::identity());
+    }
+    std::vector<GroundLeaf> pieces;
+
+    void apply(osg::Node& node) override
+    {
+        if (over(node)) traverse(node);
+    }
+    void apply(osg::Transform& transform) override
+    {
+        if (!over(transform)) return;
+        osg::Matrixd m = _matrices.back();
+        transform.computeLocalToWorldMatrix(m, this);
+        _matrices.push_back(m);
+        traverse(transform);
+        _matrices.pop_back();
+    }
+    void apply(osg::PagedLOD& lod) override
+    {
+        if (over(lod) && lod.getNumChildren() > 0) lod.getChild(lod.getNumChildren() - 1)->accept(*this);
+    }
+    void apply(osg::Geode& geode) override
+    {
+        if (over(geode)) pieces.push_back({&geode, _matrices.back()});
+    }
+    void apply(osg::Drawable& drawable) override
+    {
+        if (over(drawable)) pieces.push_back({&drawable, _matrices.back()});
+    }
+
+private:
+    // Whether the node's bound, in the field's coordinates, reaches over the rectangle.
+    bool over(const osg::Node& node) const
+    {
+        const osg::BoundingSphere& b = node.getBound();
+        if (!b.valid()) return false;
+        const osg::Matrixd& m = _matrices.back();
+        const osg::Vec3d c = osg::Vec3d(b.center()) * m;
+        const double r = b.radius() * std::max({m.getScale().x(), m.getScale().y(), m.getScale().z()});
+        return c.x() + r >= _lo.x() && c.x() - r <= _hi.x() && c.y() + r >= _lo.y() && c.y() - r <= _hi.y();
+    }
+    osg::Vec2d _lo, _hi;
+    std::vector<osg::Matrixd> _matrices;
+};
+
+} // namespace
+
+// Whether a node holds a PagedLOD.
+class FindPagedLOD : public osg::NodeVisitor
+{
+public:
+    FindPagedLOD() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+    bool found = false;
+    void apply(osg::PagedLOD&) override { found = true; }
+    void apply(osg::Node& node) override
+    {
+        if (!found) traverse(node);
+    }
+};
+
+std::vector<GroundLeaf> groundUnder(osg::Node& ground, const osg::Vec2d& lo, const osg::Vec2d& hi)
+{
+    GroundCollector collect(lo, hi);
+    ground.accept(collect);
+    return collect.pieces;
+}
+
 // --- placement -------------------------------------------------------------
 
-void placePage(const PageSpec& spec, int ix, int iy, std::vector<osg::Vec4>& objects)
+void placePage(const PageSpec& spec, int ix, int iy, std::vector<osg::Vec4>& objects,
+               const std::vector<GroundLeaf>* pieces, unsigned int* missed)
 {
     objects.clear();
     osg::Vec2d a, b;
@@ -192,10 +272,22 @@ void placePage(const PageSpec& spec, int ix, int iy, std::vector<osg::Vec4>& obj
             group->addIntersector(rays.back().get());
         }
         osgUtil::IntersectionVisitor visitor(group.get());
-        spec.ground->accept(visitor);
+        if (pieces)
+            for (const GroundLeaf& piece : *pieces)
+            {
+                visitor.pushModelMatrix(new osg::RefMatrix(piece.matrix));
+                piece.node->accept(visitor);
+                visitor.popModelMatrix();
+            }
+        else
+            spec.ground->accept(visitor);
         for (std::size_t k = 0; k < rays.size(); ++k)
         {
-            if (!rays[k]->containsIntersections()) continue;
+            if (!rays[k]->containsIntersections())
+            {
+                if (missed) ++*missed;
+                continue;
+            }
             const auto& hit = rays[k]->getFirstIntersection();
             osg::Vec3 normal = hit.getWorldIntersectNormal();
             normal.normalize();
@@ -215,11 +307,11 @@ Page::Page(const Page& copy, const osg::CopyOp& copyop)
       _box(copy._box)
 {}
 
-Page::Page(const PageSpec& spec, int ix, int iy)
+Page::Page(const PageSpec& spec, int ix, int iy, const std::vector<GroundLeaf>* pieces)
 {
     setName("GrassField page " + std::to_string(ix) + " " + std::to_string(iy));
     std::vector<osg::Vec4> placed;
-    placePage(spec, ix, iy, placed);
+    placePage(spec, ix, iy, placed, pieces, &_missed);
     const unsigned int n = unsigned(placed.size() / 2);
     // Sorted by tile of the page's own grid (counting sort: placement order within each tile).
     const double tile = std::min(spec.tileSize, spec.pageSize);
@@ -344,7 +436,7 @@ void Page::releaseGLObjects(osg::State* state) const
 
 namespace {
 
-// Builds the page a PagedLOD's file name names ("<spec name> ix iy"), in the pager's thread.
+// Builds the page a PagedLOD's file name names ("<spec name> ix iy request"), in the pager's thread.
 class PageReader : public osgDB::ReadFileCallback
 {
 public:
@@ -358,7 +450,16 @@ public:
             std::sscanf(fileName.c_str() + prefix.size(), " %d %d", &ix, &iy) != 2)
             return osgDB::ReadFileCallback::readNode(fileName, options);
         const osg::Timer_t start = osg::Timer::instance()->tick();
-        osg::ref_ptr<Page> page = new Page(*_spec, ix, iy);
+        std::vector<GroundLeaf> pieces;
+        bool onPieces = false;
+        if (_spec->groundPaged)
+        {
+            OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_spec->groundMutex);
+            auto found = _spec->groundPieces.find(fileName);
+            onPieces = found != _spec->groundPieces.end();
+            if (onPieces) pieces = found->second;
+        }
+        osg::ref_ptr<Page> page = new Page(*_spec, ix, iy, onPieces ? &pieces : nullptr);
         const double ms = osg::Timer::instance()->delta_m(start, osg::Timer::instance()->tick());
         {
             OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_spec->statsMutex);
@@ -423,24 +524,51 @@ std::vector<osg::ref_ptr<osg::PagedLOD>> PageSet::select(const osg::Vec3d& eye, 
     {
         Held& held = _pages[n.second];
         held.frame = frame;
+        const int ix = n.second.first, iy = n.second.second;
+        osg::Vec2d a, b;
+        spec.pageRect(ix, iy, a, b);
+        // On a paged ground a page built where rays met no ground is asked for again once other pieces of the
+        // ground are loaded under it: blades appear when their ground does.
+        if (held.lod && spec.groundPaged && held.lod->getNumChildren() > 0)
+        {
+            const Page* page = dynamic_cast<const Page*>(held.lod->getChild(0));
+            if (page && page->missed() > 0)
+            {
+                std::vector<const osg::Node*> now;
+                for (const GroundLeaf& piece : groundUnder(*spec.ground, a, b)) now.push_back(piece.node.get());
+                if (now != held.pieces) release(held);
+            }
+        }
         if (!held.lod)
         {
-            const int ix = n.second.first, iy = n.second.second;
             osg::ref_ptr<osg::PagedLOD> lod = new osg::PagedLOD;
-            osg::Vec2d a, b;
-            spec.pageRect(ix, iy, a, b);
             lod->setName("GrassField page " + std::to_string(ix) + " " + std::to_string(iy));
             lod->setCenterMode(osg::LOD::USER_DEFINED_CENTER);
             lod->setCenter(osg::Vec3((a.x() + b.x()) * 0.5, (a.y() + b.y()) * 0.5, (spec.zMin + top) * 0.5));
             lod->setRadius(float(halfDiagonal + spec.reach + height));
-            lod->setFileName(0, spec.name + " " + std::to_string(ix) + " " + std::to_string(iy));
+            held.fileName =
+                spec.name + " " + std::to_string(ix) + " " + std::to_string(iy) + " " + std::to_string(++_requests);
+            lod->setFileName(0, held.fileName);
+            if (spec.groundPaged)
+            {
+                // The ground as loaded now, for the pager's thread: the live graph changes between frames.
+                std::vector<GroundLeaf> pieces = groundUnder(*spec.ground, a, b);
+                held.pieces.clear();
+                for (const GroundLeaf& piece : pieces) held.pieces.push_back(piece.node.get());
+                OpenThreads::ScopedLock<OpenThreads::Mutex> lock(spec.groundMutex);
+                spec.groundPieces[held.fileName] = pieces;
+            }
             lod->setRange(0, 0.0f, range);
             lod->setDatabaseOptions(_options.get());
             held.lod = lod;
         }
         // No pager to ask (a SceneView of one's own): built here, in the cull.
         if (!paging && held.lod->getNumChildren() == 0)
-            held.lod->addChild(new Page(spec, n.second.first, n.second.second));
+        {
+            std::vector<GroundLeaf> pieces;
+            if (spec.groundPaged) pieces = groundUnder(*spec.ground, a, b);
+            held.lod->addChild(new Page(spec, ix, iy, spec.groundPaged ? &pieces : nullptr));
+        }
         wanted.push_back(held.lod);
     }
     // Pages no cull of this frame or the last wanted go, with their blades (a request in flight is dropped
@@ -450,9 +578,27 @@ std::vector<osg::ref_ptr<osg::PagedLOD>> PageSet::select(const osg::Vec3d& eye, 
     for (auto it = _pages.begin(); it != _pages.end();)
     {
         const unsigned int age = frame - it->second.frame; // a frame number run back: all go
-        it = age >= 2 || (over && age != 0) ? _pages.erase(it) : std::next(it);
+        if (age >= 2 || (over && age != 0))
+        {
+            release(it->second);
+            it = _pages.erase(it);
+        }
+        else
+            ++it;
     }
     return wanted;
+}
+
+void PageSet::release(Held& held)
+{
+    if (!held.fileName.empty())
+    {
+        OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_spec->groundMutex);
+        _spec->groundPieces.erase(held.fileName);
+    }
+    held.lod = nullptr;
+    held.fileName.clear();
+    held.pieces.clear();
 }
 
 std::vector<osg::ref_ptr<Page>> PageSet::built() const
@@ -550,6 +696,18 @@ void GrassField::rebuildPaged()
         spec->ground = _groundNode;
         spec->minNormalZ = float(std::cos(osg::DegreesToRadians(double(_properties.SlopeLimit))));
         if (g.valid()) spec->zMin = g.zMin(), spec->zMax = g.zMax();
+        grass::FindPagedLOD paged;
+        _groundNode->accept(paged);
+        spec->groundPaged = paged.found;
+        // Tiles not loaded yet may stand higher or lower than those loaded: the rays span the ground's sphere
+        // (a paged terrain's PagedLODs give theirs) too.
+        const osg::BoundingSphere sphere = _groundNode->getBound();
+        if (spec->groundPaged && sphere.valid())
+        {
+            const float low = sphere.center().z() - sphere.radius(), high = sphere.center().z() + sphere.radius();
+            spec->zMin = g.valid() ? std::min(spec->zMin, low) : low;
+            spec->zMax = g.valid() ? std::max(spec->zMax, high) : high;
+        }
     }
     spec->corners = grass::createTemplate(grass::kMaxDrawObjects);
     spec->corners->setVertexBufferObject(new osg::VertexBufferObject); // set here, not by the pager's threads

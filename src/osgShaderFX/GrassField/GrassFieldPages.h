@@ -14,6 +14,7 @@
 #include <osg/BoundingSphere>
 #include <osg/Geode>
 #include <osg/Image>
+#include <osg/Matrixd>
 #include <osg/Node>
 #include <osg/PagedLOD>
 #include <osg/StateSet>
@@ -58,6 +59,17 @@ private:
     float _maximum = 1.0f;
 };
 
+/// A piece of the ground as loaded when a page was asked for: a Geode or Drawable and its matrix to the field.
+struct GroundLeaf
+{
+    osg::ref_ptr<osg::Node> node;
+    osg::Matrixd matrix;
+};
+
+/// The pieces of `ground` over [lo, hi] as loaded now: at each PagedLOD its finest child loaded (as an
+/// intersection visitor takes it), so a ground whose tiles arrive later is read as far as it has arrived.
+std::vector<GroundLeaf> groundUnder(osg::Node& ground, const osg::Vec2d& lo, const osg::Vec2d& hi);
+
 /// Everything a page is made from, fixed when the field was built: the pager's threads read it, never the field.
 struct PageSpec : public osg::Referenced
 {
@@ -77,6 +89,11 @@ struct PageSpec : public osg::Referenced
     float zMin = 0.0f, zMax = 0.0f;       ///< where roots can be
     osg::ref_ptr<osg::Vec3Array> corners; ///< the template the pages' drawables share
     std::string name;                     ///< the file names' prefix, one per build
+    /// The ground holds PagedLODs: a page is made from the pieces loaded when it was asked for (never from the
+    /// live graph, which the pager changes between frames), and asked for again when pieces arrive under it.
+    bool groundPaged = false;
+    mutable OpenThreads::Mutex groundMutex;
+    mutable std::map<std::string, std::vector<GroundLeaf>> groundPieces; ///< by file name
 
     /// Each page's build time (ms), the last 4096.
     mutable OpenThreads::Mutex statsMutex;
@@ -91,8 +108,10 @@ struct PageSpec : public osg::Referenced
     bool pageRect(int ix, int iy, osg::Vec2d& lo, osg::Vec2d& hi) const;
 };
 
-/// Page (ix, iy)'s objects as (root, rotation angle), (width, height, 0, 0) pairs, in the page's order.
-void placePage(const PageSpec& spec, int ix, int iy, std::vector<osg::Vec4>& objects);
+/// Page (ix, iy)'s objects as (root, rotation angle), (width, height, 0, 0) pairs, in the page's order: on
+/// `pieces` of the ground where given, else on the spec's ground. `missed`: the rays that met no ground at all.
+void placePage(const PageSpec& spec, int ix, int iy, std::vector<osg::Vec4>& objects,
+               const std::vector<GroundLeaf>* pieces = nullptr, unsigned int* missed = nullptr);
 
 /// What the field hands its pages while culling them.
 struct PageCull
@@ -110,8 +129,10 @@ public:
     Page(const Page& copy, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
     META_Node(osgShaderFX, Page);
 
-    /// Built from `spec` (in whichever thread asks).
-    Page(const PageSpec& spec, int ix, int iy);
+    /// Built from `spec` (in whichever thread asks), on `pieces` of the ground where given.
+    Page(const PageSpec& spec, int ix, int iy, const std::vector<GroundLeaf>* pieces = nullptr);
+    /// The rays cast for it that met no ground (ground not yet loaded, or none there).
+    unsigned int missed() const { return _missed; }
 
     unsigned int numObjects() const { return _objects.valid() ? unsigned(_objects->size()) : 0u; }
     const osg::Vec4uiArray* objects() const { return _objects.get(); }
@@ -131,6 +152,7 @@ protected:
     osg::ref_ptr<osg::Geode> _pick;
     osg::ref_ptr<osg::StateAttribute> _buffer;
     osg::BoundingBox _box;
+    unsigned int _missed = 0;
     OpenThreads::Mutex _mutex;
     std::map<int, osg::ref_ptr<osg::StateSet>> _unitStates;
 };
@@ -162,7 +184,11 @@ private:
     {
         osg::ref_ptr<osg::PagedLOD> lod;
         unsigned int frame = 0;
+        std::string fileName;
+        std::vector<const osg::Node*> pieces; ///< the ground's pieces it was asked for on (a paged ground)
     };
+    void release(Held& held);
+    unsigned int _requests = 0;
     osg::ref_ptr<PageSpec> _spec;
     osg::ref_ptr<osgDB::Options> _options;
     unsigned int _budget;
