@@ -261,8 +261,8 @@ public:
     unsigned int getNumPages();
     /// The pages built and held now.
     unsigned int getNumPagesBuilt();
-    /// The pages the budget holds at most (per view), and the bytes the pages built hold as the budget
-    /// counts them (32 bytes per blade, 16 KiB per page).
+    /// The pages the budget holds at most (per view; at most 4096, each a PagedLOD culled every frame; 0 for
+    /// a field of no blades).
     unsigned int getPageBudget();
     /// The bytes the pages built hold, as the budget counts them.
     double getPagedBytes();

@@ -291,6 +291,11 @@ TEST_CASE("on a paged ground the blades appear when their ground does", "[render
     osg::ref_ptr<osg::Group> root = new osg::Group;
     root->addChild(ground.get());
     root->addChild(field.get());
+    // No tile loaded yet: the bound is the terrain's sphere over the area, not nothing.
+    const osg::BoundingSphere bound = field->getBound();
+    REQUIRE(bound.valid());
+    for (const osg::Vec3& corner : {osg::Vec3(0, 0, 2), osg::Vec3(64, 0, 2), osg::Vec3(64, 32, 2), osg::Vec3(0, 32, 2)})
+        CHECK((corner - bound.center()).length() <= bound.radius());
 
     offscreen::RenderSettings settings = groundView(64);
     settings.view = {osg::Vec3d(32.0, -30.0, 12.0), osg::Vec3d(32.0, 16.0, 2.0), osg::Vec3d(0.0, 0.0, 1.0)};

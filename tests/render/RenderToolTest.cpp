@@ -205,6 +205,7 @@ TEST_CASE("osgshaderfx_render fails with one line and no PNG on bad input", "[re
          "--eye expects x,y,z"},
         {"eye without centre", "scene.osgt -o '" + png + "' --eye 1,2,3", 2, "go together"},
         {"NaN time", "scene.osgt -o '" + png + "' --time nan", 2, "finite number"},
+        {"negative pager limit", "scene.osgt -o '" + png + "' --pager-limit -1", 2, "--pager-limit must be 0..3600"},
         {"no output", "scene.osgt", 2, "no output given"},
     };
     for (const Case& c : cases)

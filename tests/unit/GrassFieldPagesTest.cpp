@@ -286,6 +286,13 @@ TEST_CASE("the field pages past its budget, and its budget and reach are the doc
         osg::ref_ptr<GrassField> sparse = pagedField(1.0f, osg::Vec2(-5000, -5000), osg::Vec2(5000, 5000));
         sparse->setMemoryBudget(1.0f);
         CHECK(sparse->getPageBudget() == 21u);
+        // At most 4096 pages however sparse; none for a field of no blades.
+        sparse->setMemoryBudget(65536.0f);
+        CHECK(sparse->getPageBudget() == 4096u);
+        CHECK(sparse->getPageReach() == Approx(32.0 * std::sqrt(4096.0 / osg::PI)));
+        sparse->setDensity(0.0f);
+        sparse->setCount(0);
+        CHECK(sparse->getPageBudget() == 0u);
         // The count over the area where the density is 0 (PAGING_ON).
         osg::ref_ptr<GrassField> counted = pagedField(0.0f, osg::Vec2(0, 0), osg::Vec2(100, 100));
         counted->setCount(20000);

@@ -41,6 +41,7 @@ const double kBytesPerBlade = 32.0, kBytesPerPage = 16384.0;
 // Candidates per page at most: a page of 4096 m at 1e6 per m^2 would ask for 1.7e13.
 const double kMaxPageObjects = 16.0 * 1024.0 * 1024.0;
 const int kDefaultUnit = 1;
+const unsigned int kMaxPages = 4096;
 
 thread_local const PageCull* t_context = nullptr;
 
@@ -717,8 +718,11 @@ void GrassField::rebuildPaged()
     const double s = _properties.PageSize;
     const double fullPage = spec->density * spec->grid.maximum() * std::min(s, size.x()) * std::min(s, size.y());
     const double budget = double(_properties.MemoryBudget) * 1048576.0;
-    const unsigned int pages = unsigned(std::min(1e7, std::floor(budget / grass::pageBytes(fullPage))));
-    if (pages == 0)
+    // At most 4096 pages whatever the budget (each is a PagedLOD culled every frame); none for a field of no blades.
+    const unsigned int pages =
+        fullPage > 0.0 ? unsigned(std::min(double(grass::kMaxPages), std::floor(budget / grass::pageBytes(fullPage))))
+                       : 0u;
+    if (pages == 0 && fullPage > 0.0)
         detail::refuse(grass::kOwner, "MemoryBudget")
             << _properties.MemoryBudget << " MiB holds no page of " << fullPage << " blades ("
             << grass::pageBytes(fullPage) / 1048576.0
