@@ -314,8 +314,9 @@ Page::Page(const PageSpec& spec, int ix, int iy, const std::vector<GroundLeaf>* 
     std::vector<osg::Vec4> placed;
     placePage(spec, ix, iy, placed, pieces, &_missed);
     const unsigned int n = unsigned(placed.size() / 2);
-    // Sorted by tile of the page's own grid (counting sort: placement order within each tile).
-    const double tile = std::min(spec.tileSize, spec.pageSize);
+    // Sorted by tile of the page's own grid (counting sort: placement order within each tile), at most 256
+    // tiles a side (a page of 4096 m in tiles of 0.5 m would count 67 million cells).
+    const double tile = std::clamp(spec.tileSize, spec.pageSize / 256.0, spec.pageSize);
     const int side = std::max(1, int(std::ceil(spec.pageSize / tile - 1e-9)));
     const double x0 = ix * spec.pageSize, y0 = iy * spec.pageSize;
     auto cellOf = [&](const osg::Vec4& r) {
