@@ -38,7 +38,7 @@ class PageSet;
 } // namespace grass
 
 /** A field of grass objects (two alpha-textured quads crossing at their centre, the thesis's) on a rectangle
- * or on the upward-facing surface of a ground node, whose tops sway in a sum-of-sines wind and turn yellower
+ * or on the surface of a ground node, whose tops sway in a sum-of-sines wind and turn yellower
  * as they bend. One draw per tile from a template the tiles share, 16 bytes per object, placed from the seed
  * alike on every machine, alpha-tested by default; wind phases are wrapped in double. Intersection visitors
  * see the blades at rest and the ground quad, tile by tile. The field has its own program, so an effect
@@ -257,7 +257,7 @@ public:
     // --- paged fields (README "Grass over a terrain") --------------------
     /// Whether the field is paged (builds first): Paging, or PAGING_AUTO and a field beyond the budget.
     bool isPaged();
-    /// A paged field's pages held now (requested or built), and of them those built (builds first).
+    /// A paged field's pages held now, requested or built (builds first); 0 for a whole field.
     unsigned int getNumPages();
     /// The pages built and held now.
     unsigned int getNumPagesBuilt();
