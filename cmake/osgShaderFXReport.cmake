@@ -136,7 +136,7 @@ plot(grass-page-memory "GrassField paged at 50 blades per m2: resident memory ag
     "MiB" 1 "2;5" ON)
 plot(grass-page-frame-time "GrassField paged: frame time against the blades in the pages built" "blades built"
     "ms/frame (256x256)" 1 "2" ON)
-plot(grass-lod "GrassField distance LOD (1M objects): image difference against frame time" "ms/frame (512x512)"
+plot(grass-lod "GrassField distance LOD (1M objects, 100k quick): image difference against frame time" "ms/frame (512x512)"
     "difference from the full field (/255)" 2 "5;7" OFF)
 
 foreach(t aniso-error aniso-frame-time aniso-frame-time-serial grass-error grass-frame-time grass-yield grass-lod
