@@ -694,13 +694,7 @@ osg::StateSet* GrassField::objectStateFor(const detail::TextureUnitUse& used)
     const int unit = objectUnitFor(used);
     if (unit < 0) return nullptr;
     osg::ref_ptr<osg::StateSet>& ss = _objectStates[unit];
-    if (!ss)
-    {
-        ss = new osg::StateSet;
-        ss->setName("osgShaderFX::GrassField objects");
-        ss->setTextureAttribute(unit, _objectBuffer.get());
-        ss->addUniform(new osg::Uniform("sfx_grassObjects", unit));
-    }
+    if (!ss) ss = grass::objectState(unit, _objectBuffer.get(), "osgShaderFX::GrassField objects");
     return ss.get();
 }
 

@@ -370,13 +370,7 @@ osg::StateSet* Page::stateFor(int unit)
 {
     OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
     osg::ref_ptr<osg::StateSet>& ss = _unitStates[unit];
-    if (!ss)
-    {
-        ss = new osg::StateSet;
-        ss->setName("osgShaderFX::GrassField page objects");
-        ss->setTextureAttribute(unit, _buffer.get());
-        ss->addUniform(new osg::Uniform("sfx_grassObjects", unit));
-    }
+    if (!ss) ss = objectState(unit, _buffer.get(), "osgShaderFX::GrassField page objects");
     return ss.get();
 }
 

@@ -33,6 +33,15 @@ osg::Vec3 rootOf(const osg::Vec4ui& o)
 
 } // namespace
 
+osg::ref_ptr<osg::StateSet> objectState(int unit, osg::StateAttribute* buffer, const std::string& name)
+{
+    osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
+    ss->setName(name);
+    ss->setTextureAttribute(unit, buffer);
+    ss->addUniform(new osg::Uniform("sfx_grassObjects", unit));
+    return ss;
+}
+
 osg::ref_ptr<osg::Vec3Array> createTemplate(unsigned int objects)
 {
     osg::ref_ptr<osg::Vec3Array> corners = new osg::Vec3Array;

@@ -95,6 +95,9 @@ const unsigned int kMaxDrawObjects = 4096;
 /// vertex; the shaders need a compatibility context anyway). Vertex 8 k + j is corner j of object k.
 osg::ref_ptr<osg::Vec3Array> createTemplate(unsigned int objects);
 
+/// The objects' texture buffer on `unit`, with the sampler uniform sfx_grassObjects naming it.
+osg::ref_ptr<osg::StateSet> objectState(int unit, osg::StateAttribute* buffer, const std::string& name);
+
 /// Distance levels of a tile with LodDistance: level l draws the first 1 / 2^l of its objects (placement order:
 /// a uniform subset), each 2^l times as wide.
 const unsigned int kLodLevels = 4;
