@@ -3,7 +3,6 @@
  * (a ReadFileCallback in the PagedLODs' options builds them in the pager's threads), kept nearest first within
  * the budget, let go when no cull wants them. */
 #include "GrassFieldPages.h"
-#include "GrassFieldRandom.h"
 #include "GrassFieldRecord.h"
 #include "GrassFieldTiles.h"
 
@@ -19,8 +18,6 @@
 #include <osg/Uniform>
 #include <osgDB/Callbacks>
 #include <osgUtil/CullVisitor>
-#include <osgUtil/IntersectionVisitor>
-#include <osgUtil/LineSegmentIntersector>
 
 #include <OpenThreads/ScopedLock>
 
@@ -35,270 +32,18 @@ namespace grass {
 
 namespace {
 
-const int kMaxGridSide = 4096;
 // The budget's count: a blade's record and the driver's copy of it, and what a page costs besides.
 const double kBytesPerBlade = 32.0, kBytesPerPage = 16384.0;
-// Candidates per page at most: a page of 4096 m at 1e6 per m^2 would ask for 1.7e13.
-const double kMaxPageObjects = 16.0 * 1024.0 * 1024.0;
 const int kDefaultUnit = 1;
 const unsigned int kMaxPages = 4096;
 
 thread_local const PageCull* t_context = nullptr;
-
-std::uint64_t mix(std::uint64_t z)
-{
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-}
-
-// Page (ix, iy)'s stream: the seed and both indices mixed, so neighbours' streams share nothing.
-std::uint64_t pageKey(unsigned int seed, int ix, int iy)
-{
-    std::uint64_t h = mix(std::uint64_t(seed) + 0x632BE59BD9B4E019ull);
-    h = mix(h ^ std::uint64_t(std::uint32_t(ix)));
-    return mix(h ^ (std::uint64_t(std::uint32_t(iy)) << 32 | 0x5bd1e995u));
-}
-
-int pageIndex(double coordinate, double size)
-{
-    return int(std::floor(coordinate / size));
-}
-
-float channel(const osg::Image& image, int s, int t)
-{
-    return image.getColor(unsigned(s), unsigned(t)).r();
-}
 
 } // namespace
 
 double pageBytes(double objects)
 {
     return objects * kBytesPerBlade + kBytesPerPage;
-}
-
-// --- DensityGrid -----------------------------------------------------------
-
-std::string DensityGrid::refusal(const osg::Image& image)
-{
-    if (!image.data() || image.s() < 1 || image.t() < 1) return "has no pixels";
-    if (image.isCompressed()) return "is compressed (its texels cannot be read on the CPU)";
-    if (image.r() > 1) return "is 3D (depth " + std::to_string(image.r()) + ")";
-    if (image.s() > kMaxGridSide || image.t() > kMaxGridSide)
-        return "is " + std::to_string(image.s()) + "x" + std::to_string(image.t()) + ", beyond 4096 texels a side";
-    return "";
-}
-
-DensityGrid::DensityGrid(const osg::Image* image)
-{
-    if (!image || !refusal(*image).empty()) return;
-    _s = image->s(), _t = image->t();
-    _values.resize(std::size_t(_s) * std::size_t(_t));
-    _maximum = 0.0f;
-    for (int t = 0; t < _t; ++t)
-        for (int s = 0; s < _s; ++s)
-        {
-            const float v = channel(*image, s, t);
-            const float clamped = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
-            _values[std::size_t(t) * std::size_t(_s) + std::size_t(s)] = clamped;
-            _maximum = std::max(_maximum, clamped);
-        }
-}
-
-float DensityGrid::at(double u, double v) const
-{
-    if (_values.empty()) return 1.0f;
-    // Texel centres at (i + 0.5) / size; clamped to the edge ones beyond them.
-    const double x = std::clamp(u * _s - 0.5, 0.0, double(_s - 1)), y = std::clamp(v * _t - 0.5, 0.0, double(_t - 1));
-    const int x0 = int(x), y0 = int(y), x1 = std::min(x0 + 1, _s - 1), y1 = std::min(y0 + 1, _t - 1);
-    const double fx = x - x0, fy = y - y0;
-    auto value = [&](int i, int j) { return double(_values[std::size_t(j) * std::size_t(_s) + std::size_t(i)]); };
-    const double bottom = value(x0, y0) + (value(x1, y0) - value(x0, y0)) * fx;
-    const double top = value(x0, y1) + (value(x1, y1) - value(x0, y1)) * fx;
-    return float(bottom + (top - bottom) * fy);
-}
-
-// --- PageSpec --------------------------------------------------------------
-
-int PageSpec::firstX() const
-{
-    return pageIndex(lo.x(), pageSize);
-}
-int PageSpec::lastX() const
-{
-    return pageIndex(hi.x(), pageSize); // a page whose square only touches hi is empty: pageRect() says so
-}
-int PageSpec::firstY() const
-{
-    return pageIndex(lo.y(), pageSize);
-}
-int PageSpec::lastY() const
-{
-    return pageIndex(hi.y(), pageSize);
-}
-
-bool PageSpec::pageRect(int ix, int iy, osg::Vec2d& a, osg::Vec2d& b) const
-{
-    a.set(std::max(lo.x(), ix * pageSize), std::max(lo.y(), iy * pageSize));
-    b.set(std::min(hi.x(), (ix + 1.0) * pageSize), std::min(hi.y(), (iy + 1.0) * pageSize));
-    return a.x() < b.x() && a.y() < b.y();
-}
-
-// --- the ground as loaded ---------------------------------------------------
-
-namespace {
-
-// Collects the Geodes and Drawables over a rectangle, with their matrices, taking each PagedLOD's finest child
-// loaded and pruning by bounds.
-class GroundCollector : public osg::NodeVisitor
-{
-public:
-    GroundCollector(const osg::Vec2d& lo, const osg::Vec2d& hi)
-        : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), _lo(lo), _hi(hi)
-    {
-        _matrices.push_back(osg::Matrixd::identity());
-    }
-    std::vector<GroundLeaf> pieces;
-
-    void apply(osg::Node& node) override
-    {
-        if (over(node)) traverse(node);
-    }
-    void apply(osg::Transform& transform) override
-    {
-        if (!over(transform)) return;
-        osg::Matrixd m = _matrices.back();
-        transform.computeLocalToWorldMatrix(m, this);
-        _matrices.push_back(m);
-        traverse(transform);
-        _matrices.pop_back();
-    }
-    void apply(osg::PagedLOD& lod) override
-    {
-        if (over(lod) && lod.getNumChildren() > 0) lod.getChild(lod.getNumChildren() - 1)->accept(*this);
-    }
-    void apply(osg::Geode& geode) override
-    {
-        if (over(geode)) pieces.push_back({&geode, _matrices.back()});
-    }
-    void apply(osg::Drawable& drawable) override
-    {
-        if (over(drawable)) pieces.push_back({&drawable, _matrices.back()});
-    }
-
-private:
-    // Whether the node's bound, in the field's coordinates, reaches over the rectangle.
-    bool over(const osg::Node& node) const
-    {
-        const osg::BoundingSphere& b = node.getBound();
-        if (!b.valid()) return false;
-        const osg::Matrixd& m = _matrices.back();
-        const osg::Vec3d c = osg::Vec3d(b.center()) * m;
-        const double r = b.radius() * std::max({m.getScale().x(), m.getScale().y(), m.getScale().z()});
-        return c.x() + r >= _lo.x() && c.x() - r <= _hi.x() && c.y() + r >= _lo.y() && c.y() - r <= _hi.y();
-    }
-    osg::Vec2d _lo, _hi;
-    std::vector<osg::Matrixd> _matrices;
-};
-
-} // namespace
-
-// Whether a node holds a PagedLOD.
-class FindPagedLOD : public osg::NodeVisitor
-{
-public:
-    FindPagedLOD() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
-    bool found = false;
-    void apply(osg::PagedLOD&) override { found = true; }
-    void apply(osg::Node& node) override
-    {
-        if (!found) traverse(node);
-    }
-};
-
-std::vector<GroundLeaf> groundUnder(osg::Node& ground, const osg::Vec2d& lo, const osg::Vec2d& hi)
-{
-    GroundCollector collect(lo, hi);
-    ground.accept(collect);
-    return collect.pieces;
-}
-
-// --- placement -------------------------------------------------------------
-
-void placePage(const PageSpec& spec, int ix, int iy, std::vector<osg::Vec4>& objects,
-               const std::vector<GroundLeaf>* pieces, unsigned int* missed)
-{
-    objects.clear();
-    osg::Vec2d a, b;
-    if (!spec.pageRect(ix, iy, a, b)) return;
-    Random random(pageKey(spec.seed, ix, iy));
-    // Candidates at the grid's largest density, each kept with the density where it falls over that.
-    const double top = spec.grid.maximum();
-    const double expected = std::min(kMaxPageObjects, spec.density * top * (b.x() - a.x()) * (b.y() - a.y()));
-    const double whole = std::floor(expected);
-    const unsigned int candidates = unsigned(whole) + (random.unit() < expected - whole ? 1u : 0u);
-    std::vector<osg::Vec4> kept;
-    const osg::Vec2d size = spec.hi - spec.lo;
-    for (unsigned int i = 0; i < candidates; ++i)
-    {
-        const double x = a.x() + (b.x() - a.x()) * random.unit(), y = a.y() + (b.y() - a.y()) * random.unit();
-        const float rotation = spec.randomRotation ? random.between(0.0f, float(osg::PI)) : 0.0f;
-        const float width = random.between(spec.widthRange.x(), spec.widthRange.y());
-        const float height = random.between(spec.heightRange.x(), spec.heightRange.y());
-        if (!spec.grid.empty())
-        {
-            const float keep = random.unit() * float(top);
-            if (!(keep < spec.grid.at((x - spec.lo.x()) / size.x(), (y - spec.lo.y()) / size.y()))) continue;
-        }
-        kept.push_back(osg::Vec4(float(x), float(y), spec.groundHeight, rotation));
-        kept.push_back(osg::Vec4(width, height, 0.0f, 0.0f));
-    }
-    if (!spec.ground)
-    {
-        objects.swap(kept);
-        return;
-    }
-    // On a ground model: rays straight down, kept where they meet a face not steeper than the limit.
-    const float rayTop = spec.zMax + 1.0f, rayBottom = spec.zMin - 1.0f;
-    for (std::size_t first = 0; first < kept.size(); first += 2 * 4096)
-    {
-        const std::size_t end = std::min(kept.size(), first + 2 * 4096);
-        osg::ref_ptr<osgUtil::IntersectorGroup> group = new osgUtil::IntersectorGroup;
-        std::vector<osg::ref_ptr<osgUtil::LineSegmentIntersector>> rays;
-        for (std::size_t i = first; i < end; i += 2)
-        {
-            const osg::Vec4& r = kept[i];
-            rays.push_back(new osgUtil::LineSegmentIntersector(osg::Vec3(r.x(), r.y(), rayTop),
-                                                               osg::Vec3(r.x(), r.y(), rayBottom)));
-            group->addIntersector(rays.back().get());
-        }
-        osgUtil::IntersectionVisitor visitor(group.get());
-        if (pieces)
-            for (const GroundLeaf& piece : *pieces)
-            {
-                visitor.pushModelMatrix(new osg::RefMatrix(piece.matrix));
-                piece.node->accept(visitor);
-                visitor.popModelMatrix();
-            }
-        else
-            spec.ground->accept(visitor);
-        for (std::size_t k = 0; k < rays.size(); ++k)
-        {
-            if (!rays[k]->containsIntersections())
-            {
-                if (missed) ++*missed;
-                continue;
-            }
-            const auto& hit = rays[k]->getFirstIntersection();
-            osg::Vec3 normal = hit.getWorldIntersectNormal();
-            normal.normalize();
-            if (!(normal.z() > spec.minNormalZ)) continue;
-            osg::Vec4 root = kept[first + 2 * k];
-            root.z() = hit.getWorldIntersectPoint().z();
-            objects.push_back(root);
-            objects.push_back(kept[first + 2 * k + 1]);
-        }
-    }
 }
 
 // --- Page ------------------------------------------------------------------
@@ -692,9 +437,7 @@ void GrassField::rebuildPaged()
         spec->ground = _groundNode;
         spec->minNormalZ = float(std::cos(osg::DegreesToRadians(double(_properties.SlopeLimit))));
         if (g.valid()) spec->zMin = g.zMin(), spec->zMax = g.zMax();
-        grass::FindPagedLOD paged;
-        _groundNode->accept(paged);
-        spec->groundPaged = paged.found;
+        spec->groundPaged = grass::holdsPagedLOD(*_groundNode);
         // Tiles not loaded yet may stand higher or lower than those loaded: the rays span the ground's sphere
         // (a paged terrain's PagedLODs give theirs) too.
         const osg::BoundingSphere sphere = _groundNode->getBound();

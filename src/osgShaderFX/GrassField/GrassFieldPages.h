@@ -66,6 +66,9 @@ struct GroundLeaf
     osg::Matrixd matrix;
 };
 
+/// Whether `node` holds a PagedLOD (a terrain whose tiles arrive later).
+bool holdsPagedLOD(osg::Node& node);
+
 /// The pieces of `ground` over [lo, hi] as loaded now: at each PagedLOD its finest child loaded (as an
 /// intersection visitor takes it), so a ground whose tiles arrive later is read as far as it has arrived.
 std::vector<GroundLeaf> groundUnder(osg::Node& ground, const osg::Vec2d& lo, const osg::Vec2d& hi);
