@@ -96,6 +96,18 @@ private:
 
 } // namespace
 
+osg::ref_ptr<osg::MatrixTransform> carryBack(osg::Node* node, double speed)
+{
+    osg::ref_ptr<osg::MatrixTransform> world = new osg::MatrixTransform;
+    world->addChild(node);
+    if (speed != 0.0)
+    {
+        world->setDataVariance(osg::Object::DYNAMIC);
+        world->setUpdateCallback(new Fly(speed));
+    }
+    return world;
+}
+
 osg::ref_ptr<osg::Node> createGrassTerrain(double side, bool fly, double speed)
 {
     osg::ref_ptr<GrassField> field = new GrassField;
@@ -108,14 +120,8 @@ osg::ref_ptr<osg::Node> createGrassTerrain(double side, bool fly, double speed)
     field->setPaging(GrassField::PAGING_ON);
     field->setPageRange(60.0f);
     field->setFadeRange(osg::Vec2(40.0f, 60.0f));
-    osg::ref_ptr<osg::MatrixTransform> root = new osg::MatrixTransform;
+    osg::ref_ptr<osg::MatrixTransform> root = carryBack(field.get(), fly ? speed : 0.0);
     root->setName("GrassTerrain world");
-    root->addChild(field.get());
-    if (fly)
-    {
-        root->setDataVariance(osg::Object::DYNAMIC);
-        root->setUpdateCallback(new Fly(speed));
-    }
     root->setUserValue("osgShaderFX_homeEye", osg::Vec3d(0.0, 0.0, 1.5));
     root->setUserValue("osgShaderFX_homeCenter", osg::Vec3d(20.0, 0.0, 0.5));
     root->setUserValue("osgShaderFX_nearFarRatio", 1e-5);

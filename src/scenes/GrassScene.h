@@ -28,6 +28,10 @@ osg::ref_ptr<osg::MatrixTransform> createRollingBall(GrassField& field, float ra
 /// (osgShaderFX_nearFarRatio).
 osg::ref_ptr<osg::Node> createGrassTerrain(double side, bool fly, double speed = 50.0);
 
+/// `node` under a transform whose update callback carries it back along -x at `speed` m/s of simulation time
+/// (none at a speed of 0): a camera standing still flies over it along +x.
+osg::ref_ptr<osg::MatrixTransform> carryBack(osg::Node* node, double speed);
+
 /// Where createRollingBall's ball is at simulation time t (its centre, the field's coordinates).
 osg::Vec3 rollingBallCentre(const GrassField& field, float radius, double t);
 

@@ -30,6 +30,7 @@
  */
 #include "FramesInTurn.h"
 #include "GrassFieldProbe.h"
+#include "GrassScene.h"
 #include "GrassWindReference.h"
 #include "MallocThresholds.h"
 #include "ReportTable.h"
@@ -42,7 +43,6 @@
 #include <osg/Depth>
 #include <osg/Geode>
 #include <osg/MatrixTransform>
-#include <osg/NodeCallback>
 #include <osg/Switch>
 #include <osg/Texture2D>
 #include <osg/TextureBuffer>
@@ -102,9 +102,8 @@ std::string ratioSpread(const std::vector<double>& a, const std::vector<double>&
 // Where --images writes each scene's last frame, for checking that floor and field draw alike.
 std::string imageDirectory;
 
-// The fraction of pixels a scene draws over the black background (written to --images DIR as
-// `name`.png): floor and field must cover the same, or their frame times compare different work.
-double coverage(osg::Node* scene, const offscreen::CameraView& view, const std::string& name)
+// The last of three frames of `scene` at 512x512 from `view`, at t = 3 s.
+osg::ref_ptr<osg::Image> frameOf(osg::Node* scene, const offscreen::CameraView& view)
 {
     offscreen::RenderSettings s;
     s.width = s.height = 512;
@@ -115,15 +114,23 @@ double coverage(osg::Node* scene, const offscreen::CameraView& view, const std::
     offscreen::OffscreenRenderer renderer;
     osg::ref_ptr<osg::Image> image = renderer.render(scene, s);
     if (!image) std::exit(1);
+    return image;
+}
+
+// The fraction of pixels a scene draws over the black background (written to --images DIR as
+// `name`.png): floor and field must cover the same, or their frame times compare different work.
+double coverage(osg::Node* scene, const offscreen::CameraView& view, const std::string& name)
+{
+    osg::ref_ptr<osg::Image> image = frameOf(scene, view);
     if (!imageDirectory.empty()) offscreen::writeOpaqueImage(*image, imageDirectory + "/" + name + ".png");
     std::size_t drawn = 0;
-    for (unsigned int y = 0; y < s.height; ++y)
-        for (unsigned int x = 0; x < s.width; ++x)
+    for (int y = 0; y < image->t(); ++y)
+        for (int x = 0; x < image->s(); ++x)
         {
             const unsigned char* p = image->data(x, y);
             drawn += (p[0] | p[1] | p[2]) != 0;
         }
-    return double(drawn) / (s.width * s.height);
+    return double(drawn) / (image->s() * image->t());
 }
 
 // The blade texture both the field and the floor use, so they shade the same
@@ -339,20 +346,6 @@ std::pair<double, double> imageDifference(const osg::Image& a, const osg::Image&
     return {sum / d.size(), d[std::min(d.size() - 1, d.size() * 99 / 100)]};
 }
 
-osg::ref_ptr<osg::Image> frameOf(osg::Node* scene, const offscreen::CameraView& view)
-{
-    offscreen::RenderSettings s;
-    s.width = s.height = 512;
-    s.warmupFrames = 2;
-    s.time = 3.0;
-    s.frameFromBound = false;
-    s.view = view;
-    offscreen::OffscreenRenderer renderer;
-    osg::ref_ptr<osg::Image> image = renderer.render(scene, s);
-    if (!image) std::exit(1);
-    return image;
-}
-
 // Distance LOD: the example's view of the field with LodDistance L, drawn in turn with the full field and its
 // static floor, and each frame's difference from the full field's.
 int lodCosts(bool quick, unsigned int cycles)
@@ -515,19 +508,7 @@ int pageCosts(const char* self, bool quick)
     {
         osg::ref_ptr<GrassField> field = pagedTerrain(10000.0, 60.0f, 20.0f);
         field->setFadeRange(osg::Vec2(40.0f, 60.0f));
-        osg::ref_ptr<osg::MatrixTransform> world = new osg::MatrixTransform;
-        world->addChild(field.get());
-        world->setDataVariance(osg::Object::DYNAMIC);
-        struct Carry : public osg::NodeCallback
-        {
-            void operator()(osg::Node* node, osg::NodeVisitor* nv) override
-            {
-                static_cast<osg::MatrixTransform*>(node)->setMatrix(
-                    osg::Matrix::translate(-50.0 * nv->getFrameStamp()->getSimulationTime(), 0.0, 0.0));
-                traverse(node, nv);
-            }
-        };
-        world->setUpdateCallback(moving ? new Carry : nullptr);
+        osg::ref_ptr<osg::MatrixTransform> world = scenes::carryBack(field.get(), moving ? 50.0 : 0.0);
         offscreen::RenderSettings s = groundLevel(0.0);
         s.warmupFrames = frames30;
         s.frameInterval = 1.0 / 30.0;

@@ -5,6 +5,7 @@
  * getPageObjects() puts them), what is not built is not picked; flying across a field of 10 km at 50 m/s the
  * pages held never pass the budget and follow the eye.
  */
+#include "GrassScene.h"
 #include "ImageCompare.h"
 #include "RenderHelpers.h"
 
@@ -16,7 +17,6 @@
 #include <osg/Geode>
 #include <osg/Geometry>
 #include <osg/MatrixTransform>
-#include <osg/NodeCallback>
 #include <osg/PagedLOD>
 #include <osg/Texture2D>
 #include <osgDB/Callbacks>
@@ -67,22 +67,6 @@ double drawnFraction(const osg::Image& image, int rows)
         }
     return double(drawn) / (rows * image.s());
 }
-
-// Carries the field back along -x at `speed` m/s: the camera flies along +x over it.
-class Carry : public osg::NodeCallback
-{
-public:
-    explicit Carry(double speed) : _speed(speed) {}
-    void operator()(osg::Node* node, osg::NodeVisitor* nv) override
-    {
-        static_cast<osg::MatrixTransform*>(node)->setMatrix(
-            osg::Matrix::translate(-_speed * nv->getFrameStamp()->getSimulationTime(), 0.0, 0.0));
-        traverse(node, nv);
-    }
-
-private:
-    double _speed;
-};
 
 } // namespace
 
@@ -164,10 +148,7 @@ TEST_CASE("flying across 10 km at 50 m/s the pages held keep to the budget and f
     field->setPageSize(32.0f);
     REQUIRE(field->getPageBudget() == 10u);
     const double budget = 16.0 * 1048576.0;
-    osg::ref_ptr<osg::MatrixTransform> world = new osg::MatrixTransform;
-    world->setDataVariance(osg::Object::DYNAMIC);
-    world->setUpdateCallback(new Carry(50.0));
-    world->addChild(field.get());
+    osg::ref_ptr<osg::MatrixTransform> world = scenes::carryBack(field.get(), 50.0);
     offscreen::RenderSettings settings = groundView(48);
     settings.warmupFrames = 60; // 3 s: 150 m, 2.5 m a frame
     settings.frameInterval = 1.0 / 20.0;
