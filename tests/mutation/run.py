@@ -21,6 +21,7 @@ itself needs; tens of minutes for the whole list on two cores.
 
 import argparse
 import os
+import resource
 import shutil
 import subprocess
 import sys
@@ -137,10 +138,19 @@ def sync_tree(destination, revision):
                 os.remove(os.path.join(folder, name))
 
 
-def run(command, cwd, timeout, env=None):
+# A test run's address space: a mutant that allocates without end (an unchecked count, a string read past
+# the end of its input) meets bad_alloc here instead of the machine's memory.
+TEST_ADDRESS_SPACE = 8 << 30
+
+
+def cap_memory():
+    resource.setrlimit(resource.RLIMIT_AS, (TEST_ADDRESS_SPACE, TEST_ADDRESS_SPACE))
+
+
+def run(command, cwd, timeout, env=None, capped=False):
     try:
         done = subprocess.run(command, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                              timeout=timeout)
+                              timeout=timeout, preexec_fn=cap_memory if capped else None)
         return done.returncode, done.stdout.decode(errors="replace")
     except subprocess.TimeoutExpired as e:
         return None, (e.stdout or b"").decode(errors="replace")
@@ -174,7 +184,7 @@ def run_suite(build_dir, spec, timeout, golden):
         command = [os.path.join(build_dir, "bin", executable), spec, "--abort", "-r", "xml", "-o", report]
         if not golden:
             command += ["-w", "NoTests"]
-        code, output = run(command, build_dir, timeout, env)
+        code, output = run(command, build_dir, timeout, env, capped=True)
         if code is None:
             return "%s hung (over %d s)" % (executable, timeout)
         if code != 0:

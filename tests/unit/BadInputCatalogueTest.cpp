@@ -334,6 +334,12 @@ std::vector<Row> rows()
                      return readAs<MorphGeometry>("MorphGeometry", std::string(kMorphBody) + "Targets 5000 {\n }")
                                 ->getNumTargets() == 0;
                  }});
+    r.push_back({"MorphGeometry file", "a target's `Name \"` whose closing quote is missing",
+                 "its closing quote is missing", "the file read no further: the base drawn", [] {
+                     osg::ref_ptr<MorphGeometry> m = readAs<MorphGeometry>(
+                         "MorphGeometry", std::string(kMorphBody) + "Targets 1 {\n Target {\n Name \"t\n Weight 1");
+                     return m.valid() && m->getNumTargets() == 0;
+                 }});
     r.push_back({"MorphGeometry file", "a target of 2 displacements for 3 vertices", "2 positions for 3 vertices",
                  "the target dropped", [] {
                      return readAs<MorphGeometry>(

@@ -131,6 +131,13 @@ bool readTargets(osgDB::InputStream& is, Morph& m)
         bool hasNormals = false;
         is >> is.PROPERTY("Target") >> is.BEGIN_BRACKET;
         is >> is.PROPERTY("Name");
+        if (!wrappedStringEnds(is))
+        {
+            OSG_WARN << "osgShaderFX::" << kOwner << ": property Targets: target " << i
+                     << "'s name runs to the end of the file (its closing quote is missing); the file is read no"
+                     << " further" << std::endl;
+            return true;
+        }
         is.readWrappedString(name);
         is >> is.PROPERTY("Weight") >> weight;
         is >> is.PROPERTY("Displacements");

@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <istream>
 #include <limits>
 #include <map>
 #include <string>
@@ -333,6 +334,62 @@ template <class T> osg::ref_ptr<T> readObjectChecked(osgDB::InputStream& is, std
     osg::ref_ptr<T> typed = dynamic_cast<T*>(object.get());
     if (typed.valid()) other.clear();
     return typed;
+}
+
+namespace detail {
+/// OSG keeps an InputStream's iterator protected: a pointer to the member, taken here, reads it from any
+/// InputStream (this class is never made).
+struct IteratorOfStream : osgDB::InputStream
+{
+    static osgDB::InputIterator* of(osgDB::InputStream& is) { return (is.*(&IteratorOfStream::_in)).get(); }
+};
+} // namespace detail
+
+/// Whether the string at an .osgt reader's position ends before the input does, looked at without
+/// consuming it. OSG 3.6.5's AsciiInputIterator::readWrappedString reads on past the end of the input,
+/// appending its last character until memory runs out (tests/fuzz/KNOWN_OSG_ISSUES.md, OSG-6); this
+/// scans as it does: spaces and line ends skipped, then a quoted string to its closing quote (a backslash
+/// taking the next character), or a bare one to a space, a NUL or a line end. On false the stream is left
+/// at its end, so OSG's next read fails and the document stops there. Binary streams, and streams that
+/// cannot seek back, answer true and are left to OSG.
+inline bool wrappedStringEnds(osgDB::InputStream& is)
+{
+    if (is.isBinary()) return true;
+    osgDB::InputIterator* iterator = detail::IteratorOfStream::of(is);
+    std::istream* in = iterator != nullptr ? iterator->getStream() : nullptr;
+    if (in == nullptr || !*in) return true;
+    const std::istream::pos_type start = in->tellg();
+    if (start == std::istream::pos_type(-1)) return true;
+    char ch = 0;
+    while (in->get(ch) && (ch == ' ' || ch == '\n' || ch == '\r'))
+        ;
+    bool ends = false;
+    if (*in && ch == '"')
+    {
+        while (in->get(ch))
+        {
+            if (ch == '"')
+            {
+                ends = true;
+                break;
+            }
+            if (ch == '\\' && !in->get(ch)) break;
+        }
+    }
+    else if (*in)
+    {
+        // OSG stops a bare string at a space, NUL or line end; the first character is taken either way.
+        while (in->get(ch))
+            if (ch == ' ' || ch == '\0' || ch == '\n')
+            {
+                ends = true;
+                break;
+            }
+    }
+    if (!ends) return false;
+    in->clear();
+    in->seekg(start);
+    return true;
 }
 
 /// OSG's InputStream::readImage() returns the object a file's UniqueID names cast to osg::Image without
