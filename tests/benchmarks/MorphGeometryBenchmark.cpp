@@ -11,7 +11,7 @@
  *  4. Stored displacement error of relative against absolute targets at
  *     large offsets, against double (both cost the same per frame).
  *
- *   osgshaderfx_benchmark_morph [--quick] [--only TEXT]
+ *   osgshaderfx_benchmark_morph [--quick] [--only TEXT[,TEXT...]]
  */
 #include "DiffuseSphere.h"
 #include "ImageCompare.h"
@@ -34,6 +34,7 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <string>
 #include <vector>
 
 using namespace osgShaderFX;
@@ -46,10 +47,15 @@ double median(std::vector<double> v)
     return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-double msPerFrame(osg::Node* scene, unsigned int frames)
+// Every row seen from one camera, the one that frames the plain sphere: a morph's bound holds every shape
+// its weights can reach (17.7 for 32 bulges against the sphere's 1.73), and framing each row's own bound
+// drew the sphere a tenth as large, with a hundredth of the fragments.
+double msPerFrame(osg::Node* scene, unsigned int frames, const osg::BoundingSphere& framed)
 {
     offscreen::RenderSettings s;
     s.width = s.height = 512;
+    s.frameFromBound = false;
+    s.view = offscreen::frameBound(framed, s.fovy, 1.0);
     s.warmupFrames = frames + 2;
     s.time = 0.77 * (frames + 3) / 60.0 + 1.3; // the weight moves every frame
     offscreen::OffscreenRenderer renderer;
@@ -246,7 +252,7 @@ int main(int argc, char** argv)
 {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     bool quick = false;
-    const char* only = nullptr; // --only TEXT: the rows whose name holds TEXT, beside row 0 (for developers)
+    const char* only = nullptr; // --only TEXT,...: the rows whose name holds one TEXT, beside row 0 (for developers)
     for (int i = 1; i < argc; ++i)
     {
         if (std::strcmp(argv[i], "--quick") == 0) quick = true;
@@ -289,7 +295,14 @@ int main(int argc, char** argv)
 
     if (only)
         variants.erase(std::remove_if(variants.begin() + 1, variants.end(),
-                                      [&](const Variant& v) { return !std::strstr(v.name, only); }),
+                                      [&](const Variant& v) {
+                                          const std::string texts = std::string(only) + ",";
+                                          for (std::size_t at = 0, comma;
+                                               (comma = texts.find(',', at)) != std::string::npos; at = comma + 1)
+                                              if (std::strstr(v.name, texts.substr(at, comma - at).c_str()))
+                                                  return false;
+                                          return true;
+                                      }),
                        variants.end());
     const unsigned int segments[2] = {446, 1414}; // 447 x 224 = 100128 and 1415 x 708 = 1001820 vertices
     osg::ref_ptr<osg::Geometry> spheres[2];
@@ -303,7 +316,8 @@ int main(int argc, char** argv)
     for (int round = 0; round < rounds; ++round)
         for (int i = 0; i < 2; ++i)
             for (std::size_t v = 0; v < variants.size(); ++v)
-                ms[2 * v + i].push_back(msPerFrame(variants[v].build(*spheres[i]).get(), frames));
+                ms[2 * v + i].push_back(
+                    msPerFrame(variants[v].build(*spheres[i]).get(), frames, spheres[i]->getBound()));
 
     std::printf(
         "1. ms per frame at 512x512 (median of %u frames, median of %d rounds), ratio to the plain geometry drawn "
