@@ -5,14 +5,14 @@
 // gl_FrontMaterial, gl_BackMaterial, gl_LightModel and gl_LightSource[n] (the state OSG applied);
 // SFX_ALIASING reads the material and the lights given to the geometry from sfx_ uniforms.
 // Defines (set by MorphGeometry from the state it is drawn in): SFX_MORPH_LIGHTING, SFX_MORPH_LIGHT_COUNT,
-// SFX_MORPH_LIGHT_NUMBERS, SFX_MORPH_COLOR_MATERIAL (1 ambient, 2 diffuse, 3 specular, 4 emission,
+// SFX_MORPH_LIGHT_NUMBERS, SFX_MORPH_LIGHT_KINDS, SFX_MORPH_COLOR_MATERIAL (1 ambient, 2 diffuse, 3 specular, 4 emission,
 // 5 ambient and diffuse), SFX_MORPH_TWO_SIDED, SFX_MORPH_LOCAL_VIEWER and SFX_MORPH_SEPARATE_SPECULAR
 // (osg::LightModel's local viewer and SEPARATE_SPECULAR_COLOR), SFX_MORPH_TEXTURE, SFX_MORPH_VERTEX_COLORS.
 // Outputs: the lit colour of each side (the specular apart, as the secondary colour, under
 // SFX_MORPH_SEPARATE_SPECULAR), the texture coordinate. Tests only, never set by the library:
 // SFX_MORPH_DEBUG_POSITIONS (or _NORMALS) draws vertex v as a point at pixel v carrying its morphed
 // position (or object-space normal).
-#pragma import_defines(SFX_ALIASING, SFX_MORPH_LIGHTING, SFX_MORPH_LIGHT_COUNT, SFX_MORPH_LIGHT_NUMBERS, SFX_MORPH_COLOR_MATERIAL, SFX_MORPH_TWO_SIDED, SFX_MORPH_LOCAL_VIEWER, SFX_MORPH_SEPARATE_SPECULAR, SFX_MORPH_TEXTURE, SFX_MORPH_VERTEX_COLORS, SFX_MORPH_DEBUG_POSITIONS, SFX_MORPH_DEBUG_NORMALS)
+#pragma import_defines(SFX_ALIASING, SFX_MORPH_LIGHTING, SFX_MORPH_LIGHT_COUNT, SFX_MORPH_LIGHT_NUMBERS, SFX_MORPH_LIGHT_KINDS, SFX_MORPH_COLOR_MATERIAL, SFX_MORPH_TWO_SIDED, SFX_MORPH_LOCAL_VIEWER, SFX_MORPH_SEPARATE_SPECULAR, SFX_MORPH_TEXTURE, SFX_MORPH_VERTEX_COLORS, SFX_MORPH_DEBUG_POSITIONS, SFX_MORPH_DEBUG_NORMALS)
 
 #ifndef SFX_MORPH_LIGHT_COUNT
 #define SFX_MORPH_LIGHT_COUNT 1
@@ -28,6 +28,22 @@
 #define SFX_MORPH_LIGHT_SLOTS SFX_MORPH_LIGHT_COUNT
 #else
 #define SFX_MORPH_LIGHT_SLOTS 1
+#endif
+
+// Each light's parts, one number per light of the list: 1 a position (a point or spot light), 2 a cone
+// (a spot light), 4 a specular term (the light's and a material's specular colour both not black); 7,
+// every part, where the define is absent.
+#ifdef SFX_MORPH_LIGHT_KINDS
+const int sfx_morphLightKinds[SFX_MORPH_LIGHT_SLOTS] = int[SFX_MORPH_LIGHT_SLOTS](SFX_MORPH_LIGHT_KINDS);
+int sfx_morphLightKind(int i)
+{
+    return sfx_morphLightKinds[i];
+}
+#else
+int sfx_morphLightKind(int i)
+{
+    return 7;
+}
 #endif
 
 #if defined(SFX_MORPH_DEBUG_POSITIONS) || defined(SFX_MORPH_DEBUG_NORMALS)
@@ -111,19 +127,20 @@ vec4 sfx_morphLight(int i, SfxMaterial m, vec3 p, vec3 n, inout vec4 specular)
                             gl_LightSource[k].quadraticAttenuation);
     vec4 la = gl_LightSource[k].ambient, ld = gl_LightSource[k].diffuse, ls = gl_LightSource[k].specular;
 #endif
-    vec3 l;
+    // What this light can have (SFX_MORPH_LIGHT_KINDS, from the lights OSG applies): the parts it cannot
+    // are left out when the shader is built, since llvmpipe would run both sides of a branch on them.
+    int kind = sfx_morphLightKind(i);
+    vec3 l = sfx_safeNormalize(position.xyz);
     float factor = 1.0;
-    if (position.w != 0.0)
+    if ((kind & 1) != 0 && position.w != 0.0)
     {
         vec3 towards = position.xyz / position.w - p;
         float d = length(towards);
         l = towards / max(d, 1e-30);
         factor = 1.0 / max(attenuation.x + attenuation.y * d + attenuation.z * d * d, 1e-30);
     }
-    else
-        l = sfx_safeNormalize(position.xyz);
     // A spot light (cutoff short of 180 degrees): nothing outside its cone.
-    if (cosCutoff > -0.99999)
+    if ((kind & 2) != 0 && cosCutoff > -0.99999)
     {
         float cosAngle = dot(-l, sfx_safeNormalize(spotDirection));
         factor *= cosAngle >= cosCutoff ? sfx_safePow(cosAngle, spotExponent) : 0.0;
@@ -134,7 +151,7 @@ vec4 sfx_morphLight(int i, SfxMaterial m, vec3 p, vec3 n, inout vec4 specular)
 #else
     vec3 toEye = vec3(0.0, 0.0, 1.0);
 #endif
-    if (nl > 0.0)
+    if ((kind & 4) != 0 && nl > 0.0)
         specular += factor * sfx_safePow(max(dot(n, sfx_safeNormalize(l + toEye)), 0.0), m.shininess) * m.specular * ls;
     return factor * (m.ambient * la + max(nl, 0.0) * m.diffuse * ld);
 }

@@ -15,6 +15,7 @@
 #include <OpenThreads/Mutex>
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -96,6 +97,8 @@ public:
     const char* className() const override { return "MorphGeometry"; }
     /// Update: the driven weights for this frame; cull: pushes the morph's state (rebuilt first if needed).
     void accept(osg::NodeVisitor& nv) override;
+    /// Draws as osg::Geometry, after checking that the lights OSG applied are those its look was chosen for.
+    void drawImplementation(osg::RenderInfo& renderInfo) const override;
 
     // setX() and getX() for every row of MorphGeometryProperties.h whose kind is ENUM or BOOL (the row says
     // its type, default, unit and what it does): WeightMode (default STATIC), Curve (default
@@ -240,14 +243,19 @@ protected:
     std::map<std::string, osg::ref_ptr<osg::StateSet>> _looks; ///< the look per state it is drawn in
     std::map<int, osg::ref_ptr<osg::StateSet>> _unitStates;    ///< the module's state on other texture units
     std::atomic<bool> _unitsRefused{false};
-    std::unique_ptr<detail::FogStates> _fog;       ///< the scene's fog for the look
-    std::unique_ptr<detail::ShadowStates> _shadow; ///< the shadows received by the look
-    osg::ref_ptr<osg::Uniform> _weights;           ///< the weights of the targets in _starts, in order
-    osg::ref_ptr<osg::Uniform> _starts;            ///< the first texel of each target of non-zero weight
-    osg::ref_ptr<osg::Uniform> _activeCount;       ///< how many targets have a non-zero weight
-    unsigned int _vertexCount = 0;                 ///< of the buffers (the base's vertices at the last rebuild)
-    unsigned int _slots = 0;                       ///< the lists' length (SFX_MORPH_TARGETS) at the last rebuild
-    std::vector<int> _storedSlot;                  ///< per target its slot in the buffers, or -1 (not stored)
+    /// The lights' parts the look's shader was last chosen for, 3 bits per light number (7: every part);
+    /// kNoLightParts where nothing is left out (aliasing mode, a program above). Checked at the draw.
+    static const std::uint32_t kNoLightParts = 0xffffffu;
+    mutable std::atomic<std::uint32_t> _assumedLightParts{kNoLightParts};
+    mutable std::atomic<bool> _lightPartsRefused{false}; ///< a light drawn had a part its cull did not see
+    std::unique_ptr<detail::FogStates> _fog;             ///< the scene's fog for the look
+    std::unique_ptr<detail::ShadowStates> _shadow;       ///< the shadows received by the look
+    osg::ref_ptr<osg::Uniform> _weights;                 ///< the weights of the targets in _starts, in order
+    osg::ref_ptr<osg::Uniform> _starts;                  ///< the first texel of each target of non-zero weight
+    osg::ref_ptr<osg::Uniform> _activeCount;             ///< how many targets have a non-zero weight
+    unsigned int _vertexCount = 0;                       ///< of the buffers (the base's vertices at the last rebuild)
+    unsigned int _slots = 0;                             ///< the lists' length (SFX_MORPH_TARGETS) at the last rebuild
+    std::vector<int> _storedSlot;                        ///< per target its slot in the buffers, or -1 (not stored)
     osg::ref_ptr<osg::TextureBuffer> _positionBuffer, _normalBuffer;
     mutable OpenThreads::Mutex _pickMutex;
     mutable osg::ref_ptr<osg::Vec3Array> _picked; ///< the shape at _pickedWeights, for intersection

@@ -28,6 +28,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <string>
 #include <vector>
 
 using namespace osgShaderFX;
@@ -513,4 +514,123 @@ TEST_CASE("a morph follows osg::LightModel's local viewer and separate specular,
         CHECK(mean <= 1.0); // measured 0/255 in every row and mode: the same per-vertex sums as fixed function
         CHECK(made >= row.changes);
     }
+}
+
+namespace {
+
+// Records the SFX_MORPH_LIGHT_KINDS define of the program the drawable is drawn with ("" for none), then
+// draws it.
+class KindsAtDraw : public osg::Drawable::DrawCallback
+{
+public:
+    mutable std::string kinds = "(not drawn)";
+    void drawImplementation(osg::RenderInfo& renderInfo, const osg::Drawable* drawable) const override
+    {
+        const osg::Program::PerContextProgram* program = renderInfo.getState()->getLastAppliedProgramObject();
+        const std::string defines = program ? program->getDefineString() : std::string();
+        const std::string name = "#define SFX_MORPH_LIGHT_KINDS ";
+        const std::string::size_type at = defines.find(name);
+        kinds = at == std::string::npos ? std::string()
+                                        : defines.substr(at + name.size(), defines.find('\n', at) - at - name.size());
+        drawable->drawImplementation(renderInfo);
+    }
+};
+
+// The parts of OpenGL 2.1's per-vertex lighting (section 2.14.1) a light can contribute, written from its
+// parameters: 1 the position's w not 0, 2 a cutoff under 180 degrees, 4 a specular colour where a material
+// has one too.
+unsigned int partsFromParameters(const osg::Light& light, bool materialSpecular)
+{
+    const osg::Vec4 s = light.getSpecular();
+    return (light.getPosition().w() != 0.0f ? 1u : 0u) + (light.getSpotCutoff() < 180.0f ? 2u : 0u) +
+           (materialSpecular && (s.r() > 0.0f || s.g() > 0.0f || s.b() > 0.0f) ? 4u : 0u);
+}
+
+} // namespace
+
+TEST_CASE("a morph's look leaves out the parts its lights and material lack, and lights as fixed function does",
+          "[render][MorphGeometry]")
+{
+    // Light 1 a spot light, or a directional one without specular colour; the material with or without a
+    // specular colour. The define the morph is drawn with names each light's parts as the light's parameters
+    // have them, and the frame matches OSG's fixed-function render of the model (3/255 mean).
+    struct Case
+    {
+        const char* name;
+        bool spot;
+        bool materialSpecular;
+    };
+    const Case cases[] = {
+        {"spot light, specular material", true, true},
+        {"spot light, material without specular", true, false},
+        {"directional light without specular colour, specular material", false, true},
+    };
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    for (const Case& c : cases)
+    {
+        INFO(c.name << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing") << " mode");
+        LookScene scene = lookScene(osg::Material::OFF, false);
+        if (c.spot)
+        {
+            scene.light->setPosition(osg::Vec4(-1.5f, -2.5f, 1.5f, 1.0f));
+            scene.light->setDirection(osg::Vec3(1.5f, 2.5f, -1.5f));
+            scene.light->setSpotCutoff(20.0f);
+            scene.light->setSpotExponent(6.0f);
+        }
+        else
+        {
+            scene.light->setPosition(osg::Vec4(-1.0f, -1.0f, 0.5f, 0.0f));
+            scene.light->setSpecular(osg::Vec4(0, 0, 0, 1));
+        }
+        osg::Material* material =
+            static_cast<osg::Material*>(scene.holder->getStateSet()->getAttribute(osg::StateAttribute::MATERIAL));
+        if (!c.materialSpecular) material->setSpecular(osg::Material::FRONT_AND_BACK, osg::Vec4(0, 0, 0, 1));
+        osg::ref_ptr<osg::Geometry> model = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24);
+        const osg::Vec3d eye(2.5, -3.5, 1.5);
+        osg::ref_ptr<osg::Image> reference = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, eye));
+        osg::ref_ptr<MorphGeometry> morph = morphAtRest(*model, scene.light.get());
+        osg::ref_ptr<KindsAtDraw> kinds = new KindsAtDraw;
+        morph->setDrawCallback(kinds.get());
+        osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), lookView(mode, eye));
+        const std::string expected =
+            std::to_string(partsFromParameters(*test::osgViewerHeadlight(), c.materialSpecular)) + ", " +
+            std::to_string(partsFromParameters(*scene.light, c.materialSpecular));
+        CHECK(kinds->kinds == expected);
+        int covered = 0;
+        const double mean = test::coveredMeanDifference(*morphed, *reference, covered);
+        INFO("mean difference " << mean << "/255 over " << covered << " pixels");
+        CHECK(covered > 400);
+        CHECK(mean <= 3.0);
+    }
+}
+
+TEST_CASE("a light positioned after a morph's cull is seen at its draw: every part from the next frame on",
+          "[render][MorphGeometry]")
+{
+    // A LightSource for light 0 (a spot light) after the morph in the graph: at the morph's cull only the
+    // view's headlight is positioned as light 0, but the stage applies the LightSource's last, so fixed
+    // function draws with the spot. From the frame after the first, the morph is drawn with every part
+    // of its lights and matches fixed function (3/255 mean).
+    LookScene scene = lookScene(osg::Material::OFF, false);
+    osg::ref_ptr<osg::LightSource> late = new osg::LightSource;
+    late->getLight()->setLightNum(0);
+    late->getLight()->setPosition(osg::Vec4(1.5f, -2.5f, 1.0f, 1.0f));
+    late->getLight()->setDirection(osg::Vec3(-1.5f, 2.5f, -1.0f));
+    late->getLight()->setSpotCutoff(25.0f);
+    late->getLight()->setDiffuse(osg::Vec4(0.9f, 0.9f, 0.9f, 1.0f));
+    scene.root->addChild(late.get()); // after the holder of the drawable
+    osg::ref_ptr<osg::Geometry> model = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24);
+    offscreen::RenderSettings s = lookView(GLMode::Compatibility, osg::Vec3d(2.5, -3.5, 1.5));
+    s.warmupFrames = 3;
+    osg::ref_ptr<osg::Image> reference = renderInLook(scene, model.get(), s);
+    osg::ref_ptr<MorphGeometry> morph = morphAtRest(*model, scene.light.get());
+    osg::ref_ptr<KindsAtDraw> kinds = new KindsAtDraw;
+    morph->setDrawCallback(kinds.get());
+    osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), s);
+    CHECK(kinds->kinds == "7, 7");
+    int covered = 0;
+    const double mean = test::coveredMeanDifference(*morphed, *reference, covered);
+    INFO("mean difference " << mean << "/255 over " << covered << " pixels");
+    CHECK(covered > 400);
+    CHECK(mean <= 3.0);
 }

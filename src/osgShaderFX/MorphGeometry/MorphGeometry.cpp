@@ -590,6 +590,7 @@ void MorphGeometry::accept(osg::NodeVisitor& nv)
             module = moduleFor(drawn.textureUnits);
             // The look's lights and material: not pushed under a program above, whose own light
             // uniforms (an AnisotropicEffect's, of the same names) they would hide.
+            if (drawn.program) _assumedLightParts.store(kNoLightParts);
             if (!drawn.program)
             {
                 if (useAliasing) aliasing = _aliasingState;

@@ -37,14 +37,41 @@ osg::StateSet* MorphGeometry::lookState(const detail::DrawState& d, bool aliasin
     else
         for (int i = 0; i < 8; ++i)
             if (d.lights & (1u << i)) numbers += (lights++ ? ", " : "") + std::to_string(i);
+    // Each light's parts (SFX_MORPH_LIGHT_KINDS): those it lacks are left out of the shader. Aliasing mode
+    // knows the lights it is given; compatibility mode the ones the cull sees positioned (checked at the
+    // draw: one positioned after it would win, and every part is then assumed, from the next frame on).
+    // No specular term where no material has a specular colour (osg::Material's and OpenGL's default).
+    const auto black = [](const osg::Vec4& c) { return c.r() == 0.0f && c.g() == 0.0f && c.b() == 0.0f; };
+    const bool materialSpecular = colorMode == int(osg::Material::SPECULAR) ||
+                                  !black(m->getSpecular(osg::Material::FRONT)) ||
+                                  (twoSided && !black(m->getSpecular(osg::Material::BACK)));
+    std::string kinds;
+    std::uint32_t assumed = kNoLightParts;
+    const bool known = aliasing || !_lightPartsRefused.load();
+    for (unsigned int i = 0, k = 0; d.lighting && i < lights; ++i)
+    {
+        unsigned int parts = detail::kAllLightParts;
+        if (aliasing)
+            parts = lightList().parts(i);
+        else
+        {
+            while (!(d.lights & (1u << k))) ++k;
+            if (known && d.lightsApplied[k]) parts = detail::lightPartsOf(*d.lightsApplied[k]);
+            assumed = (assumed & ~(7u << (3 * k))) | (parts << (3 * k));
+            ++k;
+        }
+        if (!materialSpecular) parts &= ~4u;
+        kinds += (i ? ", " : "") + std::to_string(parts);
+    }
+    _assumedLightParts.store(assumed); // every part in aliasing mode: its lights are the ones given
 
     std::ostringstream key;
     // The texture coordinates generated under an osg::TexGen on unit 0: its mode as the prelude numbers it.
     const int texGen = texture ? detail::texGenNumber(d.texGen0) : 0;
     // Unit 0's osg::TexEnv as the fragment stage numbers it (MODULATE, the default, needs no define).
     const int texEnv = texture ? detail::texEnvNumber(d.texEnv0) : 1;
-    key << d.lighting << ' ' << numbers << ' ' << colorMode << ' ' << twoSided << localViewer << separateSpecular << ' '
-        << texture << ' ' << texGen << ' ' << texEnv << ' ' << aliasing;
+    key << d.lighting << ' ' << numbers << ' ' << kinds << ' ' << colorMode << ' ' << twoSided << localViewer
+        << separateSpecular << ' ' << texture << ' ' << texGen << ' ' << texEnv << ' ' << aliasing;
     if (aliasing && d.lighting)
         for (osg::Material::Face face : {osg::Material::FRONT, osg::Material::BACK})
             key << ' ' << m->getEmission(face) << m->getAmbient(face) << m->getDiffuse(face) << m->getSpecular(face)
@@ -61,6 +88,7 @@ osg::StateSet* MorphGeometry::lookState(const detail::DrawState& d, bool aliasin
         ss->setDefine("SFX_MORPH_LIGHTING");
         ss->setDefine("SFX_MORPH_LIGHT_COUNT", std::to_string(lights));
         if (lights > 0) ss->setDefine("SFX_MORPH_LIGHT_NUMBERS", numbers);
+        if (lights > 0) ss->setDefine("SFX_MORPH_LIGHT_KINDS", kinds);
     }
     switch (colorMode)
     {
@@ -110,6 +138,25 @@ osg::StateSet* MorphGeometry::lookState(const detail::DrawState& d, bool aliasin
     }
     _looks[key.str()] = ss;
     return ss.get();
+}
+
+void MorphGeometry::drawImplementation(osg::RenderInfo& renderInfo) const
+{
+    // The look's shader leaves out the parts of a light that its cull did not see it have: where the light
+    // applied now has one of them (positioned after the cull looked), every part is assumed from now on.
+    const std::uint32_t assumed = _assumedLightParts.load();
+    const osg::State* state = renderInfo.getState();
+    for (unsigned int k = 0; assumed != kNoLightParts && state && k < 8; ++k)
+    {
+        const unsigned int parts = (assumed >> (3 * k)) & 7u;
+        if (parts == detail::kAllLightParts) continue;
+        const osg::Light* applied =
+            dynamic_cast<const osg::Light*>(state->getLastAppliedAttribute(osg::StateAttribute::LIGHT, k));
+        if (applied && (detail::lightPartsOf(*applied) & ~parts) && !_lightPartsRefused.exchange(true))
+            OSG_INFO << "osgShaderFX::MorphGeometry '" << getName() << "': light " << k << " drawn is not the one "
+                     << "its cull saw; lit with every part of a light from the next frame on" << std::endl;
+    }
+    osg::Geometry::drawImplementation(renderInfo);
 }
 
 osg::StateSet* MorphGeometry::moduleFor(const detail::TextureUnitUse& used)

@@ -1,6 +1,8 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
 #include "DrawState.h"
 
+#include <osgUtil/PositionalStateContainer>
+#include <osgUtil/RenderStage>
 #include <osgUtil/StateGraph>
 
 #include <algorithm>
@@ -179,7 +181,7 @@ DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
     DrawState state;
     state.shadow = shadowReceivingAt(cv.getNodePath());
     ModeSlot lighting, lights[8], texture2D, fog, texGenS, clipPlanes[6];
-    AttributeSlot program, material, lightModel, texture, fogAttribute, texGen, texEnv;
+    AttributeSlot program, material, lightModel, texture, fogAttribute, texGen, texEnv, lightAttributes[8];
     for (const osg::StateSet* ss : chain)
     {
         // A shadow technique's program is its receiving shader for plain models, not one to compose with:
@@ -188,6 +190,8 @@ DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
             program.apply(ss->getAttributePair(osg::StateAttribute::PROGRAM));
         lighting.apply(ss->getMode(GL_LIGHTING));
         for (int i = 0; i < 8; ++i) lights[i].apply(ss->getMode(GLenum(GL_LIGHT0 + i)));
+        for (unsigned int i = 0; i < 8; ++i)
+            lightAttributes[i].apply(ss->getAttributePair(osg::StateAttribute::LIGHT, i));
         texture2D.apply(ss->getTextureMode(0, GL_TEXTURE_2D));
         fog.apply(ss->getMode(GL_FOG));
         for (int i = 0; i < 6; ++i) clipPlanes[i].apply(ss->getMode(GLenum(GL_CLIP_PLANE0 + i)));
@@ -204,6 +208,20 @@ DrawState currentDrawState(osgUtil::CullVisitor& cv, const osg::StateSet* own)
     state.lighting = lighting.on();
     for (int i = 0; i < 8; ++i)
         if (lights[i].on()) state.lights |= 1u << i;
+    for (int i = 0; i < 8; ++i) state.lightsApplied[i] = dynamic_cast<const osg::Light*>(lightAttributes[i].attribute);
+    const osgUtil::RenderStage* stage = cv.getCurrentRenderStage();
+    if (const osgUtil::PositionalStateContainer* positioned = stage ? stage->getPositionalStateContainer() : nullptr)
+    {
+        const osgUtil::PositionalStateContainer::AttrMatrixList& list =
+            const_cast<osgUtil::PositionalStateContainer*>(positioned)->getAttrMatrixList();
+        for (auto it = list.rbegin(); it != list.rend(); ++it)
+        {
+            const osg::Light* light = dynamic_cast<const osg::Light*>(it->first.get());
+            if (light && light->getLightNum() >= 0 && light->getLightNum() < 8 &&
+                !state.lightsApplied[light->getLightNum()])
+                state.lightsApplied[light->getLightNum()] = light;
+        }
+    }
     state.material = dynamic_cast<const osg::Material*>(material.attribute);
     state.lightModel = dynamic_cast<const osg::LightModel*>(lightModel.attribute);
     state.texture0 = texture.attribute;

@@ -13,6 +13,7 @@
 #include "TextureUnits.h"
 
 #include <osg/Fog>
+#include <osg/Light>
 #include <osg/LightModel>
 #include <osg/Material>
 #include <osg/Program>
@@ -32,6 +33,10 @@ struct DrawState
     const osg::Program* program = nullptr; ///< the program in effect, or null (fixed function)
     bool lighting = false;                 ///< GL_LIGHTING
     unsigned int lights = 0;               ///< bit i: GL_LIGHT0 + i on
+    /// Light i as OSG will apply it, where the cull can know: the StateSets' own osg::Light of that number,
+    /// else the last one positioned in the render stage so far (a LightSource traversed before, the view's
+    /// light); null where neither is. One positioned later in the stage would win at the draw.
+    const osg::Light* lightsApplied[8] = {};
     const osg::Material* material = nullptr;
     const osg::LightModel* lightModel = nullptr;
     const osg::StateAttribute* texture0 = nullptr; ///< the texture on unit 0, or null

@@ -64,6 +64,19 @@ std::string LightList::numbers() const
     return numbers;
 }
 
+unsigned int lightPartsOf(const osg::Light& light)
+{
+    const osg::Vec4& specular = light.getSpecular();
+    return (light.getPosition().w() != 0.0f ? 1u : 0u) | (light.getSpotCutoff() < 180.0f ? 2u : 0u) |
+           (specular.r() != 0.0f || specular.g() != 0.0f || specular.b() != 0.0f ? 4u : 0u);
+}
+
+unsigned int LightList::parts(unsigned int i) const
+{
+    if (i < _lights.size()) return lightPartsOf(*_lights[i].light);
+    return lightPartsOf(*createHeadlight());
+}
+
 void LightList::addUniforms(osg::StateSet& ss)
 {
     const int n = int(count());

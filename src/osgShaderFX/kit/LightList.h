@@ -19,6 +19,13 @@
 namespace osgShaderFX {
 namespace detail {
 
+/// The parts of the fixed-function lighting a light has (the bits of MorphGeometry.vert's
+/// SFX_MORPH_LIGHT_KINDS): 1 a position (w not 0: a point or spot light), 2 a cone (a cutoff under 180
+/// degrees), 4 a specular colour that is not black.
+unsigned int lightPartsOf(const osg::Light& light);
+/// Every part: what is assumed of a light not known when a shader is chosen.
+const unsigned int kAllLightParts = 7;
+
 class LightList
 {
 public:
@@ -41,6 +48,8 @@ public:
     unsigned int count() const { return _lights.empty() ? 1u : size(); }
     /// The lights' numbers for gl_LightSource in compatibility mode, "0" with none: "0, 3".
     std::string numbers() const;
+    /// lightPartsOf() element i of the uniform arrays (the headlight's with none given).
+    unsigned int parts(unsigned int i) const;
 
     /// New uniform arrays of count() elements in `ss`, filled now; DYNAMIC (with `ss`) when lights are
     /// given, since update() changes them each frame.
