@@ -559,17 +559,19 @@ TEST_CASE("a morph's look leaves out the parts its lights and material lack, and
         const char* name;
         bool spot;
         bool materialSpecular;
+        bool specularFromColours = false; ///< colour mode SPECULAR: the vertex colours are the specular colour
     };
     const Case cases[] = {
         {"spot light, specular material", true, true},
         {"spot light, material without specular", true, false},
         {"directional light without specular colour, specular material", false, true},
+        {"spot light, material without specular, colour mode SPECULAR", true, false, true},
     };
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
     for (const Case& c : cases)
     {
         INFO(c.name << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing") << " mode");
-        LookScene scene = lookScene(osg::Material::OFF, false);
+        LookScene scene = lookScene(c.specularFromColours ? osg::Material::SPECULAR : osg::Material::OFF, false);
         if (c.spot)
         {
             scene.light->setPosition(osg::Vec4(-1.5f, -2.5f, 1.5f, 1.0f));
@@ -586,6 +588,7 @@ TEST_CASE("a morph's look leaves out the parts its lights and material lack, and
             static_cast<osg::Material*>(scene.holder->getStateSet()->getAttribute(osg::StateAttribute::MATERIAL));
         if (!c.materialSpecular) material->setSpecular(osg::Material::FRONT_AND_BACK, osg::Vec4(0, 0, 0, 1));
         osg::ref_ptr<osg::Geometry> model = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 48, 24);
+        if (c.specularFromColours) colourAndMap(*model);
         const osg::Vec3d eye(2.5, -3.5, 1.5);
         osg::ref_ptr<osg::Image> reference = renderInLook(scene, model.get(), lookView(GLMode::Compatibility, eye));
         osg::ref_ptr<MorphGeometry> morph = morphAtRest(*model, scene.light.get());
@@ -593,8 +596,9 @@ TEST_CASE("a morph's look leaves out the parts its lights and material lack, and
         morph->setDrawCallback(kinds.get());
         osg::ref_ptr<osg::Image> morphed = renderInLook(scene, morph.get(), lookView(mode, eye));
         const std::string expected =
-            std::to_string(partsFromParameters(*test::osgViewerHeadlight(), c.materialSpecular)) + ", " +
-            std::to_string(partsFromParameters(*scene.light, c.materialSpecular));
+            std::to_string(
+                partsFromParameters(*test::osgViewerHeadlight(), c.materialSpecular || c.specularFromColours)) +
+            ", " + std::to_string(partsFromParameters(*scene.light, c.materialSpecular || c.specularFromColours));
         CHECK(kinds->kinds == expected);
         int covered = 0;
         const double mean = test::coveredMeanDifference(*morphed, *reference, covered);
