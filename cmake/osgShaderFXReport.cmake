@@ -208,7 +208,10 @@ ABSOLUTE (the target's position):
 ${PLOT_morph-error}${MD_morph-error}
 Frame times against what a user compares with, the same mesh as a plain `osg::Geometry` drawn by fixed
 function, beside the peers (`osgAnimation`'s software morph, and its hardware morph with a `morphing.vert`
-written for the benchmark, as neither OSG nor Debian ships one):
+written for the benchmark, as neither OSG nor Debian ships one). The rows are drawn in turn in one context,
+at most seven beside the plain mesh, all from the camera that frames the plain sphere; a row's ratio is the
+median of its frames' ratios to the plain frames beside them. "llvmpipe's bound" is the same morph under a
+program that does nothing but morph (no lighting): what llvmpipe's texel fetches alone cost.
 
 ${MD_morph-frame-time}
 `TargetPrecision HALF_FLOAT` against `FULL_FLOAT`: the GPU's blended positions of the 100k-vertex sphere, 8

@@ -5,7 +5,7 @@
  *     weights animated, against the same mesh as a plain osg::Geometry drawn
  *     by fixed function: the morph at weight 0, 1, 8 and 32 animated targets,
  *     32 of which one is weighted, and osgAnimation::MorphGeometry's software
- *     and hardware transforms at 1, 8 and 32 targets, interleaved over rounds.
+ *     and hardware transforms at 1, 8 and 32 targets, drawn in turn in one context.
  *  2. GPU memory per vertex per target.
  *  3. The target builder's rate: a 100k-vertex source onto a 100k-triangle target.
  *  4. Stored displacement error of relative against absolute targets at
@@ -14,6 +14,7 @@
  *   osgshaderfx_benchmark_morph [--quick] [--only TEXT[,TEXT...]]
  */
 #include "DiffuseSphere.h"
+#include "FramesInTurn.h"
 #include "ImageCompare.h"
 #include "MallocThresholds.h"
 #include "MorphScene.h"
@@ -38,35 +39,9 @@
 #include <vector>
 
 using namespace osgShaderFX;
+using benchmarks::median;
 
 namespace {
-
-double median(std::vector<double> v)
-{
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
-// Every row seen from one camera, the one that frames the plain sphere: a morph's bound holds every shape
-// its weights can reach (17.7 for 32 bulges against the sphere's 1.73), and framing each row's own bound
-// drew the sphere a tenth as large, with a hundredth of the fragments.
-double msPerFrame(osg::Node* scene, unsigned int frames, const osg::BoundingSphere& framed)
-{
-    offscreen::RenderSettings s;
-    s.width = s.height = 512;
-    s.frameFromBound = false;
-    s.view = offscreen::frameBound(framed, s.fovy, 1.0);
-    s.warmupFrames = frames + 2;
-    s.time = 0.77 * (frames + 3) / 60.0 + 1.3; // the weight moves every frame
-    offscreen::OffscreenRenderer renderer;
-    if (!renderer.render(scene, s))
-    {
-        std::fprintf(stderr, "render failed: %s\n", renderer.error().c_str());
-        std::exit(1);
-    }
-    const std::vector<double>& t = renderer.frameSeconds();
-    return median(std::vector<double>(t.begin() + 3, t.end())) * 1000.0;
-}
 
 osg::ref_ptr<osg::Vec3Array> bulged(const osg::Vec3Array& base, float amount)
 {
@@ -259,8 +234,7 @@ int main(int argc, char** argv)
         if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) only = argv[++i];
     }
     benchmarks::keepMesaBuffersInHeap();
-    const unsigned int frames = quick ? 5 : 15;
-    const int rounds = quick ? 1 : 3;
+    const unsigned int cycles = quick ? 5 : 15;
 
     struct Variant
     {
@@ -283,6 +257,8 @@ int main(int argc, char** argv)
         {"MorphGeometry, 32 targets, 1 weighted", [](osg::Geometry& s) { return ourMorph(s, 32, 1); }},
         {"MorphGeometry, 32 targets static at 0", [](osg::Geometry& s) { return ourMorph(s, 32, 0); }},
         {"llvmpipe's bound: bare morph, 0 targets", [](osg::Geometry& s) { return bareMorph(s, 0); }},
+        {"llvmpipe's bound: bare morph, 1 target", [](osg::Geometry& s) { return bareMorph(s, 1); }},
+        {"llvmpipe's bound: bare morph, 8 targets", [](osg::Geometry& s) { return bareMorph(s, 8); }},
         {"llvmpipe's bound: bare morph, 32 targets", [](osg::Geometry& s) { return bareMorph(s, 32); }},
         {"1 target from a vertex attribute", [](osg::Geometry& s) { return attributePath(s); }},
         {"osgAnimation software, 1 target", [](osg::Geometry& s) { return animationMorph(s, 1, false); }},
@@ -312,28 +288,46 @@ int main(int argc, char** argv)
         spheres[i] = scenes::createSphereGeometry(osg::Vec3(), 1.0f, segments[i], segments[i] / 2);
         vertexCounts[i] = spheres[i]->getVertexArray()->getNumElements();
     }
-    std::vector<std::vector<double>> ms(variants.size() * 2);
-    for (int round = 0; round < rounds; ++round)
-        for (int i = 0; i < 2; ++i)
-            for (std::size_t v = 0; v < variants.size(); ++v)
-                ms[2 * v + i].push_back(
-                    msPerFrame(variants[v].build(*spheres[i]).get(), frames, spheres[i]->getBound()));
+    // Drawn in turn, one frame each in one context (FramesInTurn.h), in groups of at most 7 rows beside the
+    // plain geometry (all 21 at 1M vertices would hold some 6 GB): each row's ratio is the median over the
+    // cycles of its frame over the plain one's drawn beside it. Every row is seen from the camera that frames
+    // the plain sphere: a morph's bound holds every shape its weights can reach (5.4 for 8 of these bulges,
+    // 17.7 for 32, against 1.73), and framing each row's own bound drew its sphere that much smaller.
+    const std::size_t perGroup = 7;
+    std::vector<double> ratio(variants.size() * 2, 1.0), ms(variants.size() * 2, 0.0);
+    for (int i = 0; i < 2; ++i)
+    {
+        const offscreen::CameraView view = offscreen::frameBound(spheres[i]->getBound(), 30.0, 1.0);
+        for (std::size_t first = 1; first < variants.size(); first += perGroup)
+        {
+            std::vector<osg::ref_ptr<osg::Node>> built = {variants[0].build(*spheres[i])};
+            for (std::size_t v = first; v < variants.size() && v < first + perGroup; ++v)
+                built.push_back(variants[v].build(*spheres[i]));
+            std::vector<osg::Node*> scenes;
+            for (const osg::ref_ptr<osg::Node>& n : built) scenes.push_back(n.get());
+            const std::vector<std::vector<double>> t = benchmarks::framesInTurn(scenes, cycles, view);
+            if (first == 1) ms[i] = median(t[0]);
+            for (std::size_t j = 1; j < t.size(); ++j)
+            {
+                ms[2 * (first + j - 1) + i] = median(t[j]);
+                ratio[2 * (first + j - 1) + i] = benchmarks::medianRatio(t[j], t[0]);
+            }
+        }
+    }
 
-    std::printf(
-        "1. ms per frame at 512x512 (median of %u frames, median of %d rounds), ratio to the plain geometry drawn "
-        "by fixed function\n",
-        frames, rounds);
+    std::printf("1. ms per frame at 512x512 (median of %u frames drawn in turn), ratio to the plain geometry drawn "
+                "beside it by fixed function (median of the %u frames' ratios)\n",
+                cycles, cycles);
     std::printf("%-40s %8u vertices %7s %8u vertices %7s\n", "", vertexCounts[0], "ratio", vertexCounts[1], "ratio");
-    const double floor0 = median(ms[0]), floor1 = median(ms[1]);
     test::ReportTable times("morph-frame-time",
                             {"variant", "ms/frame " + std::to_string(vertexCounts[0]) + " vertices", "ratio",
                              "ms/frame " + std::to_string(vertexCounts[1]) + " vertices", "ratio"});
     for (std::size_t v = 0; v < variants.size(); ++v)
     {
-        const double a = median(ms[2 * v]), b = median(ms[2 * v + 1]);
-        std::printf("%-40s %14.2f ms %6.2fx %14.2f ms %6.2fx\n", variants[v].name, a, a / floor0, b, b / floor1);
-        times.row({variants[v].name, test::ReportTable::number(a), test::ReportTable::number(a / floor0, 3),
-                   test::ReportTable::number(b), test::ReportTable::number(b / floor1, 3)});
+        const double a = ms[2 * v], b = ms[2 * v + 1], ra = ratio[2 * v], rb = ratio[2 * v + 1];
+        std::printf("%-40s %14.2f ms %6.2fx %14.2f ms %6.2fx\n", variants[v].name, a, ra, b, rb);
+        times.row({variants[v].name, test::ReportTable::number(a), test::ReportTable::number(ra, 3),
+                   test::ReportTable::number(b), test::ReportTable::number(rb, 3)});
     }
     std::printf(
         "osgAnimation::MorphTransformHardware: with a morphing.vert written here (neither OSG nor Debian ships\n"
