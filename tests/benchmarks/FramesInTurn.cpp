@@ -11,7 +11,10 @@ namespace benchmarks {
 
 namespace {
 
-// Shows child (frame number mod children) of a switch, and notes which each frame showed.
+// Shows child (frame number mod children) of a switch, and notes which each frame showed. The update
+// traversal visits that child alone: osgUtil::UpdateVisitor traverses all children of a switch, and the
+// hidden scenes' update work (osgAnimation's software morph, 70 ms a frame at 1M vertices) would fall on
+// every frame.
 class ShowInTurn : public osg::NodeCallback
 {
 public:
@@ -23,7 +26,7 @@ public:
         const unsigned int child = nv->getFrameStamp()->getFrameNumber() % s->getNumChildren();
         s->setSingleChildOn(child);
         shown.push_back(child);
-        traverse(node, nv);
+        s->getChild(child)->accept(*nv);
     }
 };
 
