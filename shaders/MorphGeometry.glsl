@@ -5,8 +5,9 @@
 // Inputs: gl_VertexID (the vertex's index in the arrays). Uniforms (set by MorphGeometry):
 // sfx_morphPositions / sfx_morphNormals (texture buffers: target i, vertex v at i * count + v), and the
 // targets of non-zero weight, in order: sfx_morphActiveCount of them, the k-th starting at texel
-// sfx_morphStarts[k] with weight sfx_morphWeights[k]. Outputs: the morphed vertex and normal.
-#pragma import_defines(SFX_MORPH, SFX_MORPH_TARGETS, SFX_MORPH_NORMALS)
+// sfx_morphStarts[k] with weight sfx_morphWeights[k]; under SFX_MORPH_PACKED the targets packed, below, with
+// weight sfx_morphWeights[i] each. Outputs: the morphed vertex and normal.
+#pragma import_defines(SFX_MORPH, SFX_MORPH_TARGETS, SFX_MORPH_NORMALS, SFX_MORPH_PACKED)
 
 #ifdef SFX_MORPH
 // The lists' length: the most targets of non-zero weight at once (MorphGeometry counts them from its weights
@@ -15,7 +16,59 @@
 #define SFX_MORPH_TARGETS 1
 #endif
 
-#if SFX_MORPH_TARGETS > 0
+#if SFX_MORPH_TARGETS > 0 && defined(SFX_MORPH_PACKED)
+// Packed (the targets of the lists all weighted at once: STATIC and TIME_DRIVEN): the components of every
+// target one vertex after another, vertex v's component c (target c / 3, axis c % 3) in texel v * T + c / K,
+// lane c % K, K = SFX_MORPH_PACKED components a texel: 8 halves two to a 32-bit lane (RGBA32UI), or 4
+// floats (RGBA32F). So 8 targets take 3 fetches a vertex in halves, 6 in floats, against 8 one a target.
+#define SFX_MORPH_COMPONENTS (3 * SFX_MORPH_TARGETS)
+#define SFX_MORPH_TEXELS ((SFX_MORPH_COMPONENTS + SFX_MORPH_PACKED - 1) / SFX_MORPH_PACKED)
+#if SFX_MORPH_PACKED == 8
+#define SFX_MORPH_SAMPLER usamplerBuffer
+#else
+#define SFX_MORPH_SAMPLER samplerBuffer
+#endif
+uniform SFX_MORPH_SAMPLER sfx_morphPositions;
+uniform float sfx_morphWeights[SFX_MORPH_TARGETS];
+#ifdef SFX_MORPH_NORMALS
+uniform SFX_MORPH_SAMPLER sfx_morphNormals;
+#endif
+
+#if SFX_MORPH_PACKED == 8
+// An IEEE half in the low 16 bits, subnormals kept (not through a float subnormal: llvmpipe flushes those).
+float sfx_morphHalf(uint h)
+{
+    uint e = (h >> 10) & 0x1fu, m = h & 0x3ffu;
+    float magnitude = e == 0u ? float(m) * exp2(-24.0) : uintBitsToFloat(((e + 112u) << 23) | (m << 13));
+    return (h & 0x8000u) != 0u ? -magnitude : magnitude;
+}
+#endif
+
+// sum_i w_i d_i over the packed targets of `buffer`.
+vec3 sfx_morphPackedSum(SFX_MORPH_SAMPLER buffer)
+{
+    vec3 sum = vec3(0.0);
+    int first = gl_VertexID * SFX_MORPH_TEXELS;
+    for (int t = 0; t < SFX_MORPH_TEXELS; ++t)
+    {
+#if SFX_MORPH_PACKED == 8
+        uvec4 q = texelFetch(buffer, first + t);
+        float lane[8] = float[8](sfx_morphHalf(q.x), sfx_morphHalf(q.x >> 16), sfx_morphHalf(q.y),
+                                 sfx_morphHalf(q.y >> 16), sfx_morphHalf(q.z), sfx_morphHalf(q.z >> 16),
+                                 sfx_morphHalf(q.w), sfx_morphHalf(q.w >> 16));
+#else
+        vec4 q = texelFetch(buffer, first + t);
+        float lane[4] = float[4](q.x, q.y, q.z, q.w);
+#endif
+        for (int j = 0; j < SFX_MORPH_PACKED; ++j)
+        {
+            int c = t * SFX_MORPH_PACKED + j;
+            if (c < SFX_MORPH_COMPONENTS) sum[c % 3] += sfx_morphWeights[c / 3] * lane[j];
+        }
+    }
+    return sum;
+}
+#elif SFX_MORPH_TARGETS > 0
 uniform samplerBuffer sfx_morphPositions;
 uniform int sfx_morphActiveCount;
 uniform int sfx_morphStarts[SFX_MORPH_TARGETS];
@@ -30,7 +83,12 @@ void sfx_morph(inout vec4 vertex, inout vec3 normal)
 {
     vec3 position = vertex.xyz / vertex.w;
     vec3 blended = normal;
-#if SFX_MORPH_TARGETS > 0
+#if SFX_MORPH_TARGETS > 0 && defined(SFX_MORPH_PACKED)
+    position += sfx_morphPackedSum(sfx_morphPositions);
+#ifdef SFX_MORPH_NORMALS
+    blended += sfx_morphPackedSum(sfx_morphNormals);
+#endif
+#elif SFX_MORPH_TARGETS > 0
     // Only the targets of non-zero weight are in the lists, so those at weight 0 cost nothing: a sequence
     // touches two at a time, a static morph at weight 0 none (a branch on the weight would not do: llvmpipe
     // fetches on both sides of it; and lists as long as every target cost llvmpipe per vertex even unread).

@@ -255,7 +255,8 @@ protected:
     osg::ref_ptr<osg::Uniform> _activeCount;             ///< how many targets have a non-zero weight
     unsigned int _vertexCount = 0;                       ///< of the buffers (the base's vertices at the last rebuild)
     unsigned int _slots = 0;                             ///< the lists' length (SFX_MORPH_TARGETS) at the last rebuild
-    std::vector<int> _storedSlot;                        ///< per target its slot in the buffers, or -1 (not stored)
+    bool _packed = false;         ///< targets packed (SFX_MORPH_PACKED): every one stored weighted whenever any is
+    std::vector<int> _storedSlot; ///< per target its slot in the buffers, or -1 (not stored)
     osg::ref_ptr<osg::TextureBuffer> _positionBuffer, _normalBuffer;
     mutable OpenThreads::Mutex _pickMutex;
     mutable osg::ref_ptr<osg::Vec3Array> _picked; ///< the shape at _pickedWeights, for intersection

@@ -659,8 +659,14 @@ TEST_CASE("HALF_FLOAT stores the targets in 16-bit floats, and a morph beyond 65
     CHECK(formatOf(m->getMorphStateSet(), 6) == GL_RGBA32F_ARB);
     CHECK(formatOf(m->getMorphStateSet(), 7) == GL_RGBA32F_ARB);
     m->setTargetPrecision(MorphGeometry::HALF_FLOAT);
+    // Packed (a static morph): eight halves a texel, two to each 32-bit lane; one a target where the weights
+    // change by themselves.
+    CHECK(formatOf(m->getMorphStateSet(), 6) == GL_RGBA32UI_EXT);
+    CHECK(formatOf(m->getMorphStateSet(), 7) == GL_RGBA32UI_EXT);
+    m->setWeightMode(MorphGeometry::ANIMATED);
     CHECK(formatOf(m->getMorphStateSet(), 6) == GL_RGBA16F_ARB);
     CHECK(formatOf(m->getMorphStateSet(), 7) == GL_RGBA16F_ARB);
+    m->setWeightMode(MorphGeometry::STATIC);
     // 7e4 is past the largest half, 65504.
     osg::ref_ptr<osg::Vec3Array> far = scaled(base, 1.0f, osg::Vec3(7e4f, 0, 0));
     REQUIRE(m->addTarget(far.get(), nullptr, MorphGeometry::ABSOLUTE, 0.25f, "far") == 1);
@@ -668,4 +674,61 @@ TEST_CASE("HALF_FLOAT stores the targets in 16-bit floats, and a morph beyond 65
     CHECK(formatOf(m->getMorphStateSet(), 6) == GL_RGBA32F_ARB);
     CHECK(capture.contains("target 1 'far' moves a vertex by 70000"));
     CHECK(capture.contains("TargetPrecision HALF_FLOAT not used"));
+}
+
+TEST_CASE("packed targets: a vertex's components of every target one after another, 4 floats or 8 halves a texel",
+          "[MorphGeometry]")
+{
+    // Three targets weighted at once (STATIC): 9 components a vertex, so 3 RGBA32F texels a vertex, or 2
+    // RGBA32UI texels of 8 halves. Component c (target c / 3, axis c % 3) of vertex v in texel v * T + c / K,
+    // lane c % K; the halves decoded here from the IEEE 754 layout (sign, 5 exponent bits, 10 mantissa bits).
+    osg::ref_ptr<MorphGeometry> m = sphereMorph();
+    const osg::Vec3Array& base = vertices(*m);
+    std::vector<osg::ref_ptr<osg::Vec3Array>> targets;
+    for (int i = 0; i < 3; ++i)
+    {
+        targets.push_back(scaled(base, 1.5f + 0.25f * float(i), osg::Vec3(0.1f * float(i), -0.3f, 0.05f)));
+        REQUIRE(m->addTarget(targets.back().get(), nullptr, MorphGeometry::ABSOLUTE, 0.2f) == i);
+    }
+    auto dataOf = [&]() {
+        auto* buffer = dynamic_cast<const osg::TextureBuffer*>(
+            m->getMorphStateSet()->getTextureAttribute(6, osg::StateAttribute::TEXTURE));
+        REQUIRE(buffer != nullptr);
+        return buffer->getBufferData();
+    };
+    auto displacement = [&](int target, unsigned int v, int axis) {
+        return (*targets[std::size_t(target)])[v][axis] - base[v][axis];
+    };
+    auto decodeHalf = [](unsigned int h) {
+        const int e = int((h >> 10) & 31u), mantissa = int(h & 1023u);
+        const double magnitude =
+            e == 0 ? std::ldexp(double(mantissa), -24) : std::ldexp(1.0 + double(mantissa) / 1024.0, e - 15);
+        return (h & 0x8000u) ? -magnitude : magnitude;
+    };
+    const unsigned int n = static_cast<unsigned int>(base.size());
+    {
+        const auto* data = dynamic_cast<const osg::Vec4Array*>(dataOf());
+        REQUIRE(data != nullptr);
+        REQUIRE(data->size() == 3 * n);
+        for (unsigned int v : {0u, n / 2, n - 1})
+            for (int c = 0; c < 9; ++c)
+                CHECK((*data)[3 * v + unsigned(c / 4)][c % 4] == Approx(displacement(c / 3, v, c % 3)).margin(1e-6));
+    }
+    m->setTargetPrecision(MorphGeometry::HALF_FLOAT);
+    const auto* data = dynamic_cast<const osg::Vec4uiArray*>(dataOf());
+    REQUIRE(data != nullptr);
+    REQUIRE(data->size() == 2 * n);
+    for (unsigned int v : {0u, n / 2, n - 1})
+        for (int c = 0; c < 16; ++c)
+        {
+            const unsigned int word = (*data)[2 * v + unsigned(c / 8)][(c % 8) / 2];
+            const double value = decodeHalf(c % 2 ? word >> 16 : word & 0xffffu);
+            if (c >= 9)
+            {
+                CHECK(value == 0.0); // past the last target
+                continue;
+            }
+            const double exact = displacement(c / 3, v, c % 3);
+            CHECK(std::fabs(value - exact) <= std::fabs(exact) * std::ldexp(1.0, -11) + 1e-7);
+        }
 }

@@ -434,6 +434,15 @@ void MorphGeometry::makeWeightUniforms(unsigned int slots)
 void MorphGeometry::updateWeightUniform(const std::vector<float>& weights)
 {
     if (!_weights) return;
+    if (_packed)
+    {
+        // Packed: the weight of each target stored, in the buffer's order (0 while the curve is).
+        for (unsigned int i = 0; i < weights.size() && i < _storedSlot.size(); ++i)
+            if (_storedSlot[i] >= 0 && unsigned(_storedSlot[i]) < _weights->getNumElements())
+                _weights->setElement(unsigned(_storedSlot[i]), weights[i]);
+        _activeCount->set(int(_weights->getNumElements()));
+        return;
+    }
     // The targets of non-zero weight, in order: the shader fetches only these.
     unsigned int k = 0;
     for (unsigned int i = 0; i < weights.size() && k < _weights->getNumElements(); ++i)
@@ -486,6 +495,7 @@ void MorphGeometry::rebuild()
         anyNormals = anyNormals || _targets[i].normalDisplacements.valid();
     }
     _vertexCount = count;
+    _packed = !everyTarget;
     // The lists' length: the most targets of non-zero weight at once, from the weights and the mode.
     _slots = weightedTargets();
     ss->setDefine("SFX_MORPH_TARGETS", std::to_string(_slots));
@@ -508,13 +518,17 @@ void MorphGeometry::rebuild()
             displacements.push_back(_targets[i].displacements.get());
             normals.push_back(_targets[i].normalDisplacements.get());
         }
-        _positionBuffer = detail::targetBuffer(displacements, count, half);
+        // Where every stored target is weighted whenever any is (STATIC, TIME_DRIVEN), packed: a vertex's
+        // components of all of them in ceil(3 n / 8) fetches in halves, ceil(3 n / 4) in floats, not n.
+        const auto buffer = _packed ? detail::packedTargetBuffer : detail::targetBuffer;
+        if (_packed) ss->setDefine("SFX_MORPH_PACKED", half ? "8" : "4");
+        _positionBuffer = buffer(displacements, count, half);
         // Units 6 and 7: the geometry's own textures keep the low units.
         ss->setTextureAttribute(detail::kMorphPositionUnit, _positionBuffer.get());
         ss->addUniform(new osg::Uniform("sfx_morphPositions", detail::kMorphPositionUnit));
         if (anyNormals && _properties.MorphNormals)
         {
-            _normalBuffer = detail::targetBuffer(normals, count, half);
+            _normalBuffer = buffer(normals, count, half);
             ss->setTextureAttribute(detail::kMorphNormalUnit, _normalBuffer.get());
             ss->addUniform(new osg::Uniform("sfx_morphNormals", detail::kMorphNormalUnit));
             ss->setDefine("SFX_MORPH_NORMALS");

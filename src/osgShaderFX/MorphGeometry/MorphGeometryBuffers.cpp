@@ -51,5 +51,37 @@ osg::ref_ptr<osg::TextureBuffer> targetBuffer(const std::vector<const osg::Vec3A
     return buffer;
 }
 
+osg::ref_ptr<osg::TextureBuffer> packedTargetBuffer(const std::vector<const osg::Vec3Array*>& arrays,
+                                                    unsigned int count, bool half)
+{
+    const std::size_t lanes = half ? 8 : 4, components = 3 * arrays.size();
+    const std::size_t texels = (components + lanes - 1) / lanes;
+    // Component c of vertex v: texel v * texels + c / lanes, lane c % lanes; lanes past the last target 0.
+    auto component = [&](std::size_t c, unsigned int v) {
+        const osg::Vec3Array* a = arrays[c / 3];
+        return a ? (*a)[v][int(c % 3)] : 0.0f;
+    };
+    osg::ref_ptr<osg::TextureBuffer> buffer;
+    if (half)
+    {
+        osg::ref_ptr<osg::Vec4uiArray> data = new osg::Vec4uiArray(count * texels);
+        for (unsigned int v = 0; v < count; ++v)
+            for (std::size_t c = 0; c < components; ++c)
+            {
+                unsigned int& word = (*data)[v * texels + c / lanes][int(c % lanes / 2)];
+                word |= unsigned(halfOf(component(c, v))) << (c % 2 ? 16 : 0);
+            }
+        buffer = new osg::TextureBuffer(data.get());
+        buffer->setInternalFormat(GL_RGBA32UI_EXT);
+        return buffer;
+    }
+    osg::ref_ptr<osg::Vec4Array> data = new osg::Vec4Array(count * texels);
+    for (unsigned int v = 0; v < count; ++v)
+        for (std::size_t c = 0; c < components; ++c) (*data)[v * texels + c / lanes][int(c % lanes)] = component(c, v);
+    buffer = new osg::TextureBuffer(data.get());
+    buffer->setInternalFormat(GL_RGBA32F_ARB);
+    return buffer;
+}
+
 } // namespace detail
 } // namespace osgShaderFX
