@@ -6,8 +6,8 @@
 // sfx_morphPositions / sfx_morphNormals (texture buffers: target i, vertex v at i * count + v), and the
 // targets of non-zero weight, in order: sfx_morphActiveCount of them, the k-th starting at texel
 // sfx_morphStarts[k] with weight sfx_morphWeights[k]; under SFX_MORPH_PACKED the targets packed, below, with
-// weight sfx_morphWeights[i] each. Outputs: the morphed vertex and normal.
-#pragma import_defines(SFX_MORPH, SFX_MORPH_TARGETS, SFX_MORPH_NORMALS, SFX_MORPH_PACKED)
+// their weights in sfx_morphPackedWeights. Outputs: the morphed vertex and normal.
+#pragma import_defines(SFX_MORPH, SFX_MORPH_TARGETS, SFX_MORPH_NORMALS, SFX_MORPH_PACKED, SFX_MORPH_UNPACK_BY_HAND)
 
 #ifdef SFX_MORPH
 // The lists' length: the most targets of non-zero weight at once (MorphGeometry counts them from its weights
@@ -17,24 +17,32 @@
 #endif
 
 #if SFX_MORPH_TARGETS > 0 && defined(SFX_MORPH_PACKED)
-// Packed (the targets of the lists all weighted at once: STATIC and TIME_DRIVEN): the components of every
-// target one vertex after another, vertex v's component c (target c / 3, axis c % 3) in texel v * T + c / K,
-// lane c % K, K = SFX_MORPH_PACKED components a texel: 8 halves two to a 32-bit lane (RGBA32UI), or 4
-// floats (RGBA32F). So 8 targets take 3 fetches a vertex in halves, 6 in floats, against 8 one a target.
-#define SFX_MORPH_COMPONENTS (3 * SFX_MORPH_TARGETS)
-#define SFX_MORPH_TEXELS ((SFX_MORPH_COMPONENTS + SFX_MORPH_PACKED - 1) / SFX_MORPH_PACKED)
+// Packed (4 or more targets, all weighted at once: STATIC and TIME_DRIVEN): the targets in groups of
+// K = SFX_MORPH_PACKED, vertex v's group g in texels (3 v G + 3 g) on, one an axis, the group's k-th target in
+// lane k: K = 8 halves two to a 32-bit lane (RGBA32UI, the even one low), or K = 4 floats (RGBA32F). Weight
+// of the group's k-th target: sfx_morphPackedWeights[g K / 4 + k / 4][k % 4]. So 8 targets take 3 fetches a
+// vertex in halves, 6 in floats, against 8 one a target.
+#define SFX_MORPH_GROUPS ((SFX_MORPH_TARGETS + SFX_MORPH_PACKED - 1) / SFX_MORPH_PACKED)
 #if SFX_MORPH_PACKED == 8
 #define SFX_MORPH_SAMPLER usamplerBuffer
 #else
 #define SFX_MORPH_SAMPLER samplerBuffer
 #endif
 uniform SFX_MORPH_SAMPLER sfx_morphPositions;
-uniform float sfx_morphWeights[SFX_MORPH_TARGETS];
+uniform vec4 sfx_morphPackedWeights[SFX_MORPH_GROUPS * SFX_MORPH_PACKED / 4];
 #ifdef SFX_MORPH_NORMALS
 uniform SFX_MORPH_SAMPLER sfx_morphNormals;
 #endif
 
 #if SFX_MORPH_PACKED == 8
+#if defined(GL_ARB_shading_language_packing) && !defined(SFX_MORPH_UNPACK_BY_HAND)
+// The prelude enables the extension where the driver has it (llvmpipe converts 8 halves at once); tests set
+// SFX_MORPH_UNPACK_BY_HAND to check the other path on such a driver.
+vec4 sfx_morphHalves(uint low, uint high)
+{
+    return vec4(unpackHalf2x16(low), unpackHalf2x16(high));
+}
+#else
 // An IEEE half in the low 16 bits, subnormals kept (not through a float subnormal: llvmpipe flushes those).
 float sfx_morphHalf(uint h)
 {
@@ -42,29 +50,37 @@ float sfx_morphHalf(uint h)
     float magnitude = e == 0u ? float(m) * exp2(-24.0) : uintBitsToFloat(((e + 112u) << 23) | (m << 13));
     return (h & 0x8000u) != 0u ? -magnitude : magnitude;
 }
+
+vec4 sfx_morphHalves(uint low, uint high)
+{
+    return vec4(sfx_morphHalf(low), sfx_morphHalf(low >> 16), sfx_morphHalf(high), sfx_morphHalf(high >> 16));
+}
+#endif
+
+// One axis of a group: its 8 components against their weights.
+float sfx_morphAxis(uvec4 q, vec4 w0, vec4 w1)
+{
+    return dot(sfx_morphHalves(q.x, q.y), w0) + dot(sfx_morphHalves(q.z, q.w), w1);
+}
 #endif
 
 // sum_i w_i d_i over the packed targets of `buffer`.
 vec3 sfx_morphPackedSum(SFX_MORPH_SAMPLER buffer)
 {
     vec3 sum = vec3(0.0);
-    int first = gl_VertexID * SFX_MORPH_TEXELS;
-    for (int t = 0; t < SFX_MORPH_TEXELS; ++t)
+    int first = gl_VertexID * 3 * SFX_MORPH_GROUPS;
+    for (int g = 0; g < SFX_MORPH_GROUPS; ++g)
     {
+        int texel = first + 3 * g;
 #if SFX_MORPH_PACKED == 8
-        uvec4 q = texelFetch(buffer, first + t);
-        float lane[8] = float[8](sfx_morphHalf(q.x), sfx_morphHalf(q.x >> 16), sfx_morphHalf(q.y),
-                                 sfx_morphHalf(q.y >> 16), sfx_morphHalf(q.z), sfx_morphHalf(q.z >> 16),
-                                 sfx_morphHalf(q.w), sfx_morphHalf(q.w >> 16));
+        vec4 w0 = sfx_morphPackedWeights[2 * g], w1 = sfx_morphPackedWeights[2 * g + 1];
+        sum += vec3(sfx_morphAxis(texelFetch(buffer, texel), w0, w1), sfx_morphAxis(texelFetch(buffer, texel + 1), w0, w1),
+                    sfx_morphAxis(texelFetch(buffer, texel + 2), w0, w1));
 #else
-        vec4 q = texelFetch(buffer, first + t);
-        float lane[4] = float[4](q.x, q.y, q.z, q.w);
+        vec4 w = sfx_morphPackedWeights[g];
+        sum += vec3(dot(texelFetch(buffer, texel), w), dot(texelFetch(buffer, texel + 1), w),
+                    dot(texelFetch(buffer, texel + 2), w));
 #endif
-        for (int j = 0; j < SFX_MORPH_PACKED; ++j)
-        {
-            int c = t * SFX_MORPH_PACKED + j;
-            if (c < SFX_MORPH_COMPONENTS) sum[c % 3] += sfx_morphWeights[c / 3] * lane[j];
-        }
     }
     return sum;
 }

@@ -253,6 +253,7 @@ protected:
     osg::ref_ptr<osg::Uniform> _weights;                 ///< the weights of the targets in _starts, in order
     osg::ref_ptr<osg::Uniform> _starts;                  ///< the first texel of each target of non-zero weight
     osg::ref_ptr<osg::Uniform> _activeCount;             ///< how many targets have a non-zero weight
+    osg::ref_ptr<osg::Uniform> _packedWeights;           ///< packed: each stored target's weight at its slot
     unsigned int _vertexCount = 0;                       ///< of the buffers (the base's vertices at the last rebuild)
     unsigned int _slots = 0;                             ///< the lists' length (SFX_MORPH_TARGETS) at the last rebuild
     bool _packed = false;         ///< targets packed (SFX_MORPH_PACKED): every one stored weighted whenever any is

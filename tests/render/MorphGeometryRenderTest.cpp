@@ -328,6 +328,86 @@ TEST_CASE("morphed normals match the blend n0 + sum w dn in double, cancelling o
     CHECK(worst < 1e-6);
 }
 
+TEST_CASE("packed targets: ten weighted at once morph positions and normals as the blend in double",
+          "[render][MorphGeometry]")
+{
+    // Ten targets (RELATIVE, with normals), the first at weight 0 (not stored: the others' slots start at 0),
+    // nine weighted at once, one of them negative: packed in 3 groups of 4 floats or 2 groups of 8 halves (the
+    // last partly empty). Against p0 + sum w_i d_i and n0 + sum w_i dn_i in double: float's 4e-6 per unit of
+    // sum |w|, and in halves also each component's rounding, sum |w_i| max(2^-11 |d_i|, 2^-25).
+    const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
+    const int precision = GENERATE(0, 1, 2); // floats; halves; halves unpacked without the driver's unpackHalf2x16
+    const bool half = precision > 0;
+    INFO((half ? "HALF_FLOAT" : "FULL_FLOAT") << (precision == 2 ? " unpacked by hand" : "") << " in "
+                                              << (mode == GLMode::Compatibility ? "compatibility" : "aliasing"));
+    osg::ref_ptr<osg::Geometry> sphere = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 24, 12);
+    const osg::Vec3Array& base = *static_cast<const osg::Vec3Array*>(sphere->getVertexArray());
+    const osg::Vec3Array& n0 = *static_cast<const osg::Vec3Array*>(sphere->getNormalArray());
+    osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*sphere, osg::CopyOp::DEEP_COPY_ARRAYS);
+    m->setAllowWeightsOutsideUnitRange(true);
+    if (half) m->setTargetPrecision(MorphGeometry::HALF_FLOAT);
+    std::vector<osg::ref_ptr<osg::Vec3Array>> d, dn;
+    std::vector<double> w;
+    for (int i = 0; i < 10; ++i)
+    {
+        d.push_back(new osg::Vec3Array);
+        dn.push_back(new osg::Vec3Array);
+        for (const osg::Vec3& p : base)
+        {
+            d.back()->push_back(osg::Vec3(0.3f * std::sin(float(i) + 2.0f * p.x()), 0.2f * std::cos(float(i) * p.y()),
+                                          0.05f * float(i) * p.z()));
+            dn.back()->push_back(osg::Vec3(0.1f * float(i % 3), -0.2f * p.z(), 0.05f * float(i)));
+        }
+        w.push_back(i == 0 ? 0.0 : (i == 4 ? -0.35 : 0.04 * i));
+        REQUIRE(m->addTarget(d.back().get(), dn.back().get(), MorphGeometry::RELATIVE, float(w.back())) == i);
+    }
+    REQUIRE(m->getMorphStateSet()->getDefinePair("SFX_MORPH_PACKED") != nullptr);
+    CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_PACKED")->first == (half ? "8" : "4"));
+    osg::ref_ptr<MorphGeometry> points = asPoints(*m);
+    if (precision == 2) points->getOrCreateStateSet()->setDefine("SFX_MORPH_UNPACK_BY_HAND");
+    // Then one weight changed on the static morph: its next frame draws the new blend.
+    for (int pass = 0; pass < 4; ++pass)
+    {
+        const bool normals = pass % 2 == 1;
+        if (pass == 2) points->setWeight(6, float(w[6] = 0.6));
+        const std::vector<osg::Vec3> got = readBack(*points, mode, 0.0, normals);
+        double worstOverBound = 0.0, worst = 0.0;
+        for (std::size_t v = 0; v < got.size(); ++v)
+            for (int c = 0; c < 3; ++c)
+            {
+                double expected = normals ? n0[v][c] : base[v][c], bound = 4e-6;
+                for (std::size_t i = 0; i < w.size(); ++i)
+                {
+                    const double di = normals ? (*dn[i])[v][c] : (*d[i])[v][c];
+                    expected += float(w[i]) * di;
+                    bound += std::fabs(w[i]) *
+                             (4e-6 + (half ? std::max(std::ldexp(std::fabs(di), -11), std::ldexp(1.0, -25)) : 0.0));
+                }
+                const double e = std::fabs(double(got[v][c]) - expected);
+                worst = std::max(worst, std::isfinite(e) ? e : 1e30);
+                worstOverBound = std::max(worstOverBound, std::isfinite(e) ? e / bound : 1e30);
+            }
+        INFO((normals ? "normals" : "positions") << (pass >= 2 ? " after a weight changed" : "") << ": worst " << worst
+                                                 << ", " << worstOverBound << " of the bound");
+        CHECK(worstOverBound <= 1.0);
+    }
+    // Four displacements below the smallest normal half (6.1e-5), packed: kept as subnormal halves, not
+    // flushed to 0 (that would miss by 3.6e-5).
+    osg::ref_ptr<MorphGeometry> small = new MorphGeometry(*points, osg::CopyOp::SHALLOW_COPY);
+    small->removeTargets();
+    osg::ref_ptr<osg::Vec3Array> tiny = new osg::Vec3Array(static_cast<unsigned int>(base.size()));
+    std::fill(tiny->begin(), tiny->end(), osg::Vec3(3e-5f, -1.5e-5f, 4e-5f));
+    for (unsigned int i = 0; i < 4; ++i)
+        REQUIRE(small->addTarget(tiny.get(), nullptr, MorphGeometry::RELATIVE, 0.225f) == int(i));
+    REQUIRE(small->getMorphStateSet()->getDefinePair("SFX_MORPH_PACKED") != nullptr);
+    const std::vector<osg::Vec3> kept = readBack(*small, mode, 0.0, false);
+    double worst = 0.0;
+    for (std::size_t v = 0; v < kept.size(); ++v)
+        worst = std::max(worst, double((kept[v] - (base[v] + (*tiny)[v] * 0.9f)).length()));
+    INFO("subnormal displacements: worst " << worst);
+    CHECK(worst < 6e-6);
+}
+
 TEST_CASE("a sequence walks the key shapes in order", "[render][MorphGeometry]")
 {
     const Fixture f = makeArrays();

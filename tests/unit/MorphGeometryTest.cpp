@@ -659,14 +659,8 @@ TEST_CASE("HALF_FLOAT stores the targets in 16-bit floats, and a morph beyond 65
     CHECK(formatOf(m->getMorphStateSet(), 6) == GL_RGBA32F_ARB);
     CHECK(formatOf(m->getMorphStateSet(), 7) == GL_RGBA32F_ARB);
     m->setTargetPrecision(MorphGeometry::HALF_FLOAT);
-    // Packed (a static morph): eight halves a texel, two to each 32-bit lane; one a target where the weights
-    // change by themselves.
-    CHECK(formatOf(m->getMorphStateSet(), 6) == GL_RGBA32UI_EXT);
-    CHECK(formatOf(m->getMorphStateSet(), 7) == GL_RGBA32UI_EXT);
-    m->setWeightMode(MorphGeometry::ANIMATED);
     CHECK(formatOf(m->getMorphStateSet(), 6) == GL_RGBA16F_ARB);
     CHECK(formatOf(m->getMorphStateSet(), 7) == GL_RGBA16F_ARB);
-    m->setWeightMode(MorphGeometry::STATIC);
     // 7e4 is past the largest half, 65504.
     osg::ref_ptr<osg::Vec3Array> far = scaled(base, 1.0f, osg::Vec3(7e4f, 0, 0));
     REQUIRE(m->addTarget(far.get(), nullptr, MorphGeometry::ABSOLUTE, 0.25f, "far") == 1);
@@ -676,28 +670,33 @@ TEST_CASE("HALF_FLOAT stores the targets in 16-bit floats, and a morph beyond 65
     CHECK(capture.contains("TargetPrecision HALF_FLOAT not used"));
 }
 
-TEST_CASE("packed targets: a vertex's components of every target one after another, 4 floats or 8 halves a texel",
-          "[MorphGeometry]")
+TEST_CASE("packed targets: groups of 4 floats or 8 halves, an axis a texel, where they save fetches", "[MorphGeometry]")
 {
-    // Three targets weighted at once (STATIC): 9 components a vertex, so 3 RGBA32F texels a vertex, or 2
-    // RGBA32UI texels of 8 halves. Component c (target c / 3, axis c % 3) of vertex v in texel v * T + c / K,
-    // lane c % K; the halves decoded here from the IEEE 754 layout (sign, 5 exponent bits, 10 mantissa bits).
+    // Five targets weighted at once (STATIC): packed in groups of K, vertex v's group g in texels
+    // 3 (v G + g) + axis, target s of the group in lane s % K. In floats 2 groups of 4 (6 texels a vertex),
+    // in halves 1 group of 8 (3 texels), two halves a 32-bit lane, the even target low. Three targets stay one
+    // a texel (packing starts where 3 fetches a group beat one a target). The halves decoded here from the
+    // IEEE 754 layout (sign, 5 exponent bits, 10 mantissa bits).
     osg::ref_ptr<MorphGeometry> m = sphereMorph();
     const osg::Vec3Array& base = vertices(*m);
     std::vector<osg::ref_ptr<osg::Vec3Array>> targets;
-    for (int i = 0; i < 3; ++i)
-    {
-        targets.push_back(scaled(base, 1.5f + 0.25f * float(i), osg::Vec3(0.1f * float(i), -0.3f, 0.05f)));
-        REQUIRE(m->addTarget(targets.back().get(), nullptr, MorphGeometry::ABSOLUTE, 0.2f) == i);
-    }
     auto dataOf = [&]() {
         auto* buffer = dynamic_cast<const osg::TextureBuffer*>(
             m->getMorphStateSet()->getTextureAttribute(6, osg::StateAttribute::TEXTURE));
         REQUIRE(buffer != nullptr);
         return buffer->getBufferData();
     };
-    auto displacement = [&](int target, unsigned int v, int axis) {
-        return (*targets[std::size_t(target)])[v][axis] - base[v][axis];
+    for (int i = 0; i < 5; ++i)
+    {
+        targets.push_back(scaled(base, 1.5f + 0.25f * float(i), osg::Vec3(0.1f * float(i), -0.3f, 0.05f)));
+        REQUIRE(m->addTarget(targets.back().get(), nullptr, MorphGeometry::ABSOLUTE, 0.2f) == i);
+        // Three targets: one fetch each, unpacked.
+        if (i == 2) CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_PACKED") == nullptr);
+    }
+    REQUIRE(m->getMorphStateSet()->getDefinePair("SFX_MORPH_PACKED") != nullptr);
+    CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_PACKED")->first == "4");
+    auto displacement = [&](unsigned int s, unsigned int v, int axis) {
+        return (*targets[s])[v][axis] - base[v][axis];
     };
     auto decodeHalf = [](unsigned int h) {
         const int e = int((h >> 10) & 31u), mantissa = int(h & 1023u);
@@ -709,26 +708,30 @@ TEST_CASE("packed targets: a vertex's components of every target one after anoth
     {
         const auto* data = dynamic_cast<const osg::Vec4Array*>(dataOf());
         REQUIRE(data != nullptr);
-        REQUIRE(data->size() == 3 * n);
+        REQUIRE(data->size() == 6 * n);
         for (unsigned int v : {0u, n / 2, n - 1})
-            for (int c = 0; c < 9; ++c)
-                CHECK((*data)[3 * v + unsigned(c / 4)][c % 4] == Approx(displacement(c / 3, v, c % 3)).margin(1e-6));
+            for (unsigned int s = 0; s < 8; ++s)
+                for (int axis = 0; axis < 3; ++axis)
+                {
+                    const float stored = (*data)[3 * (v * 2 + s / 4) + unsigned(axis)][int(s % 4)];
+                    CHECK(stored == Approx(s < 5 ? displacement(s, v, axis) : 0.0f).margin(1e-6));
+                }
     }
     m->setTargetPrecision(MorphGeometry::HALF_FLOAT);
+    CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_PACKED")->first == "8");
     const auto* data = dynamic_cast<const osg::Vec4uiArray*>(dataOf());
     REQUIRE(data != nullptr);
-    REQUIRE(data->size() == 2 * n);
+    REQUIRE(data->size() == 3 * n);
     for (unsigned int v : {0u, n / 2, n - 1})
-        for (int c = 0; c < 16; ++c)
-        {
-            const unsigned int word = (*data)[2 * v + unsigned(c / 8)][(c % 8) / 2];
-            const double value = decodeHalf(c % 2 ? word >> 16 : word & 0xffffu);
-            if (c >= 9)
+        for (unsigned int s = 0; s < 8; ++s)
+            for (int axis = 0; axis < 3; ++axis)
             {
-                CHECK(value == 0.0); // past the last target
-                continue;
+                const unsigned int word = (*data)[3 * v + unsigned(axis)][int(s / 2)];
+                const double value = decodeHalf(s % 2 ? word >> 16 : word & 0xffffu);
+                const double exact = s < 5 ? displacement(s, v, axis) : 0.0;
+                CHECK(std::fabs(value - exact) <= std::fabs(exact) * std::ldexp(1.0, -11) + 1e-7);
             }
-            const double exact = displacement(c / 3, v, c % 3);
-            CHECK(std::fabs(value - exact) <= std::fabs(exact) * std::ldexp(1.0, -11) + 1e-7);
-        }
+    // Where the weights change by themselves, one target a fetch, in RGBA16F.
+    m->setWeightMode(MorphGeometry::ANIMATED);
+    CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_PACKED") == nullptr);
 }

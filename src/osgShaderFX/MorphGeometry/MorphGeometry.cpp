@@ -315,6 +315,13 @@ void MorphGeometry::replaceWeightUniform()
     next->removeUniform(_starts.get());
     next->removeUniform(_activeCount.get());
     makeWeightUniforms(_weights->getNumElements());
+    if (_packedWeights)
+    {
+        next->removeUniform(_packedWeights.get());
+        _packedWeights =
+            new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_morphPackedWeights", int(_packedWeights->getNumElements()));
+        next->addUniform(_packedWeights.get());
+    }
     updateWeightUniform(effectiveWeights(0.0));
     next->addUniform(_weights.get());
     next->addUniform(_starts.get());
@@ -434,14 +441,14 @@ void MorphGeometry::makeWeightUniforms(unsigned int slots)
 void MorphGeometry::updateWeightUniform(const std::vector<float>& weights)
 {
     if (!_weights) return;
-    if (_packed)
+    if (_packedWeights)
     {
-        // Packed: the weight of each target stored, in the buffer's order (0 while the curve is).
+        // Packed: the weight of each target stored at its slot in the buffer (0 while the curve is).
+        std::vector<osg::Vec4> packed(_packedWeights->getNumElements());
         for (unsigned int i = 0; i < weights.size() && i < _storedSlot.size(); ++i)
-            if (_storedSlot[i] >= 0 && unsigned(_storedSlot[i]) < _weights->getNumElements())
-                _weights->setElement(unsigned(_storedSlot[i]), weights[i]);
-        _activeCount->set(int(_weights->getNumElements()));
-        return;
+            if (_storedSlot[i] >= 0 && unsigned(_storedSlot[i]) / 4 < packed.size())
+                packed[unsigned(_storedSlot[i]) / 4][_storedSlot[i] % 4] = weights[i];
+        for (unsigned int e = 0; e < packed.size(); ++e) _packedWeights->setElement(e, packed[e]);
     }
     // The targets of non-zero weight, in order: the shader fetches only these.
     unsigned int k = 0;
@@ -495,7 +502,8 @@ void MorphGeometry::rebuild()
         anyNormals = anyNormals || _targets[i].normalDisplacements.valid();
     }
     _vertexCount = count;
-    _packed = !everyTarget;
+    // Packed where it saves fetches: 3 a group of 8 (halves) or 4 (floats) against one a target.
+    _packed = !everyTarget && stored.size() >= 4;
     // The lists' length: the most targets of non-zero weight at once, from the weights and the mode.
     _slots = weightedTargets();
     ss->setDefine("SFX_MORPH_TARGETS", std::to_string(_slots));
@@ -536,11 +544,18 @@ void MorphGeometry::rebuild()
     }
 
     makeWeightUniforms(std::max(1u, _slots));
+    _packedWeights = nullptr;
+    if (_packed && _positionBuffer.valid())
+    {
+        const unsigned int lanes = half ? 8 : 4, groups = (unsigned(stored.size()) + lanes - 1) / lanes;
+        _packedWeights = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_morphPackedWeights", int(groups * lanes / 4));
+        ss->addUniform(_packedWeights.get());
+    }
     updateWeightUniform(effectiveWeights(_lastTime));
     if (_properties.WeightMode != STATIC)
     {
-        for (osg::Uniform* u : {_weights.get(), _starts.get(), _activeCount.get()})
-            u->setDataVariance(osg::Object::DYNAMIC);
+        for (osg::Uniform* u : {_weights.get(), _starts.get(), _activeCount.get(), _packedWeights.get()})
+            if (u) u->setDataVariance(osg::Object::DYNAMIC);
         ss->setDataVariance(osg::Object::DYNAMIC);
     }
     ss->addUniform(_weights.get());

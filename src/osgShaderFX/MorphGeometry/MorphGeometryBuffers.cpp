@@ -54,30 +54,30 @@ osg::ref_ptr<osg::TextureBuffer> targetBuffer(const std::vector<const osg::Vec3A
 osg::ref_ptr<osg::TextureBuffer> packedTargetBuffer(const std::vector<const osg::Vec3Array*>& arrays,
                                                     unsigned int count, bool half)
 {
-    const std::size_t lanes = half ? 8 : 4, components = 3 * arrays.size();
-    const std::size_t texels = (components + lanes - 1) / lanes;
-    // Component c of vertex v: texel v * texels + c / lanes, lane c % lanes; lanes past the last target 0.
-    auto component = [&](std::size_t c, unsigned int v) {
-        const osg::Vec3Array* a = arrays[c / 3];
-        return a ? (*a)[v][int(c % 3)] : 0.0f;
-    };
+    const std::size_t lanes = half ? 8 : 4, groups = (arrays.size() + lanes - 1) / lanes;
+    // Vertex v's group g in texels 3 (v groups + g) + axis; the group's k-th array in lane k.
     osg::ref_ptr<osg::TextureBuffer> buffer;
     if (half)
     {
-        osg::ref_ptr<osg::Vec4uiArray> data = new osg::Vec4uiArray(count * texels);
+        osg::ref_ptr<osg::Vec4uiArray> data = new osg::Vec4uiArray(count * 3 * groups);
         for (unsigned int v = 0; v < count; ++v)
-            for (std::size_t c = 0; c < components; ++c)
-            {
-                unsigned int& word = (*data)[v * texels + c / lanes][int(c % lanes / 2)];
-                word |= unsigned(halfOf(component(c, v))) << (c % 2 ? 16 : 0);
-            }
+            for (std::size_t s = 0; s < arrays.size(); ++s)
+                if (arrays[s])
+                    for (int axis = 0; axis < 3; ++axis)
+                    {
+                        unsigned int& word = (*data)[3 * (v * groups + s / lanes) + axis][int(s % lanes / 2)];
+                        word |= unsigned(halfOf((*arrays[s])[v][axis])) << (s % 2 ? 16 : 0);
+                    }
         buffer = new osg::TextureBuffer(data.get());
         buffer->setInternalFormat(GL_RGBA32UI_EXT);
         return buffer;
     }
-    osg::ref_ptr<osg::Vec4Array> data = new osg::Vec4Array(count * texels);
+    osg::ref_ptr<osg::Vec4Array> data = new osg::Vec4Array(count * 3 * groups);
     for (unsigned int v = 0; v < count; ++v)
-        for (std::size_t c = 0; c < components; ++c) (*data)[v * texels + c / lanes][int(c % lanes)] = component(c, v);
+        for (std::size_t s = 0; s < arrays.size(); ++s)
+            if (arrays[s])
+                for (int axis = 0; axis < 3; ++axis)
+                    (*data)[3 * (v * groups + s / lanes) + axis][int(s % lanes)] = (*arrays[s])[v][axis];
     buffer = new osg::TextureBuffer(data.get());
     buffer->setInternalFormat(GL_RGBA32F_ARB);
     return buffer;

@@ -21,11 +21,10 @@ unsigned short halfOf(float f);
 osg::ref_ptr<osg::TextureBuffer> targetBuffer(const std::vector<const osg::Vec3Array*>& arrays, unsigned int count,
                                               bool half);
 
-/// `arrays` (each `count` vectors, or null for zeros) packed for targets weighted all at once: the 3 n
-/// components of vertex v one after another from texel v * T on, T = ceil(3 n / K) texels a vertex of K
-/// components, component c (array c / 3, axis c % 3) in lane c % K of texel c / K: RGBA32F (K = 4), or with
-/// `half` RGBA32UI of 8 halves, component 2 i in the low 16 bits of lane i and 2 i + 1 in the high
-/// (MorphGeometry.glsl's SFX_MORPH_PACKED).
+/// `arrays` (each `count` vectors, or null for zeros) packed for targets weighted all at once, in groups of
+/// K: vertex v's group g in texels 3 (v G + g) + axis (G groups), the group's k-th array in lane k: RGBA32F
+/// (K = 4), or with `half` RGBA32UI of 8 halves, array 2 i of the group in the low 16 bits of lane i and
+/// 2 i + 1 in the high (MorphGeometry.glsl's SFX_MORPH_PACKED).
 osg::ref_ptr<osg::TextureBuffer> packedTargetBuffer(const std::vector<const osg::Vec3Array*>& arrays,
                                                     unsigned int count, bool half);
 
