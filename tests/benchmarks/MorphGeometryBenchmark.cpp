@@ -336,9 +336,11 @@ int main(int argc, char** argv)
         "one) and its sources set by hand (its init() crashes otherwise); it fetches normals too\n");
 
     // 2. Memory.
-    std::printf("\n2. GPU memory per vertex per target that can be weighted: positions %zu bytes (RGBA32F texture "
-                "buffer), with normals %zu bytes (osgAnimation::MorphTransformHardware: 24 for every target)\n",
-                sizeof(osg::Vec4), 2 * sizeof(osg::Vec4));
+    std::printf("\n2. GPU memory per vertex per target that can be weighted, positions (twice with normals): %zu "
+                "bytes one a texel (RGBA32F), %zu packed in groups of 4 (3 texels a group), in half floats %zu "
+                "(RGBA16F) and %zu packed in groups of 8 (osgAnimation::MorphTransformHardware: 24 for every target, "
+                "normals included)\n",
+                sizeof(osg::Vec4), 3 * sizeof(osg::Vec4) / 4, sizeof(osg::Vec4us), 3 * sizeof(osg::Vec4) / 8);
 
     // 3. Builder rate.
     osg::ref_ptr<osg::Geode> target = new osg::Geode;
@@ -423,10 +425,12 @@ int main(int argc, char** argv)
     }
     std::printf(
         "\n5. TargetPrecision HALF_FLOAT against FULL_FLOAT, the GPU's blended positions of %u vertices, 8 targets "
-        "at weight 1/8 (coordinates up to %.2f): max %.3e, RMS %.3e; memory 8 against 16 bytes a vertex a target\n",
+        "at weight 1/8 (coordinates up to %.2f): max %.3e, RMS %.3e; memory 6 against 12 bytes a vertex a target "
+        "(packed)\n",
         vertexCounts[0], reach, halfMax, halfRms);
-    test::ReportTable precision("morph-half", {"precision", "bytes per vertex per target", "max error", "RMS error"});
-    precision.row({"FULL_FLOAT", "16", "0", "0"});
-    precision.row({"HALF_FLOAT", "8", test::ReportTable::number(halfMax), test::ReportTable::number(halfRms)});
+    test::ReportTable precision(
+        "morph-half", {"precision", "bytes per vertex per target (one a texel / packed)", "max error", "RMS error"});
+    precision.row({"FULL_FLOAT", "16 / 12", "0", "0"});
+    precision.row({"HALF_FLOAT", "8 / 6", test::ReportTable::number(halfMax), test::ReportTable::number(halfRms)});
     return 0;
 }
