@@ -13,8 +13,8 @@ namespace {
 
 // Shows child (frame number mod children) of a switch, and notes which each frame showed. The update
 // traversal visits that child alone: osgUtil::UpdateVisitor traverses all children of a switch, and the
-// hidden scenes' update work (osgAnimation's software morph, 70 ms a frame at 1M vertices) would fall on
-// every frame.
+// hidden scenes' update work would fall on every frame (three of osgAnimation's software morphs at 1M
+// vertices, hidden, took the plain mesh's frame beside them from 97 to 171 ms).
 class ShowInTurn : public osg::NodeCallback
 {
 public:

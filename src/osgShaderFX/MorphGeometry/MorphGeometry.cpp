@@ -526,8 +526,8 @@ void MorphGeometry::rebuild()
             displacements.push_back(_targets[i].displacements.get());
             normals.push_back(_targets[i].normalDisplacements.get());
         }
-        // Where every stored target is weighted whenever any is (STATIC, TIME_DRIVEN), packed: a vertex's
-        // components of all of them in ceil(3 n / 8) fetches in halves, ceil(3 n / 4) in floats, not n.
+        // Where every stored target is weighted whenever any is (STATIC, TIME_DRIVEN), from 4 on, packed: 3
+        // fetches a vertex for each group of 8 targets in halves or of 4 in floats, not one a target.
         const auto buffer = _packed ? detail::packedTargetBuffer : detail::targetBuffer;
         if (_packed) ss->setDefine("SFX_MORPH_PACKED", half ? "8" : "4");
         _positionBuffer = buffer(displacements, count, half);

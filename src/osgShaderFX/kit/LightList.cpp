@@ -74,7 +74,8 @@ unsigned int lightPartsOf(const osg::Light& light)
 unsigned int LightList::parts(unsigned int i) const
 {
     if (i < _lights.size()) return lightPartsOf(*_lights[i].light);
-    return lightPartsOf(*createHeadlight());
+    static const unsigned int headlight = lightPartsOf(*createHeadlight()); // asked at every cull
+    return headlight;
 }
 
 void LightList::addUniforms(osg::StateSet& ss)
