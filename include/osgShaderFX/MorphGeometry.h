@@ -256,8 +256,7 @@ protected:
     osg::ref_ptr<osg::Uniform> _packedWeights;           ///< packed: each stored target's weight at its slot
     unsigned int _vertexCount = 0;                       ///< of the buffers (the base's vertices at the last rebuild)
     unsigned int _slots = 0;                             ///< the lists' length (SFX_MORPH_TARGETS) at the last rebuild
-    bool _packed = false;         ///< targets packed (SFX_MORPH_PACKED): every one stored weighted whenever any is
-    std::vector<int> _storedSlot; ///< per target its slot in the buffers, or -1 (not stored)
+    std::vector<int> _storedSlot;                        ///< per target its slot in the buffers, or -1 (not stored)
     osg::ref_ptr<osg::TextureBuffer> _positionBuffer, _normalBuffer;
     mutable OpenThreads::Mutex _pickMutex;
     mutable osg::ref_ptr<osg::Vec3Array> _picked; ///< the shape at _pickedWeights, for intersection

@@ -503,7 +503,7 @@ void MorphGeometry::rebuild()
     }
     _vertexCount = count;
     // Packed where it saves fetches: 3 a group of 8 (halves) or 4 (floats) against one a target.
-    _packed = !everyTarget && stored.size() >= 4;
+    const bool packed = !everyTarget && stored.size() >= 4;
     // The lists' length: the most targets of non-zero weight at once, from the weights and the mode.
     _slots = weightedTargets();
     ss->setDefine("SFX_MORPH_TARGETS", std::to_string(_slots));
@@ -528,8 +528,8 @@ void MorphGeometry::rebuild()
         }
         // Where every stored target is weighted whenever any is (STATIC, TIME_DRIVEN), from 4 on, packed: 3
         // fetches a vertex for each group of 8 targets in halves or of 4 in floats, not one a target.
-        const auto buffer = _packed ? detail::packedTargetBuffer : detail::targetBuffer;
-        if (_packed) ss->setDefine("SFX_MORPH_PACKED", half ? "8" : "4");
+        const auto buffer = packed ? detail::packedTargetBuffer : detail::targetBuffer;
+        if (packed) ss->setDefine("SFX_MORPH_PACKED", half ? "8" : "4");
         _positionBuffer = buffer(displacements, count, half);
         // Units 6 and 7: the geometry's own textures keep the low units.
         ss->setTextureAttribute(detail::kMorphPositionUnit, _positionBuffer.get());
@@ -545,7 +545,7 @@ void MorphGeometry::rebuild()
 
     makeWeightUniforms(std::max(1u, _slots));
     _packedWeights = nullptr;
-    if (_packed && _positionBuffer.valid())
+    if (packed && _positionBuffer.valid())
     {
         const unsigned int lanes = half ? 8 : 4, groups = (unsigned(stored.size()) + lanes - 1) / lanes;
         _packedWeights = new osg::Uniform(osg::Uniform::FLOAT_VEC4, "sfx_morphPackedWeights", int(groups * lanes / 4));
