@@ -7,7 +7,7 @@
 // targets of non-zero weight, in order: sfx_morphActiveCount of them, the k-th starting at texel
 // sfx_morphStarts[k] with weight sfx_morphWeights[k]; under SFX_MORPH_PACKED the targets packed, below, with
 // their weights in sfx_morphPackedWeights. Outputs: the morphed vertex and normal.
-#pragma import_defines(SFX_MORPH, SFX_MORPH_TARGETS, SFX_MORPH_NORMALS, SFX_MORPH_PACKED, SFX_MORPH_UNPACK_BY_HAND)
+#pragma import_defines(SFX_MORPH, SFX_MORPH_TARGETS, SFX_MORPH_NORMALS, SFX_MORPH_PACKED)
 
 #ifdef SFX_MORPH
 // The lists' length: the most targets of non-zero weight at once (MorphGeometry counts them from its weights
@@ -19,9 +19,10 @@
 #if SFX_MORPH_TARGETS > 0 && defined(SFX_MORPH_PACKED)
 // Packed (4 or more targets, all weighted at once: STATIC and TIME_DRIVEN): the targets in groups of
 // K = SFX_MORPH_PACKED, vertex v's group g in texels (3 v G + 3 g) on, one an axis, the group's k-th target in
-// lane k: K = 8 halves two to a 32-bit lane (RGBA32UI, the even one low), or K = 4 floats (RGBA32F). Weight
-// of the group's k-th target: sfx_morphPackedWeights[g K / 4 + k / 4][k % 4]. So 8 targets take 3 fetches a
-// vertex in halves, 6 in floats, against 8 one a target.
+// lane k: K = 8 halves two to a 32-bit lane (RGBA32UI, the even one low; each target's scaled by a power of
+// two, which its weight carries back), or K = 4 floats (RGBA32F). Weight of the group's k-th target:
+// sfx_morphPackedWeights[g K / 4 + k / 4][k % 4]. So 8 targets take 3 fetches a vertex in halves, 6 in
+// floats, against 8 one a target.
 #define SFX_MORPH_GROUPS ((SFX_MORPH_TARGETS + SFX_MORPH_PACKED - 1) / SFX_MORPH_PACKED)
 #if SFX_MORPH_PACKED == 8
 #define SFX_MORPH_SAMPLER usamplerBuffer
@@ -35,27 +36,21 @@ uniform SFX_MORPH_SAMPLER sfx_morphNormals;
 #endif
 
 #if SFX_MORPH_PACKED == 8
-#if defined(GL_ARB_shading_language_packing) && !defined(SFX_MORPH_UNPACK_BY_HAND)
-// The prelude enables the extension where the driver has it (llvmpipe converts 8 halves at once); tests set
-// SFX_MORPH_UNPACK_BY_HAND to check the other path on such a driver.
-vec4 sfx_morphHalves(uint low, uint high)
+// Two halves of a 32-bit lane, the low one first: each one's sign, exponent and mantissa moved to a float's
+// places and rebased by 2^112, exact for every normal half. A subnormal one becomes a float subnormal, which
+// llvmpipe flushes to 0: MorphGeometry scales each target to the top of the half's range, so those are below
+// 2^-29 of the target's largest component. On llvmpipe unpackHalf2x16 cost 2.22 against 1.41 times the plain
+// mesh for 32 targets at 1M vertices, and these few integer operations nearly nothing (1.39 unconverted).
+vec2 sfx_morphHalfPair(uint u)
 {
-    return vec4(unpackHalf2x16(low), unpackHalf2x16(high));
-}
-#else
-// An IEEE half in the low 16 bits, subnormals kept (not through a float subnormal: llvmpipe flushes those).
-float sfx_morphHalf(uint h)
-{
-    uint e = (h >> 10) & 0x1fu, m = h & 0x3ffu;
-    float magnitude = e == 0u ? float(m) * exp2(-24.0) : uintBitsToFloat(((e + 112u) << 23) | (m << 13));
-    return (h & 0x8000u) != 0u ? -magnitude : magnitude;
+    uvec2 bits = uvec2(((u & 0x7fffu) << 13) | ((u & 0x8000u) << 16), ((u >> 3) & 0x0fffe000u) | (u & 0x80000000u));
+    return uintBitsToFloat(bits) * 5.192296858534828e33; // 2^112
 }
 
 vec4 sfx_morphHalves(uint low, uint high)
 {
-    return vec4(sfx_morphHalf(low), sfx_morphHalf(low >> 16), sfx_morphHalf(high), sfx_morphHalf(high >> 16));
+    return vec4(sfx_morphHalfPair(low), sfx_morphHalfPair(high));
 }
-#endif
 
 // One axis of a group: its 8 components against their weights.
 float sfx_morphAxis(uvec4 q, vec4 w0, vec4 w1)

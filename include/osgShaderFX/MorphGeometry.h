@@ -254,6 +254,7 @@ protected:
     osg::ref_ptr<osg::Uniform> _starts;                  ///< the first texel of each target of non-zero weight
     osg::ref_ptr<osg::Uniform> _activeCount;             ///< how many targets have a non-zero weight
     osg::ref_ptr<osg::Uniform> _packedWeights;           ///< packed: each stored target's weight at its slot
+    std::vector<float> _packedScales;                    ///< packed halves: per slot 2^-k of its scaling (else 1)
     unsigned int _vertexCount = 0;                       ///< of the buffers (the base's vertices at the last rebuild)
     unsigned int _slots = 0;                             ///< the lists' length (SFX_MORPH_TARGETS) at the last rebuild
     std::vector<int> _storedSlot;                        ///< per target its slot in the buffers, or -1 (not stored)

@@ -336,10 +336,9 @@ TEST_CASE("packed targets: ten weighted at once morph positions and normals as t
     // last partly empty). Against p0 + sum w_i d_i and n0 + sum w_i dn_i in double: float's 4e-6 per unit of
     // sum |w|, and in halves also each component's rounding, sum |w_i| max(2^-11 |d_i|, 2^-25).
     const GLMode mode = GENERATE(GLMode::Compatibility, GLMode::Aliasing);
-    const int precision = GENERATE(0, 1, 2); // floats; halves; halves unpacked without the driver's unpackHalf2x16
-    const bool half = precision > 0;
-    INFO((half ? "HALF_FLOAT" : "FULL_FLOAT") << (precision == 2 ? " unpacked by hand" : "") << " in "
-                                              << (mode == GLMode::Compatibility ? "compatibility" : "aliasing"));
+    const bool half = GENERATE(false, true);
+    INFO((half ? "HALF_FLOAT" : "FULL_FLOAT")
+         << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing"));
     osg::ref_ptr<osg::Geometry> sphere = scenes::createSphereGeometry(osg::Vec3(), 1.0f, 24, 12);
     const osg::Vec3Array& base = *static_cast<const osg::Vec3Array*>(sphere->getVertexArray());
     const osg::Vec3Array& n0 = *static_cast<const osg::Vec3Array*>(sphere->getNormalArray());
@@ -364,7 +363,6 @@ TEST_CASE("packed targets: ten weighted at once morph positions and normals as t
     REQUIRE(m->getMorphStateSet()->getDefinePair("SFX_MORPH_PACKED") != nullptr);
     CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_PACKED")->first == (half ? "8" : "4"));
     osg::ref_ptr<MorphGeometry> points = asPoints(*m);
-    if (precision == 2) points->getOrCreateStateSet()->setDefine("SFX_MORPH_UNPACK_BY_HAND");
     // Then one weight changed on the static morph: its next frame draws the new blend.
     for (int pass = 0; pass < 4; ++pass)
     {
@@ -391,8 +389,8 @@ TEST_CASE("packed targets: ten weighted at once morph positions and normals as t
                                                  << ", " << worstOverBound << " of the bound");
         CHECK(worstOverBound <= 1.0);
     }
-    // Four displacements below the smallest normal half (6.1e-5), packed: kept as subnormal halves, not
-    // flushed to 0 (that would miss by 3.6e-5).
+    // Four displacements below the smallest normal half (6.1e-5), packed: scaled into the half's normal
+    // range, not left subnormal (which llvmpipe's shader flushes to 0: a miss of 3.6e-5).
     osg::ref_ptr<MorphGeometry> small = new MorphGeometry(*points, osg::CopyOp::SHALLOW_COPY);
     small->removeTargets();
     osg::ref_ptr<osg::Vec3Array> tiny = new osg::Vec3Array(static_cast<unsigned int>(base.size()));

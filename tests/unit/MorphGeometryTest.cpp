@@ -674,9 +674,10 @@ TEST_CASE("packed targets: groups of 4 floats or 8 halves, an axis a texel, wher
 {
     // Five targets weighted at once (STATIC): packed in groups of K, vertex v's group g in texels
     // 3 (v G + g) + axis, target s of the group in lane s % K. In floats 2 groups of 4 (6 texels a vertex),
-    // in halves 1 group of 8 (3 texels), two halves a 32-bit lane, the even target low. Three targets stay one
-    // a texel (packing starts where 3 fetches a group beat one a target). The halves decoded here from the
-    // IEEE 754 layout (sign, 5 exponent bits, 10 mantissa bits).
+    // in halves 1 group of 8 (3 texels), two halves a 32-bit lane, the even target low, each target scaled
+    // to the top of the half's range. Three targets stay one a texel (packing starts where 3 fetches a group
+    // beat one a target). The halves decoded here from the IEEE 754 layout (sign, 5 exponent bits, 10
+    // mantissa bits).
     osg::ref_ptr<MorphGeometry> m = sphereMorph();
     const osg::Vec3Array& base = vertices(*m);
     std::vector<osg::ref_ptr<osg::Vec3Array>> targets;
@@ -722,15 +723,65 @@ TEST_CASE("packed targets: groups of 4 floats or 8 halves, an axis a texel, wher
     const auto* data = dynamic_cast<const osg::Vec4uiArray*>(dataOf());
     REQUIRE(data != nullptr);
     REQUIRE(data->size() == 3 * n);
-    for (unsigned int v : {0u, n / 2, n - 1})
-        for (unsigned int s = 0; s < 8; ++s)
+    // Each target's halves scaled by 2^k, the largest k that keeps its largest component within 65504; its
+    // weight (0.2) times 2^-k in the uniform, so the blend is the same.
+    const osg::Uniform* weights = m->getMorphStateSet()->getUniform("sfx_morphPackedWeights");
+    REQUIRE(weights != nullptr);
+    REQUIRE(weights->getNumElements() == 2);
+    for (unsigned int s = 0; s < 8; ++s)
+    {
+        double largest = 0.0, largestStored = 0.0;
+        for (unsigned int v = 0; v < n && s < 5; ++v)
+            for (int axis = 0; axis < 3; ++axis)
+                largest = std::max(largest, std::fabs(double(displacement(s, v, axis))));
+        int k = 64;
+        while (largest > 0.0 && std::ldexp(largest, k) > 65504.0) --k;
+        if (largest == 0.0) k = 0;
+        for (unsigned int v = 0; v < n; ++v)
             for (int axis = 0; axis < 3; ++axis)
             {
                 const unsigned int word = (*data)[3 * v + unsigned(axis)][int(s / 2)];
                 const double value = decodeHalf(s % 2 ? word >> 16 : word & 0xffffu);
-                const double exact = s < 5 ? displacement(s, v, axis) : 0.0;
-                CHECK(std::fabs(value - exact) <= std::fabs(exact) * std::ldexp(1.0, -11) + 1e-7);
+                const double exact = s < 5 ? std::ldexp(double(displacement(s, v, axis)), k) : 0.0;
+                if (!(std::fabs(value - exact) <= std::fabs(exact) * std::ldexp(1.0, -11) + std::ldexp(1.0, -24)))
+                    FAIL_CHECK("target " << s << " vertex " << v << " axis " << axis << ": " << value << " for "
+                                         << exact);
+                largestStored = std::max(largestStored, std::fabs(value));
             }
+        INFO("target " << s << ": scaled by 2^" << k << ", largest stored " << largestStored);
+        if (s < 5) CHECK(largestStored > 32768.0 * (1.0 - std::ldexp(1.0, -11)));
+        osg::Vec4 w;
+        weights->getElement(s / 4, w);
+        CHECK(double(w[int(s % 4)]) == Approx(s < 5 ? std::ldexp(0.2, -k) : 0.0).epsilon(1e-7));
+    }
+    // A target's positions and normals share its weight, so one scale: from the larger of the two (here the
+    // normals, 50 times the positions), else the normals would scale past 65504 to infinity.
+    {
+        osg::ref_ptr<MorphGeometry> both = sphereMorph();
+        both->setTargetPrecision(MorphGeometry::HALF_FLOAT);
+        osg::ref_ptr<osg::Vec3Array> d = new osg::Vec3Array(n), dn = new osg::Vec3Array(n);
+        std::fill(d->begin(), d->end(), osg::Vec3(0.01f, -0.005f, 0.0f));
+        std::fill(dn->begin(), dn->end(), osg::Vec3(0.5f, 0.25f, -0.125f));
+        for (int i = 0; i < 4; ++i) REQUIRE(both->addTarget(d.get(), dn.get(), MorphGeometry::RELATIVE, 0.25f) == i);
+        auto* normals = dynamic_cast<const osg::TextureBuffer*>(
+            both->getMorphStateSet()->getTextureAttribute(7, osg::StateAttribute::TEXTURE));
+        auto* positions = dynamic_cast<const osg::TextureBuffer*>(
+            both->getMorphStateSet()->getTextureAttribute(6, osg::StateAttribute::TEXTURE));
+        REQUIRE(normals != nullptr);
+        REQUIRE(positions != nullptr);
+        const auto* normalData = dynamic_cast<const osg::Vec4uiArray*>(normals->getBufferData());
+        const auto* positionData = dynamic_cast<const osg::Vec4uiArray*>(positions->getBufferData());
+        REQUIRE(normalData != nullptr);
+        REQUIRE(positionData != nullptr);
+        const int k = 16; // 0.5 2^16 = 32768
+        for (int axis = 0; axis < 3; ++axis)
+        {
+            const unsigned int nw = (*normalData)[3 * (n / 2) + unsigned(axis)][0];
+            const unsigned int pw = (*positionData)[3 * (n / 2) + unsigned(axis)][0];
+            CHECK(decodeHalf(nw & 0xffffu) == Approx(std::ldexp(double((*dn)[0][axis]), k)).epsilon(1e-3));
+            CHECK(decodeHalf(pw >> 16) == Approx(std::ldexp(double((*d)[0][axis]), k)).epsilon(1e-3).margin(1e-9));
+        }
+    }
     // Where the weights change by themselves, one target a fetch, in RGBA16F.
     m->setWeightMode(MorphGeometry::ANIMATED);
     CHECK(m->getMorphStateSet()->getDefinePair("SFX_MORPH_PACKED") == nullptr);

@@ -443,11 +443,13 @@ void MorphGeometry::updateWeightUniform(const std::vector<float>& weights)
     if (!_weights) return;
     if (_packedWeights)
     {
-        // Packed: the weight of each target stored at its slot in the buffer (0 while the curve is).
+        // Packed: the weight of each target stored at its slot in the buffer (0 while the curve is), times
+        // the inverse of its halves' scale.
+        auto scaleOf = [&](int slot) { return unsigned(slot) < _packedScales.size() ? _packedScales[slot] : 1.0f; };
         std::vector<osg::Vec4> packed(_packedWeights->getNumElements());
         for (unsigned int i = 0; i < weights.size() && i < _storedSlot.size(); ++i)
             if (_storedSlot[i] >= 0 && unsigned(_storedSlot[i]) / 4 < packed.size())
-                packed[unsigned(_storedSlot[i]) / 4][_storedSlot[i] % 4] = weights[i];
+                packed[unsigned(_storedSlot[i]) / 4][_storedSlot[i] % 4] = weights[i] * scaleOf(_storedSlot[i]);
         for (unsigned int e = 0; e < packed.size(); ++e) _packedWeights->setElement(e, packed[e]);
     }
     // The targets of non-zero weight, in order: the shader fetches only these.
@@ -518,6 +520,7 @@ void MorphGeometry::rebuild()
                      << ", beyond what a half float holds (65504); TargetPrecision HALF_FLOAT not used" << std::endl;
             half = false;
         }
+    _packedScales.clear();
     if (_slots > 0 && count > 0)
     {
         std::vector<const osg::Vec3Array*> displacements, normals;
@@ -527,16 +530,28 @@ void MorphGeometry::rebuild()
             normals.push_back(_targets[i].normalDisplacements.get());
         }
         // Where every stored target is weighted whenever any is (STATIC, TIME_DRIVEN), from 4 on, packed: 3
-        // fetches a vertex for each group of 8 targets in halves or of 4 in floats, not one a target.
-        const auto buffer = packed ? detail::packedTargetBuffer : detail::targetBuffer;
+        // fetches a vertex for each group of 8 targets in halves or of 4 in floats, not one a target. Packed
+        // halves are scaled by a power of two a target, its positions and normals alike (one weight), to the
+        // top of the half's range, so the shader's cheap unpacking can drop subnormal halves: what is left
+        // of them is below 2^-29 of the target's largest component. The weights carry the scale back.
+        const bool morphNormals = anyNormals && _properties.MorphNormals;
+        const std::vector<const osg::Vec3Array*> none;
+        std::vector<int> exponents(stored.size(), 0);
+        if (packed && half)
+            exponents = detail::packedHalfExponents(displacements, morphNormals ? normals : none, count);
+        for (int k : exponents) _packedScales.push_back(std::ldexp(1.0f, -k));
+        auto buffer = [&](const std::vector<const osg::Vec3Array*>& arrays) {
+            return packed ? detail::packedTargetBuffer(arrays, count, half, exponents)
+                          : detail::targetBuffer(arrays, count, half);
+        };
         if (packed) ss->setDefine("SFX_MORPH_PACKED", half ? "8" : "4");
-        _positionBuffer = buffer(displacements, count, half);
+        _positionBuffer = buffer(displacements);
         // Units 6 and 7: the geometry's own textures keep the low units.
         ss->setTextureAttribute(detail::kMorphPositionUnit, _positionBuffer.get());
         ss->addUniform(new osg::Uniform("sfx_morphPositions", detail::kMorphPositionUnit));
-        if (anyNormals && _properties.MorphNormals)
+        if (morphNormals)
         {
-            _normalBuffer = buffer(normals, count, half);
+            _normalBuffer = buffer(normals);
             ss->setTextureAttribute(detail::kMorphNormalUnit, _normalBuffer.get());
             ss->addUniform(new osg::Uniform("sfx_morphNormals", detail::kMorphNormalUnit));
             ss->setDefine("SFX_MORPH_NORMALS");

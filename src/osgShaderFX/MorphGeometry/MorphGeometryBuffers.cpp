@@ -1,6 +1,8 @@
 /* osgShaderFX - OpenSceneGraph NodeKit, MIT licence (see LICENSE). */
 #include "MorphGeometryBuffers.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -51,8 +53,28 @@ osg::ref_ptr<osg::TextureBuffer> targetBuffer(const std::vector<const osg::Vec3A
     return buffer;
 }
 
+std::vector<int> packedHalfExponents(const std::vector<const osg::Vec3Array*>& first,
+                                     const std::vector<const osg::Vec3Array*>& second, unsigned int count)
+{
+    std::vector<int> exponents(first.size(), 0);
+    for (std::size_t s = 0; s < first.size(); ++s)
+    {
+        float largest = 0.0f;
+        for (const osg::Vec3Array* a : {first[s], s < second.size() ? second[s] : nullptr})
+            if (a)
+                for (unsigned int v = 0; v < count && v < a->size(); ++v)
+                    for (int axis = 0; axis < 3; ++axis) largest = std::max(largest, std::fabs((*a)[v][axis]));
+        if (!(largest > 0.0f) || !std::isfinite(largest)) continue;
+        // largest 2^k in [2^15, 2^16): one step down where it rounds past 65504; any finite float fits.
+        int k = 15 - std::ilogb(largest);
+        if (std::ldexp(double(largest), k) > 65504.0) --k;
+        exponents[s] = std::min(64, k);
+    }
+    return exponents;
+}
+
 osg::ref_ptr<osg::TextureBuffer> packedTargetBuffer(const std::vector<const osg::Vec3Array*>& arrays,
-                                                    unsigned int count, bool half)
+                                                    unsigned int count, bool half, const std::vector<int>& exponents)
 {
     const std::size_t lanes = half ? 8 : 4, groups = (arrays.size() + lanes - 1) / lanes;
     // Vertex v's group g in texels 3 (v groups + g) + axis; the group's k-th array in lane k.
@@ -66,7 +88,8 @@ osg::ref_ptr<osg::TextureBuffer> packedTargetBuffer(const std::vector<const osg:
                     for (int axis = 0; axis < 3; ++axis)
                     {
                         unsigned int& word = (*data)[3 * (v * groups + s / lanes) + axis][int(s % lanes / 2)];
-                        word |= unsigned(halfOf((*arrays[s])[v][axis])) << (s % 2 ? 16 : 0);
+                        const float scaled = std::ldexp((*arrays[s])[v][axis], s < exponents.size() ? exponents[s] : 0);
+                        word |= unsigned(halfOf(scaled)) << (s % 2 ? 16 : 0);
                     }
         buffer = new osg::TextureBuffer(data.get());
         buffer->setInternalFormat(GL_RGBA32UI_EXT);

@@ -21,12 +21,18 @@ unsigned short halfOf(float f);
 osg::ref_ptr<osg::TextureBuffer> targetBuffer(const std::vector<const osg::Vec3Array*>& arrays, unsigned int count,
                                               bool half);
 
+/// Packed halves' scaling: per target s, the largest k up to 64 with |c| 2^k <= 65504 for every component c
+/// of first[s] and second[s] (either may be null; 0 where both are zero). Scaled so, a target's components
+/// keep a half's 11 bits down to 2^-29 of its largest; the shader's weight carries the 2^-k back.
+std::vector<int> packedHalfExponents(const std::vector<const osg::Vec3Array*>& first,
+                                     const std::vector<const osg::Vec3Array*>& second, unsigned int count);
+
 /// `arrays` (each `count` vectors, or null for zeros) packed for targets weighted all at once, in groups of
 /// K: vertex v's group g in texels 3 (v G + g) + axis (G groups), the group's k-th array in lane k: RGBA32F
-/// (K = 4), or with `half` RGBA32UI of 8 halves, array 2 i of the group in the low 16 bits of lane i and
-/// 2 i + 1 in the high (MorphGeometry.glsl's SFX_MORPH_PACKED).
+/// (K = 4), or with `half` RGBA32UI of 8 halves, array s's components times 2^exponents[s], array 2 i of the
+/// group in the low 16 bits of lane i and 2 i + 1 in the high (MorphGeometry.glsl's SFX_MORPH_PACKED).
 osg::ref_ptr<osg::TextureBuffer> packedTargetBuffer(const std::vector<const osg::Vec3Array*>& arrays,
-                                                    unsigned int count, bool half);
+                                                    unsigned int count, bool half, const std::vector<int>& exponents);
 
 } // namespace detail
 } // namespace osgShaderFX

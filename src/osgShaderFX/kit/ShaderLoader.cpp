@@ -41,9 +41,7 @@ std::string composeShaderSource(osg::Shader::Type type, const std::string& body)
         bodyFirstLine = 2;
     }
 
-    // unpackHalf2x16 for MorphGeometry.glsl's packed halves (core from GLSL 4.20); a driver without the
-    // extension only warns, and the module then unpacks them itself.
-    std::string source = versionLine + "\n#extension GL_ARB_shading_language_packing : enable\n";
+    std::string source = versionLine + "\n";
     if (const char* common = findEmbeddedShader("ShaderLoader.glsl")) source += common;
     if (type == osg::Shader::VERTEX)
     {
