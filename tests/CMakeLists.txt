@@ -82,6 +82,7 @@ add_executable(osgShaderFXUnitTests
     unit/GrassFieldPagesTest.cpp
     unit/GrassFieldYieldTest.cpp
     unit/MorphGeometryAnimationTest.cpp
+    unit/MorphGeometryBuffersTest.cpp
     unit/MorphGeometryPickTest.cpp
     unit/MorphGeometryTest.cpp
     unit/ImageCompareTest.cpp

@@ -30,7 +30,7 @@
     P(Lights, OBJECT, void, (), "list of `osg::Light`", "none: osgViewer's headlight values", STATE | TRAVERSAL, "", 1, "", \
       "the lights its own look reads in aliasing mode, 1..8 (compatibility mode reads every light OSG applies)") \
     P(TargetPrecision, ENUM, MorphGeometry::TargetPrecision, (MorphGeometry::FULL_FLOAT), 0, 1, STATE, "", 1, "", \
-      "how the GPU stores the targets: `FULL_FLOAT` (16 bytes a vertex, exact) or `HALF_FLOAT` (8 bytes, each component within 2^-11 of itself; a morph with a displacement beyond 65504 stays full, with a message)")
+      "how the GPU stores the targets: `FULL_FLOAT` (16 bytes a vertex, 12 packed, exact) or `HALF_FLOAT` (8 bytes, 6 packed; each component within 2^-11 of itself, packed ones down to 2^-29 of their target's largest; a morph with a displacement beyond 65504 stays full, with a message)")
 // clang-format on
 
 /// Each enum's values by name, as files and pseudo-loader options write them: E(enum, value).
