@@ -89,6 +89,7 @@ add_executable(osgShaderFXUnitTests
     unit/MutantListTest.cpp
     unit/PropertyTableTest.cpp
     unit/PseudoLoaderTest.cpp
+    unit/SerializerImageTest.cpp
     unit/SerializerPluginTest.cpp
     unit/SerializerVersionsTest.cpp
     unit/ShaderLoaderTest.cpp

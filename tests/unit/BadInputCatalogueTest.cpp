@@ -538,6 +538,36 @@ std::vector<Row> rows()
     r.push_back({"GrassField file", "`Obstacles 1 { 0 0 x 0 0 1 0.5 }`", "property Obstacles", "none", [] {
                      return readAs<Field>("GrassField", "Obstacles 1 {\n 0 0 x 0 0 1 0.5\n }")->getObstacles().empty();
                  }});
+    // An inline image as OSG writes it, up to its Data count (tests/unit/SerializerImageTest.cpp: .osgb).
+    const std::string image = " ClassName osg::Image\n UniqueID 2\n FileName \"\"\n WriteHint 0 0\n Origin 0\n"
+                              " Size 2 1 1\n InternalTextureFormat 6409\n PixelFormat 6409\n DataType 5121\n"
+                              " Packing 1\n AllocationMode 1\n Data ";
+    r.push_back(
+        {"GrassField file",
+         "an inline `DensityImage` of `Data 0 { }` (OSG would make 2^32 - 1 mipmap sizes), then `SlopeLimit 30`",
+         "its Data count 0 is more than the file holds", "the file read no further: no density image, `SlopeLimit` 60",
+         [image] {
+             osg::ref_ptr<Field> f = readAs<Field>("GrassField", " DensityImage" + image + "0 {\n }\n SlopeLimit 30\n");
+             return f.valid() && f->getDensityImage() == nullptr && f->getSlopeLimit() == 60.0f;
+         }});
+    r.push_back(
+        {"GrassField file", "an inline `DensityImage` of `Data 99999999 {` in a file of some 400 bytes",
+         "its Data count 99999999 is more than the file holds", "the file read no further: no density image", [image] {
+             osg::ref_ptr<Field> f = readAs<Field>("GrassField", " DensityImage" + image + "99999999 {\n \"AAA=\" }\n");
+             return f.valid() && f->getDensityImage() == nullptr;
+         }});
+    r.push_back({"GrassField file", "an inline `GrassImage` whose data string's closing quote is missing",
+                 "its data string's closing quote is missing", "the file read no further: the procedural grass",
+                 [image] {
+                     osg::ref_ptr<Field> f = readAs<Field>("GrassField", " GrassImage" + image + "1 {\n \"AAA=");
+                     return f.valid() && f->getGrassImage() == nullptr;
+                 }});
+    r.push_back({"GrassField file", "a `GrassImage` whose `FileName \"` closing quote is missing",
+                 "its file name's closing quote is missing", "the file read no further: the procedural grass", [] {
+                     osg::ref_ptr<Field> f = readAs<Field>(
+                         "GrassField", " GrassImage ClassName osg::Image\n UniqueID 2\n FileName \"grass.png");
+                     return f.valid() && f->getGrassImage() == nullptr;
+                 }});
     r.push_back({"GrassField file", "`SineMethod WOBBLY`", "property SineMethod: 'WOBBLY'", "POLYNOMIAL", [] {
                      return readAs<Field>("GrassField", "SineMethod WOBBLY")->getSineMethod() == Field::POLYNOMIAL;
                  }});

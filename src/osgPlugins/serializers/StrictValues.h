@@ -18,8 +18,10 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <istream>
 #include <limits>
@@ -345,13 +347,38 @@ struct IteratorOfStream : osgDB::InputStream
 };
 } // namespace detail
 
+namespace detail {
+/// Reads past the wrapped string at `in`'s position as OSG 3.6.5's AsciiInputIterator::readWrappedString
+/// does: spaces and line ends skipped, then a quoted string to its closing quote (a backslash taking the next
+/// character), or a bare one to a space, a NUL or a line end. False where the input ends first.
+inline bool skipWrappedString(std::istream& in)
+{
+    char ch = 0;
+    while (in.get(ch) && (ch == ' ' || ch == '\n' || ch == '\r'))
+        ;
+    if (!in) return false;
+    if (ch == '"')
+    {
+        while (in.get(ch))
+        {
+            if (ch == '"') return true;
+            if (ch == '\\' && !in.get(ch)) return false;
+        }
+        return false;
+    }
+    // OSG stops a bare string at a space, NUL or line end; the first character is taken either way.
+    while (in.get(ch))
+        if (ch == ' ' || ch == '\0' || ch == '\n') return true;
+    return false;
+}
+} // namespace detail
+
 /// Whether the string at an .osgt reader's position ends before the input does, looked at without
 /// consuming it. OSG 3.6.5's AsciiInputIterator::readWrappedString reads on past the end of the input,
-/// appending its last character until memory runs out (tests/fuzz/KNOWN_OSG_ISSUES.md, OSG-6); this
-/// scans as it does: spaces and line ends skipped, then a quoted string to its closing quote (a backslash
-/// taking the next character), or a bare one to a space, a NUL or a line end. On false the stream is left
-/// at its end, so OSG's next read fails and the document stops there. Binary streams, and streams that
-/// cannot seek back, answer true and are left to OSG.
+/// appending its last character until memory runs out (tests/fuzz/KNOWN_OSG_ISSUES.md, OSG-6); this scans
+/// as it does (detail::skipWrappedString). On false the stream is left at its end, so OSG's next read fails
+/// and the document stops there. Binary streams, and streams that cannot seek back, answer true and are
+/// left to OSG.
 inline bool wrappedStringEnds(osgDB::InputStream& is)
 {
     if (is.isBinary()) return true;
@@ -360,36 +387,136 @@ inline bool wrappedStringEnds(osgDB::InputStream& is)
     if (in == nullptr || !*in) return true;
     const std::istream::pos_type start = in->tellg();
     if (start == std::istream::pos_type(-1)) return true;
-    char ch = 0;
-    while (in->get(ch) && (ch == ' ' || ch == '\n' || ch == '\r'))
-        ;
-    bool ends = false;
-    if (*in && ch == '"')
-    {
-        while (in->get(ch))
-        {
-            if (ch == '"')
-            {
-                ends = true;
-                break;
-            }
-            if (ch == '\\' && !in->get(ch)) break;
-        }
-    }
-    else if (*in)
-    {
-        // OSG stops a bare string at a space, NUL or line end; the first character is taken either way.
-        while (in->get(ch))
-            if (ch == ' ' || ch == '\0' || ch == '\n')
-            {
-                ends = true;
-                break;
-            }
-    }
-    if (!ends) return false;
+    if (!detail::skipWrappedString(*in)) return false;
     in->clear();
     in->seekg(start);
     return true;
+}
+
+namespace detail {
+/// The objects an InputStream has read by UniqueID (protected in OSG, read as IteratorOfStream reads _in).
+struct IdentifiersOfStream : osgDB::InputStream
+{
+    static bool knows(osgDB::InputStream& is, unsigned int id)
+    {
+        const IdentifierMap& read = is.*(&IdentifiersOfStream::_identifierMap);
+        return read.find(id) != read.end();
+    }
+};
+
+/// The .osgt image block of OSG 3.6.5's InputStream::readImage, token by token as it reads them (every
+/// PROPERTY a token, matched or not): false, with `why`, where a count or string in it cannot be one of
+/// the `left` bytes' input. True where the block is not one OSG would read so (left to OSG).
+inline bool asciiImageFits(std::istream& in, osgDB::InputStream& is, std::streamoff left, std::string& why)
+{
+    std::string token;
+    auto skip = [&](int tokens) {
+        for (int i = 0; i < tokens; ++i)
+            if (!(in >> token)) return false;
+        return true;
+    };
+    if (is.getFileVersion() > 94 && !skip(2)) return true; // ClassName osg::Image
+    if (!skip(2)) return true;                             // UniqueID N: an image read before is not read again
+    if (IdentifiersOfStream::knows(is, unsigned(std::strtoul(token.c_str(), nullptr, 0)))) return true;
+    if (!skip(1)) return true; // FileName
+    if (!skipWrappedString(in))
+    {
+        why = "its file name's closing quote is missing";
+        return false;
+    }
+    if (!skip(3) || std::strtol(token.c_str(), nullptr, 0) != osgDB::IMAGE_INLINE_DATA) return true; // WriteHint
+    // Origin, Size (3), InternalTextureFormat, PixelFormat, DataType, Packing, AllocationMode; Data N {
+    if (!skip(16 + 2)) return true;
+    const unsigned int strings = unsigned(std::strtoul(token.c_str(), nullptr, 0));
+    // OSG makes N - 1 mipmap sizes and N strings: N = 0 asks for 2^32 - 1 sizes; each string takes 2 bytes.
+    if (strings == 0 || std::streamoff(strings) > left / 2)
+    {
+        why = "its Data count " + token + " is more than the file holds";
+        return false;
+    }
+    if (!skip(1)) return true; // {
+    for (unsigned int i = 0; i < strings; ++i)
+        if (!skipWrappedString(in))
+        {
+            why = "its data string's closing quote is missing";
+            return false;
+        }
+    return true;
+}
+
+/// The same for an .osgb image block (4-byte ints in the file's byte order, strings after their length).
+inline bool binaryImageFits(std::istream& in, osgDB::InputStream& is, std::streamoff left, bool swap, std::string& why)
+{
+    std::uint32_t value = 0;
+    auto next = [&]() {
+        char bytes[4];
+        if (!in.read(bytes, 4)) return false;
+        if (swap) std::swap(bytes[0], bytes[3]), std::swap(bytes[1], bytes[2]);
+        std::memcpy(&value, bytes, 4);
+        left -= 4;
+        return true;
+    };
+    // A length or size from the file: false (with `why`) where it is more than is left of the file, else
+    // its bytes skipped.
+    auto skipped = [&](const char* what) {
+        if (std::streamoff(value) > left)
+        {
+            why = std::string("its ") + what + "'s size " + std::to_string(value) + " is more than the file holds";
+            return false;
+        }
+        in.seekg(std::streamoff(value), std::ios::cur);
+        left -= std::streamoff(value);
+        return true;
+    };
+    if (is.getFileVersion() > 94)
+    {
+        if (!next()) return true;
+        if (!skipped("class name")) return false; // ClassName
+    }
+    if (!next() || IdentifiersOfStream::knows(is, value)) return true; // UniqueID
+    if (!next()) return true;
+    if (!skipped("file name")) return false;
+    if (!next() || !next()) return true; // WriteHint, decision
+    const std::uint32_t decision = value;
+    if (decision == std::uint32_t(osgDB::IMAGE_INLINE_FILE)) return !next() || skipped("inline file");
+    if (decision != std::uint32_t(osgDB::IMAGE_INLINE_DATA)) return true;
+    for (int i = 0; i < 9; ++i)
+        if (!next()) return true; // origin, s, t, r, formats, type, packing, mode
+    if (!next()) return true;
+    if (!skipped("data")) return false;
+    if (!next()) return true;
+    if (std::streamoff(value) > left / 4)
+    {
+        why = "its mipmap count " + std::to_string(value) + " is more than the file holds";
+        return false;
+    }
+    return true;
+}
+} // namespace detail
+
+/// Whether the image block at an InputStream's position holds only counts and sizes its input can: OSG
+/// 3.6.5's readImage allocates what the file says (a data size, N strings and N - 1 mipmap sizes,
+/// a string's length; KNOWN_OSG_ISSUES.md OSG-4), and reads a quoted string cut off by the end of an
+/// .osgt without end (OSG-6). Looked at without consuming it, in both formats; on false, with `why`, the
+/// stream is left at its end, so OSG reads no further. Streams that cannot seek answer true.
+inline bool imageBlockFits(osgDB::InputStream& is, std::string& why)
+{
+    osgDB::InputIterator* iterator = detail::IteratorOfStream::of(is);
+    std::istream* in = iterator != nullptr ? iterator->getStream() : nullptr;
+    if (in == nullptr || !*in) return true;
+    const std::istream::pos_type origin = in->tellg();
+    if (origin == std::istream::pos_type(-1)) return true;
+    in->seekg(0, std::ios::end);
+    const std::istream::pos_type end = in->tellg();
+    in->clear();
+    in->seekg(origin);
+    if (end == std::istream::pos_type(-1) || end < origin) return true;
+    const std::streamoff left = end - origin;
+    const bool fits = is.isBinary() ? detail::binaryImageFits(*in, is, left, iterator->getByteSwap() != 0, why)
+                                    : detail::asciiImageFits(*in, is, left, why);
+    in->clear();
+    in->seekg(fits ? origin : end);
+    return fits;
 }
 
 /// OSG's InputStream::readImage() returns the object a file's UniqueID names cast to osg::Image without
@@ -420,6 +547,13 @@ inline osg::ref_ptr<osg::Image> readImageChecked(osgDB::InputStream& is, std::st
     {                                                                                                                  \
         osg::ref_ptr<osg::Image> image;                                                                                \
         std::string other;                                                                                             \
+        /* Sizes the file cannot hold, or a string it cuts off, are not handed to OSG (OSG-4, OSG-6). */               \
+        if (!osgShaderFX::serializers::imageBlockFits(is, other))                                                      \
+        {                                                                                                              \
+            OSG_WARN << "osgShaderFX::" << kOwner << ": property " #PROP ": " << other                                 \
+                     << "; the file is read no further, and " WITHOUT << std::endl;                                    \
+            return true;                                                                                               \
+        }                                                                                                              \
         /* OSG's image reader throws on sizes from the file (std::length_error, bad_alloc): one message. */            \
         try                                                                                                            \
         {                                                                                                              \
