@@ -211,7 +211,9 @@ function, beside the peers (`osgAnimation`'s software morph, and its hardware mo
 written for the benchmark, as neither OSG nor Debian ships one). The rows are drawn in turn in one context,
 at most seven beside the plain mesh, all from the camera that frames the plain sphere; a row's ratio is the
 median of its frames' ratios to the plain frames beside them. "llvmpipe's bound" is the same morph under a
-program that does nothing but morph (no lighting): what llvmpipe's texel fetches alone cost.
+program that does nothing but morph (no lighting): what llvmpipe's texel fetches alone cost. Packed in half
+floats, 8 targets take 3 fetches a vertex where full floats take 6, so with many targets the half-float rows
+are the fastest; their error against full floats is below.
 
 ${MD_morph-frame-time}
 `TargetPrecision HALF_FLOAT` against `FULL_FLOAT`: the GPU's blended positions of the 100k-vertex sphere, 8

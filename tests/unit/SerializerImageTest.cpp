@@ -73,6 +73,7 @@ TEST_CASE("inline images come back from .osgt and .osgb, one image under two pro
     osg::ref_ptr<osg::Image> image = texels();
     f->setGrassImage(image.get());
     f->setDensityImage(image.get());
+    f->setSlopeLimit(30.0f); // written after the images: the file is read on past them
     NotifyCapture capture;
     osg::ref_ptr<GrassField> back = readField(osgShaderFX::test::writeNodeOrFail(*f, type), type);
     REQUIRE(back.valid());
@@ -87,6 +88,7 @@ TEST_CASE("inline images come back from .osgt and .osgb, one image under two pro
     }
     // The second property names the first's image by its UniqueID: the same object again.
     CHECK(back->getGrassImage() == back->getDensityImage());
+    CHECK(back->getSlopeLimit() == 30.0f);
 }
 
 TEST_CASE("an .osgb image block whose sizes the file cannot hold is refused before OSG allocates them",
