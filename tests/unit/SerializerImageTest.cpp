@@ -96,8 +96,10 @@ TEST_CASE("an .osgb image block whose sizes the file cannot hold is refused befo
 {
     osg::ref_ptr<GrassField> f = new GrassField;
     f->setDensityImage(texels("tile.png").get());
+    f->setSlopeLimit(30.0f); // written after the image: read only where the image block is
     const std::string good = osgShaderFX::test::writeNodeOrFail(*f, "Binary");
     REQUIRE(readField(good, "Binary")->getDensityImage() != nullptr);
+    REQUIRE(readField(good, "Binary")->getSlopeLimit() == 30.0f);
     struct Case
     {
         const char* what;
@@ -124,6 +126,12 @@ TEST_CASE("an .osgb image block whose sizes the file cannot hold is refused befo
         osg::ref_ptr<GrassField> back = readField(c.data, "Binary");
         CHECK(capture.contains("property DensityImage: " + std::string(c.message)));
         CHECK(capture.contains("the density is the same everywhere"));
-        if (back.valid()) CHECK(back->getDensityImage() == nullptr);
+        // The file is read no further: OSG's binary reader then gives up on the field; where a reader keeps
+        // it, the properties after the image are as made, not read from the image's bytes.
+        if (back.valid())
+        {
+            CHECK(back->getDensityImage() == nullptr);
+            CHECK(back->getSlopeLimit() == 60.0f);
+        }
     }
 }
