@@ -542,14 +542,12 @@ std::vector<Row> rows()
     const std::string image = " ClassName osg::Image\n UniqueID 2\n FileName \"\"\n WriteHint 0 0\n Origin 0\n"
                               " Size 2 1 1\n InternalTextureFormat 6409\n PixelFormat 6409\n DataType 5121\n"
                               " Packing 1\n AllocationMode 1\n Data ";
-    r.push_back(
-        {"GrassField file",
-         "an inline `DensityImage` of `Data 0 { }` (OSG would make 2^32 - 1 mipmap sizes), then `SlopeLimit 30`",
-         "its Data count 0 is more than the file holds", "the file read no further: no density image, `SlopeLimit` 60",
-         [image] {
-             osg::ref_ptr<Field> f = readAs<Field>("GrassField", " DensityImage" + image + "0 {\n }\n SlopeLimit 30\n");
-             return f.valid() && f->getDensityImage() == nullptr && f->getSlopeLimit() == 60.0f;
-         }});
+    r.push_back({"GrassField file", "an inline `DensityImage` of `Data 0 { }`, then `SlopeLimit 30`",
+                 "its Data count is 0", "the file read no further: no density image, `SlopeLimit` 60", [image] {
+                     osg::ref_ptr<Field> f =
+                         readAs<Field>("GrassField", " DensityImage" + image + "0 {\n }\n SlopeLimit 30\n");
+                     return f.valid() && f->getDensityImage() == nullptr && f->getSlopeLimit() == 60.0f;
+                 }});
     r.push_back(
         {"GrassField file", "an inline `DensityImage` of `Data 99999999 {` in a file of some 400 bytes",
          "its Data count 99999999 is more than the file holds", "the file read no further: no density image", [image] {

@@ -345,9 +345,7 @@ struct IteratorOfStream : osgDB::InputStream
 {
     static osgDB::InputIterator* of(osgDB::InputStream& is) { return (is.*(&IteratorOfStream::_in)).get(); }
 };
-} // namespace detail
 
-namespace detail {
 /// Reads past the wrapped string at `in`'s position as OSG 3.6.5's AsciiInputIterator::readWrappedString
 /// does: spaces and line ends skipped, then a quoted string to its closing quote (a backslash taking the next
 /// character), or a bare one to a space, a NUL or a line end. False where the input ends first.
@@ -431,7 +429,8 @@ inline bool asciiImageFits(std::istream& in, osgDB::InputStream& is, std::stream
     // OSG makes N - 1 mipmap sizes and N strings: N = 0 asks for 2^32 - 1 sizes; each string takes 2 bytes.
     if (strings == 0 || std::streamoff(strings) > left / 2)
     {
-        why = "its Data count " + token + " is more than the file holds";
+        why = strings == 0 ? "its Data count is 0 (OSG would make 2^32 - 1 mipmap sizes)"
+                           : "its Data count " + token + " is more than the file holds";
         return false;
     }
     if (!skip(1)) return true; // {
