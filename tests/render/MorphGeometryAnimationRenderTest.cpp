@@ -16,6 +16,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <osg/Geode>
+#include <osgAnimation/BasicAnimationManager>
 #include <osgDB/ReadFile>
 #include <osgDB/WriteFile>
 
@@ -87,20 +89,21 @@ TEST_CASE("an osgAnimation file read through .morph draws as osgAnimation's own 
 TEST_CASE("a RigGeometry whose source is an osgAnimation morph draws as before the conversion",
           "[render][MorphGeometry][animation]")
 {
-    for (double t : {0.4, 1.0})
-    {
-        osg::ref_ptr<osg::Image> before =
-            renderAt(test::animationMorphScene(osgAnimation::MorphGeometry::NORMALIZED, true).root.get(),
-                     GLMode::Compatibility, t);
-        test::AnimationMorphScene scene = test::animationMorphScene(osgAnimation::MorphGeometry::NORMALIZED, true);
-        REQUIRE(convertAnimationMorphs(*scene.root).leftInRigs == 1);
-        osg::ref_ptr<osg::Image> after = renderAt(scene.root.get(), GLMode::Compatibility, t);
-        int covered = 0;
-        const double mean = test::coveredMeanDifference(*after, *before, covered);
-        INFO("t = " << t << ": mean difference " << mean << "/255 over " << covered << " pixels");
-        CHECK(covered > 2000);
-        CHECK(mean == 0.0);
-    }
+    for (GLMode mode : {GLMode::Compatibility, GLMode::Aliasing})
+        for (double t : {0.4, 1.0})
+        {
+            osg::ref_ptr<osg::Image> before =
+                renderAt(test::animationMorphScene(osgAnimation::MorphGeometry::NORMALIZED, true).root.get(), mode, t);
+            test::AnimationMorphScene scene = test::animationMorphScene(osgAnimation::MorphGeometry::NORMALIZED, true);
+            REQUIRE(convertAnimationMorphs(*scene.root).leftInRigs == 1);
+            osg::ref_ptr<osg::Image> after = renderAt(scene.root.get(), mode, t);
+            int covered = 0;
+            const double mean = test::coveredMeanDifference(*after, *before, covered);
+            INFO("t = " << t << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing")
+                        << " mode: mean difference " << mean << "/255 over " << covered << " pixels");
+            CHECK(covered > 2000);
+            CHECK(mean == 0.0);
+        }
     // The morph shows through the rig: its two times differ.
     int covered = 0;
     const double moved = test::coveredMeanDifference(
@@ -111,4 +114,65 @@ TEST_CASE("a RigGeometry whose source is an osgAnimation morph draws as before t
         covered);
     INFO("the skinned morph moved by " << moved << "/255");
     CHECK(moved > 3.0);
+}
+
+TEST_CASE("osgAnimation's channels drive a MorphGeometry built by hand as the keys say, in both GL modes",
+          "[render][MorphGeometry][animation]")
+{
+    // One RELATIVE target, "lift", driven through osgShaderFX::UpdateMorph by a channel named after it (keys
+    // 0 at 0 s, 1 at 4 s, linear), against the same sphere with p0 + (t / 4) d computed here, drawn plainly.
+    osg::ref_ptr<osg::Geometry> sphere = test::animationSphere(24, 48);
+    const auto& base = *static_cast<const osg::Vec3Array*>(sphere->getVertexArray());
+    osg::ref_ptr<osg::Vec3Array> lift = new osg::Vec3Array;
+    for (const osg::Vec3& p : base) lift->push_back(osg::Vec3(0.4f * p.x(), 0.0f, 0.6f + 0.3f * p.z()));
+    auto scene = [&]() {
+        osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*sphere, osg::CopyOp::DEEP_COPY_ARRAYS);
+        REQUIRE(m->addTarget(lift.get(), nullptr, MorphGeometry::RELATIVE, 0.0f, "lift") == 0);
+        m->setWeightMode(MorphGeometry::ANIMATED);
+        osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+        geode->addDrawable(m.get());
+        osg::ref_ptr<UpdateMorph> update = new UpdateMorph("hand");
+        update->addTarget("hand");
+        geode->addUpdateCallback(update.get());
+        osg::ref_ptr<osgAnimation::Animation> animation = new osgAnimation::Animation;
+        animation->addChannel(test::floatChannel("lift", "hand", {{0, 0.0f}, {4, 1.0f}}));
+        animation->setPlayMode(osgAnimation::Animation::STAY);
+        osg::ref_ptr<osgAnimation::BasicAnimationManager> manager = new osgAnimation::BasicAnimationManager;
+        manager->registerAnimation(animation.get());
+        manager->playAnimation(animation.get());
+        osg::ref_ptr<osg::Group> root = new osg::Group;
+        root->addChild(geode.get());
+        root->setUpdateCallback(manager.get());
+        return root;
+    };
+    osg::ref_ptr<osg::Image> previous;
+    for (double t : {0.5, 1.5, 3.0})
+    {
+        osg::ref_ptr<osg::Geometry> plain = new osg::Geometry(*sphere, osg::CopyOp::DEEP_COPY_ARRAYS);
+        osg::ref_ptr<osg::Vec3Array> moved = new osg::Vec3Array;
+        for (std::size_t v = 0; v < base.size(); ++v) moved->push_back(base[v] + (*lift)[v] * float(t / 4.0));
+        plain->setVertexArray(moved.get());
+        osg::ref_ptr<osg::Geode> plainGeode = new osg::Geode;
+        plainGeode->addDrawable(plain.get());
+        osg::ref_ptr<osg::Image> reference = renderAt(plainGeode.get(), GLMode::Compatibility, t);
+        if (previous)
+        {
+            int covered = 0;
+            const double moved = test::coveredMeanDifference(*reference, *previous, covered);
+            INFO("t = " << t << ": the shape moved by " << moved << "/255 since the last time");
+            CHECK(moved > 3.0);
+        }
+        previous = reference;
+        for (GLMode mode : {GLMode::Compatibility, GLMode::Aliasing})
+        {
+            osg::ref_ptr<osg::Group> root = scene();
+            osg::ref_ptr<osg::Image> ours = renderAt(root.get(), mode, t);
+            int covered = 0;
+            const double mean = test::coveredMeanDifference(*ours, *reference, covered);
+            INFO("t = " << t << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing")
+                        << " mode: mean difference " << mean << "/255 over " << covered << " pixels");
+            CHECK(covered > 2000);
+            CHECK(mean <= 3.0);
+        }
+    }
 }
