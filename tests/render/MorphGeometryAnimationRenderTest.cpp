@@ -17,7 +17,6 @@
 #include <catch2/catch.hpp>
 
 #include <osg/Geode>
-#include <osgAnimation/BasicAnimationManager>
 #include <osgDB/ReadFile>
 #include <osgDB/WriteFile>
 
@@ -46,6 +45,27 @@ void play(osg::Node& root)
     manager->playAnimation(manager->getAnimationList()[0].get());
 }
 
+// `ours` against `reference` over the pixels either covers (more than 2000): a mean difference within
+// `limit`/255.
+void checkAlike(const osg::Image& ours, const osg::Image& reference, double t, GLMode mode, double limit)
+{
+    int covered = 0;
+    const double mean = test::coveredMeanDifference(ours, reference, covered);
+    INFO("t = " << t << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing")
+                << " mode: mean difference " << mean << "/255 over " << covered << " pixels");
+    CHECK(covered > 2000);
+    CHECK(mean <= limit);
+}
+
+// Not alike by chance: the reference's shape moved by more than 3/255 since the time before.
+void checkMoved(const osg::Image& now, const osg::Image& before, double t)
+{
+    int covered = 0;
+    const double moved = test::coveredMeanDifference(now, before, covered);
+    INFO("t = " << t << ": the reference moved by " << moved << "/255 since the last time");
+    CHECK(moved > 3.0);
+}
+
 } // namespace
 
 TEST_CASE("an osgAnimation file read through .morph draws as osgAnimation's own morph of it, as it plays",
@@ -61,27 +81,14 @@ TEST_CASE("an osgAnimation file read through .morph draws as osgAnimation's own 
         // osgAnimation's software morph, drawn by fixed function.
         osg::ref_ptr<osg::Image> reference =
             renderAt(test::animationMorphScene(method).root.get(), GLMode::Compatibility, t);
-        if (previous)
-        {
-            // Not by chance: the shape moves between the times compared.
-            int covered = 0;
-            const double moved = test::coveredMeanDifference(*reference, *previous, covered);
-            INFO("t = " << t << ": osgAnimation's frame moved by " << moved << "/255 since the last time");
-            CHECK(moved > 3.0);
-        }
+        if (previous) checkMoved(*reference, *previous, t);
         previous = reference;
         for (GLMode mode : {GLMode::Compatibility, GLMode::Aliasing})
         {
             osg::ref_ptr<osg::Node> converted = osgDB::readRefNodeFile(file + ".morph");
             REQUIRE(converted);
             play(*converted);
-            osg::ref_ptr<osg::Image> ours = renderAt(converted.get(), mode, t);
-            int covered = 0;
-            const double mean = test::coveredMeanDifference(*ours, *reference, covered);
-            INFO("t = " << t << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing")
-                        << " mode: mean difference " << mean << "/255 over " << covered << " pixels");
-            CHECK(covered > 2000);
-            CHECK(mean <= 3.0);
+            checkAlike(*renderAt(converted.get(), mode, t), *reference, t, mode, 3.0);
         }
     }
 }
@@ -96,24 +103,14 @@ TEST_CASE("a RigGeometry whose source is an osgAnimation morph draws as before t
                 renderAt(test::animationMorphScene(osgAnimation::MorphGeometry::NORMALIZED, true).root.get(), mode, t);
             test::AnimationMorphScene scene = test::animationMorphScene(osgAnimation::MorphGeometry::NORMALIZED, true);
             REQUIRE(convertAnimationMorphs(*scene.root).leftInRigs == 1);
-            osg::ref_ptr<osg::Image> after = renderAt(scene.root.get(), mode, t);
-            int covered = 0;
-            const double mean = test::coveredMeanDifference(*after, *before, covered);
-            INFO("t = " << t << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing")
-                        << " mode: mean difference " << mean << "/255 over " << covered << " pixels");
-            CHECK(covered > 2000);
-            CHECK(mean == 0.0);
+            checkAlike(*renderAt(scene.root.get(), mode, t), *before, t, mode, 0.0);
         }
     // The morph shows through the rig: its two times differ.
-    int covered = 0;
-    const double moved = test::coveredMeanDifference(
-        *renderAt(test::animationMorphScene(osgAnimation::MorphGeometry::NORMALIZED, true).root.get(),
-                  GLMode::Compatibility, 0.4),
-        *renderAt(test::animationMorphScene(osgAnimation::MorphGeometry::NORMALIZED, true).root.get(),
-                  GLMode::Compatibility, 1.0),
-        covered);
-    INFO("the skinned morph moved by " << moved << "/255");
-    CHECK(moved > 3.0);
+    checkMoved(*renderAt(test::animationMorphScene(osgAnimation::MorphGeometry::NORMALIZED, true).root.get(),
+                         GLMode::Compatibility, 1.0),
+               *renderAt(test::animationMorphScene(osgAnimation::MorphGeometry::NORMALIZED, true).root.get(),
+                         GLMode::Compatibility, 0.4),
+               1.0);
 }
 
 TEST_CASE("osgAnimation's channels drive a MorphGeometry built by hand as the keys say, in both GL modes",
@@ -136,14 +133,7 @@ TEST_CASE("osgAnimation's channels drive a MorphGeometry built by hand as the ke
         geode->addUpdateCallback(update.get());
         osg::ref_ptr<osgAnimation::Animation> animation = new osgAnimation::Animation;
         animation->addChannel(test::floatChannel("lift", "hand", {{0, 0.0f}, {4, 1.0f}}));
-        animation->setPlayMode(osgAnimation::Animation::STAY);
-        osg::ref_ptr<osgAnimation::BasicAnimationManager> manager = new osgAnimation::BasicAnimationManager;
-        manager->registerAnimation(animation.get());
-        manager->playAnimation(animation.get());
-        osg::ref_ptr<osg::Group> root = new osg::Group;
-        root->addChild(geode.get());
-        root->setUpdateCallback(manager.get());
-        return root;
+        return test::playedUnder(geode.get(), animation.get());
     };
     osg::ref_ptr<osg::Image> previous;
     for (double t : {0.5, 1.5, 3.0})
@@ -155,24 +145,12 @@ TEST_CASE("osgAnimation's channels drive a MorphGeometry built by hand as the ke
         osg::ref_ptr<osg::Geode> plainGeode = new osg::Geode;
         plainGeode->addDrawable(plain.get());
         osg::ref_ptr<osg::Image> reference = renderAt(plainGeode.get(), GLMode::Compatibility, t);
-        if (previous)
-        {
-            int covered = 0;
-            const double moved = test::coveredMeanDifference(*reference, *previous, covered);
-            INFO("t = " << t << ": the shape moved by " << moved << "/255 since the last time");
-            CHECK(moved > 3.0);
-        }
+        if (previous) checkMoved(*reference, *previous, t);
         previous = reference;
         for (GLMode mode : {GLMode::Compatibility, GLMode::Aliasing})
         {
             osg::ref_ptr<osg::Group> root = scene();
-            osg::ref_ptr<osg::Image> ours = renderAt(root.get(), mode, t);
-            int covered = 0;
-            const double mean = test::coveredMeanDifference(*ours, *reference, covered);
-            INFO("t = " << t << " in " << (mode == GLMode::Compatibility ? "compatibility" : "aliasing")
-                        << " mode: mean difference " << mean << "/255 over " << covered << " pixels");
-            CHECK(covered > 2000);
-            CHECK(mean <= 3.0);
+            checkAlike(*renderAt(root.get(), mode, t), *reference, t, mode, 3.0);
         }
     }
 }

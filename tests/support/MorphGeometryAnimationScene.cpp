@@ -151,5 +151,18 @@ AnimationMorphScene animationMorphScene(osgAnimation::MorphGeometry::Method meth
     return scene;
 }
 
+osg::ref_ptr<osg::Group> playedUnder(osg::Node* child, osgAnimation::Animation* animation,
+                                     osgAnimation::Animation::PlayMode mode)
+{
+    animation->setPlayMode(mode);
+    osg::ref_ptr<osgAnimation::BasicAnimationManager> manager = new osgAnimation::BasicAnimationManager;
+    manager->registerAnimation(animation);
+    manager->playAnimation(animation);
+    osg::ref_ptr<osg::Group> root = new osg::Group;
+    root->addChild(child);
+    root->setUpdateCallback(manager.get());
+    return root;
+}
+
 } // namespace test
 } // namespace osgShaderFX

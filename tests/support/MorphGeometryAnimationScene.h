@@ -33,6 +33,10 @@ struct AnimationMorphScene
 osgAnimation::FloatLinearChannel* floatChannel(const std::string& name, const std::string& target,
                                                std::initializer_list<std::pair<double, float>> keys);
 
+/// A root holding `child`, whose BasicAnimationManager (its update callback) plays `animation` in `mode`.
+osg::ref_ptr<osg::Group> playedUnder(osg::Node* child, osgAnimation::Animation* animation,
+                                     osgAnimation::Animation::PlayMode mode = osgAnimation::Animation::STAY);
+
 /// The keys of the scene's channel `i` (0 or 1), to change them.
 osgAnimation::FloatKeyframeContainer& channelKeys(AnimationMorphScene& scene, unsigned int i);
 

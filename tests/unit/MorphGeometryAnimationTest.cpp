@@ -218,13 +218,7 @@ TEST_CASE("osgShaderFX::UpdateMorph drives a MorphGeometry by target index and b
     auto* byName = osgShaderFX::test::floatChannel("down", "cb", {{0, 1.0f}, {4, 0.2f}});
     animation->addChannel(byIndex);
     animation->addChannel(byName);
-    animation->setPlayMode(osgAnimation::Animation::STAY);
-    osg::ref_ptr<osgAnimation::BasicAnimationManager> manager = new osgAnimation::BasicAnimationManager;
-    manager->registerAnimation(animation.get());
-    manager->playAnimation(animation.get());
-    osg::ref_ptr<osg::Group> root = new osg::Group;
-    root->addChild(geode.get());
-    root->setUpdateCallback(manager.get());
+    osg::ref_ptr<osg::Group> root = osgShaderFX::test::playedUnder(geode.get(), animation.get());
 
     for (double t : {0.0, 1.0, 3.0})
     {
