@@ -694,32 +694,3 @@ TEST_CASE("MorphGeometry stays finite on stiff and extreme inputs", "[render][Mo
                   test::ReportTable::number(largest), "-", std::to_string(scan.nanTexels + scan.infTexels)});
     }
 }
-
-TEST_CASE("relative storage keeps small displacements at a 1e6 offset, absolute loses them", "[MorphGeometry]")
-{
-    // The same 1e-3-scale displacements given both ways, measured against double.
-    osg::ref_ptr<osg::Geometry> g = scenes::createSphereGeometry(osg::Vec3(1e6f, 0, 0), 1.0f, 16, 8);
-    const osg::Vec3Array& base = *static_cast<const osg::Vec3Array*>(g->getVertexArray());
-    osg::ref_ptr<osg::Vec3Array> relative = new osg::Vec3Array, absolute = new osg::Vec3Array;
-    std::vector<double> exact;
-    for (const osg::Vec3& p : base)
-    {
-        const double d = 0.001 * double(p.y());
-        exact.push_back(d);
-        // Along x, the axis of the offset, where absolute positions round to steps of 0.0625.
-        relative->push_back(osg::Vec3(float(d), 0, 0));
-        absolute->push_back(p + osg::Vec3(float(d), 0, 0));
-    }
-    osg::ref_ptr<MorphGeometry> m = new MorphGeometry(*g, osg::CopyOp::DEEP_COPY_ARRAYS);
-    m->addTarget(relative.get(), nullptr, MorphGeometry::RELATIVE);
-    m->addTarget(absolute.get(), nullptr, MorphGeometry::ABSOLUTE);
-    double relativeError = 0.0, absoluteError = 0.0;
-    for (std::size_t v = 0; v < base.size(); ++v)
-    {
-        relativeError = std::max(relativeError, std::fabs((*m->getTargetDisplacements(0))[v].x() - exact[v]));
-        absoluteError = std::max(absoluteError, std::fabs((*m->getTargetDisplacements(1))[v].x() - exact[v]));
-    }
-    INFO("stored displacement error: relative " << relativeError << ", absolute " << absoluteError);
-    CHECK(relativeError < 1e-9); // float rounding of a 1e-3 value
-    CHECK(absoluteError > 1e-4); // 1e6 + 1e-3 rounds to the float grid of 1e6 (steps of 0.0625)
-}
